@@ -1,0 +1,64 @@
+//! Exact Jacobians of the right-hand side by forward-mode automatic differentiation of
+//! [`evaluate`]: `df/dq` for the stiff solver, `df/dd` and `df/dU` for users and tests.
+
+use super::equations::evaluate;
+use super::mode::Mode;
+use super::params::Params;
+use super::scalar::{Dual, Scalar};
+use super::state::{ND, NQ};
+
+/// `J[i][j] = df_i/dq_j`.
+pub type StateJacobian = [[f64; NQ]; NQ];
+
+/// `f` and `df/dq` at one point, in one pass.
+pub fn rhs_and_jacobian(
+    p: &Params,
+    x: &[f64; NQ],
+    dist: &[f64; ND],
+    u: f64,
+    mode: Mode,
+) -> ([f64; NQ], StateJacobian) {
+    let mut xd = [Dual::<NQ>::cst(0.0); NQ];
+    for (j, (slot, v)) in xd.iter_mut().zip(x.iter()).enumerate() {
+        *slot = Dual::var(*v, j);
+    }
+    let dd = dist.map(Dual::<NQ>::cst);
+    let f = evaluate(p, &xd, &dd, Dual::cst(u), mode).dq;
+    (f.map(|fi| fi.v), f.map(|fi| fi.d))
+}
+
+/// `df/dq` alone.
+pub fn state_jacobian(
+    p: &Params,
+    x: &[f64; NQ],
+    dist: &[f64; ND],
+    u: f64,
+    mode: Mode,
+) -> StateJacobian {
+    rhs_and_jacobian(p, x, dist, u, mode).1
+}
+
+/// `df/dd` (11 x 6) and `df/dU` (11).
+pub fn input_jacobians(
+    p: &Params,
+    x: &[f64; NQ],
+    dist: &[f64; ND],
+    u: f64,
+    mode: Mode,
+) -> ([[f64; ND]; NQ], [f64; NQ]) {
+    const NI: usize = ND + 1;
+    let xd = x.map(Dual::<NI>::cst);
+    let mut dd = [Dual::<NI>::cst(0.0); ND];
+    for (j, (slot, v)) in dd.iter_mut().zip(dist.iter()).enumerate() {
+        *slot = Dual::var(*v, j);
+    }
+    let f = evaluate(p, &xd, &dd, Dual::var(u, ND), mode).dq;
+    let mut dfdd = [[0.0; ND]; NQ];
+    let mut dfdu = [0.0; NQ];
+    for ((row, du), fi) in dfdd.iter_mut().zip(dfdu.iter_mut()).zip(f.iter()) {
+        let (dpart, upart) = fi.d.split_at(ND);
+        row.copy_from_slice(dpart);
+        *du = upart.first().copied().unwrap_or(0.0);
+    }
+    (dfdd, dfdu)
+}

@@ -1,0 +1,25 @@
+//! The protection valve model of record (`shared/MODEL.md`), free of FFI and solver concerns.
+//!
+//! | MODEL.md section | module |
+//! |---|---|
+//! | Variables, parameters, gas constants | [`params`], [`state`] |
+//! | Conservation equations, mechanics, electromagnetics | [`equations`] |
+//! | Orifice flow | [`orifice`] |
+//! | Hybrid items and their switching surfaces | [`mode`], [`surfaces`] |
+//! | exact Jacobian | [`jacobian`] (dual numbers from [`scalar`]) |
+//! | the variable table of INTERFACE.md | [`variables`] |
+
+pub mod equations;
+pub mod jacobian;
+pub mod mode;
+pub mod orifice;
+pub mod params;
+pub mod scalar;
+pub mod state;
+pub mod surfaces;
+
+pub use equations::{evaluate, rhs, Evaluation};
+pub use jacobian::{input_jacobians, rhs_and_jacobian, state_jacobian};
+pub use mode::{HybridReport, Mode, MvRegion, PvRegion};
+pub use params::{Params, Violation, MU0, PARAMETERS};
+pub use state::{check_inputs, check_state, Inputs, State, ND, NQ};
