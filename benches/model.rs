@@ -25,13 +25,7 @@ fn main() {
     let inputs = Inputs::default();
     let mode = Mode::of_state(&x, &inputs, &p);
     let f = time_ns(|| {
-        black_box(rhs(
-            black_box(&p),
-            black_box(&x),
-            &inputs.d,
-            inputs.u,
-            mode,
-        ));
+        black_box(rhs(black_box(&p), black_box(&x), &inputs.d, inputs.u, mode));
     });
     let j = time_ns(|| {
         black_box(rhs_and_jacobian(

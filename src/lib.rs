@@ -3,3 +3,5 @@
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 pub mod model;
+pub mod simulation;
+pub mod solver;

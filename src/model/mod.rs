@@ -13,6 +13,7 @@ pub mod equations;
 pub mod jacobian;
 pub mod mode;
 pub mod orifice;
+pub mod outputs;
 pub mod params;
 pub mod scalar;
 pub mod state;

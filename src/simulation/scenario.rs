@@ -1,0 +1,211 @@
+//! Scenario files (`scenarios/*.json`): start state, parameters, inputs with their switching
+//! times, span, and the check points a run must show. Read by the Rust tests, the Python tests
+//! and the main job.
+
+use crate::model::params::Params;
+use crate::model::state::{d, start_state, Inputs, State};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+/// An input signal: a constant, or a periodic piecewise-constant table of
+/// `[phase start, value]` rows.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum Signal {
+    Constant(f64),
+    Periodic { period: f64, steps: Vec<(f64, f64)> },
+}
+
+impl Signal {
+    pub fn at(&self, t: f64) -> f64 {
+        match self {
+            Signal::Constant(v) => *v,
+            Signal::Periodic { period, steps } => {
+                let phase = t - (t / period + PHASE_EPS).floor() * period;
+                let mut v = steps.first().map_or(0.0, |s| s.1);
+                for (start, value) in steps {
+                    if phase + PHASE_EPS * period >= *start {
+                        v = *value;
+                    }
+                }
+                v
+            }
+        }
+    }
+
+    /// Switching times in `(0, stop]`.
+    pub fn switch_times(&self, stop: f64) -> Vec<f64> {
+        let mut out = Vec::new();
+        if let Signal::Periodic { period, steps } = self {
+            let mut k = 0u64;
+            loop {
+                let base = k as f64 * period;
+                if base > stop {
+                    break;
+                }
+                for (start, _) in steps {
+                    let t = base + start;
+                    if t > 0.0 && t <= stop {
+                        out.push(t);
+                    }
+                }
+                k += 1;
+            }
+        }
+        out
+    }
+}
+
+/// Switching times are compared with this relative slack so a grid point built by repeated
+/// addition still lands in the right phase.
+const PHASE_EPS: f64 = 1e-9;
+
+/// A check point: a number as MODEL.md prints it, judged to one unit of its last digit.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Check {
+    Value {
+        variable: String,
+        time: f64,
+        expected: String,
+        unit: String,
+    },
+    FirstCrossing {
+        variable: String,
+        level: f64,
+        expected: String,
+    },
+    LastCrossing {
+        variable: String,
+        level: f64,
+        expected: String,
+    },
+    Max {
+        variable: String,
+        expected: String,
+        unit: String,
+        near: Option<f64>,
+    },
+    Min {
+        variable: String,
+        expected: String,
+        unit: String,
+    },
+}
+
+/// A printed figure: its value in SI units and one unit of its last digit.
+pub fn printed(expected: &str, unit: &str) -> Result<(f64, f64), String> {
+    let v: f64 = expected
+        .parse()
+        .map_err(|_| format!("check value {expected:?} is not a number"))?;
+    let decimals = expected.split('.').nth(1).map_or(0, str::len);
+    let factor = match unit {
+        "bar" => 1e5,
+        "K" | "s" | "" => 1.0,
+        other => return Err(format!("unknown check unit {other:?}")),
+    };
+    Ok((v * factor, 10f64.powi(-(decimals as i32)) * factor))
+}
+
+/// A scenario as stored.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+pub struct Scenario {
+    pub name: String,
+    pub title: String,
+    #[serde(default)]
+    pub description: String,
+    pub stop_time: f64,
+    /// `p1, p2, p3, xPV, vPV, xMV, vMV, I`; masses follow from the start temperatures
+    pub start: BTreeMap<String, f64>,
+    #[serde(default)]
+    pub parameters: BTreeMap<String, f64>,
+    pub inputs: BTreeMap<String, Signal>,
+    #[serde(default)]
+    pub checks: Vec<Check>,
+}
+
+const START_NAMES: [&str; 8] = ["p1", "p2", "p3", "xPV", "vPV", "xMV", "vMV", "I"];
+const INPUT_NAMES: [&str; 7] = ["sigmaC", "TC", "sigmaS", "TS", "Tenv", "penv", "U"];
+
+impl Scenario {
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        let s: Scenario = serde_json::from_str(text).map_err(|e| e.to_string())?;
+        s.params()?;
+        for k in s.start.keys() {
+            if !START_NAMES.contains(&k.as_str()) {
+                return Err(format!("unknown start value {k:?}"));
+            }
+        }
+        for k in s.inputs.keys() {
+            if !INPUT_NAMES.contains(&k.as_str()) {
+                return Err(format!("unknown input {k:?}"));
+            }
+        }
+        Ok(s)
+    }
+
+    pub fn load(path: &std::path::Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        Self::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))
+    }
+
+    /// Defaults with the scenario's overrides.
+    pub fn params(&self) -> Result<Params, String> {
+        let mut p = Params::default();
+        for (k, v) in &self.parameters {
+            if !p.set(k, *v) {
+                return Err(format!("unknown parameter {k:?}"));
+            }
+        }
+        Ok(p)
+    }
+
+    pub fn start_state(&self, p: &Params) -> State {
+        let g = |k: &str, default: f64| self.start.get(k).copied().unwrap_or(default);
+        start_state(
+            p,
+            [g("p1", 7.1e5), g("p2", 1e5), g("p3", 1e5)],
+            [
+                g("xPV", 0.0),
+                g("vPV", 0.0),
+                g("xMV", p.xMVmax),
+                g("vMV", 0.0),
+                g("I", 0.0),
+            ],
+        )
+    }
+
+    /// Inputs in force at `t` (held until the next switch).
+    pub fn inputs_at(&self, t: f64) -> Inputs {
+        let mut i = Inputs::default();
+        let names = [
+            (d::SIGMA_C, "sigmaC"),
+            (d::TC, "TC"),
+            (d::SIGMA_S, "sigmaS"),
+            (d::TS, "TS"),
+            (d::TENV, "Tenv"),
+            (d::PENV, "penv"),
+        ];
+        for (k, name) in names {
+            if let Some(s) = self.inputs.get(name) {
+                i.d[k] = s.at(t);
+            }
+        }
+        if let Some(s) = self.inputs.get("U") {
+            i.u = s.at(t);
+        }
+        i
+    }
+
+    /// Every input switching time in `(0, stop]`, sorted.
+    pub fn switch_times(&self) -> Vec<f64> {
+        let mut v: Vec<f64> = self
+            .inputs
+            .values()
+            .flat_map(|s| s.switch_times(self.stop_time))
+            .collect();
+        v.sort_by(f64::total_cmp);
+        v.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+        v
+    }
+}

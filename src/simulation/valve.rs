@@ -1,0 +1,99 @@
+//! The valve model as a [`System`] for the solver: inputs held, mode from located crossings.
+
+use crate::model::mode::Mode;
+use crate::model::params::Params;
+use crate::model::state::{check_state, q, Inputs, State, NQ};
+use crate::model::surfaces::{self, N_LOCATED, SURFACES};
+use crate::model::{jacobian, rhs};
+use crate::solver::System;
+
+/// The model with its parameters and the inputs held over the current interval.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ValveSystem {
+    pub params: Params,
+    pub inputs: Inputs,
+    /// nominal magnitudes of the states, for absolute tolerances
+    nominal: State,
+}
+
+/// Absolute-tolerance floors: strokes and speeds must be resolved whatever `rtol` is (seat and
+/// limiter penetrations are 5 nm to 0.7 um); for the rest a floor of 1e-5 of the nominal.
+const STROKE_FLOOR: f64 = 1e-10;
+const SPEED_FLOOR: f64 = 1e-7;
+const RELATIVE_FLOOR: f64 = 1e-5;
+
+impl ValveSystem {
+    pub fn new(params: Params, inputs: Inputs) -> Self {
+        let m_nom = |v: f64| 1e5 * v / (params.R * 293.0);
+        let nominal = [
+            m_nom(params.V1),
+            1e5,
+            m_nom(params.V2),
+            1e5,
+            m_nom(params.V3),
+            1e5,
+            params.xPVmax,
+            1.0,
+            params.xMVmax,
+            1.0,
+            1.0,
+        ];
+        ValveSystem {
+            params,
+            inputs,
+            nominal,
+        }
+    }
+
+    /// The mode a state implies with the current inputs.
+    pub fn mode_of(&self, x: &State) -> Mode {
+        Mode::of_state(x, &self.inputs, &self.params)
+    }
+}
+
+impl System<NQ, N_LOCATED> for ValveSystem {
+    type Mode = Mode;
+
+    fn rhs(&self, x: &State, mode: Mode) -> State {
+        rhs(&self.params, x, &self.inputs.d, self.inputs.u, mode)
+    }
+
+    fn rhs_and_jacobian(&self, x: &State, mode: Mode) -> (State, [[f64; NQ]; NQ]) {
+        jacobian::rhs_and_jacobian(&self.params, x, &self.inputs.d, self.inputs.u, mode)
+    }
+
+    fn indicators(&self, x: &State) -> [f64; N_LOCATED] {
+        surfaces::located_indicators(x, &self.params)
+    }
+
+    fn mode_side(&self, mode: Mode, k: usize) -> bool {
+        surfaces::mode_side(mode, k)
+    }
+
+    fn mode_after(&self, mode: Mode, k: usize, upward: bool) -> Mode {
+        surfaces::mode_after_crossing(mode, k, upward)
+    }
+
+    fn check(&self, x: &State) -> Result<(), String> {
+        check_state(x, &self.params).map_err(|e| e.0)
+    }
+
+    fn atol(&self, rtol: f64) -> State {
+        let mut a = [0.0; NQ];
+        for (i, (ai, nom)) in a.iter_mut().zip(self.nominal.iter()).enumerate() {
+            let floor = match i {
+                q::XPV | q::XMV => STROKE_FLOOR,
+                q::VPV | q::VMV => SPEED_FLOOR,
+                _ => RELATIVE_FLOOR * nom,
+            };
+            *ai = floor.min(rtol * nom);
+        }
+        a
+    }
+
+    fn surface_name(&self, k: usize) -> String {
+        SURFACES
+            .get(k)
+            .map_or_else(|| format!("surface {k}"), |s| s.name.to_string())
+    }
+}

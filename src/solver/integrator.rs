@@ -1,0 +1,511 @@
+//! The integration driver: step-size control, located events, communication points.
+
+use super::events::illinois;
+use super::rodas::{self, StepFailure};
+use super::System;
+use nalgebra::{SMatrix, SVector};
+
+/// Solver settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Config {
+    /// relative tolerance (the FMI tolerance)
+    pub rtol: f64,
+    /// largest step
+    pub h_max: f64,
+    /// step size below which a step is given up, relative to `max(1, |t|)`
+    pub h_min_rel: f64,
+    /// step attempts one call of [`Integrator::advance`] may take
+    pub max_steps_per_call: u64,
+    /// consecutive events closer than `chatter_dt` to each other that count as chattering
+    pub max_chatter_events: u32,
+    /// events closer than this (relative to `max(1, |t|)`) count towards chattering
+    pub chatter_dt_rel: f64,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            rtol: 1e-6,
+            h_max: f64::INFINITY,
+            h_min_rel: 1e-14,
+            max_steps_per_call: 5_000_000,
+            max_chatter_events: 100,
+            chatter_dt_rel: 1e-10,
+        }
+    }
+}
+
+/// Work counters.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub steps: u64,
+    pub rejected: u64,
+    pub rhs: u64,
+    pub jacobians: u64,
+    pub lu: u64,
+    pub events: u64,
+}
+
+/// Why the integrator stopped short of its target.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SolverError {
+    StepTooSmall {
+        t: f64,
+        h: f64,
+        reason: String,
+    },
+    TooManySteps {
+        t: f64,
+        steps: u64,
+    },
+    Chattering {
+        t: f64,
+        surface: String,
+        events: u32,
+    },
+    InvalidState {
+        t: f64,
+        reason: String,
+    },
+}
+
+impl std::fmt::Display for SolverError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SolverError::StepTooSmall { t, h, reason } => write!(
+                f,
+                "step size {h:e} s at t = {t} s fell below the minimum ({reason})"
+            ),
+            SolverError::TooManySteps { t, steps } => {
+                write!(
+                    f,
+                    "gave up at t = {t} s after {steps} step attempts in one call"
+                )
+            }
+            SolverError::Chattering { t, surface, events } => write!(
+                f,
+                "chattering at t = {t} s: {events} events on {surface} within a vanishing interval"
+            ),
+            SolverError::InvalidState { t, reason } => {
+                write!(f, "invalid state at t = {t} s: {reason}")
+            }
+        }
+    }
+}
+
+/// One accepted step's dense output, valid on `[t0, t_end]` (`t_end < t0 + h` when an event
+/// cut the step short).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Segment<const N: usize, Mo> {
+    pub t0: f64,
+    pub h: f64,
+    pub t_end: f64,
+    pub y0: [f64; N],
+    pub y1: [f64; N],
+    pub c3: [f64; N],
+    pub c4: [f64; N],
+    /// the mode the step was taken in
+    pub mode: Mo,
+}
+
+impl<const N: usize, Mo> Segment<N, Mo> {
+    /// The state at `t` (clamped to the segment).
+    pub fn at(&self, t: f64) -> [f64; N] {
+        let s = ((t - self.t0) / self.h).clamp(0.0, 1.0);
+        let v = |a: &[f64; N]| SVector::<f64, N>::from_column_slice(a);
+        rodas::dense(&v(&self.y0), &v(&self.y1), &v(&self.c3), &v(&self.c4), s).into()
+    }
+}
+
+/// Step-size controller memory (Hairer's predictive controller).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Controller {
+    pub h_old: f64,
+    pub err_old: f64,
+    pub first: bool,
+    pub rejected_last: bool,
+}
+
+impl Default for Controller {
+    fn default() -> Self {
+        Controller {
+            h_old: 0.0,
+            err_old: 1.0,
+            first: true,
+            rejected_last: false,
+        }
+    }
+}
+
+/// Everything the integrator carries between calls: plain data, so it can be saved, restored
+/// and moved between processes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IntegratorState<const N: usize, Mo> {
+    pub t: f64,
+    pub x: [f64; N],
+    pub mode: Mo,
+    /// next step size to try
+    pub h: f64,
+    pub controller: Controller,
+    /// the last accepted step, for answering points the solver stepped past
+    pub segment: Option<Segment<N, Mo>>,
+    pub stats: Stats,
+    /// events in a row closer together than the chattering interval
+    pub chatter_count: u32,
+    pub last_event_t: f64,
+}
+
+impl<const N: usize, Mo: Copy> IntegratorState<N, Mo> {
+    pub fn new(t: f64, x: [f64; N], mode: Mo) -> Self {
+        IntegratorState {
+            t,
+            x,
+            mode,
+            h: 0.0,
+            controller: Controller::default(),
+            segment: None,
+            stats: Stats::default(),
+            chatter_count: 0,
+            last_event_t: f64::NEG_INFINITY,
+        }
+    }
+}
+
+/// The integrator: settings plus state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Integrator<const N: usize, Mo> {
+    pub config: Config,
+    pub state: IntegratorState<N, Mo>,
+}
+
+const SAFE: f64 = 0.9;
+const FAC_SHRINK: f64 = 5.0;
+const FAC_GROW: f64 = 1.0 / 6.0;
+
+impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
+    pub fn new(config: Config, t0: f64, x0: [f64; N], mode: Mo) -> Self {
+        Integrator {
+            config,
+            state: IntegratorState::new(t0, x0, mode),
+        }
+    }
+
+    /// The state at `t`, which must lie in the last accepted segment or be the current time.
+    pub fn state_at(&self, t: f64) -> ([f64; N], Mo) {
+        let s = &self.state;
+        match &s.segment {
+            Some(seg) if t < s.t && t >= seg.t0 && t < seg.t_end => (seg.at(t), seg.mode),
+            _ => (s.x, s.mode),
+        }
+    }
+
+    /// Move back to `t` inside the last step (the solver stepped past a point where an input
+    /// now changes): the state there comes from the dense output and the next step is fresh.
+    pub fn restart_at(&mut self, t: f64) {
+        if t < self.state.t {
+            let (x, mode) = self.state_at(t);
+            self.state.x = x;
+            self.state.mode = mode;
+            self.state.t = t;
+        }
+        self.state.segment = None;
+        self.state.controller = Controller::default();
+    }
+
+    /// Integrate until `target`, never stepping beyond `limit` (>= target); the state at
+    /// `target` is returned, from the dense output when the solver stepped past it.
+    /// `observe` sees each accepted segment.
+    pub fn advance<S, const M: usize, O>(
+        &mut self,
+        sys: &S,
+        target: f64,
+        limit: f64,
+        mut observe: O,
+    ) -> Result<[f64; N], SolverError>
+    where
+        S: System<N, M, Mode = Mo>,
+        O: FnMut(&Segment<N, Mo>),
+    {
+        let limit = limit.max(target);
+        let mut attempts: u64 = 0;
+        while self.state.t < target && !self.reached(target) {
+            self.step(sys, limit, &mut attempts)?;
+            if let Some(seg) = &self.state.segment {
+                observe(seg);
+            }
+        }
+        if self.reached(target) || self.state.t <= target {
+            Ok(self.state.x)
+        } else {
+            Ok(self.state_at(target).0)
+        }
+    }
+
+    fn reached(&self, target: f64) -> bool {
+        (self.state.t - target).abs() <= 4.0 * f64::EPSILON * target.abs().max(1.0)
+    }
+
+    /// One accepted step (with its rejections), cut short at the first located event.
+    fn step<S, const M: usize>(
+        &mut self,
+        sys: &S,
+        limit: f64,
+        attempts: &mut u64,
+    ) -> Result<(), SolverError>
+    where
+        S: System<N, M, Mode = Mo>,
+    {
+        let st = &mut self.state;
+        let cfg = self.config;
+        let t = st.t;
+        sys.check(&st.x)
+            .map_err(|reason| SolverError::InvalidState { t, reason })?;
+        let mode = st.mode;
+        let (f0, jac) = sys.rhs_and_jacobian(&st.x, mode);
+        st.stats.rhs += 1;
+        st.stats.jacobians += 1;
+        let y0 = SVector::<f64, N>::from_column_slice(&st.x);
+        let f0v = SVector::<f64, N>::from_column_slice(&f0);
+        let jm = SMatrix::<f64, N, N>::from_fn(|i, j| jac[i][j]);
+        let atol = sys.atol(cfg.rtol);
+        let h_min = cfg.h_min_rel * t.abs().max(1.0);
+        let span = limit - t;
+        let mut h = if st.h > 0.0 {
+            st.h
+        } else {
+            initial_step(&st.x, &f0, &atol, cfg.rtol).min(span)
+        };
+        let mut last_failure = String::from("error test");
+        let (res, h_acc) = loop {
+            *attempts += 1;
+            if *attempts > cfg.max_steps_per_call {
+                return Err(SolverError::TooManySteps {
+                    t,
+                    steps: *attempts,
+                });
+            }
+            h = h.min(cfg.h_max);
+            // Land on the limit exactly: stretch a step that nearly reaches it, split one
+            // that overshoots by less than a step into two halves rather than leave a sliver.
+            let mut lands = false;
+            if h >= span * (1.0 - 1e-12) || h * 1.1 >= span {
+                h = span;
+                lands = true;
+            } else if 2.0 * h > span {
+                h = 0.5 * span;
+            }
+            if h < h_min {
+                return Err(SolverError::StepTooSmall {
+                    t,
+                    h,
+                    reason: last_failure,
+                });
+            }
+            let attempt = rodas::step(
+                |y: &SVector<f64, N>| {
+                    let a: [f64; N] = (*y).into();
+                    SVector::<f64, N>::from_column_slice(&sys.rhs(&a, mode))
+                },
+                |y: &SVector<f64, N>| {
+                    let a: [f64; N] = (*y).into();
+                    sys.check(&a)
+                },
+                &y0,
+                &f0v,
+                &jm,
+                h,
+            );
+            st.stats.lu += 1;
+            match attempt {
+                Err(fail) => {
+                    st.stats.rhs += 5;
+                    st.stats.rejected += 1;
+                    last_failure = match fail {
+                        StepFailure::Singular => "singular iteration matrix".into(),
+                        StepFailure::Invalid(r) => r,
+                    };
+                    h *= 0.25;
+                    st.controller.rejected_last = true;
+                }
+                Ok(r) => {
+                    st.stats.rhs += 5;
+                    let sc = self_scale(&atol, cfg.rtol, &st.x, &r.y1);
+                    let err = (r
+                        .err
+                        .iter()
+                        .zip(sc.iter())
+                        .map(|(e, s)| (e / s) * (e / s))
+                        .sum::<f64>()
+                        / N as f64)
+                        .sqrt();
+                    let c = &mut st.controller;
+                    let mut fac = (err.powf(0.25) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
+                    if err <= 1.0 {
+                        if !c.first {
+                            let pred = (c.h_old / h * (err * err / c.err_old).powf(0.25) / SAFE)
+                                .clamp(FAC_GROW, FAC_SHRINK);
+                            fac = fac.max(pred);
+                        }
+                        let mut h_new = h / fac;
+                        if c.rejected_last {
+                            h_new = h_new.min(h);
+                        }
+                        c.first = false;
+                        c.h_old = h;
+                        c.err_old = err.max(1e-2);
+                        c.rejected_last = false;
+                        st.h = h_new;
+                        let h_acc = if lands { span } else { h };
+                        break (r, h_acc);
+                    }
+                    st.stats.rejected += 1;
+                    c.rejected_last = true;
+                    last_failure = format!("error test failed with norm {err:.3e}");
+                    h /= fac;
+                }
+            }
+        };
+        st.stats.steps += 1;
+        let seg = Segment {
+            t0: t,
+            h: h_acc,
+            t_end: t + h_acc,
+            y0: st.x,
+            y1: r_into(&res.y1),
+            c3: r_into(&res.c3),
+            c4: r_into(&res.c4),
+            mode,
+        };
+        let t_next = if h_acc == span { limit } else { t + h_acc };
+        match find_event(sys, &seg) {
+            None => {
+                st.t = t_next;
+                st.x = seg.y1;
+                st.segment = Some(seg);
+            }
+            Some((s_e, k)) => {
+                let t_e = t + s_e * h_acc;
+                let x_e = if s_e >= 1.0 { seg.y1 } else { seg.at(t_e) };
+                let mut new_mode = st.mode;
+                let g = sys.indicators(&x_e);
+                new_mode = sys.mode_after(new_mode, k, g[k] >= 0.0 && !sys.mode_side(mode, k));
+                // Surfaces crossed at the same instant: settle every indicator's side.
+                for _ in 0..2 * M {
+                    let mut changed = false;
+                    for (j, gj) in g.iter().enumerate() {
+                        if *gj != 0.0 && (*gj > 0.0) != sys.mode_side(new_mode, j) {
+                            new_mode = sys.mode_after(new_mode, j, *gj > 0.0);
+                            changed = true;
+                        }
+                    }
+                    if !changed {
+                        break;
+                    }
+                }
+                st.stats.events += 1;
+                let close = t_e - st.last_event_t <= cfg.chatter_dt_rel * t_e.abs().max(1.0);
+                st.chatter_count = if close { st.chatter_count + 1 } else { 0 };
+                st.last_event_t = t_e;
+                if st.chatter_count >= cfg.max_chatter_events {
+                    return Err(SolverError::Chattering {
+                        t: t_e,
+                        surface: sys.surface_name(k),
+                        events: st.chatter_count,
+                    });
+                }
+                let mut seg = seg;
+                seg.t_end = t_e;
+                st.t = if s_e >= 1.0 { t_next } else { t_e };
+                st.x = x_e;
+                st.mode = new_mode;
+                st.segment = Some(seg);
+                // A fresh start after the event: the dynamics on the other side differ.
+                st.h = st.h.min(h_acc.max(h_min * 10.0));
+                st.controller = Controller::default();
+            }
+        }
+        Ok(())
+    }
+}
+
+fn r_into<const N: usize>(v: &SVector<f64, N>) -> [f64; N] {
+    (*v).into()
+}
+
+fn self_scale<const N: usize>(
+    atol: &[f64; N],
+    rtol: f64,
+    y0: &[f64; N],
+    y1: &SVector<f64, N>,
+) -> [f64; N] {
+    let mut sc = [0.0; N];
+    for (i, s) in sc.iter_mut().enumerate() {
+        *s = atol[i] + rtol * y0[i].abs().max(y1[i].abs());
+    }
+    sc
+}
+
+/// A first step from the size of the derivative (Hairer's rule of thumb, order 4).
+fn initial_step<const N: usize>(x: &[f64; N], f: &[f64; N], atol: &[f64; N], rtol: f64) -> f64 {
+    let mut d0 = 0.0;
+    let mut d1 = 0.0;
+    for i in 0..N {
+        let sc = atol[i] + rtol * x[i].abs();
+        d0 += (x[i] / sc).powi(2);
+        d1 += (f[i] / sc).powi(2);
+    }
+    let (d0, d1) = ((d0 / N as f64).sqrt(), (d1 / N as f64).sqrt());
+    let h = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
+    h.clamp(1e-12, 1e-3)
+}
+
+/// Samples inside a step at which the located indicators are checked, so that a surface
+/// crossed and re-crossed within one step is not missed.
+const PROBES: [f64; 4] = [0.25, 0.5, 0.75, 1.0];
+
+/// The earliest located crossing within the segment: `(s, surface)` with `s` in (0, 1].
+fn find_event<S, const N: usize, const M: usize>(
+    sys: &S,
+    seg: &Segment<N, S::Mode>,
+) -> Option<(f64, usize)>
+where
+    S: System<N, M>,
+{
+    let wrong = |g: f64, k: usize| g != 0.0 && (g > 0.0) != sys.mode_side(seg.mode, k);
+    let at = |s: f64| {
+        if s >= 1.0 {
+            seg.y1
+        } else {
+            seg.at(seg.t0 + s * seg.h)
+        }
+    };
+    let mut s_prev = 0.0;
+    for &s in PROBES.iter() {
+        let g = sys.indicators(&at(s));
+        if g.iter().enumerate().any(|(k, gk)| wrong(*gk, k)) {
+            let tol = 100.0 * f64::EPSILON * (seg.t0.abs() + seg.h.abs()) / seg.h;
+            let mut best: Option<(f64, usize)> = None;
+            for (k, gk) in g.iter().enumerate() {
+                if !wrong(*gk, k) {
+                    continue;
+                }
+                let (root, _) = illinois(
+                    |s| sys.indicators(&at(s)).get(k).copied().unwrap_or(0.0),
+                    s_prev,
+                    s,
+                    tol,
+                );
+                if best.is_none_or(|(b, _)| root < b) {
+                    best = Some((root, k));
+                }
+            }
+            return best;
+        }
+        s_prev = s;
+    }
+    None
+}
