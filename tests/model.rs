@@ -366,7 +366,16 @@ fn side(pr: f64, t: f64) -> Side<f64> {
 fn orifice_is_odd_continuous_and_zero_for_zero_area() {
     let g = Gas::new(1.4, 287.14);
     let area = 1e-5;
-    let flow = |pa: f64, pb: f64| orifice(&g, 0.8, area, &side(pa, 293.0), &side(pb, 293.0), 100.0);
+    let flow = |pa: f64, pb: f64| {
+        orifice(
+            &g,
+            0.8,
+            Some(area),
+            &side(pa, 293.0),
+            &side(pb, 293.0),
+            100.0,
+        )
+    };
     for &(pa, pb) in &[(7e5, 6e5), (7e5, 1e5), (2e5, 1.99995e5), (5e5, 5e5 - 100.0)] {
         let f = flow(pa, pb);
         let b = flow(pb, pa);
@@ -379,10 +388,10 @@ fn orifice_is_odd_continuous_and_zero_for_zero_area() {
             (f.speed + b.speed).abs() < 1e-12 * f.speed.abs(),
             "odd speed"
         );
-        assert_eq!(
-            orifice(&g, 0.8, 0.0, &side(pa, 293.0), &side(pb, 293.0), 100.0).flow,
-            0.0
-        );
+        for area in [Some(0.0), None] {
+            let shut = orifice(&g, 0.8, area, &side(pa, 293.0), &side(pb, 293.0), 100.0);
+            assert_eq!(shut.flow, 0.0);
+        }
     }
     assert_eq!(flow(3e5, 3e5).flow, 0.0);
     // Across the choke ratio.

@@ -107,22 +107,18 @@ pub fn evaluate<S: Scalar>(
 
     // Streaming cross-sections (25), (33), MODEL.md's curtain areas up to the port area.
     let seated = mode.pv == PvRegion::Seated;
-    let a_pv = if seated {
-        S::cst(0.0)
-    } else {
-        x_pv * (PI * p.d2)
-    };
+    let a_pv = (!seated).then(|| x_pv * (PI * p.d2));
     let a_mv_in = match mode.mv {
-        MvRegion::InletClosing => (-x_mv + p.xMVmax) * (PI * p.dMVin),
-        MvRegion::Released => S::cst(0.0),
-        _ => S::cst(PI * p.dMVin * p.dMVin / 4.0),
+        MvRegion::InletClosing => Some((-x_mv + p.xMVmax) * (PI * p.dMVin)),
+        MvRegion::Released => None,
+        _ => Some(S::cst(PI * p.dMVin * p.dMVin / 4.0)),
     };
     let a_mv_exh = match mode.mv {
-        MvRegion::PulledIn => S::cst(0.0),
-        MvRegion::ExhaustOpening => x_mv * (PI * p.dMVexh),
-        _ => S::cst(PI * p.dMVexh * p.dMVexh / 4.0),
+        MvRegion::PulledIn => None,
+        MvRegion::ExhaustOpening => Some(x_mv * (PI * p.dMVexh)),
+        _ => Some(S::cst(PI * p.dMVexh * p.dMVexh / 4.0)),
     };
-    let a_leak = S::cst(PI * p.dS * p.dS / 4.0);
+    let a_leak = (p.dS > 0.0).then(|| S::cst(PI * p.dS * p.dS / 4.0));
 
     // Orifice flows (27), (35), (36), (62), all signed a -> b.
     let o_pv: Orifice<S> = orifice(&gas, p.alphaPV, a_pv, &c1, &c2, p.dpLam);
@@ -130,6 +126,13 @@ pub fn evaluate<S: Scalar>(
     let o_exh = orifice(&gas, p.alphaMV, a_mv_exh, &c3, &env, p.dpLam);
     let o_leak = orifice(&gas, p.alphaS, a_leak, &c2, &env, p.dpLam);
     let (s_pv_f, s_in, s_exh, s_leak) = (o_pv.flow, o_in.flow, o_exh.flow, o_leak.flow);
+    let zero = S::cst(0.0);
+    let (a_pv, a_mv_in, a_mv_exh, a_leak) = (
+        a_pv.unwrap_or(zero),
+        a_mv_in.unwrap_or(zero),
+        a_mv_exh.unwrap_or(zero),
+        a_leak.unwrap_or(zero),
+    );
 
     // Mass balances (4)-(6) with the leak of 4.1.2.
     let dm1 = sigma_c - s_pv_f - s_in;

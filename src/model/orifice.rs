@@ -16,8 +16,10 @@ pub struct Gas {
 
 impl Gas {
     pub fn new(kappa: f64, r: f64) -> Self {
-        let rc = (2.0 / (kappa + 1.0)).powf(kappa / (kappa - 1.0));
-        let psi_c = psi_subsonic(kappa, rc);
+        // One power: with a = (2/(k+1))^(1/(k-1)), rc = a^k = a*2/(k+1) and rc^(1/k) = a.
+        let a = (2.0 / (kappa + 1.0)).powf(1.0 / (kappa - 1.0));
+        let rc = a * 2.0 / (kappa + 1.0);
+        let psi_c = (2.0 * kappa / (kappa - 1.0) * (a * a - rc * a)).sqrt();
         Gas {
             kappa,
             r,
@@ -31,10 +33,6 @@ impl Gas {
     pub fn cv(&self) -> f64 {
         self.r / (self.kappa - 1.0)
     }
-}
-
-fn psi_subsonic(kappa: f64, r: f64) -> f64 {
-    (2.0 * kappa / (kappa - 1.0) * (r.powf(2.0 / kappa) - r.powf((kappa + 1.0) / kappa))).sqrt()
 }
 
 /// One side of an orifice: pressure, density and temperature.
@@ -94,11 +92,13 @@ fn blend<S: Scalar>(z: S) -> S {
     (z * 5.0 - z * z * z) * 0.25
 }
 
-/// The signed flow from side `a` to side `b` through `area` with contraction `alpha`.
+/// The signed flow from side `a` to side `b` through `area` with contraction `alpha`; `None`
+/// for an orifice the hybrid mode holds shut, which passes nothing (its regime is still read
+/// off the pressures, for the hybrid-state report).
 pub fn orifice<S: Scalar>(
     g: &Gas,
     alpha: f64,
-    area: S,
+    area: Option<S>,
     a: &Side<S>,
     b: &Side<S>,
     dp_lam: f64,
@@ -106,6 +106,20 @@ pub fn orifice<S: Scalar>(
     let dp = a.p - b.p;
     let forward = dp.v() >= 0.0;
     let (up, down, adp) = if forward { (a, b, dp) } else { (b, a, -dp) };
+    let sign = if forward { 1.0 } else { -1.0 };
+    let regime = |choked: bool| match (forward, choked) {
+        (true, false) => Regime::ForwardSubsonic,
+        (true, true) => Regime::ForwardChoked,
+        (false, false) => Regime::BackSubsonic,
+        (false, true) => Regime::BackChoked,
+    };
+    let Some(area) = area else {
+        return Orifice {
+            flow: S::cst(0.0),
+            speed: S::cst(0.0),
+            regime: regime(down.p.v() <= g.rc * up.p.v()),
+        };
+    };
     let (per_area, speed, choked) = if adp.v() >= dp_lam {
         unblended(g, up, down.p)
     } else {
@@ -113,17 +127,10 @@ pub fn orifice<S: Scalar>(
         let w = blend(adp / dp_lam);
         (gl * w, sl * w, ch)
     };
-    let sign = if forward { 1.0 } else { -1.0 };
-    let regime = match (forward, choked) {
-        (true, false) => Regime::ForwardSubsonic,
-        (true, true) => Regime::ForwardChoked,
-        (false, false) => Regime::BackSubsonic,
-        (false, true) => Regime::BackChoked,
-    };
     Orifice {
         flow: area * per_area * (alpha * sign),
         speed: speed * sign,
-        regime,
+        regime: regime(choked),
     }
 }
 

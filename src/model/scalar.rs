@@ -189,7 +189,7 @@ impl<const N: usize> Scalar for Dual<N> {
     #[inline]
     fn powf(self, e: f64) -> Self {
         let p = self.v.powf(e);
-        self.chain(p, e * self.v.powf(e - 1.0))
+        self.chain(p, e * p / self.v)
     }
     #[inline]
     fn tan(self) -> Self {

@@ -98,8 +98,10 @@ pub fn check_state(x: &State, p: &Params) -> Result<(), InvalidState> {
             return Err(InvalidState(format!("state {name} = {v} is not finite")));
         }
     }
+    // With finite positive masses and pressures the temperatures p*V/(m*R) are positive; they
+    // can still overflow when a chamber is all but emptied.
     let vols = [p.V1, p.V2, p.V3];
-    for k in 0..3 {
+    for (k, vol) in vols.iter().enumerate() {
         let (m, pr) = (x[2 * k], x[2 * k + 1]);
         if m <= 0.0 {
             return Err(InvalidState(format!(
@@ -115,10 +117,10 @@ pub fn check_state(x: &State, p: &Params) -> Result<(), InvalidState> {
                 k + 1
             )));
         }
-        let t = pr * vols[k] / (m * p.R);
-        if !(t.is_finite() && t > 0.0) {
+        if !(pr * vol / (m * p.R)).is_finite() {
             return Err(InvalidState(format!(
-                "chamber {} temperature T{} = {t} K is not positive and finite",
+                "chamber {} temperature T{} is not finite (m{} = {m} kg)",
+                k + 1,
                 k + 1,
                 k + 1
             )));

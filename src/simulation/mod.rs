@@ -8,7 +8,7 @@ pub mod valve;
 use crate::model::outputs::OUTPUTS;
 use crate::model::state::{q, State, NQ};
 use crate::model::{evaluate, Mode};
-use crate::solver::{Config, Integrator, Segment, Stats};
+use crate::solver::{Config, Integrator, Observed, Segment, Stats};
 use scenario::Scenario;
 pub use valve::ValveSystem;
 
@@ -141,8 +141,8 @@ pub fn run(
             sys.inputs = inputs;
         }
         let x = integ
-            .advance(&sys, t, scn.stop_time, |seg| {
-                if let Some((k, level)) = probe {
+            .advance(&sys, t, scn.stop_time, |obs| {
+                if let (Observed::Segment(seg), Some((k, level))) = (obs, probe) {
                     level_crossings(seg, k, level, &mut crossings);
                 }
             })
@@ -194,4 +194,38 @@ fn level_crossings<Mo>(seg: &Segment<NQ, Mo>, k: usize, level: f64, out: &mut Ve
         ta = tb;
         ga = gb;
     }
+}
+
+/// Largest deviation of column `var` of `run` from `reference` on the same grid, relative to
+/// the reference's range, forgiving a time shift of up to `shift` seconds: a point counts only
+/// by how much it exceeds `shift` times the reference's local slope. A valve that snaps open
+/// from nanometres moves p2 at 1.3e7 Pa/s, where a microsecond shift of the opening is bars of
+/// pointwise difference but no loss of accuracy anywhere else.
+pub fn deviation(run: &Run, reference: &Run, var: &str, shift: f64) -> Option<f64> {
+    let a = run.column(var)?;
+    let b = reference.column(var)?;
+    let t = reference.column("time")?;
+    if a.len() != b.len() || b.len() < 3 {
+        return None;
+    }
+    let hi = b.iter().copied().fold(f64::MIN, f64::max);
+    let lo = b.iter().copied().fold(f64::MAX, f64::min);
+    let range = (hi - lo).max(f64::MIN_POSITIVE);
+    let slope = |i: usize| -> f64 {
+        let lo = i.saturating_sub(1);
+        let hi = (i + 1).min(b.len() - 1);
+        (lo..hi)
+            .filter_map(|k| {
+                let (b0, b1, t0, t1) = (b.get(k)?, b.get(k + 1)?, t.get(k)?, t.get(k + 1)?);
+                Some(((b1 - b0) / (t1 - t0)).abs())
+            })
+            .fold(0.0, f64::max)
+    };
+    let worst = a
+        .iter()
+        .zip(b.iter())
+        .enumerate()
+        .map(|(i, (x, y))| ((x - y).abs() - shift * slope(i)).max(0.0))
+        .fold(0.0, f64::max);
+    Some(worst / range)
 }

@@ -209,3 +209,125 @@ impl Scenario {
         v
     }
 }
+
+/// A check point judged on a run: what was printed and what the run shows, in SI units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    pub label: String,
+    pub expected: f64,
+    pub actual: f64,
+    /// one unit of the printed figure's last digit
+    pub last_digit: f64,
+    /// how many units of the last digit apart
+    pub units_off: f64,
+    /// whether the quantity is a time
+    pub is_time: bool,
+}
+
+impl Check {
+    /// Judge this check on a run (whose crossings were probed on the check's variable).
+    pub fn outcome(&self, run: &super::Run) -> Result<Outcome, String> {
+        let missing = |v: &str| format!("run has no column {v:?}");
+        let (label, (expected, last_digit), actual, is_time) = match self {
+            Check::Value {
+                variable,
+                time,
+                expected,
+                unit,
+            } => (
+                format!("{variable}({time} s)"),
+                printed(expected, unit)?,
+                run.value_at(variable, *time)
+                    .ok_or_else(|| missing(variable))?,
+                false,
+            ),
+            Check::FirstCrossing {
+                variable,
+                level,
+                expected,
+            } => (
+                format!("{variable} first crosses {level}"),
+                printed(expected, "s")?,
+                run.crossings
+                    .first()
+                    .map(|c| c.t)
+                    .ok_or_else(|| format!("{variable} never crosses {level}"))?,
+                true,
+            ),
+            Check::LastCrossing {
+                variable,
+                level,
+                expected,
+            } => (
+                format!("{variable} last crosses {level}"),
+                printed(expected, "s")?,
+                run.crossings
+                    .last()
+                    .map(|c| c.t)
+                    .ok_or_else(|| format!("{variable} never crosses {level}"))?,
+                true,
+            ),
+            Check::Max {
+                variable,
+                expected,
+                unit,
+                ..
+            } => (
+                format!("max {variable}"),
+                printed(expected, unit)?,
+                run.column(variable)
+                    .ok_or_else(|| missing(variable))?
+                    .into_iter()
+                    .fold(f64::NEG_INFINITY, f64::max),
+                false,
+            ),
+            Check::Min {
+                variable,
+                expected,
+                unit,
+            } => (
+                format!("min {variable}"),
+                printed(expected, unit)?,
+                run.column(variable)
+                    .ok_or_else(|| missing(variable))?
+                    .into_iter()
+                    .fold(f64::INFINITY, f64::min),
+                false,
+            ),
+        };
+        Ok(Outcome {
+            label,
+            expected,
+            actual,
+            last_digit,
+            units_off: (actual - expected).abs() / last_digit,
+            is_time,
+        })
+    }
+
+    /// The state a crossing check probes, with its level.
+    pub fn probe(&self) -> Option<(&str, f64)> {
+        match self {
+            Check::FirstCrossing {
+                variable, level, ..
+            }
+            | Check::LastCrossing {
+                variable, level, ..
+            } => Some((variable.as_str(), *level)),
+            _ => None,
+        }
+    }
+}
+
+impl Scenario {
+    /// The crossing probe of this scenario's checks, as a state index and level.
+    pub fn probe(&self) -> Option<(usize, f64)> {
+        self.checks.iter().find_map(|c| {
+            let (name, level) = c.probe()?;
+            let k = crate::model::state::q::NAMES
+                .iter()
+                .position(|n| *n == name)?;
+            Some((k, level))
+        })
+    }
+}

@@ -117,6 +117,26 @@ impl<const N: usize, Mo> Segment<N, Mo> {
     }
 }
 
+/// What [`Integrator::advance`] reports to its observer.
+#[derive(Debug)]
+pub enum Observed<'a, const N: usize, Mo> {
+    /// an accepted step's dense output
+    Segment(&'a Segment<N, Mo>),
+    /// a located event
+    Event(Event<Mo>),
+}
+
+/// A located event: surface `surface` crossed at `t`, the mode changed from `before` to
+/// `after`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Event<Mo> {
+    pub t: f64,
+    pub surface: usize,
+    pub upward: bool,
+    pub before: Mo,
+    pub after: Mo,
+}
+
 /// Step-size controller memory (Hairer's predictive controller).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Controller {
@@ -224,14 +244,17 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
     ) -> Result<[f64; N], SolverError>
     where
         S: System<N, M, Mode = Mo>,
-        O: FnMut(&Segment<N, Mo>),
+        O: FnMut(Observed<'_, N, Mo>),
     {
         let limit = limit.max(target);
         let mut attempts: u64 = 0;
         while self.state.t < target && !self.reached(target) {
-            self.step(sys, limit, &mut attempts)?;
+            let event = self.step(sys, limit, &mut attempts)?;
             if let Some(seg) = &self.state.segment {
-                observe(seg);
+                observe(Observed::Segment(seg));
+            }
+            if let Some(ev) = event {
+                observe(Observed::Event(ev));
             }
         }
         if self.reached(target) || self.state.t <= target {
@@ -251,7 +274,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         sys: &S,
         limit: f64,
         attempts: &mut u64,
-    ) -> Result<(), SolverError>
+    ) -> Result<Option<Event<Mo>>, SolverError>
     where
         S: System<N, M, Mode = Mo>,
     {
@@ -382,13 +405,15 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 st.t = t_next;
                 st.x = seg.y1;
                 st.segment = Some(seg);
+                Ok(None)
             }
             Some((s_e, k)) => {
                 let t_e = t + s_e * h_acc;
                 let x_e = if s_e >= 1.0 { seg.y1 } else { seg.at(t_e) };
                 let mut new_mode = st.mode;
                 let g = sys.indicators(&x_e);
-                new_mode = sys.mode_after(new_mode, k, g[k] >= 0.0 && !sys.mode_side(mode, k));
+                let upward = !sys.mode_side(mode, k);
+                new_mode = sys.mode_after(new_mode, k, upward);
                 // Surfaces crossed at the same instant: settle every indicator's side.
                 for _ in 0..2 * M {
                     let mut changed = false;
@@ -422,9 +447,15 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 // A fresh start after the event: the dynamics on the other side differ.
                 st.h = st.h.min(h_acc.max(h_min * 10.0));
                 st.controller = Controller::default();
+                Ok(Some(Event {
+                    t: t_e,
+                    surface: k,
+                    upward,
+                    before: mode,
+                    after: new_mode,
+                }))
             }
         }
-        Ok(())
     }
 }
 

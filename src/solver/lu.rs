@@ -2,25 +2,39 @@
 //! `I/(gamma*h) - J`. Written out because nalgebra's `lu()` needs dimension bounds that do not
 //! hold for a generic `const N`.
 
+// Plain index loops: every index is below N by the loop bounds, so the compiler drops the
+// checks, and the column loops stay simple enough to pipeline.
+#![allow(clippy::needless_range_loop, clippy::manual_memcpy)]
+
 use nalgebra::{SMatrix, SVector};
 
 pub struct Lu<const N: usize> {
-    a: SMatrix<f64, N, N>,
+    /// columns of the packed factors: L below the diagonal (unit diagonal implied), U on and
+    /// above. Column storage lets both the elimination and the substitutions run as
+    /// independent updates down a column instead of one long chain of dependent sums.
+    cols: [[f64; N]; N],
     perm: [usize; N],
 }
 
 impl<const N: usize> Lu<N> {
     /// Factorise; `None` when a pivot vanishes or is not finite.
-    pub fn new(mut a: SMatrix<f64, N, N>) -> Option<Self> {
+    pub fn new(a: SMatrix<f64, N, N>) -> Option<Self> {
+        // Indices below are all < N by the loop bounds, which the compiler sees too.
+        let mut cols = [[0.0; N]; N];
+        for j in 0..N {
+            for i in 0..N {
+                cols[j][i] = a[(i, j)];
+            }
+        }
         let mut perm = [0usize; N];
         for (i, p) in perm.iter_mut().enumerate() {
             *p = i;
         }
         for k in 0..N {
             let mut piv = k;
-            let mut best = a[(k, k)].abs();
+            let mut best = cols[k][k].abs();
             for i in k + 1..N {
-                let v = a[(i, k)].abs();
+                let v = cols[k][i].abs();
                 if v > best {
                     best = v;
                     piv = i;
@@ -30,43 +44,51 @@ impl<const N: usize> Lu<N> {
                 return None;
             }
             if piv != k {
-                a.swap_rows(piv, k);
+                for col in cols.iter_mut() {
+                    col.swap(piv, k);
+                }
                 perm.swap(piv, k);
             }
-            let inv = 1.0 / a[(k, k)];
+            let inv = 1.0 / cols[k][k];
+            let mut l = [0.0; N];
             for i in k + 1..N {
-                let l = a[(i, k)] * inv;
-                a[(i, k)] = l;
-                if l != 0.0 {
-                    for j in k + 1..N {
-                        a[(i, j)] -= l * a[(k, j)];
+                cols[k][i] *= inv;
+                l[i] = cols[k][i];
+            }
+            for col in cols.iter_mut().skip(k + 1) {
+                let u = col[k];
+                if u != 0.0 {
+                    for i in k + 1..N {
+                        col[i] -= l[i] * u;
                     }
                 }
             }
         }
-        Some(Lu { a, perm })
+        Some(Lu { cols, perm })
     }
 
     pub fn solve(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
-        let mut x = SVector::<f64, N>::zeros();
-        for (i, p) in self.perm.iter().enumerate() {
-            x[i] = b[*p];
-        }
+        // Indices below are all < N by the loop bounds, which the compiler sees too.
+        let mut x = [0.0; N];
         for i in 0..N {
-            let mut s = x[i];
-            for j in 0..i {
-                s -= self.a[(i, j)] * x[j];
-            }
-            x[i] = s;
+            x[i] = b[self.perm[i]];
         }
-        for i in (0..N).rev() {
-            let mut s = x[i];
-            for j in i + 1..N {
-                s -= self.a[(i, j)] * x[j];
+        for k in 0..N {
+            let xk = x[k];
+            let col = &self.cols[k];
+            for i in k + 1..N {
+                x[i] -= col[i] * xk;
             }
-            x[i] = s / self.a[(i, i)];
         }
-        x
+        for k in (0..N).rev() {
+            let col = &self.cols[k];
+            x[k] /= col[k];
+            let xk = x[k];
+            for i in 0..k {
+                x[i] -= col[i] * xk;
+            }
+        }
+        SVector::<f64, N>::from(x)
     }
 }
 

@@ -9,7 +9,9 @@ pub mod integrator;
 pub mod lu;
 pub mod rodas;
 
-pub use integrator::{Config, Integrator, IntegratorState, Segment, SolverError, Stats};
+pub use integrator::{
+    Config, Event, Integrator, IntegratorState, Observed, Segment, SolverError, Stats,
+};
 
 use std::fmt::Debug;
 

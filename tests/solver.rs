@@ -1,0 +1,379 @@
+//! Acceptance tests of the stiff hybrid integrator: the paper's scenarios against MODEL.md's
+//! check points, convergence, independence from the communication grid, save and restore,
+//! the method's order, and event handling on synthetic problems.
+#![allow(clippy::needless_range_loop)]
+
+use nalgebra::{SMatrix, SVector};
+use protection_valve::simulation::scenario::Scenario;
+use protection_valve::simulation::{deviation, run, Grid, Run, ValveSystem};
+use protection_valve::solver::{rodas, Config, Integrator, Observed, SolverError, System};
+
+fn scenario(name: &str) -> Scenario {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios")
+        .join(format!("{name}.json"));
+    match Scenario::load(&path) {
+        Ok(s) => s,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+fn run_ok(scn: &Scenario, rtol: f64, grid: Grid) -> Run {
+    match run(scn, rtol, grid, scn.probe()) {
+        Ok(r) => r,
+        Err(e) => panic!("{} at rtol {rtol}: {e}", scn.name),
+    }
+}
+
+const SCENARIOS: [&str; 3] = ["fill-up", "circuit-defect", "pressure-limiting"];
+
+#[test]
+fn check_points_at_tight_tolerance_to_the_last_digit() {
+    for name in SCENARIOS {
+        let scn = scenario(name);
+        let r = run_ok(&scn, 1e-10, Grid::Multiply(1e-3));
+        assert!(!scn.checks.is_empty());
+        for c in &scn.checks {
+            let o = c.outcome(&r).unwrap_or_else(|e| panic!("{name}: {e}"));
+            println!(
+                "{name}: {} = {} (expected {}, {:.2} units off)",
+                o.label, o.actual, o.expected, o.units_off
+            );
+            assert!(
+                o.units_off <= 1.0,
+                "{name}: {} = {} but MODEL.md prints {} (+- {})",
+                o.label,
+                o.actual,
+                o.expected,
+                o.last_digit
+            );
+        }
+    }
+}
+
+/// At the default tolerance the bands are the ones a user can rely on: pressures within
+/// 0.1 % (a tenth of the 500 mbar the pressure limiter must hold at 5 bar), event times within
+/// 1 ms (a tenth of the 100 Hz controller's period). Temperatures are judged like pressures.
+#[test]
+fn check_points_at_default_tolerance_within_stated_bands() {
+    for name in SCENARIOS {
+        let scn = scenario(name);
+        let r = run_ok(&scn, 1e-6, Grid::Multiply(1e-3));
+        for c in &scn.checks {
+            let o = c.outcome(&r).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let band = if o.is_time {
+                1e-3
+            } else {
+                1e-3 * o.expected.abs()
+            };
+            assert!(
+                (o.actual - o.expected).abs() <= band.max(o.last_digit),
+                "{name} at rtol 1e-6: {} = {} vs {} (band {band})",
+                o.label,
+                o.actual,
+                o.expected
+            );
+        }
+    }
+}
+
+/// Largest deviation of p1 and p2 from a reference run, relative to the reference's range,
+/// forgiving a shift of a microsecond (see `simulation::deviation`): the fill-up opening is
+/// ill-conditioned, p2 rising at up to 1.3e7 Pa/s as the valve snaps open.
+fn dev(r: &Run, reference: &Run) -> f64 {
+    ["p1", "p2"]
+        .iter()
+        .map(|v| deviation(r, reference, v, 1e-6).unwrap_or(f64::INFINITY))
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn accuracy_converges_with_the_tolerance() {
+    for name in SCENARIOS {
+        let scn = scenario(name);
+        let reference = run_ok(&scn, 1e-11, Grid::Multiply(1e-3));
+        let errs: Vec<f64> = [1e-4, 1e-6, 1e-8]
+            .iter()
+            .map(|&rtol| dev(&run_ok(&scn, rtol, Grid::Multiply(1e-3)), &reference))
+            .collect();
+        println!("{name}: deviation at rtol 1e-4, 1e-6, 1e-8 = {errs:?}");
+        assert!(
+            errs[0] > errs[1] && errs[1] > errs[2],
+            "{name}: {errs:?} does not fall"
+        );
+        assert!(
+            errs[0] < 1e-2,
+            "{name}: {:.3e} of the range at rtol 1e-4",
+            errs[0]
+        );
+    }
+}
+
+#[test]
+fn communication_grid_does_not_change_the_answer() {
+    let rtol = 1e-8;
+    for name in SCENARIOS {
+        let scn = scenario(name);
+        let fine = run_ok(&scn, rtol, Grid::Multiply(1e-3));
+        let coarse = run_ok(&scn, rtol, Grid::Multiply(1e-2));
+        let switches = run_ok(&scn, rtol, Grid::SwitchesOnly);
+        let added = run_ok(&scn, rtol, Grid::Accumulate(1e-3));
+        for other in [&coarse, &switches] {
+            for row in &other.rows {
+                let t = row[0];
+                for (k, var) in ["p1", "p2", "p3"].iter().enumerate() {
+                    let col = 2 + 2 * k;
+                    let a = row[col];
+                    let b = fine.value_at(var, t).unwrap_or(f64::NAN);
+                    assert!(
+                        (a - b).abs() <= 20.0 * rtol * b.abs(),
+                        "{name}: {var}({t}) = {a} on one grid, {b} on the 1 ms grid"
+                    );
+                }
+            }
+        }
+        assert_eq!(added.rows.len(), fine.rows.len());
+        for (a, b) in added.rows.iter().zip(fine.rows.iter()) {
+            assert!((a[0] - b[0]).abs() < 1e-9);
+            for col in [2, 4, 6] {
+                assert!(
+                    (a[col] - b[col]).abs() <= 20.0 * rtol * b[col].abs(),
+                    "{name}: t += h grid differs at t = {}: {} vs {}",
+                    b[0],
+                    a[col],
+                    b[col]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn save_and_restore_replays_bit_for_bit() {
+    let scn = scenario("pressure-limiting");
+    let p = scn.params().unwrap_or_default();
+    let x0 = scn.start_state(&p);
+    let mut sys = ValveSystem::new(p, scn.inputs_at(0.0));
+    let mode = sys.mode_of(&x0);
+    let mut integ = Integrator::new(Config::default(), 0.0, x0, mode);
+    let step = |integ: &mut Integrator<11, _>, sys: &mut ValveSystem, from: f64, to: f64| {
+        let mut out = Vec::new();
+        let mut t = from;
+        while t < to - 1e-12 {
+            let next = t + 1e-3;
+            let inputs = scn.inputs_at(t);
+            if inputs != sys.inputs {
+                integ.restart_at(t);
+                sys.inputs = inputs;
+            }
+            let x = integ
+                .advance(sys, next, 1.0, |_| ())
+                .unwrap_or([f64::NAN; 11]);
+            out.push(x);
+            t = next;
+        }
+        out
+    };
+    let _ = step(&mut integ, &mut sys, 0.0, 0.1);
+    let saved = (integ.clone(), sys.clone());
+    let first = step(&mut integ, &mut sys, 0.1, 0.3);
+    let (mut integ2, mut sys2) = saved;
+    let second = step(&mut integ2, &mut sys2, 0.1, 0.3);
+    assert_eq!(first.len(), second.len());
+    for (a, b) in first.iter().zip(second.iter()) {
+        for (x, y) in a.iter().zip(b.iter()) {
+            assert_eq!(x.to_bits(), y.to_bits());
+        }
+    }
+    assert_eq!(integ.state, integ2.state);
+}
+
+/// y' = -y^2, y(0) = 1: y = 1/(1+t). Fixed steps give the method's order.
+#[test]
+fn rodas4_has_order_four_and_dense_output_order_three() {
+    let f = |y: &SVector<f64, 1>| SVector::<f64, 1>::new(-y[0] * y[0]);
+    let ok = |_: &SVector<f64, 1>| Ok(());
+    let solve = |h: f64| {
+        let mut y = SVector::<f64, 1>::new(1.0);
+        let mut t = 0.0;
+        let mut mid_err: f64 = 0.0;
+        while t < 2.0 - 1e-12 {
+            let jac = SMatrix::<f64, 1, 1>::new(-2.0 * y[0]);
+            let r = match rodas::step(f, ok, &y, &f(&y), &jac, h) {
+                Ok(r) => r,
+                Err(e) => panic!("{e:?}"),
+            };
+            let mid = rodas::dense(&y, &r.y1, &r.c3, &r.c4, 0.5);
+            mid_err = mid_err.max((mid[0] - 1.0 / (1.0 + t + 0.5 * h)).abs());
+            y = r.y1;
+            t += h;
+        }
+        ((y[0] - 1.0 / 3.0).abs(), mid_err)
+    };
+    let (e1, d1) = solve(0.1);
+    let (e2, d2) = solve(0.05);
+    let (e3, d3) = solve(0.025);
+    let order = |a: f64, b: f64| (a / b).log2();
+    println!("global errors {e1:e} {e2:e} {e3:e}; dense {d1:e} {d2:e} {d3:e}");
+    for o in [order(e1, e2), order(e2, e3)] {
+        assert!((3.7..4.6).contains(&o), "observed order {o}");
+    }
+    // The dense output's local error is O(h^4): its global maximum falls with order >= 3.
+    for o in [order(d1, d2), order(d2, d3)] {
+        assert!(o > 2.7, "dense output order {o}");
+    }
+}
+
+/// A test system: x0 is time (x0' = 1), x1' = `rate` per mode; surfaces at given levels of x0
+/// or, for the chattering case, x1 = 0 with a velocity that always points back across it.
+struct Clock {
+    levels: Vec<f64>,
+    chatter: bool,
+    graze: bool,
+}
+
+impl System<2, 2> for Clock {
+    type Mode = (bool, bool);
+    fn rhs(&self, x: &[f64; 2], mode: (bool, bool)) -> [f64; 2] {
+        if self.chatter {
+            [1.0, if mode.0 { -1.0 } else { 1.0 }]
+        } else if self.graze {
+            [1.0, 2.0 * (x[0] - 0.5)]
+        } else {
+            [1.0, 0.0]
+        }
+    }
+    fn rhs_and_jacobian(&self, x: &[f64; 2], mode: (bool, bool)) -> ([f64; 2], [[f64; 2]; 2]) {
+        let j = if self.graze {
+            [[0.0, 0.0], [2.0, 0.0]]
+        } else {
+            [[0.0; 2]; 2]
+        };
+        (self.rhs(x, mode), j)
+    }
+    fn indicators(&self, x: &[f64; 2]) -> [f64; 2] {
+        if self.chatter || self.graze {
+            [x[1], -1.0]
+        } else {
+            [x[0] - self.levels[0], x[0] - self.levels[1]]
+        }
+    }
+    fn mode_side(&self, mode: (bool, bool), k: usize) -> bool {
+        if k == 0 {
+            mode.0
+        } else {
+            mode.1
+        }
+    }
+    fn mode_after(&self, mode: (bool, bool), k: usize, upward: bool) -> (bool, bool) {
+        if k == 0 {
+            (upward, mode.1)
+        } else {
+            (mode.0, upward)
+        }
+    }
+    fn check(&self, _: &[f64; 2]) -> Result<(), String> {
+        Ok(())
+    }
+    fn atol(&self, rtol: f64) -> [f64; 2] {
+        [rtol, rtol]
+    }
+}
+
+fn events_of(
+    sys: &Clock,
+    x0: [f64; 2],
+    mode: (bool, bool),
+    t_end: f64,
+    limit: f64,
+) -> (Result<(), SolverError>, Vec<(f64, usize)>, u64) {
+    let mut integ = Integrator::new(Config::default(), 0.0, x0, mode);
+    let mut ev = Vec::new();
+    let res = integ
+        .advance(sys, t_end, limit, |o| {
+            if let Observed::Event(e) = o {
+                ev.push((e.t, e.surface));
+            }
+        })
+        .map(|_| ());
+    (
+        res,
+        ev,
+        integ.state.stats.steps + integ.state.stats.rejected,
+    )
+}
+
+#[test]
+fn two_crossings_in_one_step_are_located_earliest_first() {
+    let sys = Clock {
+        levels: vec![0.31, 0.3],
+        chatter: false,
+        graze: false,
+    };
+    let (res, ev, attempts) = events_of(&sys, [0.0, 0.0], (false, false), 1.0, 1.0);
+    assert!(res.is_ok());
+    assert_eq!(ev.len(), 2, "{ev:?}");
+    assert_eq!(ev[0].1, 1);
+    assert!((ev[0].0 - 0.3).abs() < 1e-12 * 0.3, "{ev:?}");
+    assert_eq!(ev[1].1, 0);
+    assert!((ev[1].0 - 0.31).abs() < 1e-12 * 0.31, "{ev:?}");
+    assert!(attempts < 20, "{attempts} step attempts");
+}
+
+#[test]
+fn crossing_exactly_at_a_step_end_is_found_once() {
+    let sys = Clock {
+        levels: vec![0.25, 2.0],
+        chatter: false,
+        graze: false,
+    };
+    // The limit forces a step to end exactly on the surface.
+    let mut integ = Integrator::new(Config::default(), 0.0, [0.0, 0.0], (false, false));
+    let mut ev = Vec::new();
+    let mut rec = |o: Observed<'_, 2, (bool, bool)>| {
+        if let Observed::Event(e) = o {
+            ev.push(e.t);
+        }
+    };
+    assert!(integ.advance(&sys, 0.25, 0.25, &mut rec).is_ok());
+    assert!(integ.advance(&sys, 1.0, 1.0, &mut rec).is_ok());
+    assert_eq!(ev.len(), 1, "{ev:?}");
+    assert!((ev[0] - 0.25).abs() < 1e-12 * 0.25, "{ev:?}");
+    assert!(integ.state.mode.0);
+}
+
+#[test]
+fn grazing_touch_costs_at_most_a_pair_of_events() {
+    // x1 = (t - 0.5)^2 touches 0 at t = 0.5 without crossing.
+    let sys = Clock {
+        levels: vec![],
+        chatter: false,
+        graze: true,
+    };
+    let (res, ev, attempts) = events_of(&sys, [0.0, 0.25], (true, false), 1.0, 1.0);
+    assert!(res.is_ok(), "{res:?}");
+    assert!(ev.len() <= 2 && ev.len() % 2 == 0, "{ev:?}");
+    assert!(attempts < 200, "{attempts}");
+}
+
+#[test]
+fn chattering_ends_in_a_clear_error_with_bounded_cost() {
+    let sys = Clock {
+        levels: vec![],
+        chatter: true,
+        graze: false,
+    };
+    let (res, ev, attempts) = events_of(&sys, [0.0, 0.1], (true, false), 1.0, 1.0);
+    match res {
+        Err(SolverError::Chattering { t, events, .. }) => {
+            assert!((t - 0.1).abs() < 1e-6, "chattering found at {t}");
+            assert!(events >= 100);
+        }
+        other => panic!(
+            "expected chattering, got {other:?} after {} events",
+            ev.len()
+        ),
+    }
+    assert!(ev.len() <= 101, "{} events", ev.len());
+    assert!(attempts < 2000, "{attempts} step attempts");
+}
