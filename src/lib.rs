@@ -2,6 +2,7 @@
 //! its stiff hybrid integrator and (in later layers) the FMI 2.0 co-simulation shell.
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+pub mod fmi;
 pub mod model;
 pub mod simulation;
 pub mod solver;

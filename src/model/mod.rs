@@ -18,6 +18,7 @@ pub mod params;
 pub mod scalar;
 pub mod state;
 pub mod surfaces;
+pub mod variables;
 
 pub use equations::{evaluate, rhs, Evaluation};
 pub use jacobian::{input_jacobians, rhs_and_jacobian, state_jacobian};

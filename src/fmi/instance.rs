@@ -1,0 +1,602 @@
+//! One FMU instance: the FMI 2.0 co-simulation state machine around the valve model and its
+//! solver. No FFI here: the export layer turns C arguments into these calls.
+
+use super::logger::{Category, Logger};
+use super::types::fmi2Status;
+use crate::model::mode::Mode;
+use crate::model::params::Params;
+use crate::model::state::{check_inputs, check_state, d, q, Inputs, State, NQ};
+use crate::model::surfaces::SURFACES;
+use crate::model::variables::{self, Binding, Causality, Initial, VarType, Variable};
+use crate::model::{evaluate, outputs};
+use crate::simulation::ValveSystem;
+use crate::solver::{Config, Integrator, Observed, SolverError};
+
+/// The states of the co-simulation state machine (FMI 2.0.5, section 4.2.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated = 0,
+    InitializationMode = 1,
+    StepComplete = 2,
+    StepFailed = 3,
+    Terminated = 4,
+    Error = 5,
+}
+
+impl Phase {
+    pub fn from_code(c: u8) -> Option<Self> {
+        [
+            Phase::Instantiated,
+            Phase::InitializationMode,
+            Phase::StepComplete,
+            Phase::StepFailed,
+            Phase::Terminated,
+            Phase::Error,
+        ]
+        .get(c as usize)
+        .copied()
+    }
+    fn name(self) -> &'static str {
+        match self {
+            Phase::Instantiated => "instantiated",
+            Phase::InitializationMode => "initializationMode",
+            Phase::StepComplete => "stepComplete",
+            Phase::StepFailed => "stepFailed",
+            Phase::Terminated => "terminated",
+            Phase::Error => "error",
+        }
+    }
+}
+
+/// Sets of phases in which a call is legal.
+pub mod allowed {
+    use super::Phase::{self, *};
+    pub const SETUP: &[Phase] = &[Instantiated];
+    pub const EXIT_INIT: &[Phase] = &[InitializationMode];
+    pub const SET: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
+    pub const GET: &[Phase] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    pub const DO_STEP: &[Phase] = &[StepComplete];
+    pub const TERMINATE: &[Phase] = &[StepComplete, StepFailed];
+    pub const FMU_STATE: &[Phase] = &[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ];
+    pub const STATUS: &[Phase] = &[StepComplete, StepFailed, Terminated];
+    pub const INPUT_DERIVATIVES: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
+    pub const OUTPUT_DERIVATIVES: &[Phase] = &[StepComplete, StepFailed, Terminated, Error];
+}
+
+/// The running simulation: system with held inputs and the integrator.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Running {
+    pub system: ValveSystem,
+    pub integrator: Integrator<NQ, Mode>,
+}
+
+/// Everything an FMU state holds: the instance less its name and callbacks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Core {
+    pub phase: Phase,
+    pub params: Params,
+    /// start values of the states (masses are recomputed from pressure and temperature)
+    pub start: State,
+    pub inputs: Inputs,
+    pub tolerance: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    /// the FMU's own clock: the last communication point reached
+    pub time: f64,
+    /// state and mode at `time`
+    pub x: State,
+    pub mode: Mode,
+    pub running: Option<Running>,
+    pub last_successful_time: f64,
+    pub terminated: bool,
+}
+
+/// Default relative tolerance (DefaultExperiment).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+impl Core {
+    fn new() -> Self {
+        let params = Params::default();
+        let start = variables::start_defaults(&params);
+        let inputs = Inputs::default();
+        Core {
+            phase: Phase::Instantiated,
+            mode: Mode::of_state(&start, &inputs, &params),
+            params,
+            x: start,
+            start,
+            inputs,
+            tolerance: DEFAULT_TOLERANCE,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            running: None,
+            last_successful_time: 0.0,
+            terminated: false,
+        }
+    }
+
+    /// The state values are served from: the start state (masses from temperatures) before
+    /// initialisation is done, the state at the communication point afterwards.
+    fn current(&self) -> (State, Mode) {
+        if self.running.is_some() {
+            (self.x, self.mode)
+        } else {
+            let x = self.start_state();
+            (x, Mode::of_state(&x, &self.inputs, &self.params))
+        }
+    }
+
+    fn start_state(&self) -> State {
+        let s = &self.start;
+        crate::model::state::start_state(
+            &self.params,
+            [s[q::P1], s[q::P2], s[q::P3]],
+            [s[q::XPV], s[q::VPV], s[q::XMV], s[q::VMV], s[q::I]],
+        )
+    }
+}
+
+/// The outcome of a call: a status, with its reason when not OK.
+pub type Outcome = Result<fmi2Status, (fmi2Status, String)>;
+
+fn error<T>(msg: impl Into<String>) -> Result<T, (fmi2Status, String)> {
+    Err((fmi2Status::Error, msg.into()))
+}
+
+/// An FMU instance.
+pub struct Instance {
+    pub logger: Logger,
+    pub core: Core,
+    /// set when a panic was caught in a call: only Reset and FreeInstance are accepted
+    pub poisoned: bool,
+    vars: Vec<Variable>,
+    guid: String,
+}
+
+impl Instance {
+    pub fn new(logger: Logger) -> Self {
+        let vars = variables::table();
+        let guid = variables::guid(&vars);
+        Instance {
+            logger,
+            core: Core::new(),
+            poisoned: false,
+            vars,
+            guid,
+        }
+    }
+
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+
+    /// Reject a call in a phase the standard does not allow it in.
+    pub fn require(&self, call: &str, phases: &[Phase]) -> Result<(), (fmi2Status, String)> {
+        if self.poisoned {
+            return error(format!(
+                "{call}: a panic was caught in an earlier call; only fmi2Reset and fmi2FreeInstance are accepted"
+            ));
+        }
+        if phases.contains(&self.core.phase) {
+            Ok(())
+        } else {
+            let names: Vec<&str> = phases.iter().map(|p| p.name()).collect();
+            error(format!(
+                "{call} is not allowed in state {}; expected one of: {}",
+                self.core.phase.name(),
+                names.join(", ")
+            ))
+        }
+    }
+
+    /// Log the reason of a failed call and move to the error state where the standard asks.
+    pub fn finish(&mut self, call: &str, r: Outcome) -> fmi2Status {
+        match r {
+            Ok(s) => s,
+            Err((status, msg)) => {
+                self.logger.status(status, &format!("{call}: {msg}"));
+                status
+            }
+        }
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Outcome {
+        self.require("fmi2SetupExperiment", allowed::SETUP)?;
+        if !start.is_finite() {
+            return error(format!("startTime = {start} is not finite"));
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+                return error(format!("tolerance = {tol} must lie in (0, 1)"));
+            }
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return error(format!("stopTime = {stop} must be finite and >= startTime = {start}"));
+            }
+        }
+        self.core.tolerance = tolerance.unwrap_or(DEFAULT_TOLERANCE);
+        self.core.start_time = start;
+        self.core.stop_time = stop;
+        self.core.time = start;
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Outcome {
+        self.require("fmi2EnterInitializationMode", allowed::SETUP)?;
+        self.core.phase = Phase::InitializationMode;
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Outcome {
+        self.require("fmi2ExitInitializationMode", allowed::EXIT_INIT)?;
+        let violations = self.core.params.validate();
+        if !violations.is_empty() {
+            let msgs: Vec<String> = violations.iter().map(|v| v.message.clone()).collect();
+            self.core.phase = Phase::Error;
+            return error(format!(
+                "{} parameter violation(s): {}",
+                msgs.len(),
+                msgs.join("; ")
+            ));
+        }
+        let x0 = self.core.start_state();
+        let checked = check_state(&x0, &self.core.params)
+            .and_then(|_| check_inputs(&self.core.inputs));
+        if let Err(e) = checked {
+            self.core.phase = Phase::Error;
+            return error(format!("invalid start: {e}"));
+        }
+        let system = ValveSystem::new(self.core.params.clone(), self.core.inputs);
+        let mode = system.mode_of(&x0);
+        let config = Config {
+            rtol: self.core.tolerance,
+            ..Config::default()
+        };
+        let integrator = Integrator::new(config, self.core.start_time, x0, mode);
+        self.core.x = x0;
+        self.core.mode = mode;
+        self.core.time = self.core.start_time;
+        self.core.last_successful_time = self.core.start_time;
+        self.core.running = Some(Running { system, integrator });
+        self.core.phase = Phase::StepComplete;
+        self.logger.debug(
+            Category::Events,
+            &format!(
+                "t = {} s: start in {}; hybrid states: {}",
+                self.core.time,
+                mode.describe(),
+                crate::model::HybridReport::of(&x0, &self.core.inputs, &self.core.params)
+                    .names()
+                    .join("; ")
+            ),
+        );
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn terminate(&mut self) -> Outcome {
+        self.require("fmi2Terminate", allowed::TERMINATE)?;
+        self.core.phase = Phase::Terminated;
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn reset(&mut self) -> Outcome {
+        self.core = Core::new();
+        self.poisoned = false;
+        Ok(fmi2Status::OK)
+    }
+
+    fn lookup(&self, vr: u32, ty: VarType) -> Result<&Variable, (fmi2Status, String)> {
+        self.vars
+            .iter()
+            .find(|v| v.vr == vr && v.ty == ty)
+            .map_or_else(
+                || error(format!("unknown {ty:?} value reference {vr}")),
+                Ok,
+            )
+    }
+
+    fn value(&self, v: &Variable, x: &State, mode: Mode) -> f64 {
+        let c = &self.core;
+        let eval = || evaluate(&c.params, x, &c.inputs.d, c.inputs.u, mode);
+        match v.binding {
+            Binding::Param(k) => c.params.to_array().get(k).copied().unwrap_or(f64::NAN),
+            Binding::Disturbance(k) => c.inputs.d.get(k).copied().unwrap_or(f64::NAN),
+            Binding::Voltage => c.inputs.u,
+            Binding::State(k) => x.get(k).copied().unwrap_or(f64::NAN),
+            Binding::Output(k) => outputs::OUTPUTS.get(k).map_or(f64::NAN, |o| (o.get)(&eval())),
+            Binding::Local(k) => outputs::LOCALS.get(k).map_or(f64::NAN, |o| (o.get)(&eval())),
+            Binding::Counter(k) => self.counter(k) as f64,
+        }
+    }
+
+    fn counter(&self, k: usize) -> i64 {
+        let s = self
+            .core
+            .running
+            .as_ref()
+            .map(|r| r.integrator.state.stats)
+            .unwrap_or_default();
+        [s.steps, s.rejected, s.events, s.rhs, s.jacobians]
+            .get(k)
+            .map_or(0, |v| *v as i64)
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
+        self.require("fmi2GetReal", allowed::GET)?;
+        let (x, mode) = self.core.current();
+        let mut vals = Vec::with_capacity(vrs.len());
+        for vr in vrs {
+            let v = self.lookup(*vr, VarType::Real)?;
+            vals.push(self.value(v, &x, mode));
+        }
+        out.copy_from_slice(&vals);
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
+        self.require("fmi2GetInteger", allowed::GET)?;
+        let mut vals = Vec::with_capacity(vrs.len());
+        for vr in vrs {
+            let v = self.lookup(*vr, VarType::Integer)?;
+            let Binding::Counter(k) = v.binding else {
+                return error(format!("value reference {vr} is not an Integer"));
+            };
+            vals.push(self.counter(k).clamp(0, i32::MAX as i64) as i32);
+        }
+        out.copy_from_slice(&vals);
+        Ok(fmi2Status::OK)
+    }
+
+    /// Whether `v` may be set now (FMI 2.0.5 table of section 4.2.4; inputs also before
+    /// initialisation, as FMPy and the Compliance Checker do).
+    fn settable(&self, v: &Variable) -> Result<(), String> {
+        let phase = self.core.phase;
+        let ok = match v.causality {
+            Causality::Input => true,
+            Causality::Parameter | Causality::Output => {
+                v.initial == Initial::Exact
+                    && matches!(phase, Phase::Instantiated | Phase::InitializationMode)
+            }
+            Causality::Local => false,
+        };
+        if ok {
+            Ok(())
+        } else if v.initial == Initial::Calculated {
+            Err(format!("{} is calculated by the FMU and cannot be set", v.name))
+        } else {
+            Err(format!(
+                "{} ({:?}) cannot be set in state {}",
+                v.name,
+                v.causality,
+                phase.name()
+            ))
+        }
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Outcome {
+        self.require("fmi2SetReal", allowed::SET)?;
+        // Check everything first: an error writes none of the values.
+        let mut writes = Vec::with_capacity(vrs.len());
+        let mut inputs = self.core.inputs;
+        for (vr, val) in vrs.iter().zip(vals.iter()) {
+            let v = self.lookup(*vr, VarType::Real)?;
+            self.settable(v).or_else(error)?;
+            if !val.is_finite() {
+                return error(format!("{} = {val} is not finite", v.name));
+            }
+            match v.binding {
+                Binding::Disturbance(k) => {
+                    if let Some(s) = inputs.d.get_mut(k) {
+                        *s = *val;
+                    }
+                }
+                Binding::Voltage => inputs.u = *val,
+                _ => {}
+            }
+            writes.push((v.binding, *val));
+        }
+        if let Err(e) = check_inputs(&inputs) {
+            return error(e.0);
+        }
+        for (b, val) in writes {
+            match b {
+                Binding::Param(k) => {
+                    if let Some(slot) = self.core.params.slots_mut().into_iter().nth(k) {
+                        *slot = val;
+                    }
+                }
+                Binding::State(k) => {
+                    if let Some(s) = self.core.start.get_mut(k) {
+                        *s = val;
+                    }
+                }
+                _ => {}
+            }
+        }
+        self.core.inputs = inputs;
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn set_other(&mut self, call: &str, vrs: &[u32]) -> Outcome {
+        self.require(call, allowed::SET)?;
+        match vrs.first() {
+            None => Ok(fmi2Status::OK),
+            Some(vr) => {
+                let what = match self.vars.iter().find(|v| v.vr == *vr) {
+                    Some(v) if v.ty == VarType::Integer => {
+                        format!("{} is calculated by the FMU and cannot be set", v.name)
+                    }
+                    _ => format!("unknown value reference {vr} for {call}"),
+                };
+                error(what)
+            }
+        }
+    }
+
+    pub fn get_other(&mut self, call: &str, vrs: &[u32]) -> Outcome {
+        self.require(call, allowed::GET)?;
+        match vrs.first() {
+            None => Ok(fmi2Status::OK),
+            Some(vr) => error(format!("unknown value reference {vr} for {call}: the FMU has no such variables")),
+        }
+    }
+
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Outcome {
+        self.require("fmi2DoStep", allowed::DO_STEP)?;
+        let c = &mut self.core;
+        if !(h.is_finite() && h > 0.0) {
+            return error(format!("communicationStepSize = {h} must be finite and > 0"));
+        }
+        // The importer's time may differ from the FMU's clock by round-off of its own grid.
+        let slack = 1e-10 * c.time.abs().max(1.0) + 1e-6 * h;
+        if !tc.is_finite() || (tc - c.time).abs() > slack {
+            return error(format!(
+                "currentCommunicationPoint = {tc} s, but the FMU is at t = {} s (expected within {slack:e} s)",
+                c.time
+            ));
+        }
+        let target = c.time + h;
+        if let Some(stop) = c.stop_time {
+            if target > stop + 1e-10 * stop.abs().max(1.0) + 1e-6 * h {
+                return error(format!(
+                    "the step to t = {target} s passes stopTime = {stop} s"
+                ));
+            }
+        }
+        let limit = c.stop_time.map_or(f64::INFINITY, |s| s.max(target));
+        let Some(run) = c.running.as_mut() else {
+            return error("the FMU is not initialised");
+        };
+        if run.system.inputs != c.inputs {
+            run.integrator.restart_at(c.time);
+            run.system.inputs = c.inputs;
+        }
+        let before = run.integrator.state.stats;
+        let mut events = Vec::new();
+        let log_events = self.logger.enabled(Category::Events);
+        let res = run.integrator.advance(&run.system, target, limit, |o| {
+            if let (true, Observed::Event(e)) = (log_events, o) {
+                events.push(e);
+            }
+        });
+        for e in &events {
+            let name = SURFACES.get(e.surface).map_or("?", |s| s.name);
+            self.logger.debug(
+                Category::Events,
+                &format!(
+                    "t = {:.9} s: {} crossed {}; {} -> {}",
+                    e.t,
+                    name,
+                    if e.upward { "upwards" } else { "downwards" },
+                    e.before.describe(),
+                    e.after.describe()
+                ),
+            );
+        }
+        let outcome = res.and_then(|_| {
+            let (x, mode) = run.integrator.state_at(target);
+            check_state(&x, &run.system.params)
+                .map(|_| (x, mode))
+                .map_err(|e| SolverError::InvalidState {
+                    t: target,
+                    reason: e.0,
+                })
+        });
+        let after = run.integrator.state.stats;
+        self.logger.debug(
+            Category::Solver,
+            &format!(
+                "doStep {} -> {} s: {} steps, {} rejected, {} events, {} rhs, {} Jacobians (totals {} / {} / {})",
+                c.time,
+                target,
+                after.steps - before.steps,
+                after.rejected - before.rejected,
+                after.events - before.events,
+                after.rhs - before.rhs,
+                after.jacobians - before.jacobians,
+                after.steps,
+                after.rejected,
+                after.events
+            ),
+        );
+        match outcome {
+            Ok((x, mode)) => {
+                c.x = x;
+                c.mode = mode;
+                c.time = target;
+                c.last_successful_time = target;
+                Ok(fmi2Status::OK)
+            }
+            Err(e) => {
+                c.phase = Phase::StepFailed;
+                c.last_successful_time = c.time;
+                // A physically impossible state cannot be cured by a smaller step.
+                c.terminated = matches!(e, SolverError::InvalidState { .. })
+                    || matches!(&e, SolverError::StepTooSmall { reason, .. } if reason.contains("not positive") || reason.contains("not finite"));
+                Err((
+                    fmi2Status::Discard,
+                    format!(
+                        "step {} -> {target} s not completed: {e}; the FMU stays at t = {} s",
+                        c.time, c.time
+                    ),
+                ))
+            }
+        }
+    }
+
+    pub fn status_real(&self, kind: i32) -> Result<f64, (fmi2Status, String)> {
+        self.require("fmi2GetRealStatus", allowed::STATUS)?;
+        if kind == super::types::FMI2_LAST_SUCCESSFUL_TIME {
+            Ok(self.core.last_successful_time)
+        } else {
+            Err((
+                fmi2Status::Discard,
+                format!("fmi2GetRealStatus: status kind {kind} is not available; only fmi2LastSuccessfulTime (2)"),
+            ))
+        }
+    }
+
+    pub fn status_boolean(&self, kind: i32) -> Result<bool, (fmi2Status, String)> {
+        self.require("fmi2GetBooleanStatus", allowed::STATUS)?;
+        if kind == super::types::FMI2_TERMINATED {
+            Ok(self.core.terminated)
+        } else {
+            Err((
+                fmi2Status::Discard,
+                format!("fmi2GetBooleanStatus: status kind {kind} is not available; only fmi2Terminated (3)"),
+            ))
+        }
+    }
+
+    pub fn status_other(&self, call: &str, kind: i32) -> Outcome {
+        self.require(call, allowed::STATUS)?;
+        Err((
+            fmi2Status::Discard,
+            format!("{call}: status kind {kind} is not available (the FMU runs synchronously)"),
+        ))
+    }
+
+    /// Inputs of the current interval, for tests and the FMU state.
+    pub fn inputs(&self) -> Inputs {
+        self.core.inputs
+    }
+
+    /// The index of a disturbance by name (for messages).
+    pub fn disturbance_name(k: usize) -> &'static str {
+        d::NAMES.get(k).copied().unwrap_or("?")
+    }
+}

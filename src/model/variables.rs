@@ -1,0 +1,279 @@
+//! The variable table of `shared/INTERFACE.md`: every variable the FMU exposes, with its value
+//! reference, causality, variability, initial, start value, unit and description. The FMI
+//! shell serves values from it and `modelDescription.xml` is generated from it; the GUID is a
+//! hash of its text.
+
+use super::outputs::{LOCALS, OUTPUTS};
+use super::params::{Params, PARAMETERS};
+use super::state::{d, q};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Local,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    /// no `initial` attribute (inputs)
+    Unset,
+    Exact,
+    Calculated,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+}
+
+/// Where a variable's value lives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Binding {
+    /// `Params` field by index into `PARAMETERS`
+    Param(usize),
+    /// disturbance `d[k]`
+    Disturbance(usize),
+    /// the solenoid voltage
+    Voltage,
+    /// state `q[k]` (its start value is settable before initialisation unless a mass)
+    State(usize),
+    /// `OUTPUTS[k]`
+    Output(usize),
+    /// `LOCALS[k]`
+    Local(usize),
+    /// solver counter k: steps, rejected, events, rhs, jacobians
+    Counter(usize),
+}
+
+/// One row of the table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Initial,
+    pub start: Option<f64>,
+    pub unit: &'static str,
+    pub description: String,
+    pub binding: Binding,
+}
+
+/// Solver counters, in the order of [`Binding::Counter`].
+pub const COUNTERS: [(&str, &str); 5] = [
+    ("solverSteps", "accepted steps of the internal solver so far"),
+    ("solverRejected", "rejected steps of the internal solver so far"),
+    ("solverEvents", "located hybrid events (switching-surface crossings) so far"),
+    ("solverRhs", "right-hand side evaluations of the internal solver so far"),
+    ("solverJacobians", "Jacobian evaluations of the internal solver so far"),
+];
+
+/// Value-reference bases of the groups (Real and Integer references do not overlap either).
+pub const VR_STATE: u32 = 1;
+pub const VR_INPUT: u32 = 20;
+pub const VR_OUTPUT: u32 = 40;
+pub const VR_LOCAL: u32 = 60;
+pub const VR_PARAM: u32 = 100;
+pub const VR_COUNTER: u32 = 200;
+
+const STATE_UNITS: [&str; 11] = ["kg", "Pa", "kg", "Pa", "kg", "Pa", "m", "m/s", "m", "m/s", "A"];
+const STATE_TEXT: [&str; 11] = [
+    "gas mass in the input chamber; at the start p1*V1/(R*T1_0)",
+    "input chamber pressure",
+    "gas mass in the output chamber; at the start p2*V2/(R*T2_0)",
+    "output chamber pressure",
+    "gas mass in the control chamber; at the start p3*V3/(R*T3_0)",
+    "control chamber pressure",
+    "protection valve piston stroke (0 = seated, xPVmax = full opening)",
+    "protection valve piston speed",
+    "magnet valve air gap (0 = pulled in: inlet open, exhaust shut; xMVmax = released)",
+    "magnet valve body speed",
+    "solenoid current",
+];
+const INPUT_UNITS: [&str; 6] = ["kg/s", "K", "kg/s", "K", "K", "Pa"];
+const INPUT_TEXT: [&str; 6] = [
+    "compressor flow into the input chamber (>= 0, assumption A6)",
+    "temperature of the compressor flow",
+    "flow out of the output chamber into the brake system (< 0: back-flow)",
+    "temperature of back-flow from the brake system",
+    "environment temperature",
+    "environment pressure",
+];
+
+/// The whole table, in `ModelVariables` order.
+pub fn table() -> Vec<Variable> {
+    let defaults = Params::default();
+    let start_values = start_defaults(&defaults);
+    let mut v = Vec::new();
+    let input_defaults = super::state::Inputs::default();
+    for k in 0..6 {
+        v.push(Variable {
+            name: d::NAMES[k],
+            vr: VR_INPUT + k as u32,
+            ty: VarType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: Initial::Unset,
+            start: Some(input_defaults.d[k]),
+            unit: INPUT_UNITS[k],
+            description: INPUT_TEXT[k].to_string(),
+            binding: Binding::Disturbance(k),
+        });
+    }
+    v.push(Variable {
+        name: "U",
+        vr: VR_INPUT + 6,
+        ty: VarType::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: Initial::Unset,
+        start: Some(0.0),
+        unit: "V",
+        description: "magnet valve (solenoid) voltage".into(),
+        binding: Binding::Voltage,
+    });
+    for k in 0..11 {
+        let is_mass = matches!(k, q::M1 | q::M2 | q::M3);
+        v.push(Variable {
+            name: q::NAMES[k],
+            vr: VR_STATE + k as u32,
+            ty: VarType::Real,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: if is_mass {
+                Initial::Calculated
+            } else {
+                Initial::Exact
+            },
+            start: if is_mass { None } else { Some(start_values[k]) },
+            unit: STATE_UNITS[k],
+            description: format!("{} (state)", STATE_TEXT[k]),
+            binding: Binding::State(k),
+        });
+    }
+    for (k, o) in OUTPUTS.iter().enumerate() {
+        v.push(Variable {
+            name: o.name,
+            vr: VR_OUTPUT + k as u32,
+            ty: VarType::Real,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Initial::Calculated,
+            start: None,
+            unit: o.unit,
+            description: o.description.into(),
+            binding: Binding::Output(k),
+        });
+    }
+    for (k, o) in LOCALS.iter().enumerate() {
+        v.push(Variable {
+            name: o.name,
+            vr: VR_LOCAL + k as u32,
+            ty: VarType::Real,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Initial::Calculated,
+            start: None,
+            unit: o.unit,
+            description: o.description.into(),
+            binding: Binding::Local(k),
+        });
+    }
+    for (k, spec) in PARAMETERS.iter().enumerate() {
+        v.push(Variable {
+            name: spec.name,
+            vr: VR_PARAM + k as u32,
+            ty: VarType::Real,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Initial::Exact,
+            start: Some(spec.default),
+            unit: spec.unit,
+            description: spec.description.into(),
+            binding: Binding::Param(k),
+        });
+    }
+    for (k, (name, text)) in COUNTERS.iter().enumerate() {
+        v.push(Variable {
+            name,
+            vr: VR_COUNTER + k as u32,
+            ty: VarType::Integer,
+            causality: Causality::Local,
+            variability: Variability::Discrete,
+            initial: Initial::Calculated,
+            start: None,
+            unit: "",
+            description: (*text).into(),
+            binding: Binding::Counter(k),
+        });
+    }
+    v
+}
+
+/// Default start state of the FMU: the paper's fill-up case (58), masses from temperature.
+pub fn start_defaults(p: &Params) -> [f64; 11] {
+    super::state::start_state(p, [7.1e5, 1e5, 1e5], [0.0, 0.0, 7e-4, 0.0, 0.0])
+}
+
+/// The table as canonical text, one line per variable: what the GUID hashes.
+pub fn canonical_text(vars: &[Variable]) -> String {
+    let mut s = String::new();
+    for v in vars {
+        s.push_str(&format!(
+            "{}|{}|{:?}|{:?}|{:?}|{:?}|{}|{}|{}\n",
+            v.vr,
+            v.name,
+            v.ty,
+            v.causality,
+            v.variability,
+            v.initial,
+            v.start.map_or_else(String::new, |x| format!("{x:e}")),
+            v.unit,
+            v.description
+        ));
+    }
+    s
+}
+
+/// The GUID: SHA-256 of the canonical text, as a braced 8-4-4-4-12 hex string.
+pub fn guid(vars: &[Variable]) -> String {
+    use sha2::{Digest, Sha256};
+    let h = Sha256::digest(canonical_text(vars).as_bytes());
+    let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_and_references_are_unique() {
+        let t = table();
+        for (i, a) in t.iter().enumerate() {
+            for b in t.iter().skip(i + 1) {
+                assert_ne!(a.name, b.name);
+                assert!(a.vr != b.vr || a.ty != b.ty, "{} and {} share vr", a.name, b.name);
+            }
+        }
+        assert_eq!(guid(&t).len(), 38);
+    }
+}
