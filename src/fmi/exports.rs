@@ -75,7 +75,10 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], (fm
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err((fmi2Status::Error, format!("{what} is NULL but {n} elements were announced")));
+        return Err((
+            fmi2Status::Error,
+            format!("{what} is NULL but {n} elements were announced"),
+        ));
     }
     // SAFETY: non-NULL with n elements by the contract.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -83,12 +86,19 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], (fm
 
 /// # Safety
 /// As for [`slice`], for writing.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], (fmi2Status, String)> {
+unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], (fmi2Status, String)> {
     if n == 0 {
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err((fmi2Status::Error, format!("{what} is NULL but {n} elements were announced")));
+        return Err((
+            fmi2Status::Error,
+            format!("{what} is NULL but {n} elements were announced"),
+        ));
     }
     // SAFETY: non-NULL with n elements by the contract.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -133,7 +143,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             // SAFETY: non-NULL pointer to the importer's struct, valid during the call.
             Some(unsafe { *functions })
         };
-        let (cb, env) = callbacks.map_or((None, std::ptr::null_mut()), |f| (f.logger, f.componentEnvironment));
+        let (cb, env) = callbacks.map_or((None, std::ptr::null_mut()), |f| {
+            (f.logger, f.componentEnvironment)
+        });
         let name = if instanceName.is_null() {
             None
         } else {
@@ -165,10 +177,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
             String::new()
         } else {
             // SAFETY: NUL-terminated string valid during the call.
-            unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy().into_owned()
+            unsafe { CStr::from_ptr(fmuGUID) }
+                .to_string_lossy()
+                .into_owned()
         };
         if guid != inst.guid() {
-            return fail(format!("fmuGUID = \"{guid}\", expected \"{}\"", inst.guid()));
+            return fail(format!(
+                "fmuGUID = \"{guid}\", expected \"{}\"",
+                inst.guid()
+            ));
         }
         if loggingOn != FMI2_FALSE {
             let _ = inst.logger.set_debug(true, None);
@@ -215,7 +232,9 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             let cats = slice(categories, nCategories, "categories")?;
             let on = loggingOn != FMI2_FALSE;
             if cats.is_empty() {
-                inst.logger.set_debug(on, None).map_err(|e| (fmi2Status::Error, e))?;
+                inst.logger
+                    .set_debug(on, None)
+                    .map_err(|e| (fmi2Status::Error, e))?;
                 return Ok(fmi2Status::OK);
             }
             let mut names = Vec::with_capacity(cats.len());
@@ -261,7 +280,11 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: contracts forwarded.
-    unsafe { call(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode()) }
+    unsafe {
+        call(c, "fmi2EnterInitializationMode", |i| {
+            i.enter_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
@@ -269,7 +292,11 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: contracts forwarded.
-    unsafe { call(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode()) }
+    unsafe {
+        call(c, "fmi2ExitInitializationMode", |i| {
+            i.exit_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
@@ -466,7 +493,10 @@ unsafe fn fmu_state<'a>(p: fmi2FMUstate) -> Result<&'a mut FmuState, (fmi2Status
     // SAFETY: contract above.
     let s = unsafe { &mut *p.cast::<FmuState>() };
     if s.tag != TAG {
-        return Err((fmi2Status::Error, "FMUstate was not made by this FMU".into()));
+        return Err((
+            fmi2Status::Error,
+            "FMUstate was not made by this FMU".into(),
+        ));
     }
     Ok(s)
 }
@@ -474,7 +504,10 @@ unsafe fn fmu_state<'a>(p: fmi2FMUstate) -> Result<&'a mut FmuState, (fmi2Status
 /// # Safety
 /// FMI pointer contracts.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     // SAFETY: contracts forwarded.
     unsafe {
         call(c, "fmi2GetFMUstate", |inst| {
@@ -513,7 +546,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 /// # Safety
 /// FMI pointer contracts.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     // SAFETY: contracts forwarded.
     unsafe {
         call(c, "fmi2FreeFMUstate", |inst| {
@@ -568,7 +604,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             if size < bytes.len() {
                 return Err((
                     fmi2Status::Error,
-                    format!("buffer of {size} bytes is too small, expected {}", bytes.len()),
+                    format!(
+                        "buffer of {size} bytes is too small, expected {}",
+                        bytes.len()
+                    ),
                 ));
             }
             let out = slice_mut(serializedState.cast::<u8>(), bytes.len(), "serializedState")?;
@@ -619,11 +658,22 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
+    let _ = (
+        vUnknown_ref,
+        nUnknown,
+        vKnown_ref,
+        nKnown,
+        dvKnown,
+        dvUnknown,
+    );
     // SAFETY: contracts forwarded.
     unsafe {
         call(c, "fmi2GetDirectionalDerivative", |inst| {
-            not_supported(inst, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative=\"false\"")
+            not_supported(
+                inst,
+                "fmi2GetDirectionalDerivative",
+                "providesDirectionalDerivative=\"false\"",
+            )
         })
     }
 }
@@ -649,7 +699,11 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
             if nvr == 0 {
                 return Ok(fmi2Status::OK);
             }
-            not_supported(inst, "fmi2SetRealInputDerivatives", "canInterpolateInputs=\"false\": inputs are held over each step")
+            not_supported(
+                inst,
+                "fmi2SetRealInputDerivatives",
+                "canInterpolateInputs=\"false\": inputs are held over each step",
+            )
         })
     }
 }
@@ -672,7 +726,11 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
             if nvr == 0 {
                 return Ok(fmi2Status::OK);
             }
-            not_supported(inst, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder=\"0\"")
+            not_supported(
+                inst,
+                "fmi2GetRealOutputDerivatives",
+                "maxOutputDerivativeOrder=\"0\"",
+            )
         })
     }
 }
@@ -687,7 +745,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint; // the FMU keeps no history either way
-    // SAFETY: contracts forwarded.
+                                              // SAFETY: contracts forwarded.
     unsafe {
         call(c, "fmi2DoStep", |inst| {
             inst.do_step(currentCommunicationPoint, communicationStepSize)
@@ -702,7 +760,11 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     // SAFETY: contracts forwarded.
     unsafe {
         call(c, "fmi2CancelStep", |inst| {
-            not_supported(inst, "fmi2CancelStep", "canRunAsynchronuously=\"false\": fmi2DoStep never returns fmi2Pending")
+            not_supported(
+                inst,
+                "fmi2CancelStep",
+                "canRunAsynchronuously=\"false\": fmi2DoStep never returns fmi2Pending",
+            )
         })
     }
 }
@@ -717,7 +779,11 @@ pub unsafe extern "C" fn fmi2GetStatus(
 ) -> fmi2Status {
     let _ = value;
     // SAFETY: contracts forwarded.
-    unsafe { call(c, "fmi2GetStatus", |inst| inst.status_other("fmi2GetStatus", s)) }
+    unsafe {
+        call(c, "fmi2GetStatus", |inst| {
+            inst.status_other("fmi2GetStatus", s)
+        })
+    }
 }
 
 /// # Safety
@@ -750,7 +816,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 ) -> fmi2Status {
     let _ = value;
     // SAFETY: contracts forwarded.
-    unsafe { call(c, "fmi2GetIntegerStatus", |inst| inst.status_other("fmi2GetIntegerStatus", s)) }
+    unsafe {
+        call(c, "fmi2GetIntegerStatus", |inst| {
+            inst.status_other("fmi2GetIntegerStatus", s)
+        })
+    }
 }
 
 /// # Safety
@@ -767,7 +837,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
             if value.is_null() {
                 return Err((fmi2Status::Error, "value is NULL".into()));
             }
-            *value = if inst.status_boolean(s)? { FMI2_TRUE } else { FMI2_FALSE };
+            *value = if inst.status_boolean(s)? {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            };
             Ok(fmi2Status::OK)
         })
     }
@@ -783,6 +857,9 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 ) -> fmi2Status {
     let _ = value;
     // SAFETY: contracts forwarded.
-    unsafe { call(c, "fmi2GetStringStatus", |inst| inst.status_other("fmi2GetStringStatus", s)) }
+    unsafe {
+        call(c, "fmi2GetStringStatus", |inst| {
+            inst.status_other("fmi2GetStringStatus", s)
+        })
+    }
 }
-

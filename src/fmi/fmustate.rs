@@ -170,7 +170,14 @@ fn write_payload(c: &Core, w: &mut Writer) {
             w.mode(g.mode);
         }
         let st = &s.stats;
-        for v in [st.steps, st.rejected, st.rhs, st.jacobians, st.lu, st.events] {
+        for v in [
+            st.steps,
+            st.rejected,
+            st.rhs,
+            st.jacobians,
+            st.lu,
+            st.events,
+        ] {
             w.u(v);
         }
         w.u(u64::from(s.chatter_count));

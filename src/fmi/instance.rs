@@ -54,7 +54,13 @@ pub mod allowed {
     pub const SETUP: &[Phase] = &[Instantiated];
     pub const EXIT_INIT: &[Phase] = &[InitializationMode];
     pub const SET: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
-    pub const GET: &[Phase] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    pub const GET: &[Phase] = &[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ];
     pub const DO_STEP: &[Phase] = &[StepComplete];
     pub const TERMINATE: &[Phase] = &[StepComplete, StepFailed];
     pub const FMU_STATE: &[Phase] = &[
@@ -225,7 +231,9 @@ impl Instance {
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return error(format!("stopTime = {stop} must be finite and >= startTime = {start}"));
+                return error(format!(
+                    "stopTime = {stop} must be finite and >= startTime = {start}"
+                ));
             }
         }
         self.core.tolerance = tolerance.unwrap_or(DEFAULT_TOLERANCE);
@@ -254,8 +262,8 @@ impl Instance {
             ));
         }
         let x0 = self.core.start_state();
-        let checked = check_state(&x0, &self.core.params)
-            .and_then(|_| check_inputs(&self.core.inputs));
+        let checked =
+            check_state(&x0, &self.core.params).and_then(|_| check_inputs(&self.core.inputs));
         if let Err(e) = checked {
             self.core.phase = Phase::Error;
             return error(format!("invalid start: {e}"));
@@ -303,10 +311,7 @@ impl Instance {
         self.vars
             .iter()
             .find(|v| v.vr == vr && v.ty == ty)
-            .map_or_else(
-                || error(format!("unknown {ty:?} value reference {vr}")),
-                Ok,
-            )
+            .map_or_else(|| error(format!("unknown {ty:?} value reference {vr}")), Ok)
     }
 
     fn value(&self, v: &Variable, x: &State, mode: Mode) -> f64 {
@@ -317,8 +322,12 @@ impl Instance {
             Binding::Disturbance(k) => c.inputs.d.get(k).copied().unwrap_or(f64::NAN),
             Binding::Voltage => c.inputs.u,
             Binding::State(k) => x.get(k).copied().unwrap_or(f64::NAN),
-            Binding::Output(k) => outputs::OUTPUTS.get(k).map_or(f64::NAN, |o| (o.get)(&eval())),
-            Binding::Local(k) => outputs::LOCALS.get(k).map_or(f64::NAN, |o| (o.get)(&eval())),
+            Binding::Output(k) => outputs::OUTPUTS
+                .get(k)
+                .map_or(f64::NAN, |o| (o.get)(&eval())),
+            Binding::Local(k) => outputs::LOCALS
+                .get(k)
+                .map_or(f64::NAN, |o| (o.get)(&eval())),
             Binding::Counter(k) => self.counter(k) as f64,
         }
     }
@@ -376,7 +385,10 @@ impl Instance {
         if ok {
             Ok(())
         } else if v.initial == Initial::Calculated {
-            Err(format!("{} is calculated by the FMU and cannot be set", v.name))
+            Err(format!(
+                "{} is calculated by the FMU and cannot be set",
+                v.name
+            ))
         } else {
             Err(format!(
                 "{} ({:?}) cannot be set in state {}",
@@ -451,7 +463,9 @@ impl Instance {
         self.require(call, allowed::GET)?;
         match vrs.first() {
             None => Ok(fmi2Status::OK),
-            Some(vr) => error(format!("unknown value reference {vr} for {call}: the FMU has no such variables")),
+            Some(vr) => error(format!(
+                "unknown value reference {vr} for {call}: the FMU has no such variables"
+            )),
         }
     }
 
@@ -459,7 +473,9 @@ impl Instance {
         self.require("fmi2DoStep", allowed::DO_STEP)?;
         let c = &mut self.core;
         if !(h.is_finite() && h > 0.0) {
-            return error(format!("communicationStepSize = {h} must be finite and > 0"));
+            return error(format!(
+                "communicationStepSize = {h} must be finite and > 0"
+            ));
         }
         // The importer's time may differ from the FMU's clock by round-off of its own grid.
         let slack = 1e-10 * c.time.abs().max(1.0) + 1e-6 * h;

@@ -5,7 +5,10 @@ use std::ffi::CString;
 
 /// The log categories of INTERFACE.md, in modelDescription order.
 pub const CATEGORIES: [(&str, &str); 7] = [
-    ("logEvents", "each hybrid-state change by name, with its time"),
+    (
+        "logEvents",
+        "each hybrid-state change by name, with its time",
+    ),
     ("logSolver", "solver statistics per fmi2DoStep"),
     ("logStatusWarning", "calls that returned fmi2Warning"),
     ("logStatusDiscard", "calls that returned fmi2Discard"),

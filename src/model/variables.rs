@@ -72,11 +72,26 @@ pub struct Variable {
 
 /// Solver counters, in the order of [`Binding::Counter`].
 pub const COUNTERS: [(&str, &str); 5] = [
-    ("solverSteps", "accepted steps of the internal solver so far"),
-    ("solverRejected", "rejected steps of the internal solver so far"),
-    ("solverEvents", "located hybrid events (switching-surface crossings) so far"),
-    ("solverRhs", "right-hand side evaluations of the internal solver so far"),
-    ("solverJacobians", "Jacobian evaluations of the internal solver so far"),
+    (
+        "solverSteps",
+        "accepted steps of the internal solver so far",
+    ),
+    (
+        "solverRejected",
+        "rejected steps of the internal solver so far",
+    ),
+    (
+        "solverEvents",
+        "located hybrid events (switching-surface crossings) so far",
+    ),
+    (
+        "solverRhs",
+        "right-hand side evaluations of the internal solver so far",
+    ),
+    (
+        "solverJacobians",
+        "Jacobian evaluations of the internal solver so far",
+    ),
 ];
 
 /// Value-reference bases of the groups (Real and Integer references do not overlap either).
@@ -87,7 +102,9 @@ pub const VR_LOCAL: u32 = 60;
 pub const VR_PARAM: u32 = 100;
 pub const VR_COUNTER: u32 = 200;
 
-const STATE_UNITS: [&str; 11] = ["kg", "Pa", "kg", "Pa", "kg", "Pa", "m", "m/s", "m", "m/s", "A"];
+const STATE_UNITS: [&str; 11] = [
+    "kg", "Pa", "kg", "Pa", "kg", "Pa", "m", "m/s", "m", "m/s", "A",
+];
 const STATE_TEXT: [&str; 11] = [
     "gas mass in the input chamber; at the start p1*V1/(R*T1_0)",
     "input chamber pressure",
@@ -271,7 +288,12 @@ mod tests {
         for (i, a) in t.iter().enumerate() {
             for b in t.iter().skip(i + 1) {
                 assert_ne!(a.name, b.name);
-                assert!(a.vr != b.vr || a.ty != b.ty, "{} and {} share vr", a.name, b.name);
+                assert!(
+                    a.vr != b.vr || a.ty != b.ty,
+                    "{} and {} share vr",
+                    a.name,
+                    b.name
+                );
             }
         }
         assert_eq!(guid(&t).len(), 38);

@@ -1,0 +1,466 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{6f110e13-403c-37e2-3009-011eb5d23032}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ProtectionValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="mbar" factor="0.01"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+      <DisplayUnit name="um" factor="1000000.0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="A/(V.s)">
+      <BaseUnit kg="-1" m="-2" s="2" A="2"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+    </Unit>
+    <Unit name="rad.s/m">
+      <BaseUnit m="-1" s="1" rad="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="W/(m2.K)">
+      <BaseUnit kg="1" s="-3" K="-1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="J/(kg.K)">
+      <BaseUnit m="2" s="-2" K="-1"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="each hybrid-state change by name, with its time"/>
+    <Category name="logSolver" description="solver statistics per fmi2DoStep"/>
+    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="20" tolerance="1e-6" stepSize="1e-3"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="sigmaC" valueReference="20" description="compressor flow into the input chamber (&gt;= 0, assumption A6)" causality="input" variability="continuous">
+      <Real unit="kg/s" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="TC" valueReference="21" description="temperature of the compressor flow" causality="input" variability="continuous">
+      <Real unit="K" start="293.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="sigmaS" valueReference="22" description="flow out of the output chamber into the brake system (&lt; 0: back-flow)" causality="input" variability="continuous">
+      <Real unit="kg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="TS" valueReference="23" description="temperature of back-flow from the brake system" causality="input" variability="continuous">
+      <Real unit="K" start="293.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="Tenv" valueReference="24" description="environment temperature" causality="input" variability="continuous">
+      <Real unit="K" start="293.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="penv" valueReference="25" description="environment pressure" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="U" valueReference="26" description="magnet valve (solenoid) voltage" causality="input" variability="continuous">
+      <Real unit="V" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="m1" valueReference="1" description="gas mass in the input chamber; at the start p1*V1/(R*T1_0) (state)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="p1" valueReference="2" description="input chamber pressure (state)" causality="output" variability="continuous" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="710000.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="m2" valueReference="3" description="gas mass in the output chamber; at the start p2*V2/(R*T2_0) (state)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="p2" valueReference="4" description="output chamber pressure (state)" causality="output" variability="continuous" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="100000.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="m3" valueReference="5" description="gas mass in the control chamber; at the start p3*V3/(R*T3_0) (state)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="p3" valueReference="6" description="control chamber pressure (state)" causality="output" variability="continuous" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="100000.0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="xPV" valueReference="7" description="protection valve piston stroke (0 = seated, xPVmax = full opening) (state)" causality="output" variability="continuous" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="vPV" valueReference="8" description="protection valve piston speed (state)" causality="output" variability="continuous" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="xMV" valueReference="9" description="magnet valve air gap (0 = pulled in: inlet open, exhaust shut; xMVmax = released) (state)" causality="output" variability="continuous" initial="exact">
+      <Real unit="m" start="0.0007"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="vMV" valueReference="10" description="magnet valve body speed (state)" causality="output" variability="continuous" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="I" valueReference="11" description="solenoid current (state)" causality="output" variability="continuous" initial="exact">
+      <Real unit="A" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="T1" valueReference="40" description="input chamber temperature" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="T2" valueReference="41" description="output chamber temperature" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="T3" valueReference="42" description="control chamber temperature" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="sigmaPV" valueReference="43" description="protection valve flow, input to output chamber" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/s"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="sigmaMVin" valueReference="44" description="magnet valve inlet flow, input to control chamber" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/s"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="sigmaMVexh" valueReference="45" description="magnet valve exhaust flow, control chamber to environment" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/s"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="sigmaLeak" valueReference="46" description="leak flow, output chamber to environment" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/s"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="sPV" valueReference="47" description="gas speed at the protection valve&apos;s vena contracta" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="phi" valueReference="60" description="cone pitch angle of the pressure distribution (22)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="db" valueReference="61" description="boundary diameter between the p1 and p2 surfaces of the piston" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="F_PV1" valueReference="62" description="force of the input pressure on the piston&apos;s ring surface (23)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="F_PV2" valueReference="63" description="force of the output pressure on the piston&apos;s inner surface (24)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="F_PVlim" valueReference="64" description="stroke limiter force on the piston (1)-(3)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="F_MVlim" valueReference="65" description="stroke limiter force on the magnet valve body" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="F_mag" valueReference="66" description="magnetic force on the magnet valve body, pulling the air gap shut" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="A_PV" valueReference="67" description="streaming cross-section of the protection valve (25)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="A_MVin" valueReference="68" description="magnet valve inlet cross-section" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="A_MVexh" valueReference="69" description="magnet valve exhaust cross-section" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="R_sum" valueReference="70" description="total magnetic resistance of the solenoid circuit (30)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="A/(V.s)"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="L" valueReference="71" description="solenoid inductance N^2/R_sum (20)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="H"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="a1" valueReference="100" description="pressure distribution parameter 1 of the protection valve (cone angle at zero speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="a2" valueReference="101" description="pressure distribution parameter 2 of the protection valve (cone angle per gas speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0002"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="A1" valueReference="102" description="heat-transfer surface of the input chamber" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="A2" valueReference="103" description="heat-transfer surface of the output chamber" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="A3" valueReference="104" description="heat-transfer surface of the control chamber" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="alphaMV" valueReference="105" description="contraction coefficient of the magnet valve ports" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.7"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="alphaPV" valueReference="106" description="contraction coefficient of the protection valve" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.8"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="cMV" valueReference="107" description="stiffness of the magnet valve spring" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="1100.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="cMVlim" valueReference="108" description="stiffness of the magnet valve stroke limiter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="10000000.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="cPV" valueReference="109" description="stiffness of the protection valve spring" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="15000.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="cPVlim" valueReference="110" description="stiffness of the protection valve stroke limiter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="280000000.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="d1" valueReference="111" description="diameter of the protection valve piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.023"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="d2" valueReference="112" description="valve seat diameter of the protection valve" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.012"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="dMB" valueReference="113" description="magnet valve body diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.008"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="dMVin" valueReference="114" description="magnet valve inlet port diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="dMVexh" valueReference="115" description="magnet valve exhaust port diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="k1" valueReference="116" description="heat transfer coefficient of the input chamber" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/(m2.K)" start="100.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="k2" valueReference="117" description="heat transfer coefficient of the output chamber" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/(m2.K)" start="100.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="k3" valueReference="118" description="heat transfer coefficient of the control chamber" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/(m2.K)" start="100.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="kMV" valueReference="119" description="damping coefficient of the magnet valve body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="kPV" valueReference="120" description="damping coefficient of the protection valve piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="kappa" valueReference="121" description="adiabatic exponent of air" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.4"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="mMV" valueReference="122" description="mass of the magnet valve body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.002"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="mPV" valueReference="123" description="mass of the protection valve piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="N" valueReference="124" description="number of solenoid turns" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2200.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="Rel" valueReference="125" description="electric resistance of the solenoid (Table 1&apos;s R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" start="30.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="RMB" valueReference="126" description="magnetic resistance of the valve body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A/(V.s)" start="10000.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="RMC1" valueReference="127" description="magnetic resistance of air clearance 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A/(V.s)" start="19000000.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="RMF" valueReference="128" description="magnetic resistance of the magnet valve frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A/(V.s)" start="10000.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="RMP" valueReference="129" description="magnetic resistance of the plug part" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A/(V.s)" start="10000.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="R" valueReference="130" description="specific gas constant of air" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J/(kg.K)" start="287.14"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="V1" valueReference="131" description="input chamber volume" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="V2" valueReference="132" description="output chamber volume" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="V3" valueReference="133" description="control chamber volume (with the magnet valve&apos;s inner volume, A8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" start="5e-6"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="x0MV" valueReference="134" description="spring preset stroke of the magnet valve (Table 1&apos;s x_MV0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0025"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="xMVmax" valueReference="135" description="maximal magnet valve stroke (air gap when released)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0007"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="x0PV" valueReference="136" description="spring preset stroke of the protection valve (Table 1&apos;s x_PV0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0125"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="xPVmax" valueReference="137" description="maximal piston stroke" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0025"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="alphaS" valueReference="138" description="contraction coefficient of the leak orifice (circuit defect, 4.1.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.8"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="dS" valueReference="139" description="diameter of the leak orifice from the output chamber to the environment (0 = no leak)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="dpLam" valueReference="140" description="pressure difference below which orifice flows are blended to a finite slope" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="100.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="T1_0" valueReference="141" description="input chamber temperature at the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" start="293.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="T2_0" valueReference="142" description="output chamber temperature at the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" start="293.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="T3_0" valueReference="143" description="control chamber temperature at the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" start="293.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="solverSteps" valueReference="200" description="accepted steps of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="solverRejected" valueReference="201" description="rejected steps of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="solverEvents" valueReference="202" description="located hybrid events (switching-surface crossings) so far" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="solverRhs" valueReference="203" description="right-hand side evaluations of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="solverJacobians" valueReference="204" description="Jacobian evaluations of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies="5 6" dependenciesKind="dependent dependent"/>
+      <Unknown index="25" dependencies="5 6" dependenciesKind="dependent dependent"/>
+      <Unknown index="26" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="8"/>
+      <Unknown index="10"/>
+      <Unknown index="12"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,52 @@
+//! `documentation/index.html` of the FMU, generated from the variable table.
+
+use protection_valve::model::variables::{Causality, Variable};
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The page; `model_text` is the project's model description (Markdown, shown as text).
+pub fn index_html(vars: &[Variable], guid: &str, model_text: Option<&str>) -> String {
+    let mut h = String::new();
+    h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>ProtectionValve FMU</title>\n");
+    h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto;line-height:1.4}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 6px;text-align:left;vertical-align:top}th{background:#eee}pre{background:#f6f6f6;padding:1em;overflow-x:auto}</style>\n</head>\n<body>\n");
+    h.push_str("<h1>ProtectionValve: electronically actuated protection valve (FMI 2.0 co-simulation)</h1>\n");
+    h.push_str(&format!(
+        "<p>GUID <code>{}</code>, version {}.</p>\n",
+        esc(guid),
+        env!("CARGO_PKG_VERSION")
+    ));
+    h.push_str("<h2>What the model is</h2>\n<p>A lumped hybrid model of a single protection valve of a truck air-brake system with its electronically actuated 3/2-way magnet valve: three gas chambers (input, output, control) with mass and energy balances, compressible orifice flows with choking and flow reversal, the protection valve piston and the magnet valve body with stiff stroke limiters, and the solenoid's magnetic circuit. State <code>q = [m1, p1, m2, p2, m3, p3, xPV, vPV, xMV, vMV, I]</code>; inputs are the disturbances <code>sigmaC, TC, sigmaS, TS, Tenv, penv</code> and the voltage <code>U</code>. All 34 hybrid states of the paper are modelled. With nothing set, the FMU runs the paper's fill-up experiment (Fig. 6).</p>\n");
+    h.push_str("<h2>Solver and its limits</h2>\n<p>Inside <code>fmi2DoStep</code> an L-stable, stiffly accurate Rosenbrock method (RODAS4 of Hairer and Wanner, order 4 with an embedded order-3 estimate and dense output) integrates with the exact Jacobian. The FMI tolerance is the relative tolerance (default 1e-6); absolute tolerances resolve strokes to 1e-10 m and speeds to 1e-7 m/s whatever the tolerance. Stroke-limiter contacts, valve opening and closing and the magnet valve's port-area breakpoints are located as events on the dense output; flow reversal and choking are smooth enough to be stepped over. The solver may step past a communication point and answers it from the dense output; when an input changes there it restarts from that point. Inputs are held constant over each communication step (<code>canInterpolateInputs=\"false\"</code>). A step the solver cannot complete (a chamber emptied by a prescribed outflow, chattering, a step-size underflow) returns <code>fmi2Discard</code> with the FMU left at the start of the step; <code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code> and <code>fmi2GetBooleanStatus(fmi2Terminated)</code> answer. Directional derivatives, input derivatives and output derivatives are not provided.</p>\n");
+    for (title, pred) in [
+        ("Inputs", Causality::Input),
+        ("Outputs", Causality::Output),
+        ("Parameters", Causality::Parameter),
+        ("Local variables", Causality::Local),
+    ] {
+        h.push_str(&format!("<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>value reference</th><th>start</th><th>unit</th><th>description</th></tr>\n"));
+        for v in vars.iter().filter(|v| v.causality == pred) {
+            h.push_str(&format!(
+                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                esc(v.name),
+                v.vr,
+                v.start
+                    .map_or_else(|| "calculated".into(), |s| format!("{s:?}")),
+                esc(v.unit),
+                esc(&v.description)
+            ));
+        }
+        h.push_str("</table>\n");
+    }
+    if let Some(text) = model_text {
+        h.push_str("<h2>The model in full</h2>\n<pre>");
+        h.push_str(&esc(text));
+        h.push_str("</pre>\n");
+    }
+    h.push_str("</body>\n</html>\n");
+    h
+}

@@ -1,0 +1,131 @@
+//! `package-fmu`: writes `target/fmu/ProtectionValve.fmu` from the release library.
+//!
+//! Usage: `package-fmu [--lib PATH] [--out PATH] [--write-model-description] [--extra DIR]`
+
+use packaging::{archive, docs, model_description, validation};
+use protection_valve::model::variables;
+use std::path::{Path, PathBuf};
+
+fn run() -> Result<(), String> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .ok_or("no workspace root")?
+        .to_path_buf();
+    let mut lib = root.join("target/release/libprotection_valve.so");
+    let mut out = root.join("target/fmu/ProtectionValve.fmu");
+    let mut extra: Option<PathBuf> = None;
+    let mut write_md = false;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--lib" => lib = args.next().ok_or("--lib needs a path")?.into(),
+            "--out" => out = args.next().ok_or("--out needs a path")?.into(),
+            "--extra" => extra = Some(args.next().ok_or("--extra needs a folder")?.into()),
+            "--write-model-description" => write_md = true,
+            other => return Err(format!("unknown argument {other:?}")),
+        }
+    }
+    let vars = variables::table();
+    let problems = validation::validate(&vars);
+    if !problems.is_empty() {
+        return Err(format!(
+            "the variable table breaks the rules:\n{}",
+            problems.join("\n")
+        ));
+    }
+    let guid = variables::guid(&vars);
+    let md = model_description::generate(&vars, &guid)?;
+    let committed = root.join("modelDescription/modelDescription.xml");
+    if write_md {
+        std::fs::write(&committed, &md).map_err(|e| format!("{}: {e}", committed.display()))?;
+        println!("wrote {}", committed.display());
+    } else {
+        let old = std::fs::read_to_string(&committed).unwrap_or_default();
+        if old != md {
+            return Err(format!(
+                "{} differs from what the variable table generates; review and run with --write-model-description",
+                committed.display()
+            ));
+        }
+    }
+    let binary = std::fs::read(&lib).map_err(|e| {
+        format!(
+            "{}: {e} (build with cargo build --release first)",
+            lib.display()
+        )
+    })?;
+    let model_text = std::fs::read_to_string(root.join("docs/model.md")).ok();
+    let mut entries = vec![
+        ("modelDescription.xml".to_string(), md.into_bytes()),
+        (
+            format!(
+                "binaries/linux64/{}.so",
+                model_description::MODEL_IDENTIFIER
+            ),
+            binary,
+        ),
+        (
+            "documentation/index.html".to_string(),
+            docs::index_html(&vars, &guid, model_text.as_deref()).into_bytes(),
+        ),
+    ];
+    if let Some(dir) = extra {
+        collect(&dir, &dir, "extra", &mut entries)?;
+    }
+    let bytes = archive::build(&entries)?;
+    if let Some(parent) = out.parent() {
+        std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
+    }
+    std::fs::write(&out, bytes).map_err(|e| format!("{}: {e}", out.display()))?;
+    println!(
+        "wrote {} ({} variables, GUID {guid})",
+        out.display(),
+        vars.len()
+    );
+    Ok(())
+}
+
+/// Files below `dir`, as archive entries under `prefix`; links are refused.
+fn collect(
+    base: &Path,
+    dir: &Path,
+    prefix: &str,
+    out: &mut Vec<(String, Vec<u8>)>,
+) -> Result<(), String> {
+    let mut items: Vec<_> = std::fs::read_dir(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(Result::ok)
+        .collect();
+    items.sort_by_key(|e| e.file_name());
+    for e in items {
+        let path = e.path();
+        let meta = std::fs::symlink_metadata(&path).map_err(|e| e.to_string())?;
+        if meta.file_type().is_symlink() {
+            return Err(format!(
+                "{} is a link; FMUs may not contain links",
+                path.display()
+            ));
+        }
+        if meta.is_dir() {
+            collect(base, &path, prefix, out)?;
+        } else {
+            let rel = path.strip_prefix(base).map_err(|e| e.to_string())?;
+            let name = format!(
+                "{prefix}/{}",
+                rel.components()
+                    .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                    .collect::<Vec<_>>()
+                    .join("/")
+            );
+            out.push((name, std::fs::read(&path).map_err(|e| e.to_string())?));
+        }
+    }
+    Ok(())
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("package-fmu: {e}");
+        std::process::exit(1);
+    }
+}

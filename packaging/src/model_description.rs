@@ -1,0 +1,274 @@
+//! `modelDescription.xml` from the variable table.
+
+use crate::units;
+use protection_valve::fmi::logger::CATEGORIES;
+use protection_valve::model::variables::{Causality, Initial, VarType, Variability, Variable};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+
+pub const MODEL_IDENTIFIER: &str = "ProtectionValve";
+
+/// Names of the outputs that depend directly on inputs (through the environment):
+/// the exhaust and the leak see `penv` and `Tenv` without integration.
+const FEEDTHROUGH: [(&str, &[&str]); 2] = [
+    ("sigmaMVexh", &["Tenv", "penv"]),
+    ("sigmaLeak", &["Tenv", "penv"]),
+];
+
+/// `<ModelStructure>` as 1-based variable indices.
+pub struct Structure {
+    /// every output, in variable order, with the inputs it depends on directly
+    pub outputs: Vec<(usize, Vec<usize>)>,
+    /// outputs computed at initialisation
+    pub initial_unknowns: Vec<usize>,
+}
+
+pub fn structure(vars: &[Variable]) -> Structure {
+    let index = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
+    let mut outputs = Vec::new();
+    let mut initial_unknowns = Vec::new();
+    for (i, v) in vars.iter().enumerate() {
+        if v.causality != Causality::Output {
+            continue;
+        }
+        let mut deps: Vec<usize> = FEEDTHROUGH
+            .iter()
+            .find(|(n, _)| *n == v.name)
+            .map(|(_, ds)| ds.iter().filter_map(|d| index(d)).collect())
+            .unwrap_or_default();
+        deps.sort_unstable();
+        outputs.push((i + 1, deps));
+        if v.initial == Initial::Calculated {
+            initial_unknowns.push(i + 1);
+        }
+    }
+    Structure {
+        outputs,
+        initial_unknowns,
+    }
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn real(x: f64) -> String {
+    format!("{x:?}")
+}
+
+struct Xml(Writer<Vec<u8>>);
+
+impl Xml {
+    fn open(&mut self, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
+        let mut e = BytesStart::new(name);
+        for (k, v) in attrs {
+            e.push_attribute((*k, v.as_str()));
+        }
+        self.0
+            .write_event(Event::Start(e))
+            .map_err(|e| e.to_string())
+    }
+    fn empty(&mut self, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
+        let mut e = BytesStart::new(name);
+        for (k, v) in attrs {
+            e.push_attribute((*k, v.as_str()));
+        }
+        self.0
+            .write_event(Event::Empty(e))
+            .map_err(|e| e.to_string())
+    }
+    fn close(&mut self, name: &str) -> Result<(), String> {
+        self.0
+            .write_event(Event::End(BytesEnd::new(name)))
+            .map_err(|e| e.to_string())
+    }
+}
+
+fn s(x: &str) -> String {
+    x.to_string()
+}
+
+/// The XML text for the given table and GUID.
+pub fn generate(vars: &[Variable], guid: &str) -> Result<String, String> {
+    let mut x = Xml(Writer::new_with_indent(Vec::new(), b' ', 2));
+    x.0.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .map_err(|e| e.to_string())?;
+    x.open(
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", s("2.0")),
+            ("modelName", s(MODEL_IDENTIFIER)),
+            ("guid", s(guid)),
+            ("description", s("Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events")),
+            ("author", s("Protection valve FMU developers")),
+            ("version", s(env!("CARGO_PKG_VERSION"))),
+            ("license", s("MIT")),
+            ("generationTool", s(concat!("protection_valve packaging ", env!("CARGO_PKG_VERSION")))),
+            ("variableNamingConvention", s("structured")),
+            ("numberOfEventIndicators", s("0")),
+        ],
+    )?;
+    x.empty(
+        "CoSimulation",
+        &[
+            ("modelIdentifier", s(MODEL_IDENTIFIER)),
+            ("needsExecutionTool", s("false")),
+            ("canHandleVariableCommunicationStepSize", s("true")),
+            ("canInterpolateInputs", s("false")),
+            ("maxOutputDerivativeOrder", s("0")),
+            ("canRunAsynchronuously", s("false")),
+            ("canBeInstantiatedOnlyOncePerProcess", s("false")),
+            ("canNotUseMemoryManagementFunctions", s("true")),
+            ("canGetAndSetFMUstate", s("true")),
+            ("canSerializeFMUstate", s("true")),
+            ("providesDirectionalDerivative", s("false")),
+        ],
+    )?;
+
+    // Units: every one the table uses, in table order of first use.
+    let mut used: Vec<&str> = Vec::new();
+    for v in vars {
+        if !v.unit.is_empty() && !used.contains(&v.unit) {
+            used.push(v.unit);
+        }
+    }
+    x.open("UnitDefinitions", &[])?;
+    for name in &used {
+        let u = units::find(name).ok_or_else(|| format!("unit {name:?} has no SI definition"))?;
+        x.open("Unit", &[("name", s(u.name))])?;
+        let mut base = Vec::new();
+        for (k, e) in [
+            ("kg", u.kg),
+            ("m", u.m),
+            ("s", u.s),
+            ("A", u.a),
+            ("K", u.k),
+            ("rad", u.rad),
+        ] {
+            if e != 0 {
+                base.push((k, e.to_string()));
+            }
+        }
+        x.empty("BaseUnit", &base)?;
+        for (dname, factor) in u.display {
+            x.empty(
+                "DisplayUnit",
+                &[("name", s(dname)), ("factor", real(*factor))],
+            )?;
+        }
+        x.close("Unit")?;
+    }
+    x.close("UnitDefinitions")?;
+
+    x.open("LogCategories", &[])?;
+    for (name, text) in CATEGORIES {
+        x.empty("Category", &[("name", s(name)), ("description", s(text))])?;
+    }
+    x.close("LogCategories")?;
+
+    x.empty(
+        "DefaultExperiment",
+        &[
+            ("startTime", s("0")),
+            ("stopTime", s("20")),
+            ("tolerance", s("1e-6")),
+            ("stepSize", s("1e-3")),
+        ],
+    )?;
+
+    x.open("ModelVariables", &[])?;
+    for (i, v) in vars.iter().enumerate() {
+        x.0.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
+            " index {} ",
+            i + 1
+        ))))
+        .map_err(|e| e.to_string())?;
+        let mut attrs = vec![
+            ("name", s(v.name)),
+            ("valueReference", v.vr.to_string()),
+            ("description", v.description.clone()),
+            ("causality", s(causality(v.causality))),
+            ("variability", s(variability(v.variability))),
+        ];
+        match v.initial {
+            Initial::Unset => {}
+            Initial::Exact => attrs.push(("initial", s("exact"))),
+            Initial::Calculated => attrs.push(("initial", s("calculated"))),
+        }
+        x.open("ScalarVariable", &attrs)?;
+        let mut ta = Vec::new();
+        match v.ty {
+            VarType::Real => {
+                if !v.unit.is_empty() {
+                    ta.push(("unit", s(v.unit)));
+                    if v.unit == "Pa" {
+                        ta.push(("displayUnit", s("bar")));
+                    }
+                }
+                if let Some(st) = v.start {
+                    ta.push(("start", real(st)));
+                }
+                x.empty("Real", &ta)?;
+            }
+            VarType::Integer => {
+                if let Some(st) = v.start {
+                    ta.push(("start", format!("{}", st as i64)));
+                }
+                x.empty("Integer", &ta)?;
+            }
+        }
+        x.close("ScalarVariable")?;
+    }
+    x.close("ModelVariables")?;
+
+    let st = structure(vars);
+    x.open("ModelStructure", &[])?;
+    x.open("Outputs", &[])?;
+    for (index, deps) in &st.outputs {
+        let mut attrs = vec![
+            ("index", index.to_string()),
+            (
+                "dependencies",
+                deps.iter()
+                    .map(|d| d.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" "),
+            ),
+        ];
+        if !deps.is_empty() {
+            attrs.push((
+                "dependenciesKind",
+                deps.iter()
+                    .map(|_| "dependent")
+                    .collect::<Vec<_>>()
+                    .join(" "),
+            ));
+        }
+        x.empty("Unknown", &attrs)?;
+    }
+    x.close("Outputs")?;
+    x.open("InitialUnknowns", &[])?;
+    for index in &st.initial_unknowns {
+        // No dependencies attribute: "may depend on all knowns", never a wrong list.
+        x.empty("Unknown", &[("index", index.to_string())])?;
+    }
+    x.close("InitialUnknowns")?;
+    x.close("ModelStructure")?;
+    x.close("fmiModelDescription")?;
+    let mut text = String::from_utf8(x.0.into_inner()).map_err(|e| e.to_string())?;
+    text.push('\n');
+    Ok(text)
+}

@@ -1,0 +1,183 @@
+//! The rules importers apply to `modelDescription.xml` (FMI 2.0.5 section 2.2, as fmpy's
+//! `validation.py` and fmusim check them), applied to the variable table and the structure
+//! generated from it. Every problem is returned, each naming the variable it concerns.
+
+use crate::model_description::structure;
+use crate::units;
+use protection_valve::model::variables::{Causality, Initial, VarType, Variability, Variable};
+
+/// Whether (causality, variability, initial) is a legal combination, by the table of 2.2.7.
+fn combination_ok(c: Causality, v: Variability, i: Initial) -> bool {
+    use Causality as C;
+    use Initial as I;
+    use Variability as V;
+    match (c, v) {
+        (C::Parameter, V::Fixed) => i == I::Exact,
+        (C::Parameter, _) => false,
+        (C::Input, V::Discrete | V::Continuous) => i == I::Unset,
+        (C::Input, _) => false,
+        (C::Output, V::Discrete | V::Continuous) => matches!(i, I::Exact | I::Calculated),
+        (C::Output, V::Fixed) => false,
+        (C::Local, V::Fixed) => i == I::Calculated,
+        (C::Local, V::Discrete | V::Continuous) => matches!(i, I::Exact | I::Calculated),
+    }
+}
+
+/// `B-name` of the structured naming convention, without array subscripts or quotes.
+fn structured_name_ok(name: &str) -> bool {
+    name.split('.').all(|part| {
+        let mut chars = part.chars();
+        matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+            && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+    })
+}
+
+/// Every problem found, as "variable (index n): problem".
+pub fn validate(vars: &[Variable]) -> Vec<String> {
+    let mut problems = Vec::new();
+    if vars.is_empty() {
+        problems.push("ModelVariables must hold at least one variable".into());
+    }
+    for (i, v) in vars.iter().enumerate() {
+        let at = format!("variable \"{}\" (index {})", v.name, i + 1);
+        let mut bad = |msg: String| problems.push(format!("{at}: {msg}"));
+        if !structured_name_ok(v.name) {
+            bad("name does not follow variableNamingConvention=\"structured\"".into());
+        }
+        if v.description.trim().is_empty() {
+            bad("has no description".into());
+        }
+        for (j, w) in vars.iter().enumerate().skip(i + 1) {
+            if w.name == v.name {
+                bad(format!("name repeated at index {}", j + 1));
+            }
+            if w.vr == v.vr && w.ty == v.ty {
+                bad(format!(
+                    "valueReference {} shared with \"{}\" of the same type",
+                    v.vr, w.name
+                ));
+            }
+        }
+        if !combination_ok(v.causality, v.variability, v.initial) {
+            bad(format!(
+                "causality {:?}, variability {:?}, initial {:?} is not a legal combination",
+                v.causality, v.variability, v.initial
+            ));
+        }
+        let needs_start = v.causality == Causality::Input || v.initial == Initial::Exact;
+        if needs_start && v.start.is_none() {
+            bad("needs a start value".into());
+        }
+        if v.initial == Initial::Calculated && v.start.is_some() {
+            bad("initial=\"calculated\" must not have a start value".into());
+        }
+        if let Some(s) = v.start {
+            if !s.is_finite() {
+                bad(format!("start value {s} is not finite"));
+            }
+        }
+        if v.ty == VarType::Integer && v.variability == Variability::Continuous {
+            bad("an Integer cannot be continuous".into());
+        }
+        if v.ty == VarType::Real && !v.unit.is_empty() && units::find(v.unit).is_none() {
+            bad(format!(
+                "unit \"{}\" is not defined in UnitDefinitions",
+                v.unit
+            ));
+        }
+    }
+    let st = structure(vars);
+    let outputs: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i + 1)
+        .collect();
+    let listed: Vec<usize> = st.outputs.iter().map(|(i, _)| *i).collect();
+    if listed != outputs {
+        problems.push(format!(
+            "ModelStructure/Outputs lists {listed:?}, expected exactly the outputs {outputs:?}"
+        ));
+    }
+    for (index, deps) in &st.outputs {
+        let name = vars.get(index - 1).map_or("?", |v| v.name);
+        if deps.windows(2).any(|w| w[0] >= w[1]) {
+            problems.push(format!(
+                "Outputs/Unknown {name}: dependencies not ascending"
+            ));
+        }
+        for d in deps {
+            match vars.get(d.wrapping_sub(1)) {
+                Some(k) if k.causality == Causality::Input => {}
+                _ => problems.push(format!(
+                    "Outputs/Unknown {name}: dependency {d} is not an input (the knowns of an output in co-simulation)"
+                )),
+            }
+        }
+    }
+    let expected: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output && v.initial == Initial::Calculated)
+        .map(|(i, _)| i + 1)
+        .collect();
+    if st.initial_unknowns != expected {
+        problems.push(format!(
+            "ModelStructure/InitialUnknowns lists {:?}, expected the calculated outputs {expected:?}",
+            st.initial_unknowns
+        ));
+    }
+    problems
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use protection_valve::model::variables::{table, Binding};
+
+    #[test]
+    fn the_table_passes_every_rule() {
+        let problems = validate(&table());
+        assert!(problems.is_empty(), "{problems:#?}");
+    }
+
+    #[test]
+    fn broken_tables_give_every_problem_with_its_location() {
+        let mut t = table();
+        // Three distinct mistakes exporters made: an input with initial, a calculated start,
+        // an undefined unit; plus a duplicate name.
+        t[0].initial = Initial::Exact;
+        let m1 = t.iter().position(|v| v.name == "m1").unwrap_or(0);
+        t[m1].start = Some(1.0);
+        t[m1 + 1].unit = "furlong";
+        let dup = t[2].name;
+        t[3].name = dup;
+        t.push(Variable {
+            name: "broken",
+            vr: 999,
+            ty: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Continuous,
+            initial: Initial::Exact,
+            start: None,
+            unit: "",
+            description: String::new(),
+            binding: Binding::Counter(0),
+        });
+        let p = validate(&t);
+        let has = |needle: &str| p.iter().any(|m| m.contains(needle));
+        assert!(
+            has("variable \"sigmaC\" (index 1): causality Input"),
+            "{p:#?}"
+        );
+        assert!(
+            has("\"m1\"") && has("must not have a start value"),
+            "{p:#?}"
+        );
+        assert!(has("unit \"furlong\""), "{p:#?}");
+        assert!(has("name repeated at index 4"), "{p:#?}");
+        assert!(has("\"broken\"") && has("has no description"), "{p:#?}");
+        assert!(has("needs a start value"), "{p:#?}");
+        assert!(has("an Integer cannot be continuous"), "{p:#?}");
+    }
+}

@@ -1,0 +1,41 @@
+//! The committed `modelDescription/modelDescription.xml` is what the variable table generates,
+//! and the archive is reproducible.
+
+use packaging::{archive, model_description};
+use protection_valve::model::variables;
+use std::path::Path;
+
+#[test]
+fn committed_model_description_matches_the_table() {
+    let vars = variables::table();
+    let generated = model_description::generate(&vars, &variables::guid(&vars));
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(generated.is_ok(), "{generated:?}");
+    let generated = generated.unwrap_or_default();
+    assert!(
+        committed == generated,
+        "{} differs from what the variable table generates: run `cargo run --release -p packaging -- --write-model-description` and review the diff",
+        path.display()
+    );
+    // The GUID changes exactly when the table does.
+    let mut changed = vars.clone();
+    changed[0].description.push('!');
+    assert_ne!(variables::guid(&changed), variables::guid(&vars));
+    assert_eq!(variables::guid(&variables::table()), variables::guid(&vars));
+}
+
+#[test]
+fn archive_is_reproducible_and_refuses_bad_paths() {
+    let entries = vec![
+        ("modelDescription.xml".to_string(), b"<x/>".to_vec()),
+        ("binaries/linux64/ProtectionValve.so".to_string(), vec![1, 2, 3]),
+    ];
+    let a = archive::build(&entries);
+    let b = archive::build(&entries);
+    assert!(a.is_ok());
+    assert_eq!(a, b);
+    for bad in ["/abs", "./rel", "back\\slash"] {
+        assert!(archive::build(&[(bad.to_string(), vec![])]).is_err(), "{bad}");
+    }
+}
