@@ -9,7 +9,8 @@ use std::path::Path;
 fn committed_model_description_matches_the_table() {
     let vars = variables::table();
     let generated = model_description::generate(&vars, &variables::guid(&vars));
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
     let committed = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(generated.is_ok(), "{generated:?}");
     let generated = generated.unwrap_or_default();
@@ -29,13 +30,19 @@ fn committed_model_description_matches_the_table() {
 fn archive_is_reproducible_and_refuses_bad_paths() {
     let entries = vec![
         ("modelDescription.xml".to_string(), b"<x/>".to_vec()),
-        ("binaries/linux64/ProtectionValve.so".to_string(), vec![1, 2, 3]),
+        (
+            "binaries/linux64/ProtectionValve.so".to_string(),
+            vec![1, 2, 3],
+        ),
     ];
     let a = archive::build(&entries);
     let b = archive::build(&entries);
     assert!(a.is_ok());
     assert_eq!(a, b);
     for bad in ["/abs", "./rel", "back\\slash"] {
-        assert!(archive::build(&[(bad.to_string(), vec![])]).is_err(), "{bad}");
+        assert!(
+            archive::build(&[(bad.to_string(), vec![])]).is_err(),
+            "{bad}"
+        );
     }
 }

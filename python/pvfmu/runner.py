@@ -1,0 +1,158 @@
+"""Run the FMU as a co-simulation master would, with fmpy's FMU2Slave."""
+
+import ctypes
+import shutil
+import tempfile
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy.logging import addLoggerProxy
+
+from .scenario import INPUTS, START, printed
+
+_libc = ctypes.CDLL(None)
+_libc.calloc.restype = ctypes.c_void_p
+_libc.calloc.argtypes = [ctypes.c_size_t, ctypes.c_size_t]
+_libc.free.argtypes = [ctypes.c_void_p]
+
+
+class Log:
+    """Collects the FMU's log messages (formatted by fmpy's native logger proxy)."""
+
+    def __init__(self):
+        self.messages = []
+        self.callbacks = fmi2CallbackFunctions()
+        self._logger = fmi2CallbackLoggerTYPE(self._log)
+        self._alloc = fmi2CallbackAllocateMemoryTYPE(lambda n, s: _libc.calloc(n, s))
+        self._free = fmi2CallbackFreeMemoryTYPE(lambda p: _libc.free(p))
+        self.callbacks.logger = self._logger
+        self.callbacks.allocateMemory = self._alloc
+        self.callbacks.freeMemory = self._free
+        addLoggerProxy(ctypes.byref(self.callbacks))
+
+    def _log(self, env, name, status, category, message):
+        self.messages.append(
+            (name.decode(), int(status), category.decode() if category else "", message.decode())
+        )
+
+    def text(self):
+        return "\n".join(f"[{s}] {c}: {m}" for _, s, c, m in self.messages)
+
+
+class Fmu:
+    """An extracted FMU and its variables."""
+
+    def __init__(self, path):
+        self.path = str(path)
+        self.md = read_model_description(self.path)
+        self.dir = extract(self.path)
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+
+    def slave(self, name="pv", log=None, logging_on=False):
+        s = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        s.instantiate(callbacks=log.callbacks if log else None, loggingOn=logging_on)
+        return s
+
+    def close(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def start_slave(fmu, scn, rtol=None, name="pv", log=None, logging_on=False, stop=True):
+    """Instantiate and initialise an instance for a scenario."""
+    s = fmu.slave(name, log, logging_on)
+    s.setupExperiment(tolerance=rtol, startTime=0.0, stopTime=scn.stop_time if stop else None)
+    for k, v in scn.parameters.items():
+        s.setReal([fmu.vr[k]], [v])
+    for k, v in scn.start.items():
+        s.setReal([fmu.vr[k]], [v])
+    s.enterInitializationMode()
+    u0 = scn.inputs_at(0.0)
+    s.setReal([fmu.vr[k] for k in u0], list(u0.values()))
+    s.exitInitializationMode()
+    return s
+
+
+def run(fmu, scn, rtol=None, step=1e-3, refine=None, outputs=None, name="pv", accumulate=False):
+    """Run a scenario; inputs are sampled and held at each communication point. Returns a dict
+    of numpy arrays (time and each output)."""
+    outputs = outputs or ["p1", "p2", "p3", "xPV", "xMV", "I", "T1", "T2", "T3", "U"]
+    s = start_slave(fmu, scn, rtol, name)
+    vrs = [fmu.vr[k] for k in outputs]
+    grid = scn.grid(step, refine)
+    if accumulate:
+        # t += h as a master with a fixed step does; switches still land on their times.
+        t, acc = 0.0, [0.0]
+        while t + step <= scn.stop_time * (1 + 1e-12):
+            t += step
+            acc.append(t)
+        grid = sorted(set(acc) | set(scn.switch_times()))
+    rows = [[0.0] + list(s.getReal(vrs))]
+    t = 0.0
+    for t_next in grid[1:]:
+        u = scn.inputs_at(t)
+        s.setReal([fmu.vr[k] for k in u], list(u.values()))
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+        t = t_next
+        rows.append([t] + list(s.getReal(vrs)))
+    counters = dict(zip(
+        ["solverSteps", "solverRejected", "solverEvents", "solverRhs", "solverJacobians"],
+        s.getInteger([fmu.vr[k] for k in ["solverSteps", "solverRejected", "solverEvents", "solverRhs", "solverJacobians"]]),
+    ))
+    s.terminate()
+    s.freeInstance()
+    a = np.array(rows)
+    res = {"time": a[:, 0]}
+    for i, k in enumerate(outputs):
+        res[k] = a[:, i + 1]
+    res["counters"] = counters
+    return res
+
+
+def crossings(res, var, level):
+    """Crossing times of `var` through `level`, linearly interpolated between samples."""
+    t, x = res["time"], res[var] - level
+    out = []
+    for i in range(1, len(t)):
+        if x[i - 1] != 0 and x[i] != 0 and (x[i - 1] > 0) != (x[i] > 0):
+            out.append(t[i - 1] + (t[i] - t[i - 1]) * x[i - 1] / (x[i - 1] - x[i]))
+    return out
+
+
+def outcome(check, res):
+    """(label, expected, actual, one unit of the last digit, is_time) for a check point."""
+    kind = check["kind"]
+    if kind == "value":
+        i = int(np.argmin(np.abs(res["time"] - check["time"])))
+        exp, unit = printed(check["expected"], check["unit"])
+        return f"{check['variable']}({check['time']} s)", exp, res[check["variable"]][i], unit, False
+    if kind in ("first_crossing", "last_crossing"):
+        cs = crossings(res, check["variable"], check["level"])
+        exp, unit = printed(check["expected"], "s")
+        actual = (cs[0] if kind == "first_crossing" else cs[-1]) if cs else float("nan")
+        return f"{check['variable']} {kind.replace('_', ' ')} {check['level']}", exp, actual, unit, True
+    exp, unit = printed(check["expected"], check["unit"])
+    col = res[check["variable"]]
+    actual = col.max() if kind == "max" else col.min()
+    return f"{kind} {check['variable']}", exp, actual, unit, False
+
+
+def refine_window(scn, half_width=5e-3, h=1e-6):
+    """A fine grid around a scenario's crossing check, so that its time can be read to 1 us."""
+    for c in scn.checks:
+        if c["kind"] in ("first_crossing", "last_crossing"):
+            t = float(c["expected"])
+            return (round(t - half_width, 6), round(t + half_width, 6), h)
+    return None

@@ -1,0 +1,298 @@
+//! The C boundary called from Rust: NULL pointers, zero-length arrays, odd booleans, callbacks
+//! and names freed by the importer right after fmi2Instantiate, and (with the
+//! `panic-injection` feature) a panic inside a call.
+#![allow(clippy::missing_safety_doc)]
+
+use protection_valve::fmi::exports::*;
+use protection_valve::fmi::types::*;
+use protection_valve::model::variables;
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+
+static LOG: Mutex<Vec<(String, c_int, String, String)>> = Mutex::new(Vec::new());
+
+/// The logger as the FMU calls it: `logger(env, name, status, category, "%s", text)`. Rust
+/// cannot define a variadic function; on x86-64 a fixed-argument callee with these pointer
+/// arguments is ABI-compatible with the variadic call, which is how C importers see it too.
+unsafe extern "C" fn logger_fixed(
+    _env: fmi2ComponentEnvironment,
+    name: fmi2String,
+    status: c_int,
+    category: fmi2String,
+    message: fmi2String,
+    text: *const c_char,
+) {
+    let s = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    assert_eq!(s(message), "%s");
+    if let Ok(mut l) = LOG.lock() {
+        l.push((s(name), status, s(category), s(text)));
+    }
+}
+
+type Fixed = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    c_int,
+    fmi2String,
+    fmi2String,
+    *const c_char,
+);
+
+fn logger() -> fmi2CallbackLogger {
+    // SAFETY: see logger_fixed.
+    Some(unsafe { std::mem::transmute::<Fixed, LoggerFn>(logger_fixed) })
+}
+
+type LoggerFn =
+    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, c_int, fmi2String, fmi2String, ...);
+
+fn logged(needle: &str) -> bool {
+    LOG.lock()
+        .map(|l| l.iter().any(|m| m.3.contains(needle)))
+        .unwrap_or(false)
+}
+
+fn guid() -> CString {
+    CString::new(variables::guid(&variables::table())).unwrap_or_default()
+}
+
+/// Instantiate with a name and callback struct that are freed right after the call, as the
+/// FMU Compliance Checker does.
+fn instantiate(name: &str) -> fmi2Component {
+    let cname = CString::new(name).unwrap_or_default();
+    let cb = Box::new(fmi2CallbackFunctions {
+        logger: logger(),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    });
+    let g = guid();
+    let c = unsafe {
+        fmi2Instantiate(
+            cname.as_ptr(),
+            FMI2_COSIMULATION,
+            g.as_ptr(),
+            std::ptr::null(),
+            &*cb,
+            0,
+            7,
+        )
+    };
+    drop(cb);
+    drop(cname);
+    c
+}
+
+#[test]
+fn null_pointers_and_zero_lengths_are_handled() {
+    unsafe {
+        assert_eq!(
+            fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0),
+            fmi2Status::Error
+        );
+        assert_eq!(
+            fmi2GetReal(
+                std::ptr::null_mut(),
+                std::ptr::null(),
+                0,
+                std::ptr::null_mut()
+            ),
+            fmi2Status::Error
+        );
+        fmi2FreeInstance(std::ptr::null_mut());
+        let c = instantiate("nulls");
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 2, 1e-6, 0.0, 0, 0.0), fmi2Status::OK); // 2 = true
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
+        // nvr = 0 with NULL arrays is fine; nvr > 0 with NULL is an error, not a crash.
+        assert_eq!(
+            fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut()),
+            fmi2Status::OK
+        );
+        assert_eq!(
+            fmi2SetReal(c, std::ptr::null(), 0, std::ptr::null()),
+            fmi2Status::OK
+        );
+        assert_eq!(
+            fmi2GetReal(c, std::ptr::null(), 2, std::ptr::null_mut()),
+            fmi2Status::Error
+        );
+        assert!(logged("vr is NULL but 2 elements were announced"));
+        let vr = [2u32];
+        assert_eq!(
+            fmi2GetReal(c, vr.as_ptr(), 1, std::ptr::null_mut()),
+            fmi2Status::Error
+        );
+        assert_eq!(fmi2GetFMUstate(c, std::ptr::null_mut()), fmi2Status::Error);
+        assert_eq!(fmi2SetFMUstate(c, std::ptr::null_mut()), fmi2Status::Error);
+        let mut nothing: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2FreeFMUstate(c, &mut nothing), fmi2Status::OK);
+        assert_eq!(
+            fmi2SerializedFMUstateSize(c, std::ptr::null_mut(), std::ptr::null_mut()),
+            fmi2Status::Error
+        );
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, std::ptr::null(), 10, &mut nothing),
+            fmi2Status::Error
+        );
+        assert_eq!(
+            fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, std::ptr::null_mut()),
+            fmi2Status::Error
+        );
+        assert_eq!(
+            fmi2SetDebugLogging(c, 1, 3, std::ptr::null()),
+            fmi2Status::Error
+        );
+        let mut v = 0.0;
+        assert_eq!(
+            fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut v),
+            fmi2Status::OK
+        );
+        assert_eq!(
+            fmi2GetRealStatus(c, FMI2_DO_STEP_STATUS, &mut v),
+            fmi2Status::Discard
+        );
+        let mut st = fmi2Status::OK;
+        assert_eq!(
+            fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut st),
+            fmi2Status::Discard
+        );
+        assert_eq!(fmi2CancelStep(c), fmi2Status::Error);
+        assert_eq!(
+            fmi2GetDirectionalDerivative(c, vr.as_ptr(), 1, vr.as_ptr(), 1, &v, &mut v),
+            fmi2Status::Error
+        );
+        assert!(logged("providesDirectionalDerivative"));
+        let order = [1];
+        assert_eq!(
+            fmi2SetRealInputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &v),
+            fmi2Status::Error
+        );
+        assert_eq!(
+            fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &mut v),
+            fmi2Status::Error
+        );
+        // Any non-zero fmi2Boolean is true.
+        assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 42), fmi2Status::OK);
+        let mut term = 5;
+        assert_eq!(
+            fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut term),
+            fmi2Status::OK
+        );
+        assert_eq!(term, FMI2_FALSE);
+        assert_eq!(
+            CStr::from_ptr(fmi2GetVersion()).to_str().unwrap_or(""),
+            "2.0"
+        );
+        assert_eq!(
+            CStr::from_ptr(fmi2GetTypesPlatform())
+                .to_str()
+                .unwrap_or(""),
+            "default"
+        );
+        fmi2FreeInstance(c);
+    }
+    // The instance used its own copy of the name after the importer freed it.
+    let l = LOG.lock().map(|l| l.clone()).unwrap_or_default();
+    assert!(l
+        .iter()
+        .filter(|m| m.3.contains("NULL"))
+        .all(|m| m.0 == "nulls"));
+}
+
+#[test]
+fn percent_signs_in_messages_are_not_formats() {
+    unsafe {
+        let c = instantiate("pct");
+        let cat = CString::new("no%sSuch%n").unwrap_or_default();
+        let cats = [cat.as_ptr()];
+        assert_eq!(
+            fmi2SetDebugLogging(c, 1, 1, cats.as_ptr()),
+            fmi2Status::Error
+        );
+        assert!(logged("unknown log category \"no%sSuch%n\""));
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn fmu_states_survive_free_order_and_reuse() {
+    unsafe {
+        let c = instantiate("states");
+        fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+        fmi2EnterInitializationMode(c);
+        fmi2ExitInitializationMode(c);
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2Status::OK);
+        assert!(!s.is_null());
+        let first = s;
+        fmi2DoStep(c, 0.0, 0.1, 0);
+        // Reusing the same state object overwrites it in place.
+        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2Status::OK);
+        assert_eq!(s, first);
+        let mut size = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut size), fmi2Status::OK);
+        let mut buf = vec![0 as fmi2Byte; size];
+        assert_eq!(
+            fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size - 1),
+            fmi2Status::Error
+        );
+        assert_eq!(
+            fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size),
+            fmi2Status::OK
+        );
+        let mut t: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut t),
+            fmi2Status::OK
+        );
+        assert_eq!(fmi2SetFMUstate(c, t), fmi2Status::OK);
+        let vr = [variables::VR_STATE + 1];
+        let mut p1 = 0.0;
+        fmi2GetReal(c, vr.as_ptr(), 1, &mut p1);
+        assert!(p1 > 7.1e5);
+        assert_eq!(fmi2FreeFMUstate(c, &mut s), fmi2Status::OK);
+        assert!(s.is_null());
+        assert_eq!(fmi2FreeFMUstate(c, &mut t), fmi2Status::OK);
+        // A state handed over from a foreign pointer is refused, not dereferenced blindly.
+        let mut junk = [0u64; 64];
+        assert_eq!(
+            fmi2SetFMUstate(c, junk.as_mut_ptr().cast::<c_void>()),
+            fmi2Status::Error
+        );
+        fmi2FreeInstance(c);
+    }
+}
+
+#[cfg(feature = "panic-injection")]
+#[test]
+fn a_panic_becomes_error_and_poisons_only_its_instance() {
+    unsafe {
+        let a = instantiate("victim");
+        let b = instantiate("bystander");
+        for c in [a, b] {
+            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+            fmi2EnterInitializationMode(c);
+            fmi2ExitInitializationMode(c);
+        }
+        let vr = [PANIC_VR];
+        let v = [1.0];
+        assert_eq!(
+            fmi2SetReal(a, vr.as_ptr(), 1, v.as_ptr()),
+            fmi2Status::Error
+        );
+        assert!(logged("panic injected"));
+        assert_eq!(fmi2DoStep(a, 0.0, 1e-3, 1), fmi2Status::Error);
+        assert!(logged("only fmi2Reset and fmi2FreeInstance"));
+        assert_eq!(fmi2DoStep(b, 0.0, 1e-3, 1), fmi2Status::OK);
+        assert_eq!(fmi2Reset(a), fmi2Status::OK);
+        fmi2SetupExperiment(a, 0, 0.0, 0.0, 0, 0.0);
+        fmi2EnterInitializationMode(a);
+        fmi2ExitInitializationMode(a);
+        assert_eq!(fmi2DoStep(a, 0.0, 1e-3, 1), fmi2Status::OK);
+        fmi2FreeInstance(a);
+        fmi2FreeInstance(b);
+    }
+}

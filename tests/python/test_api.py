@@ -1,0 +1,339 @@
+"""The FMI calling sequence through fmpy's FMU2Slave: the state machine, bad arguments,
+reproducibility, FMU states across instances and processes, threads, Discard."""
+
+import ctypes
+import math
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+
+from pvfmu.runner import Log, run, start_slave
+
+ERROR, DISCARD = 3, 2
+
+
+def status_of(fn, *args, **kw):
+    try:
+        fn(*args, **kw)
+        return 0
+    except FMICallException as e:
+        return e.status
+
+
+def fresh(fmu, log=None, name="api"):
+    s = fmu.slave(name, log)
+    s.setupExperiment(startTime=0.0)
+    return s
+
+
+def steps(s, fmu, n, h=1e-3, t0=0.0, names=("p1", "p2", "xPV", "xMV", "T2")):
+    vrs = [fmu.vr[k] for k in names]
+    out = []
+    t = t0
+    for _ in range(n):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+        out.append(s.getReal(vrs))
+    return np.array(out), t
+
+
+def test_illegal_sequences_give_error_and_say_why(fmu):
+    log = Log()
+    s = fmu.slave("seq", log)
+    assert status_of(s.doStep, 0.0, 1e-3) == ERROR
+    assert any("fmi2DoStep is not allowed in state instantiated" in m for *_, m in log.messages), log.text()
+    assert status_of(s.exitInitializationMode) == ERROR
+    assert status_of(s.getReal, [fmu.vr["p1"]]) == ERROR
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    assert status_of(s.setupExperiment, startTime=0.0) == ERROR
+    assert status_of(s.doStep, 0.0, 1e-3) == ERROR
+    s.exitInitializationMode()
+    assert status_of(s.setReal, [fmu.vr["kappa"]], [1.3]) == ERROR  # fixed parameter after init
+    assert status_of(s.setReal, [fmu.vr["p1"]], [8e5]) == ERROR  # a state after init
+    assert status_of(s.doStep, 0.5, 1e-3) == ERROR  # wrong communication point
+    assert status_of(s.doStep, 0.0, -1e-3) == ERROR
+    assert status_of(s.doStep, 0.0, 0.0) == ERROR
+    s.doStep(0.0, 1e-3)
+    s.terminate()
+    assert status_of(s.doStep, 1e-3, 1e-3) == ERROR
+    assert all(name == "seq" for name, *_ in log.messages)
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, 1e-3)
+    s.freeInstance()
+
+
+def test_unknown_references_nan_and_zero_length_calls(fmu):
+    log = Log()
+    s = fresh(fmu, log)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    assert status_of(s.getReal, [99999]) == ERROR
+    assert any("unknown Real value reference 99999" in m for *_, m in log.messages)
+    assert status_of(s.getInteger, [fmu.vr["p1"]]) == ERROR
+    assert status_of(s.getBoolean, [1]) == ERROR
+    assert status_of(s.getString, [1]) == ERROR
+    assert s.getReal([]) == []
+    s.setReal([], [])
+    s.setInteger([], [])
+    s.setBoolean([], [])
+    s.setString([], [])
+    vr = [fmu.vr["sigmaC"], fmu.vr["TC"]]
+    assert status_of(s.setReal, vr, [0.02, math.nan]) == ERROR
+    assert s.getReal(vr) == [0.01, 293.0]  # nothing of the failed call was written
+    assert status_of(s.setReal, [fmu.vr["sigmaC"]], [-0.01]) == ERROR  # A6
+    assert status_of(s.setReal, [fmu.vr["penv"]], [0.0]) == ERROR
+    assert status_of(s.setReal, [fmu.vr["T2"]], [300.0]) == ERROR  # calculated
+    assert any("T2 is calculated by the FMU and cannot be set" in m for *_, m in log.messages)
+    assert status_of(s.setReal, [fmu.vr["U"]], [math.inf]) == ERROR
+    s.freeInstance()
+
+
+def test_parameter_violations_are_all_reported_at_exit_initialization(fmu):
+    log = Log()
+    s = fresh(fmu, log)
+    s.setReal([fmu.vr["V2"], fmu.vr["alphaPV"], fmu.vr["xMVmax"]], [0.0, 2.0, 1e-4])
+    s.enterInitializationMode()
+    assert status_of(s.exitInitializationMode) == ERROR
+    text = log.text()
+    for name in ["V2", "alphaPV", "xMVmax"]:
+        assert f"parameter {name}" in text, text
+    assert "3 parameter violation(s)" in text
+    s.reset()  # the standard's way out of Error
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.freeInstance()
+
+
+def test_reset_and_rerun_reproduce_bit_for_bit(fmu):
+    s = fresh(fmu)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    a, _ = steps(s, fmu, 1000)
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    b, _ = steps(s, fmu, 1000)
+    s.freeInstance()
+    assert np.array_equal(a, b)
+
+
+def _limiting(fmu, scenarios):
+    return start_slave(fmu, scenarios["pressure-limiting"])
+
+
+def _limiting_steps(s, fmu, scn, t0, n, h=1e-3):
+    vrs = [fmu.vr[k] for k in ("p1", "p2", "p3", "xPV", "xMV", "I")]
+    out, t = [], t0
+    for _ in range(n):
+        u = scn.inputs_at(t)
+        s.setReal([fmu.vr["U"]], [u["U"]])
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+        out.append(s.getReal(vrs))
+    return np.array(out), t
+
+
+def test_get_and_set_state_replays_bit_for_bit(fmu, scenarios):
+    scn = scenarios["pressure-limiting"]
+    s = _limiting(fmu, scenarios)
+    _, t = _limiting_steps(s, fmu, scn, 0.0, 100)
+    state = s.getFMUstate()
+    a, _ = _limiting_steps(s, fmu, scn, t, 150)
+    s.setFMUstate(state)
+    b, _ = _limiting_steps(s, fmu, scn, t, 150)
+    s.freeFMUstate(state)
+    assert np.array_equal(a, b)
+    # A serialised state round-trips inside the process too.
+    blob = s.serializeFMUstate(s.getFMUstate())
+    st2 = s.deSerializeFMUstate(blob)
+    assert s.serializeFMUstate(st2) == blob
+    s.freeInstance()
+
+
+CHILD = r"""
+import sys
+sys.path.insert(0, {python!r})
+import numpy as np
+from pvfmu.runner import Fmu
+from pvfmu.scenario import Scenario
+fmu = Fmu({fmu!r})
+scn = Scenario.load("pressure-limiting")
+s = fmu.slave("child")
+s.setupExperiment(startTime=0.0, stopTime=scn.stop_time)
+s.enterInitializationMode(); s.exitInitializationMode()
+blob = open({blob!r}, "rb").read()
+s.setFMUstate(s.deSerializeFMUstate(blob))
+vrs = [fmu.vr[k] for k in ("p1", "p2", "p3", "xPV", "xMV", "I")]
+t = {t!r}
+rows = []
+for _ in range(150):
+    s.setReal([fmu.vr["U"]], [scn.inputs_at(t)["U"]])
+    s.doStep(currentCommunicationPoint=t, communicationStepSize=1e-3)
+    t += 1e-3
+    rows.append(s.getReal(vrs))
+np.save({out!r}, np.array(rows))
+"""
+
+
+def test_serialised_state_continues_identically_in_another_process(fmu, scenarios, tmp_path):
+    scn = scenarios["pressure-limiting"]
+    s = _limiting(fmu, scenarios)
+    _, t = _limiting_steps(s, fmu, scn, 0.0, 100)
+    blob = bytes(s.serializeFMUstate(s.getFMUstate()))
+    here, _ = _limiting_steps(s, fmu, scn, t, 150)
+    s.freeInstance()
+    (tmp_path / "state.bin").write_bytes(blob)
+    code = CHILD.format(python=str(Path(__file__).resolve().parents[2] / "python"), fmu=fmu.path,
+                        blob=str(tmp_path / "state.bin"), t=t, out=str(tmp_path / "rows.npy"))
+    subprocess.run([sys.executable, "-c", code], check=True)
+    there = np.load(tmp_path / "rows.npy")
+    assert np.array_equal(here, there)
+
+
+def test_corrupted_or_truncated_state_is_refused(fmu, scenarios):
+    log = Log()
+    s = fmu.slave("corrupt", log)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, 1e-3)
+    blob = bytearray(s.serializeFMUstate(s.getFMUstate()))
+    bad = [bytes(blob[: len(blob) // 2]), bytes(blob[:10]), b"", bytes(blob) + b"x"]
+    flipped = bytearray(blob)
+    flipped[len(flipped) // 2] ^= 0xFF
+    bad.append(bytes(flipped))
+    foreign = bytearray(blob)
+    foreign[20] ^= 0x01  # inside the GUID
+    bad.append(bytes(foreign))
+    for b in bad:
+        assert status_of(s.deSerializeFMUstate, b) == ERROR
+    assert any("refused" in m for *_, m in log.messages), log.text()
+    # The instance is still usable.
+    s.doStep(1e-3, 1e-3)
+    s.freeInstance()
+
+
+def test_two_instances_stepped_alternately_equal_separate_runs(fmu, scenarios):
+    scn = scenarios["pressure-limiting"]
+    a = _limiting(fmu, scenarios)
+    ref_a, _ = _limiting_steps(a, fmu, scn, 0.0, 200)
+    a.freeInstance()
+    b = fmu.slave("b")
+    b.setupExperiment(startTime=0.0)
+    b.enterInitializationMode()
+    b.exitInitializationMode()
+    ref_b, _ = steps(b, fmu, 200)
+    b.freeInstance()
+
+    a = _limiting(fmu, scenarios)
+    b = fmu.slave("b2")
+    b.setupExperiment(startTime=0.0)
+    b.enterInitializationMode()
+    b.exitInitializationMode()
+    ra, rb = [], []
+    ta = tb = 0.0
+    for _ in range(200):
+        x, ta = _limiting_steps(a, fmu, scn, ta, 1)
+        y, tb = steps(b, fmu, 1, t0=tb)
+        ra.append(x[0])
+        rb.append(y[0])
+    a.freeInstance()
+    b.freeInstance()
+    assert np.array_equal(np.array(ra), ref_a)
+    assert np.array_equal(np.array(rb), ref_b)
+
+
+def test_four_instances_in_four_threads_equal_serial_runs(fmu, scenarios):
+    names = ["fill-up", "circuit-defect", "pressure-limiting", "fill-up"]
+    serial = [run(fmu, scenarios[n], step=1e-3, outputs=["p1", "p2", "xPV"], name=f"s{i}") for i, n in enumerate(names)]
+    results = [None] * 4
+
+    def work(i):
+        scn = scenarios[names[i]]
+        results[i] = run(fmu, scn, step=1e-3, outputs=["p1", "p2", "xPV"], name=f"t{i}")
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    for a, b in zip(serial, results):
+        for k in ("p1", "p2", "xPV"):
+            assert np.array_equal(a[k], b[k])
+
+
+def test_emptied_chamber_is_a_discard_with_status(fmu):
+    log = Log()
+    s = fmu.slave("empty", log)
+    s.setupExperiment(startTime=0.0)
+    s.setReal([fmu.vr["sigmaS"], fmu.vr["sigmaC"]], [0.05, 0.0])  # 50 g/s out of 1.2 g of air
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    t, status = 0.0, 0
+    for _ in range(1000):
+        status = status_of(s.doStep, t, 1e-3)
+        if status:
+            break
+        t += 1e-3
+    assert status == DISCARD
+    assert s.getBooleanStatus(3)  # fmi2Terminated: a smaller step cannot help
+    assert s.getRealStatus(2) == pytest.approx(t)  # fmi2LastSuccessfulTime
+    assert any(c == "logStatusDiscard" and "mass m2" in m for _, st, c, m in log.messages), log.text()
+    assert status_of(s.doStep, t, 1e-3) == ERROR  # no step after a failed one
+    assert s.getReal([fmu.vr["p2"]])[0] > 0.0
+    s.terminate()
+    s.freeInstance()
+
+
+def test_logging_categories_and_events(fmu, scenarios):
+    log = Log()
+    s = fmu.slave("logged", log, logging_on=True)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    t = 0.0
+    for _ in range(1000):
+        s.doStep(t, 1e-3)
+        t += 1e-3
+    cats = {c for _, _, c, _ in log.messages}
+    assert {"logEvents", "logSolver"} <= cats
+    assert any("xPV = 0" in m and "crossed upwards" in m for *_, m in log.messages)
+    n = len(log.messages)
+    s.setDebugLogging(False, [])
+    s.doStep(t, 1e-3)
+    assert len(log.messages) == n
+    assert status_of(s.setDebugLogging, True, ["noSuchCategory"]) == ERROR
+    s.setDebugLogging(True, ["logSolver"])
+    s.doStep(t + 1e-3, 1e-3)
+    assert log.messages[-1][2] == "logSolver"
+    s.freeInstance()
+
+
+def test_wrong_guid_and_null_name_give_no_instance(fmu):
+    lib = ctypes.CDLL(f"{fmu.dir}/binaries/linux64/ProtectionValve.so")
+    lib.fmi2Instantiate.restype = ctypes.c_void_p
+    log = Log()
+    args = (ctypes.c_int(1), b"{wrong}", b"file:///tmp", ctypes.byref(log.callbacks), 0, 0)
+    assert lib.fmi2Instantiate(b"x", *args) is None
+    assert any("fmuGUID" in m for *_, m in log.messages)
+    good = (ctypes.c_int(1), fmu.md.guid.encode(), None, ctypes.byref(log.callbacks), 0, 0)
+    assert lib.fmi2Instantiate(None, *good) is None
+    assert lib.fmi2Instantiate(b"  ", *good) is None
+    me = (ctypes.c_int(0), fmu.md.guid.encode(), None, ctypes.byref(log.callbacks), 0, 0)
+    assert lib.fmi2Instantiate(b"me", *me) is None
+    c = lib.fmi2Instantiate(b"ok", *good)  # NULL resource location is fine
+    assert c
+    lib.fmi2FreeInstance.argtypes = [ctypes.c_void_p]
+    lib.fmi2FreeInstance(ctypes.c_void_p(c))
+    lib.fmi2FreeInstance(None)

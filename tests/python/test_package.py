@@ -1,0 +1,66 @@
+"""The .fmu as a file: validation, archive layout, binary symbols and libraries."""
+
+import re
+import subprocess
+import zipfile
+
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+
+
+def test_fmpy_validation_finds_no_problems(fmu_path):
+    assert validate_fmu(str(fmu_path)) == []
+
+
+def test_archive_layout(fmu_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        names = z.namelist()
+        assert "modelDescription.xml" in names
+        assert "binaries/linux64/ProtectionValve.so" in names
+        assert "documentation/index.html" in names
+        for info in z.infolist():
+            assert not info.filename.startswith(("/", "./")) and "\\" not in info.filename
+            assert info.compress_type in (zipfile.ZIP_STORED, zipfile.ZIP_DEFLATED)
+            # no symlinks: the unix mode in the upper 16 bits of external_attr
+            assert (info.external_attr >> 16) & 0o170000 != 0o120000, info.filename
+        html = z.read("documentation/index.html").decode()
+        assert "sigmaC" in html and "RODAS4" in html
+
+
+def test_every_variable_has_a_description_and_reals_have_units(fmu_path):
+    md = read_model_description(str(fmu_path))
+    dimensionless = {"alphaMV", "alphaPV", "alphaS", "kappa", "N"}
+    for v in md.modelVariables:
+        assert v.description, v.name
+        if v.type == "Real" and v.name not in dimensionless:
+            assert v.unit, v.name
+    flags = md.coSimulation
+    assert flags.canGetAndSetFMUstate and flags.canSerializeFMUstate
+    assert flags.canHandleVariableCommunicationStepSize
+    assert flags.canNotUseMemoryManagementFunctions
+    assert not flags.canInterpolateInputs and not flags.providesDirectionalDerivative
+    assert md.defaultExperiment.stopTime == "20" and md.defaultExperiment.stepSize == "1e-3"
+    cats = [c.name for c in md.logCategories]
+    assert cats == ["logEvents", "logSolver", "logStatusWarning", "logStatusDiscard",
+                    "logStatusError", "logStatusFatal", "logAll"]
+
+
+def test_only_fmi2_symbols_and_only_system_libraries(fmu, tmp_path):
+    so = f"{fmu.dir}/binaries/linux64/ProtectionValve.so"
+    syms = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True)
+    names = [line.split()[-1] for line in syms.stdout.splitlines() if line.strip()]
+    assert len(names) == 34, names
+    assert all(n.startswith("fmi2") for n in names), names
+    libs = subprocess.run(["ldd", so], capture_output=True, text=True, check=True).stdout
+    found = set(re.findall(r"^\s*(\S+)", libs, re.M))
+    allowed = {"linux-vdso.so.1", "libc.so.6", "libm.so.6", "libgcc_s.so.1", "/lib64/ld-linux-x86-64.so.2"}
+    assert found <= allowed, found - allowed
+
+
+def test_oldest_glibc_is_the_one_the_readme_states(fmu):
+    so = f"{fmu.dir}/binaries/linux64/ProtectionValve.so"
+    out = subprocess.run(["objdump", "-T", so], capture_output=True, text=True, check=True).stdout
+    versions = {tuple(int(x) for x in m.split(".")) for m in re.findall(r"GLIBC_([0-9.]+)", out)}
+    newest = ".".join(str(x) for x in max(versions))
+    readme = (fmu_readme := __import__("pathlib").Path(__file__).resolve().parents[2] / "README.md").read_text()
+    assert f"glibc {newest}" in readme, f"README must state that the binary needs glibc {newest} ({fmu_readme})"

@@ -1,0 +1,52 @@
+"""ModelStructure tells the truth: an input changed between steps changes at once exactly the
+outputs that declare a dependency on it."""
+
+import pytest
+
+from pvfmu.scenario import Scenario
+
+INPUT_DELTAS = {"sigmaC": 0.005, "TC": 20.0, "sigmaS": 0.002, "TS": 20.0, "Tenv": 20.0, "penv": 0.05e5, "U": 12.0}
+
+
+def declared(fmu):
+    """{input name: set of output names that list it in ModelStructure/Outputs}."""
+    names = [v.name for v in fmu.md.modelVariables]
+    out = {k: set() for k in INPUT_DELTAS}
+    for u in fmu.md.outputs:
+        for d in u.dependencies:
+            out[d.name].add(u.variable.name)
+    assert set(names[:7]) == set(INPUT_DELTAS)
+    return out
+
+
+@pytest.mark.parametrize("name", list(INPUT_DELTAS))
+def test_direct_feedthrough_matches_the_declaration(fmu, name):
+    # A state where every declared path is live: leak open, environment above chambers 2 and
+    # 3 so that the exhaust and the leak carry back-flow at Tenv, valve seated.
+    scn = Scenario({
+        "name": "feedthrough", "title": "", "stop_time": 1.0,
+        "start": {"p1": 7.1e5, "p2": 1.0e5, "p3": 1.0e5, "xMV": 7e-4},
+        "parameters": {"dS": 0.004},
+        "inputs": {"sigmaC": 0.01, "TC": 293.0, "sigmaS": 0.0, "TS": 293.0, "Tenv": 293.0, "penv": 1.2e5, "U": 0.0},
+    })
+    from pvfmu.runner import start_slave
+
+    outputs = [u.variable for u in fmu.md.outputs]
+    vrs = [v.valueReference for v in outputs]
+    s = start_slave(fmu, scn)
+    t = 0.0
+    for _ in range(10):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=1e-3)
+        t += 1e-3
+    before = s.getReal(vrs)
+    base = scn.inputs_at(0.0)[name]
+    s.setReal([fmu.vr[name]], [base + INPUT_DELTAS[name]])
+    after = s.getReal(vrs)
+    changed = {v.name for v, a, b in zip(outputs, before, after) if a != b}
+    assert changed == declared(fmu)[name], f"changing {name} changed {changed}"
+    # And each input reaches the state through the next step (no input is ignored).
+    s.doStep(currentCommunicationPoint=t, communicationStepSize=1e-3)
+    later = s.getReal(vrs)
+    assert any(a != b for a, b in zip(after, later))
+    s.terminate()
+    s.freeInstance()
