@@ -43,10 +43,81 @@ pub fn index_html(vars: &[Variable], guid: &str, model_text: Option<&str>) -> St
         h.push_str("</table>\n");
     }
     if let Some(text) = model_text {
-        h.push_str("<h2>The model in full</h2>\n<pre>");
-        h.push_str(&esc(text));
-        h.push_str("</pre>\n");
+        h.push_str("<hr>\n");
+        h.push_str(&markdown(text));
     }
     h.push_str("</body>\n</html>\n");
+    h
+}
+
+/// Inline Markdown: `code` spans; the rest escaped.
+fn inline(s: &str) -> String {
+    let mut out = String::new();
+    for (i, part) in s.split('`').enumerate() {
+        if i % 2 == 1 {
+            out.push_str(&format!("<code>{}</code>", esc(part)));
+        } else {
+            out.push_str(&esc(part).replace("*", ""));
+        }
+    }
+    out
+}
+
+/// The subset of Markdown that `docs/model.md` uses: headings, paragraphs, tables, lists.
+pub fn markdown(text: &str) -> String {
+    let mut h = String::new();
+    let mut para: Vec<&str> = Vec::new();
+    let mut table: Vec<Vec<String>> = Vec::new();
+    let flush_para = |para: &mut Vec<&str>, h: &mut String| {
+        if !para.is_empty() {
+            h.push_str(&format!("<p>{}</p>\n", inline(&para.join(" "))));
+            para.clear();
+        }
+    };
+    let flush_table = |table: &mut Vec<Vec<String>>, h: &mut String| {
+        if table.is_empty() {
+            return;
+        }
+        h.push_str("<table>\n");
+        for (i, row) in table.iter().enumerate() {
+            let tag = if i == 0 { "th" } else { "td" };
+            h.push_str("<tr>");
+            for c in row {
+                h.push_str(&format!("<{tag}>{}</{tag}>", inline(c)));
+            }
+            h.push_str("</tr>\n");
+        }
+        h.push_str("</table>\n");
+        table.clear();
+    };
+    for line in text.lines() {
+        let t = line.trim();
+        if t.starts_with('|') {
+            flush_para(&mut para, &mut h);
+            let cells: Vec<String> = t
+                .trim_matches('|')
+                .split(" | ")
+                .map(|c| c.trim().trim_matches('|').trim().to_string())
+                .collect();
+            if !t.chars().all(|ch| matches!(ch, '|' | '-' | ':' | ' ')) {
+                table.push(cells);
+            }
+            continue;
+        }
+        flush_table(&mut table, &mut h);
+        if let Some(rest) = t.strip_prefix("## ") {
+            flush_para(&mut para, &mut h);
+            h.push_str(&format!("<h3>{}</h3>\n", inline(rest)));
+        } else if let Some(rest) = t.strip_prefix("# ") {
+            flush_para(&mut para, &mut h);
+            h.push_str(&format!("<h2>{}</h2>\n", inline(rest)));
+        } else if t.is_empty() {
+            flush_para(&mut para, &mut h);
+        } else {
+            para.push(t);
+        }
+    }
+    flush_para(&mut para, &mut h);
+    flush_table(&mut table, &mut h);
     h
 }

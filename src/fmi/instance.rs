@@ -150,6 +150,14 @@ impl Core {
     }
 }
 
+/// Whether two input sets differ by more than round-off. Masters that interpolate a constant
+/// input (`w0*v + (1-w0)*v`) hand over values a few ulps apart at every step; moving the
+/// solver back for those would cost a restart per step and change nothing.
+fn inputs_differ(a: &Inputs, b: &Inputs) -> bool {
+    let apart = |x: f64, y: f64| (x - y).abs() > 1e-13 * x.abs().max(y.abs());
+    a.d.iter().zip(b.d.iter()).any(|(x, y)| apart(*x, *y)) || apart(a.u, b.u)
+}
+
 /// The outcome of a call: a status, with its reason when not OK.
 pub type Outcome = Result<fmi2Status, (fmi2Status, String)>;
 
@@ -498,7 +506,9 @@ impl Instance {
             return error("the FMU is not initialised");
         };
         if run.system.inputs != c.inputs {
-            run.integrator.restart_at(c.time);
+            if inputs_differ(&run.system.inputs, &c.inputs) {
+                run.integrator.restart_at(c.time);
+            }
             run.system.inputs = c.inputs;
         }
         let before = run.integrator.state.stats;

@@ -1,0 +1,136 @@
+"""The main job: the paper's three experiments (section 4) through the FMU with fmpy
+(co-simulation, 1 ms communication step, default tolerance), with a CSV and a figure each and a
+summary table. `--write-reference` also rewrites the reference results under extra/."""
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+
+from pvfmu.experiment import COUNTERS, crossings, simulate  # noqa: E402
+from pvfmu.reference import write_reference  # noqa: E402
+from pvfmu.scenario import NAMES, Scenario  # noqa: E402
+
+FMU = ROOT / "target" / "fmu" / "ProtectionValve.fmu"
+RESULTS = ROOT / "results"
+CSV_COLUMNS = ["time", "p1", "p2", "p3", "xPV", "xMV", "I", "U", "T1", "T2", "T3", "sigmaPV"]
+
+
+def write_csv(path, res):
+    cols = [res[c] for c in CSV_COLUMNS]
+    with open(path, "w") as f:
+        f.write(",".join(CSV_COLUMNS) + "\n")
+        for row in zip(*cols):
+            f.write(",".join(f"{v:.9g}" for v in row) + "\n")
+
+
+def plot(path, scn, res):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    matplotlib.rcParams["svg.hashsalt"] = "pv"
+    t = res["time"]
+    fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
+    a = ax[0, 0]
+    for k, lab in [("p1", "p1 input chamber"), ("p2", "p2 output chamber"), ("p3", "p3 control chamber")]:
+        a.plot(t, res[k] / 1e5, label=lab)
+    a.set_ylabel("pressure [bar]")
+    a.legend(loc="best", fontsize=8)
+    a = ax[0, 1]
+    a.plot(t, res["xPV"] * 1e3, label="xPV piston stroke")
+    a.plot(t, res["xMV"] * 1e3, label="xMV magnet valve air gap")
+    a.set_ylabel("stroke [mm]")
+    a.legend(loc="best", fontsize=8)
+    a = ax[1, 0]
+    a.plot(t, res["I"], color="C3", label="I solenoid current")
+    a.set_ylabel("current [A]")
+    a.set_xlabel("time [s]")
+    b = a.twinx()
+    b.plot(t, res["U"], color="C7", lw=0.8, ls="--", label="U voltage")
+    b.set_ylabel("voltage [V]")
+    lines = a.get_lines() + b.get_lines()
+    a.legend(lines, [ln.get_label() for ln in lines], loc="best", fontsize=8)
+    a = ax[1, 1]
+    for k in ["T1", "T2", "T3"]:
+        a.plot(t, res[k], label=k)
+    a.set_ylabel("temperature [K]")
+    a.set_xlabel("time [s]")
+    a.legend(loc="best", fontsize=8)
+    for a in ax.flat:
+        a.grid(True, alpha=0.3)
+    fig.suptitle(f"{scn.title}: FMU via fmpy, 1 ms communication step, rtol 1e-6")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90, metadata={"Software": None})
+    plt.close(fig)
+
+
+def summarise(scn, res, wall):
+    t = res["time"]
+    cs = crossings(t, res["xPV"], 1e-5)
+    opens = [c for c, up in cs if up]
+    shuts = [c for c, up in cs if not up]
+
+    def at(x, tc):
+        return np.interp(tc, t, x) / 1e5
+
+    def fmt_event(ts):
+        if not ts:
+            return "-"
+        tc = ts[0] if ts is opens else ts[-1]
+        return f"{tc:.4f} s at p1 {at(res['p1'], tc):.3f} bar"
+
+    counters = {k: int(res[k][-1]) for k in COUNTERS}
+    return {
+        "experiment": scn.name,
+        "opens": f"{len(opens)}x, first {fmt_event(opens)}" if opens else "-",
+        "shuts": f"{len(shuts)}x, last {fmt_event(shuts)}" if shuts else "-",
+        "final": f"p1 {res['p1'][-1] / 1e5:.4f}, p2 {res['p2'][-1] / 1e5:.4f}, p3 {res['p3'][-1] / 1e5:.4f} bar",
+        "wall": f"{wall:.2f} s",
+        "solver": ", ".join(f"{k[6:].lower()} {v}" for k, v in counters.items()),
+    }
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("experiments", nargs="*", default=NAMES, help="scenario names (default: all three)")
+    ap.add_argument("--write-reference", action="store_true", help="rewrite the FMI cross-check files under extra/")
+    ap.add_argument("--results", default=str(RESULTS), help="output folder (default results/)")
+    args = ap.parse_args(argv)
+    if not FMU.exists():
+        sys.exit(f"{FMU} is missing: run ./run build")
+    out = Path(args.results)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for name in args.experiments:
+        scn = Scenario.load(name)
+        print(f"== {scn.title}: {scn.stop_time} s")
+
+        def progress(t, wall, name=name):
+            print(f"   [{name}] t = {t:7.3f} s   wall {wall:6.2f} s", flush=True)
+
+        res, wall = simulate(FMU, scn, progress=progress)
+        print(f"   [{name}] done: {scn.stop_time} s simulated in {wall:.2f} s")
+        write_csv(out / f"{name}.csv", res)
+        plot(out / f"{name}.png", scn, res)
+        print(f"   wrote {out / name}.csv and .png")
+        if args.write_reference:
+            d = write_reference(FMU, scn)
+            print(f"   wrote {d.relative_to(ROOT)}")
+        rows.append(summarise(scn, res, wall))
+    print("\nSummary (valve open/shut = xPV crossing 10 um, read on the 1 ms grid)")
+    keys = ["experiment", "opens", "shuts", "final", "wall", "solver"]
+    widths = {k: max(len(k), *(len(r[k]) for r in rows)) for k in keys}
+    print("  ".join(k.ljust(widths[k]) for k in keys))
+    for r in rows:
+        print("  ".join(r[k].ljust(widths[k]) for k in keys))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
