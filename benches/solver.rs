@@ -3,8 +3,100 @@
 //! largest deviation of p1 and p2 from an rtol 1e-11 run, relative to the reference's range
 //! (pointwise, and for p2 also forgiving a 1 us shift of the valve's snap opening).
 
+use protection_valve::model::mode::Mode;
+use protection_valve::model::state::{q, State, NQ};
+use protection_valve::model::surfaces::{self, N_LOCATED};
 use protection_valve::simulation::scenario::Scenario;
-use protection_valve::simulation::{deviation, run, Grid};
+use protection_valve::simulation::{deviation, run, Grid, ValveSystem};
+use protection_valve::solver::{Config, Integrator, System};
+
+/// The valve with the flow-direction surfaces `p1 = p2` and `p1 = p3` located as well: each
+/// crossing stops the step and restarts, though the right-hand side does not change mode.
+/// Measures whether locating the tracked kinks pays off.
+struct LocateFlows(ValveSystem);
+
+impl System<NQ, { N_LOCATED + 2 }> for LocateFlows {
+    type Mode = (Mode, [bool; 2]);
+    fn rhs(&self, x: &State, m: Self::Mode) -> State {
+        self.0.rhs(x, m.0)
+    }
+    fn rhs_and_jacobian(&self, x: &State, m: Self::Mode) -> (State, [[f64; NQ]; NQ]) {
+        self.0.rhs_and_jacobian(x, m.0)
+    }
+    fn indicators(&self, x: &State) -> [f64; N_LOCATED + 2] {
+        let l = self.0.indicators(x);
+        let mut g = [0.0; N_LOCATED + 2];
+        g[..N_LOCATED].copy_from_slice(&l);
+        g[N_LOCATED] = x[q::P1] - x[q::P2];
+        g[N_LOCATED + 1] = x[q::P1] - x[q::P3];
+        g
+    }
+    fn mode_side(&self, m: Self::Mode, k: usize) -> bool {
+        if k < N_LOCATED {
+            surfaces::mode_side(m.0, k)
+        } else {
+            m.1[k - N_LOCATED]
+        }
+    }
+    fn mode_after(&self, m: Self::Mode, k: usize, upward: bool) -> Self::Mode {
+        if k < N_LOCATED {
+            (surfaces::mode_after_crossing(m.0, k, upward), m.1)
+        } else {
+            let mut b = m.1;
+            b[k - N_LOCATED] = upward;
+            (m.0, b)
+        }
+    }
+    fn check(&self, x: &State) -> Result<(), String> {
+        self.0.check(x)
+    }
+    fn atol(&self, rtol: f64) -> State {
+        self.0.atol(rtol)
+    }
+}
+
+/// A 1 ms co-simulation loop with the flow surfaces located: (wall s, steps, rejected,
+/// events, p2 on the grid).
+fn run_locating_flows(scn: &Scenario, rtol: f64) -> Option<(f64, u64, u64, u64, Vec<f64>)> {
+    let p = scn.params().ok()?;
+    let x0 = scn.start_state(&p);
+    let mut sys = LocateFlows(ValveSystem::new(p, scn.inputs_at(0.0)));
+    let mode = (
+        sys.0.mode_of(&x0),
+        [x0[q::P1] > x0[q::P2], x0[q::P1] > x0[q::P3]],
+    );
+    let start = std::time::Instant::now();
+    let mut integ = Integrator::new(
+        Config {
+            rtol,
+            ..Config::default()
+        },
+        0.0,
+        x0,
+        mode,
+    );
+    let pts = Grid::Multiply(1e-3).points(scn.stop_time, &scn.switch_times());
+    let mut p2 = vec![x0[q::P2]];
+    let mut t_prev = 0.0;
+    for &t in pts.iter().skip(1) {
+        let inputs = scn.inputs_at(t_prev);
+        if inputs != sys.0.inputs {
+            integ.restart_at(t_prev);
+            sys.0.inputs = inputs;
+        }
+        let x = integ.advance(&sys, t, scn.stop_time, |_| ()).ok()?;
+        p2.push(x[q::P2]);
+        t_prev = t;
+    }
+    let s = integ.state.stats;
+    Some((
+        start.elapsed().as_secs_f64(),
+        s.steps,
+        s.rejected,
+        s.events,
+        p2,
+    ))
+}
 
 fn main() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
@@ -26,6 +118,7 @@ fn main() {
         "dev p2",
         "p2 1us"
     );
+    let mut located = Vec::new();
     for name in ["fill-up", "circuit-defect", "pressure-limiting"] {
         let scn = match Scenario::load(&dir.join(format!("{name}.json"))) {
             Ok(s) => s,
@@ -74,6 +167,51 @@ fn main() {
                 dev(&r, "p1", 0.0),
                 dev(&r, "p2", 0.0),
                 dev(&r, "p2", 1e-6),
+            );
+        }
+        located.push((name, reference));
+    }
+    println!("\nLocating the flow-direction kinks (p1 = p2, p1 = p3) as events as well:");
+    println!(
+        "{:<18} {:>6} {:>10} {:>7} {:>6} {:>6} {:>10}",
+        "scenario", "rtol", "wall ms", "steps", "rej", "events", "dev p2"
+    );
+    for (name, reference) in &located {
+        let Ok(scn) = Scenario::load(&dir.join(format!("{name}.json"))) else {
+            continue;
+        };
+        let p2_ref = reference.column("p2").unwrap_or_default();
+        let hi = p2_ref.iter().cloned().fold(f64::MIN, f64::max);
+        let lo = p2_ref.iter().cloned().fold(f64::MAX, f64::min);
+        for rtol in [1e-4, 1e-6] {
+            let mut walls = Vec::new();
+            let mut last = None;
+            for _ in 0..repeats {
+                if let Some(r) = run_locating_flows(&scn, rtol) {
+                    walls.push(r.0);
+                    last = Some(r);
+                }
+            }
+            let Some((_, steps, rej, events, p2)) = last else {
+                println!("{name:<18} {rtol:>6.0e} failed");
+                continue;
+            };
+            walls.sort_by(f64::total_cmp);
+            let dev = p2
+                .iter()
+                .zip(p2_ref.iter())
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+                / (hi - lo);
+            println!(
+                "{:<18} {:>6.0e} {:>10.2} {:>7} {:>6} {:>6} {:>10.2e}",
+                name,
+                rtol,
+                walls[walls.len() / 2] * 1e3,
+                steps,
+                rej,
+                events,
+                dev
             );
         }
     }

@@ -79,7 +79,21 @@ pub fn evaluate<S: Scalar>(
     u: S,
     mode: Mode,
 ) -> Evaluation<S> {
-    let gas = Gas::new(p.kappa, p.R);
+    evaluate_with(p, &Gas::new(p.kappa, p.R), x, dist, u, mode)
+}
+
+/// [`evaluate`] with the gas constants computed once by the caller (the solver's hot path).
+/// Inlined so that a caller wanting only `dq` does not pay for assembling every output.
+#[inline(always)]
+pub fn evaluate_with<S: Scalar>(
+    p: &Params,
+    gas: &Gas,
+    x: &[S; NQ],
+    dist: &[S; ND],
+    u: S,
+    mode: Mode,
+) -> Evaluation<S> {
+    let gas = *gas;
     let cp = gas.cp();
     let [m1, p1, m2, p2, m3, p3, x_pv, v_pv, x_mv, v_mv, i] = *x;
     let [sigma_c, t_c, sigma_s, t_s, t_env, p_env] = *dist;
@@ -222,4 +236,16 @@ pub fn evaluate<S: Scalar>(
 /// `dq/dt` alone, in `f64`.
 pub fn rhs(p: &Params, x: &[f64; NQ], dist: &[f64; ND], u: f64, mode: Mode) -> [f64; NQ] {
     evaluate(p, x, dist, u, mode).dq
+}
+
+/// [`rhs`] with precomputed gas constants.
+pub fn rhs_with(
+    p: &Params,
+    gas: &Gas,
+    x: &[f64; NQ],
+    dist: &[f64; ND],
+    u: f64,
+    mode: Mode,
+) -> [f64; NQ] {
+    evaluate_with(p, gas, x, dist, u, mode).dq
 }

@@ -1,8 +1,9 @@
 //! Exact Jacobians of the right-hand side by forward-mode automatic differentiation of
 //! [`evaluate`]: `df/dq` for the stiff solver, `df/dd` and `df/dU` for users and tests.
 
-use super::equations::evaluate;
+use super::equations::{evaluate, evaluate_with};
 use super::mode::Mode;
+use super::orifice::Gas;
 use super::params::Params;
 use super::scalar::{Dual, Scalar};
 use super::state::{ND, NQ};
@@ -18,12 +19,24 @@ pub fn rhs_and_jacobian(
     u: f64,
     mode: Mode,
 ) -> ([f64; NQ], StateJacobian) {
+    rhs_and_jacobian_with(p, &Gas::new(p.kappa, p.R), x, dist, u, mode)
+}
+
+/// [`rhs_and_jacobian`] with precomputed gas constants.
+pub fn rhs_and_jacobian_with(
+    p: &Params,
+    gas: &Gas,
+    x: &[f64; NQ],
+    dist: &[f64; ND],
+    u: f64,
+    mode: Mode,
+) -> ([f64; NQ], StateJacobian) {
     let mut xd = [Dual::<NQ>::cst(0.0); NQ];
     for (j, (slot, v)) in xd.iter_mut().zip(x.iter()).enumerate() {
         *slot = Dual::var(*v, j);
     }
     let dd = dist.map(Dual::<NQ>::cst);
-    let f = evaluate(p, &xd, &dd, Dual::cst(u), mode).dq;
+    let f = evaluate_with(p, gas, &xd, &dd, Dual::cst(u), mode).dq;
     (f.map(|fi| fi.v), f.map(|fi| fi.d))
 }
 

@@ -4,7 +4,7 @@
 use super::scalar::Scalar;
 
 /// Gas constants the orifice needs.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Gas {
     pub kappa: f64,
     pub r: f64,

@@ -91,6 +91,17 @@ impl std::fmt::Display for InvalidState {
     }
 }
 
+/// The quick form of [`check_state`] for the solver's hot path: no message, no allocation.
+#[inline]
+pub fn is_valid(x: &State, p: &Params) -> bool {
+    let finite = x.iter().all(|v| v.is_finite());
+    let chamber = |m: f64, pr: f64, v: f64| m > 0.0 && pr > 0.0 && (pr * v / (m * p.R)).is_finite();
+    finite
+        && chamber(x[q::M1], x[q::P1], p.V1)
+        && chamber(x[q::M2], x[q::P2], p.V2)
+        && chamber(x[q::M3], x[q::P3], p.V3)
+}
+
 /// Masses, pressures and temperatures positive and finite; every component finite.
 pub fn check_state(x: &State, p: &Params) -> Result<(), InvalidState> {
     for (name, v) in q::NAMES.iter().zip(x.iter()) {

@@ -1,10 +1,12 @@
 //! The valve model as a [`System`] for the solver: inputs held, mode from located crossings.
 
+use crate::model::equations::rhs_with;
+use crate::model::jacobian;
 use crate::model::mode::Mode;
+use crate::model::orifice::Gas;
 use crate::model::params::Params;
-use crate::model::state::{check_state, q, Inputs, State, NQ};
+use crate::model::state::{check_state, is_valid, q, Inputs, State, NQ};
 use crate::model::surfaces::{self, N_LOCATED, SURFACES};
-use crate::model::{jacobian, rhs};
 use crate::solver::System;
 
 /// The model with its parameters and the inputs held over the current interval.
@@ -14,6 +16,8 @@ pub struct ValveSystem {
     pub inputs: Inputs,
     /// nominal magnitudes of the states, for absolute tolerances
     nominal: State,
+    /// gas constants of `params`, computed once
+    gas: Gas,
 }
 
 /// Absolute-tolerance floors: strokes and speeds must be resolved whatever `rtol` is (seat and
@@ -39,6 +43,7 @@ impl ValveSystem {
             1.0,
         ];
         ValveSystem {
+            gas: Gas::new(params.kappa, params.R),
             params,
             inputs,
             nominal,
@@ -55,11 +60,25 @@ impl System<NQ, N_LOCATED> for ValveSystem {
     type Mode = Mode;
 
     fn rhs(&self, x: &State, mode: Mode) -> State {
-        rhs(&self.params, x, &self.inputs.d, self.inputs.u, mode)
+        rhs_with(
+            &self.params,
+            &self.gas,
+            x,
+            &self.inputs.d,
+            self.inputs.u,
+            mode,
+        )
     }
 
     fn rhs_and_jacobian(&self, x: &State, mode: Mode) -> (State, [[f64; NQ]; NQ]) {
-        jacobian::rhs_and_jacobian(&self.params, x, &self.inputs.d, self.inputs.u, mode)
+        jacobian::rhs_and_jacobian_with(
+            &self.params,
+            &self.gas,
+            x,
+            &self.inputs.d,
+            self.inputs.u,
+            mode,
+        )
     }
 
     fn indicators(&self, x: &State) -> [f64; N_LOCATED] {
@@ -75,6 +94,9 @@ impl System<NQ, N_LOCATED> for ValveSystem {
     }
 
     fn check(&self, x: &State) -> Result<(), String> {
+        if is_valid(x, &self.params) {
+            return Ok(());
+        }
         check_state(x, &self.params).map_err(|e| e.0)
     }
 
