@@ -7,8 +7,8 @@ use protection_valve::model::mode::Mode;
 use protection_valve::model::state::{q, State, NQ};
 use protection_valve::model::surfaces::{self, N_LOCATED};
 use protection_valve::simulation::scenario::Scenario;
-use protection_valve::simulation::{deviation, run, Grid, ValveSystem};
-use protection_valve::solver::{Config, Integrator, System};
+use protection_valve::simulation::{deviation, run, run_with, Grid, ValveSystem};
+use protection_valve::solver::{Config, Integrator, Method, System};
 
 /// The valve with the flow-direction surfaces `p1 = p2` and `p1 = p3` located as well: each
 /// crossing stops the step and restarts, though the right-hand side does not change mode.
@@ -105,8 +105,9 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(7);
     println!(
-        "{:<18} {:>6} {:>10} {:>7} {:>6} {:>8} {:>7} {:>6} {:>10} {:>10} {:>10}",
+        "{:<18} {:<8} {:>6} {:>10} {:>7} {:>6} {:>8} {:>7} {:>6} {:>10} {:>10} {:>10}",
         "scenario",
+        "method",
         "rtol",
         "wall ms",
         "steps",
@@ -127,19 +128,29 @@ fn main() {
                 std::process::exit(1);
             }
         };
-        let go = |rtol: f64| run(&scn, rtol, Grid::Multiply(1e-3), None);
-        let Ok(reference) = go(1e-11) else {
+        let go = |method: Method, rtol: f64| {
+            let config = Config {
+                method,
+                rtol,
+                ..Config::default()
+            };
+            run_with(&scn, config, Grid::Multiply(1e-3), None)
+        };
+        let Ok(reference) = run(&scn, 1e-11, Grid::Multiply(1e-3), None) else {
             eprintln!("{name}: reference run failed");
             std::process::exit(1);
         };
         let dev = |r: &protection_valve::simulation::Run, var: &str, shift: f64| {
             deviation(r, &reference, var, shift).unwrap_or(f64::NAN)
         };
-        for rtol in [1e-4, 1e-5, 1e-6, 1e-8] {
+        for (method, rtol) in [Method::Rodas4, Method::Rodas5P]
+            .into_iter()
+            .flat_map(|m| [1e-4, 1e-5, 1e-6, 1e-8].map(|r| (m, r)))
+        {
             let mut walls = Vec::new();
             let mut last = None;
             for _ in 0..repeats {
-                match go(rtol) {
+                match go(method, rtol) {
                     Ok(r) => {
                         walls.push(r.wall_seconds);
                         last = Some(r);
@@ -155,8 +166,9 @@ fn main() {
             let median = walls[walls.len() / 2];
             let s = r.stats;
             println!(
-                "{:<18} {:>6.0e} {:>10.2} {:>7} {:>6} {:>8} {:>7} {:>6} {:>10.2e} {:>10.2e} {:>10.2e}",
+                "{:<18} {:<8} {:>6.0e} {:>10.2} {:>7} {:>6} {:>8} {:>7} {:>6} {:>10.2e} {:>10.2e} {:>10.2e}",
                 name,
+                method.tableau().name,
                 rtol,
                 median * 1e3,
                 s.steps,

@@ -188,39 +188,49 @@ fn save_and_restore_replays_bit_for_bit() {
     assert_eq!(integ.state, integ2.state);
 }
 
-/// y' = -y^2, y(0) = 1: y = 1/(1+t). Fixed steps give the method's order.
+/// y' = -y^2, y(0) = 1: y = 1/(1+t). Fixed steps give each tableau's order, and the dense
+/// output its own (one less).
 #[test]
-fn rodas4_has_order_four_and_dense_output_order_three() {
-    let f = |y: &SVector<f64, 1>| SVector::<f64, 1>::new(-y[0] * y[0]);
-    let ok = |_: &SVector<f64, 1>| Ok(());
-    let solve = |h: f64| {
-        let mut y = SVector::<f64, 1>::new(1.0);
-        let mut t = 0.0;
-        let mut mid_err: f64 = 0.0;
-        while t < 2.0 - 1e-12 {
-            let jac = SMatrix::<f64, 1, 1>::new(-2.0 * y[0]);
-            let r = match rodas::step(f, ok, &y, &f(&y), &jac, h) {
-                Ok(r) => r,
-                Err(e) => panic!("{e:?}"),
-            };
-            let mid = rodas::dense(&y, &r.y1, &r.c3, &r.c4, 0.5);
-            mid_err = mid_err.max((mid[0] - 1.0 / (1.0 + t + 0.5 * h)).abs());
-            y = r.y1;
-            t += h;
+fn rosenbrock_tableaus_have_their_orders() {
+    for (tab, lo, hi, dense_min) in [
+        (&rodas::RODAS4, 3.7, 4.6, 2.7),
+        (&rodas::RODAS5P, 4.6, 5.7, 3.6),
+    ] {
+        let f = |y: &SVector<f64, 1>| SVector::<f64, 1>::new(-y[0] * y[0]);
+        let ok = |_: &SVector<f64, 1>| Ok(());
+        let solve = |h: f64| {
+            let mut y = SVector::<f64, 1>::new(1.0);
+            let mut t = 0.0;
+            let mut mid_err: f64 = 0.0;
+            while t < 2.0 - 1e-12 {
+                let jac = SMatrix::<f64, 1, 1>::new(-2.0 * y[0]);
+                let r = match rodas::step(tab, f, ok, &y, &f(&y), &jac, h) {
+                    Ok(r) => r,
+                    Err(e) => panic!("{e:?}"),
+                };
+                for s in [0.3, 0.5, 0.8] {
+                    let mid = rodas::dense(&y, &r.y1, &r.dense, s);
+                    mid_err = mid_err.max((mid[0] - 1.0 / (1.0 + t + s * h)).abs());
+                }
+                y = r.y1;
+                t += h;
+            }
+            ((y[0] - 1.0 / 3.0).abs(), mid_err)
+        };
+        let (e1, d1) = solve(0.1);
+        let (e2, d2) = solve(0.05);
+        let (e3, d3) = solve(0.025);
+        let order = |a: f64, b: f64| (a / b).log2();
+        println!(
+            "{}: global errors {e1:e} {e2:e} {e3:e}; dense {d1:e} {d2:e} {d3:e}",
+            tab.name
+        );
+        for o in [order(e1, e2), order(e2, e3)] {
+            assert!((lo..hi).contains(&o), "{}: observed order {o}", tab.name);
         }
-        ((y[0] - 1.0 / 3.0).abs(), mid_err)
-    };
-    let (e1, d1) = solve(0.1);
-    let (e2, d2) = solve(0.05);
-    let (e3, d3) = solve(0.025);
-    let order = |a: f64, b: f64| (a / b).log2();
-    println!("global errors {e1:e} {e2:e} {e3:e}; dense {d1:e} {d2:e} {d3:e}");
-    for o in [order(e1, e2), order(e2, e3)] {
-        assert!((3.7..4.6).contains(&o), "observed order {o}");
-    }
-    // The dense output's local error is O(h^4): its global maximum falls with order >= 3.
-    for o in [order(d1, d2), order(d2, d3)] {
-        assert!(o > 2.7, "dense output order {o}");
+        for o in [order(d1, d2), order(d2, d3)] {
+            assert!(o > dense_min, "{}: dense output order {o}", tab.name);
+        }
     }
 }
 

@@ -142,7 +142,7 @@ fn main() {
                     "{:<18} {:>6.0e} {:>8} {:>10.1} {:>9} {:>10} {:>10.2e}",
                     name,
                     rtol,
-                    "RODAS4",
+                    protection_valve::solver::Config::default().method.tableau().name,
                     r.wall_seconds * 1e3,
                     r.stats.steps,
                     r.stats.rejected,

@@ -8,7 +8,7 @@ use crate::model::params::{Params, NP};
 use crate::model::state::{Inputs, NQ};
 use crate::simulation::ValveSystem;
 use crate::solver::integrator::Controller;
-use crate::solver::{Config, Integrator, IntegratorState, Segment, Stats};
+use crate::solver::{Config, Integrator, IntegratorState, Method, Segment, Stats};
 
 const MAGIC: &[u8; 8] = b"PVFMUst\0";
 const VERSION: u32 = 1;
@@ -149,6 +149,7 @@ fn write_payload(c: &Core, w: &mut Writer) {
         w.fs(&r.system.inputs.d);
         w.f(r.system.inputs.u);
         let cfg = &r.integrator.config;
+        w.b(cfg.method.code());
         w.fs(&[cfg.rtol, cfg.h_max, cfg.h_min_rel, cfg.chatter_dt_rel]);
         w.u(cfg.max_steps_per_call);
         w.u(u64::from(cfg.max_chatter_events));
@@ -165,8 +166,9 @@ fn write_payload(c: &Core, w: &mut Writer) {
             w.fs(&[g.t0, g.h, g.t_end]);
             w.fs(&g.y0);
             w.fs(&g.y1);
-            w.fs(&g.c3);
-            w.fs(&g.c4);
+            for d in &g.dense {
+                w.fs(d);
+            }
             w.mode(g.mode);
         }
         let st = &s.stats;
@@ -215,6 +217,9 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
             d: r.fs("held input")?,
             u: r.finite("held U")?,
         };
+        let code = r.b()?;
+        let method = Method::from_code(code)
+            .ok_or_else(|| format!("solver method code {code} out of range"))?;
         let [rtol, h_max, h_min_rel, chatter_dt_rel] = [
             r.finite("rtol")?,
             r.f()?,
@@ -228,6 +233,7 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
         let max_chatter_events =
             u32::try_from(r.u()?).map_err(|_| "chatter limit out of range".to_string())?;
         let config = Config {
+            method,
             rtol,
             h_max,
             h_min_rel,
@@ -254,8 +260,7 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
                 t_end,
                 y0: r.fs("segment")?,
                 y1: r.fs("segment")?,
-                c3: r.fs("segment")?,
-                c4: r.fs("segment")?,
+                dense: [r.fs("segment")?, r.fs("segment")?, r.fs("segment")?],
                 mode: r.mode()?,
             })
         } else {

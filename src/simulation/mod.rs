@@ -113,6 +113,20 @@ pub fn run(
     grid: Grid,
     probe: Option<(usize, f64)>,
 ) -> Result<Run, String> {
+    let config = Config {
+        rtol,
+        ..Config::default()
+    };
+    run_with(scn, config, grid, probe)
+}
+
+/// [`run`] with every solver setting given.
+pub fn run_with(
+    scn: &Scenario,
+    config: Config,
+    grid: Grid,
+    probe: Option<(usize, f64)>,
+) -> Result<Run, String> {
     let start = std::time::Instant::now();
     let p = scn.params()?;
     let violations = p.validate();
@@ -123,10 +137,6 @@ pub fn run(
     let x0 = scn.start_state(&p);
     let mut sys = ValveSystem::new(p, scn.inputs_at(0.0));
     let mode0 = sys.mode_of(&x0);
-    let config = Config {
-        rtol,
-        ..Config::default()
-    };
     let mut integ = Integrator::new(config, 0.0, x0, mode0);
     let points = grid.points(scn.stop_time, &scn.switch_times());
     let mut rows = Vec::with_capacity(points.len());

@@ -5,9 +5,33 @@ use super::rodas::{self, StepFailure};
 use super::System;
 use nalgebra::{SMatrix, SVector};
 
+/// The Rosenbrock tableau the integrator uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    Rodas4,
+    Rodas5P,
+}
+
+impl Method {
+    pub fn tableau(self) -> &'static rodas::Tableau {
+        match self {
+            Method::Rodas4 => &rodas::RODAS4,
+            Method::Rodas5P => &rodas::RODAS5P,
+        }
+    }
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+    pub fn from_code(c: u8) -> Option<Self> {
+        [Method::Rodas4, Method::Rodas5P].get(c as usize).copied()
+    }
+}
+
 /// Solver settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Config {
+    /// the Rosenbrock method
+    pub method: Method,
     /// relative tolerance (the FMI tolerance)
     pub rtol: f64,
     /// largest step
@@ -25,6 +49,7 @@ pub struct Config {
 impl Default for Config {
     fn default() -> Self {
         Config {
+            method: Method::Rodas5P,
             rtol: 1e-6,
             h_max: f64::INFINITY,
             h_min_rel: 1e-14,
@@ -102,8 +127,8 @@ pub struct Segment<const N: usize, Mo> {
     pub t_end: f64,
     pub y0: [f64; N],
     pub y1: [f64; N],
-    pub c3: [f64; N],
-    pub c4: [f64; N],
+    /// dense-output rows (see `rodas::dense`)
+    pub dense: [[f64; N]; 3],
     /// the mode the step was taken in
     pub mode: Mo,
 }
@@ -113,7 +138,8 @@ impl<const N: usize, Mo> Segment<N, Mo> {
     pub fn at(&self, t: f64) -> [f64; N] {
         let s = ((t - self.t0) / self.h).clamp(0.0, 1.0);
         let v = |a: &[f64; N]| SVector::<f64, N>::from_column_slice(a);
-        rodas::dense(&v(&self.y0), &v(&self.y1), &v(&self.c3), &v(&self.c4), s).into()
+        let d = [v(&self.dense[0]), v(&self.dense[1]), v(&self.dense[2])];
+        rodas::dense(&v(&self.y0), &v(&self.y1), &d, s).into()
     }
 }
 
@@ -325,6 +351,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 });
             }
             let attempt = rodas::step(
+                cfg.method.tableau(),
                 |y: &SVector<f64, N>| {
                     let a: [f64; N] = (*y).into();
                     SVector::<f64, N>::from_column_slice(&sys.rhs(&a, mode))
@@ -339,9 +366,10 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 h,
             );
             st.stats.lu += 1;
+            let stage_rhs = cfg.method.tableau().stages as u64 - 1;
             match attempt {
                 Err(fail) => {
-                    st.stats.rhs += 5;
+                    st.stats.rhs += stage_rhs;
                     st.stats.rejected += 1;
                     last_failure = match fail {
                         StepFailure::Singular => "singular iteration matrix".into(),
@@ -351,7 +379,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                     st.controller.rejected_last = true;
                 }
                 Ok(r) => {
-                    st.stats.rhs += 5;
+                    st.stats.rhs += stage_rhs;
                     let sc = self_scale(&atol, cfg.rtol, &st.x, &r.y1);
                     let err = (r
                         .err
@@ -362,10 +390,11 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                         / N as f64)
                         .sqrt();
                     let c = &mut st.controller;
-                    let mut fac = (err.powf(0.25) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
+                    let expo = 1.0 / cfg.method.tableau().order as f64;
+                    let mut fac = (err.powf(expo) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
                     if err <= 1.0 {
                         if !c.first {
-                            let pred = (c.h_old / h * (err * err / c.err_old).powf(0.25) / SAFE)
+                            let pred = (c.h_old / h * (err * err / c.err_old).powf(expo) / SAFE)
                                 .clamp(FAC_GROW, FAC_SHRINK);
                             fac = fac.max(pred);
                         }
@@ -395,8 +424,11 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
             t_end: t + h_acc,
             y0: st.x,
             y1: r_into(&res.y1),
-            c3: r_into(&res.c3),
-            c4: r_into(&res.c4),
+            dense: [
+                r_into(&res.dense[0]),
+                r_into(&res.dense[1]),
+                r_into(&res.dense[2]),
+            ],
             mode,
         };
         let t_next = if h_acc == span { limit } else { t + h_acc };

@@ -1,4 +1,4 @@
-//! Stiff hybrid integrator: a Rosenbrock method (RODAS4, Hairer & Wanner) fed the exact
+//! Stiff hybrid integrator: a Rosenbrock method (Rodas5P by default, RODAS4 as well) fed the exact
 //! Jacobian, with error control, located events on the dense output, and communication
 //! points reached exactly.
 //!
@@ -10,7 +10,7 @@ pub mod lu;
 pub mod rodas;
 
 pub use integrator::{
-    Config, Event, Integrator, IntegratorState, Observed, Segment, SolverError, Stats,
+    Config, Event, Integrator, IntegratorState, Method, Observed, Segment, SolverError, Stats,
 };
 
 use std::fmt::Debug;

@@ -24,7 +24,7 @@ def test_archive_layout(fmu_path):
             # no symlinks: the unix mode in the upper 16 bits of external_attr
             assert (info.external_attr >> 16) & 0o170000 != 0o120000, info.filename
         html = z.read("documentation/index.html").decode()
-        assert "sigmaC" in html and "RODAS4" in html
+        assert "sigmaC" in html and "Rodas5P" in html
 
 
 def test_every_variable_has_a_description_and_reals_have_units(fmu_path):
