@@ -1,6 +1,11 @@
 //! Electronically actuated protection valve of a truck air-brake system: the model of record,
 //! its stiff hybrid integrator and (in later layers) the FMI 2.0 co-simulation shell.
-#![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+#![deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 pub mod fmi;
 pub mod model;

@@ -61,8 +61,11 @@ impl Default for Inputs {
 /// every start state.
 pub fn with_consistent_masses(mut x: State, p: &Params, t0: [f64; 3]) -> State {
     let v = [p.V1, p.V2, p.V3];
-    for (k, (vol, temp)) in v.iter().zip(t0).enumerate() {
-        x[2 * k] = x[2 * k + 1] * vol / (p.R * temp);
+    // The state starts with the (mass, pressure) pairs of the three chambers.
+    for ((pair, vol), temp) in x.chunks_exact_mut(2).zip(v).zip(t0) {
+        if let [m, pr] = pair {
+            *m = *pr * vol / (p.R * temp);
+        }
     }
     x
 }
@@ -112,8 +115,8 @@ pub fn check_state(x: &State, p: &Params) -> Result<(), InvalidState> {
     // With finite positive masses and pressures the temperatures p*V/(m*R) are positive; they
     // can still overflow when a chamber is all but emptied.
     let vols = [p.V1, p.V2, p.V3];
-    for (k, vol) in vols.iter().enumerate() {
-        let (m, pr) = (x[2 * k], x[2 * k + 1]);
+    for (k, (pair, vol)) in x.chunks_exact(2).zip(vols.iter()).enumerate() {
+        let &[m, pr] = pair else { continue };
         if m <= 0.0 {
             return Err(InvalidState(format!(
                 "chamber {} mass m{} = {m} kg is not positive (the chamber was emptied)",
@@ -157,13 +160,10 @@ pub fn check_inputs(i: &Inputs) -> Result<(), InvalidState> {
             i.d[d::SIGMA_C]
         )));
     }
-    for k in [d::TC, d::TS, d::TENV, d::PENV] {
-        if i.d[k] <= 0.0 {
-            return Err(InvalidState(format!(
-                "input {} = {} must be > 0",
-                d::NAMES[k],
-                i.d[k]
-            )));
+    for (k, (name, v)) in d::NAMES.iter().zip(i.d.iter()).enumerate() {
+        let must_be_positive = matches!(k, d::TC | d::TS | d::TENV | d::PENV);
+        if must_be_positive && *v <= 0.0 {
+            return Err(InvalidState(format!("input {name} = {v} must be > 0")));
         }
     }
     Ok(())

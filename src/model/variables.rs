@@ -134,17 +134,21 @@ pub fn table() -> Vec<Variable> {
     let start_values = start_defaults(&defaults);
     let mut v = Vec::new();
     let input_defaults = super::state::Inputs::default();
-    for k in 0..6 {
+    let inputs = d::NAMES
+        .iter()
+        .zip(input_defaults.d)
+        .zip(INPUT_UNITS.iter().zip(INPUT_TEXT.iter()));
+    for (k, ((name, start), (unit, text))) in inputs.enumerate() {
         v.push(Variable {
-            name: d::NAMES[k],
+            name,
             vr: VR_INPUT + k as u32,
             ty: VarType::Real,
             causality: Causality::Input,
             variability: Variability::Continuous,
             initial: Initial::Unset,
-            start: Some(input_defaults.d[k]),
-            unit: INPUT_UNITS[k],
-            description: INPUT_TEXT[k].to_string(),
+            start: Some(start),
+            unit,
+            description: text.to_string(),
             binding: Binding::Disturbance(k),
         });
     }
@@ -160,10 +164,14 @@ pub fn table() -> Vec<Variable> {
         description: "magnet valve (solenoid) voltage".into(),
         binding: Binding::Voltage,
     });
-    for k in 0..11 {
+    let states = q::NAMES
+        .iter()
+        .zip(start_values)
+        .zip(STATE_UNITS.iter().zip(STATE_TEXT.iter()));
+    for (k, ((name, start), (unit, text))) in states.enumerate() {
         let is_mass = matches!(k, q::M1 | q::M2 | q::M3);
         v.push(Variable {
-            name: q::NAMES[k],
+            name,
             vr: VR_STATE + k as u32,
             ty: VarType::Real,
             causality: Causality::Output,
@@ -173,9 +181,9 @@ pub fn table() -> Vec<Variable> {
             } else {
                 Initial::Exact
             },
-            start: if is_mass { None } else { Some(start_values[k]) },
-            unit: STATE_UNITS[k],
-            description: format!("{} (state)", STATE_TEXT[k]),
+            start: if is_mass { None } else { Some(start) },
+            unit,
+            description: format!("{text} (state)"),
             binding: Binding::State(k),
         });
     }

@@ -187,8 +187,8 @@ impl Scenario {
             (d::PENV, "penv"),
         ];
         for (k, name) in names {
-            if let Some(s) = self.inputs.get(name) {
-                i.d[k] = s.at(t);
+            if let (Some(s), Some(slot)) = (self.inputs.get(name), i.d.get_mut(k)) {
+                *slot = s.at(t);
             }
         }
         if let Some(s) = self.inputs.get("U") {

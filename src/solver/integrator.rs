@@ -315,7 +315,9 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         st.stats.jacobians += 1;
         let y0 = SVector::<f64, N>::from_column_slice(&st.x);
         let f0v = SVector::<f64, N>::from_column_slice(&f0);
-        let jm = SMatrix::<f64, N, N>::from_fn(|i, j| jac[i][j]);
+        let jm = SMatrix::<f64, N, N>::from_fn(|i, j| {
+            jac.get(i).and_then(|r| r.get(j)).copied().unwrap_or(0.0)
+        });
         let atol = sys.atol(cfg.rtol);
         let h_min = cfg.h_min_rel * t.abs().max(1.0);
         let span = limit - t;
@@ -502,8 +504,8 @@ fn self_scale<const N: usize>(
     y1: &SVector<f64, N>,
 ) -> [f64; N] {
     let mut sc = [0.0; N];
-    for (i, s) in sc.iter_mut().enumerate() {
-        *s = atol[i] + rtol * y0[i].abs().max(y1[i].abs());
+    for (((s, a), x0), x1) in sc.iter_mut().zip(atol).zip(y0).zip(y1.iter()) {
+        *s = a + rtol * x0.abs().max(x1.abs());
     }
     sc
 }
@@ -512,10 +514,10 @@ fn self_scale<const N: usize>(
 fn initial_step<const N: usize>(x: &[f64; N], f: &[f64; N], atol: &[f64; N], rtol: f64) -> f64 {
     let mut d0 = 0.0;
     let mut d1 = 0.0;
-    for i in 0..N {
-        let sc = atol[i] + rtol * x[i].abs();
-        d0 += (x[i] / sc).powi(2);
-        d1 += (f[i] / sc).powi(2);
+    for ((xi, fi), a) in x.iter().zip(f).zip(atol) {
+        let sc = a + rtol * xi.abs();
+        d0 += (xi / sc).powi(2);
+        d1 += (fi / sc).powi(2);
     }
     let (d0, d1) = ((d0 / N as f64).sqrt(), (d1 / N as f64).sqrt());
     let h = if d0 < 1e-5 || d1 < 1e-5 {

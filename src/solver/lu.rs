@@ -4,7 +4,11 @@
 
 // Plain index loops: every index is below N by the loop bounds, so the compiler drops the
 // checks, and the column loops stay simple enough to pipeline.
-#![allow(clippy::needless_range_loop, clippy::manual_memcpy)]
+#![allow(
+    clippy::needless_range_loop,
+    clippy::manual_memcpy,
+    clippy::indexing_slicing
+)]
 
 use nalgebra::{SMatrix, SVector};
 

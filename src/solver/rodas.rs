@@ -9,6 +9,9 @@
 //! 5(4), dense output of order 4). The problem is autonomous within a step (inputs held), so
 //! the time-derivative terms vanish.
 
+// The tableau loops index fixed arrays by stage numbers below `MAX_STAGES`.
+#![allow(clippy::indexing_slicing)]
+
 use super::lu::Lu;
 use nalgebra::{SMatrix, SVector};
 
