@@ -149,6 +149,15 @@ def outcome(check, res):
     return f"{kind} {check['variable']}", exp, actual, unit, False
 
 
+def assert_bands(scn, res):
+    """MODEL.md's check points at the default tolerance: pressures within 0.1 %, event times
+    within 1 ms (the bands the Rust solver tests state)."""
+    for c in scn.checks:
+        label, exp, got, digit, is_time = outcome(c, res)
+        band = 1e-3 if is_time else 1e-3 * abs(exp)
+        assert abs(got - exp) <= max(band, digit), f"{scn.name}: {label} = {got}, expected {exp}"
+
+
 def refine_window(scn, half_width=5e-3, h=1e-6):
     """A fine grid around a scenario's crossing check, so that its time can be read to 1 us."""
     for c in scn.checks:

@@ -322,9 +322,15 @@ impl Instance {
             .map_or_else(|| error(format!("unknown {ty:?} value reference {vr}")), Ok)
     }
 
-    fn value(&self, v: &Variable, x: &State, mode: Mode) -> f64 {
+    /// The value of `v` at state `x`; algebraic outputs come from `eval`, which the caller
+    /// computes at most once per call however many outputs it asks for.
+    fn value(
+        &self,
+        v: &Variable,
+        x: &State,
+        eval: &mut dyn FnMut() -> crate::model::Evaluation<f64>,
+    ) -> f64 {
         let c = &self.core;
-        let eval = || evaluate(&c.params, x, &c.inputs.d, c.inputs.u, mode);
         match v.binding {
             Binding::Param(k) => c.params.to_array().get(k).copied().unwrap_or(f64::NAN),
             Binding::Disturbance(k) => c.inputs.d.get(k).copied().unwrap_or(f64::NAN),
@@ -355,10 +361,15 @@ impl Instance {
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
         self.require("fmi2GetReal", allowed::GET)?;
         let (x, mode) = self.core.current();
+        let c = &self.core;
+        let mut cached = None;
+        let mut eval = || {
+            *cached.get_or_insert_with(|| evaluate(&c.params, &x, &c.inputs.d, c.inputs.u, mode))
+        };
         let mut vals = Vec::with_capacity(vrs.len());
         for vr in vrs {
             let v = self.lookup(*vr, VarType::Real)?;
-            vals.push(self.value(v, &x, mode));
+            vals.push(self.value(v, &x, &mut eval));
         }
         out.copy_from_slice(&vals);
         Ok(fmi2Status::OK)

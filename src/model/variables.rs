@@ -187,33 +187,33 @@ pub fn table() -> Vec<Variable> {
             binding: Binding::State(k),
         });
     }
+    let algebraic = |o: &super::outputs::OutputSpec, vr: u32, causality, binding| Variable {
+        name: o.name,
+        vr,
+        ty: VarType::Real,
+        causality,
+        variability: Variability::Continuous,
+        initial: Initial::Calculated,
+        start: None,
+        unit: o.unit,
+        description: o.description.into(),
+        binding,
+    };
     for (k, o) in OUTPUTS.iter().enumerate() {
-        v.push(Variable {
-            name: o.name,
-            vr: VR_OUTPUT + k as u32,
-            ty: VarType::Real,
-            causality: Causality::Output,
-            variability: Variability::Continuous,
-            initial: Initial::Calculated,
-            start: None,
-            unit: o.unit,
-            description: o.description.into(),
-            binding: Binding::Output(k),
-        });
+        v.push(algebraic(
+            o,
+            VR_OUTPUT + k as u32,
+            Causality::Output,
+            Binding::Output(k),
+        ));
     }
     for (k, o) in LOCALS.iter().enumerate() {
-        v.push(Variable {
-            name: o.name,
-            vr: VR_LOCAL + k as u32,
-            ty: VarType::Real,
-            causality: Causality::Local,
-            variability: Variability::Continuous,
-            initial: Initial::Calculated,
-            start: None,
-            unit: o.unit,
-            description: o.description.into(),
-            binding: Binding::Local(k),
-        });
+        v.push(algebraic(
+            o,
+            VR_LOCAL + k as u32,
+            Causality::Local,
+            Binding::Local(k),
+        ));
     }
     for (k, spec) in PARAMETERS.iter().enumerate() {
         v.push(Variable {

@@ -245,28 +245,30 @@ impl Check {
                 variable,
                 level,
                 expected,
-            } => (
-                format!("{variable} first crosses {level}"),
-                printed(expected, "s")?,
-                run.crossings
-                    .first()
-                    .map(|c| c.t)
-                    .ok_or_else(|| format!("{variable} never crosses {level}"))?,
-                true,
-            ),
-            Check::LastCrossing {
+            }
+            | Check::LastCrossing {
                 variable,
                 level,
                 expected,
-            } => (
-                format!("{variable} last crosses {level}"),
-                printed(expected, "s")?,
-                run.crossings
-                    .last()
-                    .map(|c| c.t)
-                    .ok_or_else(|| format!("{variable} never crosses {level}"))?,
-                true,
-            ),
+            } => {
+                let first = matches!(self, Check::FirstCrossing { .. });
+                let found = if first {
+                    run.crossings.first()
+                } else {
+                    run.crossings.last()
+                };
+                (
+                    format!(
+                        "{variable} {} crosses {level}",
+                        if first { "first" } else { "last" }
+                    ),
+                    printed(expected, "s")?,
+                    found
+                        .map(|c| c.t)
+                        .ok_or_else(|| format!("{variable} never crosses {level}"))?,
+                    true,
+                )
+            }
             Check::Max {
                 variable,
                 expected,

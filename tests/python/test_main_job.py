@@ -12,7 +12,7 @@ from fmpy.util import validate_result
 
 from pvfmu.experiment import simulate
 from pvfmu.reference import REF_OUTPUTS, REFERENCE_DIR, read_csv, read_options
-from pvfmu.runner import outcome
+from pvfmu.runner import assert_bands
 
 ROOT = Path(__file__).resolve().parents[2]
 NAMES = ["fill-up", "circuit-defect", "pressure-limiting"]
@@ -23,11 +23,7 @@ def test_simulate_fmu_runs_show_the_check_points(fmu_path, scenarios, name):
     """The demo's own path (simulate_fmu, 1 ms, default tolerance, inputs as a table)."""
     scn = scenarios[name]
     res, _ = simulate(fmu_path, scn)
-    cols = {k: res[k] for k in res.dtype.names}
-    for c in scn.checks:
-        label, exp, got, digit, is_time = outcome(c, cols)
-        band = 1e-3 if is_time else 1e-3 * abs(exp)
-        assert abs(got - exp) <= max(band, digit), f"{name}: {label} = {got}, expected {exp}"
+    assert_bands(scn, {k: res[k] for k in res.dtype.names})
 
 
 @pytest.mark.parametrize("name", NAMES)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from pvfmu.runner import outcome, refine_window, run
+from pvfmu.runner import assert_bands, outcome, refine_window, run
 
 NAMES = ["fill-up", "circuit-defect", "pressure-limiting"]
 
@@ -12,11 +12,7 @@ NAMES = ["fill-up", "circuit-defect", "pressure-limiting"]
 def test_check_points_at_default_tolerance(fmu, scenarios, name):
     """Bands as in the Rust solver tests: pressures within 0.1 %, event times within 1 ms."""
     scn = scenarios[name]
-    res = run(fmu, scn, rtol=None, step=1e-3, refine=refine_window(scn))
-    for c in scn.checks:
-        label, exp, got, digit, is_time = outcome(c, res)
-        band = 1e-3 if is_time else 1e-3 * abs(exp)
-        assert abs(got - exp) <= max(band, digit), f"{name}: {label} = {got}, expected {exp}"
+    assert_bands(scn, run(fmu, scn, rtol=None, step=1e-3, refine=refine_window(scn)))
 
 
 @pytest.mark.parametrize("name", NAMES)
