@@ -84,103 +84,99 @@ fn instantiate(name: &str) -> fmi2Component {
     c
 }
 
-#[test]
-fn null_pointers_and_zero_lengths_are_handled() {
+/// An instance in stepComplete.
+unsafe fn ready(name: &str) -> fmi2Component {
+    let c = instantiate(name);
+    assert!(!c.is_null());
     unsafe {
-        assert_eq!(
-            fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0),
-            fmi2Status::Error
-        );
-        assert_eq!(
-            fmi2GetReal(
-                std::ptr::null_mut(),
-                std::ptr::null(),
-                0,
-                std::ptr::null_mut()
-            ),
-            fmi2Status::Error
-        );
-        fmi2FreeInstance(std::ptr::null_mut());
-        let c = instantiate("nulls");
-        assert!(!c.is_null());
         assert_eq!(fmi2SetupExperiment(c, 2, 1e-6, 0.0, 0, 0.0), fmi2Status::OK); // 2 = true
         assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
-        // nvr = 0 with NULL arrays is fine; nvr > 0 with NULL is an error, not a crash.
+    }
+    c
+}
+
+/// `call` on a fresh initialised instance returns `expected`; the instance is freed after.
+fn on_fresh(expected: fmi2Status, call: impl FnOnce(fmi2Component) -> fmi2Status) {
+    unsafe {
+        let c = ready("nulls");
+        assert_eq!(call(c), expected);
+        if expected == fmi2Status::Error {
+            // The standard's error state: no step, values still readable, Reset leads out.
+            assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), fmi2Status::Error);
+            let vr = [variables::VR_STATE + 1];
+            let mut v = 0.0;
+            assert_eq!(fmi2GetReal(c, vr.as_ptr(), 1, &mut v), fmi2Status::OK);
+            assert_eq!(fmi2Reset(c), fmi2Status::OK);
+        }
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn null_pointers_and_zero_lengths_are_handled() {
+    use fmi2Status::{Discard, Error, OK};
+    let null = std::ptr::null_mut::<f64>();
+    let vr = [2u32];
+    let order = [1];
+    unsafe {
+        assert_eq!(fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0), Error);
         assert_eq!(
-            fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut()),
-            fmi2Status::OK
+            fmi2GetReal(std::ptr::null_mut(), std::ptr::null(), 0, null),
+            Error
         );
-        assert_eq!(
-            fmi2SetReal(c, std::ptr::null(), 0, std::ptr::null()),
-            fmi2Status::OK
-        );
-        assert_eq!(
-            fmi2GetReal(c, std::ptr::null(), 2, std::ptr::null_mut()),
-            fmi2Status::Error
-        );
+        fmi2FreeInstance(std::ptr::null_mut());
+        // nvr = 0 with NULL arrays is fine.
+        on_fresh(OK, |c| fmi2GetReal(c, std::ptr::null(), 0, null));
+        on_fresh(OK, |c| {
+            fmi2SetReal(c, std::ptr::null(), 0, std::ptr::null())
+        });
+        on_fresh(OK, |c| {
+            let mut nothing: fmi2FMUstate = std::ptr::null_mut();
+            fmi2FreeFMUstate(c, &mut nothing)
+        });
+        // nvr > 0 with NULL is an error, not a crash.
+        on_fresh(Error, |c| fmi2GetReal(c, std::ptr::null(), 2, null));
         assert!(logged("vr is NULL but 2 elements were announced"));
-        let vr = [2u32];
-        assert_eq!(
-            fmi2GetReal(c, vr.as_ptr(), 1, std::ptr::null_mut()),
-            fmi2Status::Error
-        );
-        assert_eq!(fmi2GetFMUstate(c, std::ptr::null_mut()), fmi2Status::Error);
-        assert_eq!(fmi2SetFMUstate(c, std::ptr::null_mut()), fmi2Status::Error);
-        let mut nothing: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(fmi2FreeFMUstate(c, &mut nothing), fmi2Status::OK);
-        assert_eq!(
-            fmi2SerializedFMUstateSize(c, std::ptr::null_mut(), std::ptr::null_mut()),
-            fmi2Status::Error
-        );
-        assert_eq!(
-            fmi2DeSerializeFMUstate(c, std::ptr::null(), 10, &mut nothing),
-            fmi2Status::Error
-        );
-        assert_eq!(
-            fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, std::ptr::null_mut()),
-            fmi2Status::Error
-        );
-        assert_eq!(
-            fmi2SetDebugLogging(c, 1, 3, std::ptr::null()),
-            fmi2Status::Error
-        );
-        let mut v = 0.0;
-        assert_eq!(
-            fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut v),
-            fmi2Status::OK
-        );
-        assert_eq!(
-            fmi2GetRealStatus(c, FMI2_DO_STEP_STATUS, &mut v),
-            fmi2Status::Discard
-        );
-        let mut st = fmi2Status::OK;
-        assert_eq!(
-            fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut st),
-            fmi2Status::Discard
-        );
-        assert_eq!(fmi2CancelStep(c), fmi2Status::Error);
-        assert_eq!(
-            fmi2GetDirectionalDerivative(c, vr.as_ptr(), 1, vr.as_ptr(), 1, &v, &mut v),
-            fmi2Status::Error
-        );
+        on_fresh(Error, |c| fmi2GetReal(c, vr.as_ptr(), 1, null));
+        on_fresh(Error, |c| fmi2GetFMUstate(c, std::ptr::null_mut()));
+        on_fresh(Error, |c| fmi2SetFMUstate(c, std::ptr::null_mut()));
+        on_fresh(Error, |c| {
+            fmi2SerializedFMUstateSize(c, std::ptr::null_mut(), std::ptr::null_mut())
+        });
+        on_fresh(Error, |c| {
+            let mut nothing: fmi2FMUstate = std::ptr::null_mut();
+            fmi2DeSerializeFMUstate(c, std::ptr::null(), 10, &mut nothing)
+        });
+        on_fresh(Error, |c| {
+            fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, null)
+        });
+        on_fresh(Error, |c| fmi2SetDebugLogging(c, 1, 3, std::ptr::null()));
+        on_fresh(Error, |c| fmi2CancelStep(c));
+        on_fresh(Error, |c| {
+            let mut v = 0.0;
+            fmi2GetDirectionalDerivative(c, vr.as_ptr(), 1, vr.as_ptr(), 1, &v, &mut v)
+        });
         assert!(logged("providesDirectionalDerivative"));
-        let order = [1];
-        assert_eq!(
-            fmi2SetRealInputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &v),
-            fmi2Status::Error
-        );
-        assert_eq!(
-            fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &mut v),
-            fmi2Status::Error
-        );
+        on_fresh(Error, |c| {
+            fmi2SetRealInputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &1.0)
+        });
+        on_fresh(Error, |c| {
+            let mut v = 0.0;
+            fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &mut v)
+        });
+        // Status queries the FMU cannot answer are a Discard, and leave it usable.
+        let c = ready("status");
+        let mut v = -1.0;
+        assert_eq!(fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut v), OK);
+        assert_eq!(v, 0.0);
+        assert_eq!(fmi2GetRealStatus(c, FMI2_DO_STEP_STATUS, &mut v), Discard);
+        let mut st = OK;
+        assert_eq!(fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut st), Discard);
         // Any non-zero fmi2Boolean is true.
-        assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 42), fmi2Status::OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 42), OK);
         let mut term = 5;
-        assert_eq!(
-            fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut term),
-            fmi2Status::OK
-        );
+        assert_eq!(fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut term), OK);
         assert_eq!(term, FMI2_FALSE);
         assert_eq!(
             CStr::from_ptr(fmi2GetVersion()).to_str().unwrap_or(""),
@@ -194,7 +190,7 @@ fn null_pointers_and_zero_lengths_are_handled() {
         );
         fmi2FreeInstance(c);
     }
-    // The instance used its own copy of the name after the importer freed it.
+    // The instances used their own copy of the name after the importer freed it.
     let l = LOG.lock().map(|l| l.clone()).unwrap_or_default();
     assert!(l
         .iter()

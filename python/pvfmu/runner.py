@@ -23,11 +23,14 @@ _libc.calloc.argtypes = [ctypes.c_size_t, ctypes.c_size_t]
 _libc.free.argtypes = [ctypes.c_void_p]
 
 
-class Log:
-    """Collects the FMU's log messages (formatted by fmpy's native logger proxy)."""
+class _Router:
+    """fmpy's native logger proxy keeps ONE process-wide target (a static in its logging
+    library): every proxied callback struct ends up calling the last Python logger registered.
+    So register one logger, once, for the life of the process, and route messages to the
+    collector of the instance that sent them."""
 
     def __init__(self):
-        self.messages = []
+        self.targets = {}
         self.callbacks = fmi2CallbackFunctions()
         self._logger = fmi2CallbackLoggerTYPE(self._log)
         self._alloc = fmi2CallbackAllocateMemoryTYPE(lambda n, s: _libc.calloc(n, s))
@@ -38,9 +41,34 @@ class Log:
         addLoggerProxy(ctypes.byref(self.callbacks))
 
     def _log(self, env, name, status, category, message):
-        self.messages.append(
-            (name.decode(), int(status), category.decode() if category else "", message.decode())
-        )
+        n = name.decode() if name else ""
+        entry = (n, int(status), category.decode() if category else "", message.decode())
+        target = self.targets.get(n)
+        if target is not None:
+            target.messages.append(entry)
+        else:
+            print(f"[{entry[1]}] {entry[2]}: {entry[3]}")
+
+
+_ROUTER = None
+
+
+def _router():
+    global _ROUTER
+    if _ROUTER is None:
+        _ROUTER = _Router()
+    return _ROUTER
+
+
+class Log:
+    """Collects the log messages of the instance it is attached to (by instance name)."""
+
+    def __init__(self):
+        self.messages = []
+        self.callbacks = _router().callbacks
+
+    def attach(self, name):
+        _router().targets[name] = self
 
     def text(self):
         return "\n".join(f"[{s}] {c}: {m}" for _, s, c, m in self.messages)
@@ -57,13 +85,15 @@ class Fmu:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
 
     def slave(self, name="pv", log=None, logging_on=False):
+        log = log or Log()
+        log.attach(name)
         s = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=self.dir,
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        s.instantiate(callbacks=log.callbacks if log else None, loggingOn=logging_on)
+        s.instantiate(callbacks=log.callbacks, loggingOn=logging_on)
         return s
 
     def close(self):

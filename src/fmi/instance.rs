@@ -211,12 +211,18 @@ impl Instance {
         }
     }
 
-    /// Log the reason of a failed call and move to the error state where the standard asks.
+    /// Log the reason of a failed call. After `fmi2Error` the standard's rule holds: "the
+    /// simulation cannot be continued with this FMU instance": the instance moves to the error
+    /// state, where values can still be read, and only fmi2SetFMUstate, fmi2Reset and
+    /// fmi2FreeInstance lead on.
     pub fn finish(&mut self, call: &str, r: Outcome) -> fmi2Status {
         match r {
             Ok(s) => s,
             Err((status, msg)) => {
                 self.logger.status(status, &format!("{call}: {msg}"));
+                if status == fmi2Status::Error {
+                    self.core.phase = Phase::Error;
+                }
                 status
             }
         }

@@ -42,58 +42,126 @@ def steps(s, fmu, n, h=1e-3, t0=0.0, names=("p1", "p2", "xPV", "xMV", "T2")):
     return np.array(out), t
 
 
-def test_illegal_sequences_give_error_and_say_why(fmu):
+def to_phase(s, phase):
+    """From a fresh or reset instance to one of the standard's states."""
+    if phase == "instantiated":
+        return
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    if phase == "initializationMode":
+        return
+    s.exitInitializationMode()
+    if phase == "stepComplete":
+        return
+    s.doStep(0.0, 1e-3)
+    s.terminate()  # "terminated"
+
+
+def assert_in_error_state(s, fmu):
+    """After fmi2Error only reading, fmi2SetFMUstate, fmi2Reset and fmi2FreeInstance remain."""
+    assert status_of(s.doStep, 0.0, 1e-3) == ERROR
+    assert status_of(s.setReal, [fmu.vr["U"]], [1.0]) == ERROR
+    assert status_of(s.exitInitializationMode) == ERROR
+    s.getReal([fmu.vr["p1"]])  # values stay readable for debugging
+
+
+ILLEGAL = [
+    ("instantiated", "fmi2DoStep", lambda s, f: s.doStep(0.0, 1e-3)),
+    ("instantiated", "fmi2ExitInitializationMode", lambda s, f: s.exitInitializationMode()),
+    ("instantiated", "fmi2GetReal", lambda s, f: s.getReal([f.vr["p1"]])),
+    ("instantiated", "fmi2Terminate", lambda s, f: s.terminate()),
+    ("initializationMode", "fmi2SetupExperiment", lambda s, f: s.setupExperiment(startTime=0.0)),
+    ("initializationMode", "fmi2DoStep", lambda s, f: s.doStep(0.0, 1e-3)),
+    ("stepComplete", "fmi2EnterInitializationMode", lambda s, f: s.enterInitializationMode()),
+    ("stepComplete", "fmi2SetReal", lambda s, f: s.setReal([f.vr["kappa"]], [1.3])),
+    ("stepComplete", "fmi2SetReal", lambda s, f: s.setReal([f.vr["p1"]], [8e5])),
+    ("terminated", "fmi2DoStep", lambda s, f: s.doStep(1e-3, 1e-3)),
+    ("terminated", "fmi2SetReal", lambda s, f: s.setReal([f.vr["U"]], [1.0])),
+]
+
+
+@pytest.mark.parametrize("phase,name,call", ILLEGAL, ids=[f"{p}-{n}-{i}" for i, (p, n, _) in enumerate(ILLEGAL)])
+def test_illegal_calls_give_error_say_why_and_lead_to_the_error_state(fmu, phase, name, call):
     log = Log()
     s = fmu.slave("seq", log)
-    assert status_of(s.doStep, 0.0, 1e-3) == ERROR
-    assert any("fmi2DoStep is not allowed in state instantiated" in m for *_, m in log.messages), log.text()
-    assert status_of(s.exitInitializationMode) == ERROR
-    assert status_of(s.getReal, [fmu.vr["p1"]]) == ERROR
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    assert status_of(s.setupExperiment, startTime=0.0) == ERROR
-    assert status_of(s.doStep, 0.0, 1e-3) == ERROR
-    s.exitInitializationMode()
-    assert status_of(s.setReal, [fmu.vr["kappa"]], [1.3]) == ERROR  # fixed parameter after init
-    assert status_of(s.setReal, [fmu.vr["p1"]], [8e5]) == ERROR  # a state after init
-    assert status_of(s.doStep, 0.5, 1e-3) == ERROR  # wrong communication point
-    assert status_of(s.doStep, 0.0, -1e-3) == ERROR
-    assert status_of(s.doStep, 0.0, 0.0) == ERROR
-    s.doStep(0.0, 1e-3)
-    s.terminate()
-    assert status_of(s.doStep, 1e-3, 1e-3) == ERROR
-    assert all(name == "seq" for name, *_ in log.messages)
+    to_phase(s, phase)
+    assert status_of(call, s, fmu) == ERROR
+    assert any(f"{name}" in m and ("not allowed in state" in m or "cannot be set" in m)
+               for *_, m in log.messages), log.text()
+    assert all(n == "seq" for n, *_ in log.messages)
+    assert_in_error_state(s, fmu)
     s.reset()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    to_phase(s, "stepComplete")
     s.doStep(0.0, 1e-3)
     s.freeInstance()
 
 
-def test_unknown_references_nan_and_zero_length_calls(fmu):
-    log = Log()
-    s = fresh(fmu, log)
+def test_bad_step_arguments_give_error(fmu):
+    for t, h in [(0.5, 1e-3), (0.0, -1e-3), (0.0, 0.0), (math.nan, 1e-3), (0.0, math.inf)]:
+        s = fmu.slave("steps")
+        to_phase(s, "stepComplete")
+        assert status_of(s.doStep, t, h) == ERROR, (t, h)
+        assert_in_error_state(s, fmu)
+        s.freeInstance()
+    # The stop time is a limit.
+    s = fmu.slave("stop")
+    s.setupExperiment(startTime=0.0, stopTime=1e-3)
     s.enterInitializationMode()
     s.exitInitializationMode()
+    s.doStep(0.0, 1e-3)
+    assert status_of(s.doStep, 1e-3, 1e-3) == ERROR
+    s.freeInstance()
+
+
+def test_a_saved_state_leads_out_of_the_error_state(fmu):
+    s = fmu.slave("restore")
+    to_phase(s, "stepComplete")
+    s.doStep(0.0, 1e-3)
+    saved = s.getFMUstate()
     assert status_of(s.getReal, [99999]) == ERROR
-    assert any("unknown Real value reference 99999" in m for *_, m in log.messages)
-    assert status_of(s.getInteger, [fmu.vr["p1"]]) == ERROR
-    assert status_of(s.getBoolean, [1]) == ERROR
-    assert status_of(s.getString, [1]) == ERROR
+    assert_in_error_state(s, fmu)
+    s.setFMUstate(saved)
+    s.doStep(1e-3, 1e-3)
+    s.freeFMUstate(saved)
+    s.freeInstance()
+
+
+BAD_VALUES = [
+    ("unknown Real value reference 99999", lambda s, f: s.getReal([99999])),
+    ("unknown Integer value reference", lambda s, f: s.getInteger([f.vr["p1"]])),
+    ("fmi2GetBoolean", lambda s, f: s.getBoolean([1])),
+    ("fmi2GetString", lambda s, f: s.getString([1])),
+    ("is not finite", lambda s, f: s.setReal([f.vr["sigmaC"], f.vr["TC"]], [0.02, math.nan])),
+    ("A6", lambda s, f: s.setReal([f.vr["sigmaC"]], [-0.01])),
+    ("penv = 0 must be > 0", lambda s, f: s.setReal([f.vr["penv"]], [0.0])),
+    ("T2 is calculated by the FMU and cannot be set", lambda s, f: s.setReal([f.vr["T2"]], [300.0])),
+    ("U = inf is not finite", lambda s, f: s.setReal([f.vr["U"]], [math.inf])),
+]
+
+
+@pytest.mark.parametrize("needle,call", BAD_VALUES, ids=[n for n, _ in BAD_VALUES])
+def test_bad_references_and_values_give_error_and_write_nothing(fmu, needle, call):
+    log = Log()
+    s = fmu.slave("values", log)
+    to_phase(s, "stepComplete")
+    inputs = [fmu.vr[k] for k in ("sigmaC", "TC", "penv", "U")]
+    before = s.getReal(inputs)
+    assert status_of(call, s, fmu) == ERROR
+    assert any(needle in m for *_, m in log.messages), log.text()
+    assert s.getReal(inputs) == before  # nothing of the failed call was written
+    s.freeInstance()
+
+
+def test_zero_length_calls_are_fine(fmu):
+    s = fmu.slave("zero")
+    to_phase(s, "stepComplete")
     assert s.getReal([]) == []
     s.setReal([], [])
     s.setInteger([], [])
     s.setBoolean([], [])
     s.setString([], [])
-    vr = [fmu.vr["sigmaC"], fmu.vr["TC"]]
-    assert status_of(s.setReal, vr, [0.02, math.nan]) == ERROR
-    assert s.getReal(vr) == [0.01, 293.0]  # nothing of the failed call was written
-    assert status_of(s.setReal, [fmu.vr["sigmaC"]], [-0.01]) == ERROR  # A6
-    assert status_of(s.setReal, [fmu.vr["penv"]], [0.0]) == ERROR
-    assert status_of(s.setReal, [fmu.vr["T2"]], [300.0]) == ERROR  # calculated
-    assert any("T2 is calculated by the FMU and cannot be set" in m for *_, m in log.messages)
-    assert status_of(s.setReal, [fmu.vr["U"]], [math.inf]) == ERROR
+    assert s.getInteger([]) == []
+    s.doStep(0.0, 1e-3)
     s.freeInstance()
 
 
@@ -219,7 +287,9 @@ def test_corrupted_or_truncated_state_is_refused(fmu, scenarios):
     for b in bad:
         assert status_of(s.deSerializeFMUstate, b) == ERROR
     assert any("refused" in m for *_, m in log.messages), log.text()
-    # The instance is still usable.
+    # A refused buffer is an fmi2Error; a good state leads out of it.
+    assert status_of(s.doStep, 1e-3, 1e-3) == ERROR
+    s.setFMUstate(s.deSerializeFMUstate(bytes(blob)))
     s.doStep(1e-3, 1e-3)
     s.freeInstance()
 
@@ -290,9 +360,9 @@ def test_emptied_chamber_is_a_discard_with_status(fmu):
     assert s.getBooleanStatus(3)  # fmi2Terminated: a smaller step cannot help
     assert s.getRealStatus(2) == pytest.approx(t)  # fmi2LastSuccessfulTime
     assert any(c == "logStatusDiscard" and "mass m2" in m for _, st, c, m in log.messages), log.text()
-    assert status_of(s.doStep, t, 1e-3) == ERROR  # no step after a failed one
-    assert s.getReal([fmu.vr["p2"]])[0] > 0.0
+    assert s.getReal([fmu.vr["p2"]])[0] > 0.0  # the state at the last successful time
     s.terminate()
+    assert status_of(s.doStep, t, 1e-3) == ERROR  # no step after termination
     s.freeInstance()
 
 
@@ -313,10 +383,11 @@ def test_logging_categories_and_events(fmu, scenarios):
     s.setDebugLogging(False, [])
     s.doStep(t, 1e-3)
     assert len(log.messages) == n
-    assert status_of(s.setDebugLogging, True, ["noSuchCategory"]) == ERROR
     s.setDebugLogging(True, ["logSolver"])
     s.doStep(t + 1e-3, 1e-3)
     assert log.messages[-1][2] == "logSolver"
+    assert status_of(s.setDebugLogging, True, ["noSuchCategory"]) == ERROR
+    assert any("unknown log category" in m for *_, m in log.messages)
     s.freeInstance()
 
 
@@ -324,6 +395,7 @@ def test_wrong_guid_and_null_name_give_no_instance(fmu):
     lib = ctypes.CDLL(f"{fmu.dir}/binaries/linux64/ProtectionValve.so")
     lib.fmi2Instantiate.restype = ctypes.c_void_p
     log = Log()
+    log.attach("x")
     args = (ctypes.c_int(1), b"{wrong}", b"file:///tmp", ctypes.byref(log.callbacks), 0, 0)
     assert lib.fmi2Instantiate(b"x", *args) is None
     assert any("fmuGUID" in m for *_, m in log.messages)
