@@ -537,7 +537,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
     unsafe {
         call(c, "fmi2SetFMUstate", |inst| {
             inst.require("fmi2SetFMUstate", allowed::FMU_STATE)?;
-            inst.core = fmu_state(FMUstate)?.core.clone();
+            inst.set_core(fmu_state(FMUstate)?.core.clone());
             Ok(fmi2Status::OK)
         })
     }

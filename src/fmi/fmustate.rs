@@ -374,3 +374,46 @@ pub fn deserialize(buf: &[u8], guid: &str) -> R<Core> {
     }
     Ok(core)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::instance::Instance;
+    use crate::fmi::logger::Logger;
+
+    fn running_core() -> (Core, String) {
+        let mut inst = Instance::new(Logger::new(None, std::ptr::null_mut(), c"t".to_owned()));
+        let ok = inst
+            .setup_experiment(None, 0.0, Some(1.0))
+            .and_then(|_| inst.enter_initialization_mode())
+            .and_then(|_| inst.exit_initialization_mode())
+            .and_then(|_| inst.do_step(0.0, 0.9));
+        assert!(ok.is_ok(), "{ok:?}");
+        (inst.core.clone(), inst.guid().to_string())
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let (core, guid) = running_core();
+        let bytes = serialize(&core, &guid);
+        assert_eq!(deserialize(&bytes, &guid), Ok(core));
+    }
+
+    #[test]
+    fn every_truncation_and_every_flipped_byte_is_refused() {
+        let (core, guid) = running_core();
+        let bytes = serialize(&core, &guid);
+        for n in 0..bytes.len() {
+            let cut = bytes.get(..n).unwrap_or_default();
+            assert!(deserialize(cut, &guid).is_err(), "truncated to {n}");
+        }
+        for i in 0..bytes.len() {
+            let mut b = bytes.clone();
+            if let Some(x) = b.get_mut(i) {
+                *x ^= 0x5A;
+            }
+            assert!(deserialize(&b, &guid).is_err(), "byte {i} flipped");
+        }
+        assert!(deserialize(&bytes, "{another-fmu}").is_err());
+    }
+}

@@ -171,6 +171,10 @@ pub struct Instance {
     pub core: Core,
     /// set when a panic was caught in a call: only Reset and FreeInstance are accepted
     pub poisoned: bool,
+    /// `logEvents` lines of events the solver located beyond the communication point: they
+    /// are logged when the FMU's clock reaches them, and dropped if an input change moves the
+    /// solver back before them (then they never happened)
+    pending_events: Vec<(f64, String)>,
     vars: Vec<Variable>,
     guid: String,
 }
@@ -183,6 +187,7 @@ impl Instance {
             logger,
             core: Core::new(),
             poisoned: false,
+            pending_events: Vec::new(),
             vars,
             guid,
         }
@@ -315,9 +320,16 @@ impl Instance {
         Ok(fmi2Status::OK)
     }
 
+    /// `fmi2SetFMUstate`: the saved core, with no log lines pending from the abandoned run.
+    pub fn set_core(&mut self, core: Core) {
+        self.core = core;
+        self.pending_events.clear();
+    }
+
     pub fn reset(&mut self) -> Outcome {
         self.core = Core::new();
         self.poisoned = false;
+        self.pending_events.clear();
         Ok(fmi2Status::OK)
     }
 
@@ -525,6 +537,8 @@ impl Instance {
         if run.system.inputs != c.inputs {
             if inputs_differ(&run.system.inputs, &c.inputs) {
                 run.integrator.restart_at(c.time);
+                let now = c.time;
+                self.pending_events.retain(|(t, _)| *t <= now);
             }
             run.system.inputs = c.inputs;
         }
@@ -538,9 +552,9 @@ impl Instance {
         });
         for e in &events {
             let name = SURFACES.get(e.surface).map_or("?", |s| s.name);
-            self.logger.debug(
-                Category::Events,
-                &format!(
+            self.pending_events.push((
+                e.t,
+                format!(
                     "t = {:.9} s: {} crossed {}; {} -> {}",
                     e.t,
                     name,
@@ -548,7 +562,16 @@ impl Instance {
                     e.before.describe(),
                     e.after.describe()
                 ),
-            );
+            ));
+        }
+        if res.is_ok() {
+            let (due, later): (Vec<_>, Vec<_>) = std::mem::take(&mut self.pending_events)
+                .into_iter()
+                .partition(|(t, _)| *t <= target);
+            self.pending_events = later;
+            for (_, line) in due {
+                self.logger.debug(Category::Events, &line);
+            }
         }
         let outcome = res.and_then(|_| {
             let (x, mode) = run.integrator.state_at(target);
