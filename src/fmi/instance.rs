@@ -5,7 +5,7 @@ use super::logger::{Category, Logger};
 use super::types::fmi2Status;
 use crate::model::mode::Mode;
 use crate::model::params::Params;
-use crate::model::state::{check_inputs, check_state, d, q, Inputs, State, NQ};
+use crate::model::state::{check_inputs, check_state, q, Inputs, State, NQ};
 use crate::model::surfaces::SURFACES;
 use crate::model::variables::{self, Binding, Causality, Initial, VarType, Variable};
 use crate::model::{evaluate, outputs};
@@ -612,7 +612,13 @@ impl Instance {
                 c.last_successful_time = c.time;
                 // A physically impossible state cannot be cured by a smaller step.
                 c.terminated = matches!(e, SolverError::InvalidState { .. })
-                    || matches!(&e, SolverError::StepTooSmall { reason, .. } if reason.contains("not positive") || reason.contains("not finite"));
+                    || matches!(
+                        e,
+                        SolverError::StepTooSmall {
+                            invalid_state: true,
+                            ..
+                        }
+                    );
                 Err((
                     fmi2Status::Discard,
                     format!(
@@ -654,15 +660,5 @@ impl Instance {
             fmi2Status::Discard,
             format!("{call}: status kind {kind} is not available (the FMU runs synchronously)"),
         ))
-    }
-
-    /// Inputs of the current interval, for tests and the FMU state.
-    pub fn inputs(&self) -> Inputs {
-        self.core.inputs
-    }
-
-    /// The index of a disturbance by name (for messages).
-    pub fn disturbance_name(k: usize) -> &'static str {
-        d::NAMES.get(k).copied().unwrap_or("?")
     }
 }

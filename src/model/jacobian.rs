@@ -40,17 +40,6 @@ pub fn rhs_and_jacobian_with(
     (f.map(|fi| fi.v), f.map(|fi| fi.d))
 }
 
-/// `df/dq` alone.
-pub fn state_jacobian(
-    p: &Params,
-    x: &[f64; NQ],
-    dist: &[f64; ND],
-    u: f64,
-    mode: Mode,
-) -> StateJacobian {
-    rhs_and_jacobian(p, x, dist, u, mode).1
-}
-
 /// `df/dd` (11 x 6) and `df/dU` (11).
 pub fn input_jacobians(
     p: &Params,

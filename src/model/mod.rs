@@ -21,7 +21,7 @@ pub mod surfaces;
 pub mod variables;
 
 pub use equations::{evaluate, rhs, Evaluation};
-pub use jacobian::{input_jacobians, rhs_and_jacobian, state_jacobian};
+pub use jacobian::{input_jacobians, rhs_and_jacobian};
 pub use mode::{HybridReport, Mode, MvRegion, PvRegion};
 pub use params::{Params, Violation, MU0, PARAMETERS};
 pub use state::{check_inputs, check_state, Inputs, State, ND, NQ};

@@ -78,6 +78,9 @@ pub enum SolverError {
         t: f64,
         h: f64,
         reason: String,
+        /// the last attempts left the valid region (not just the error test): smaller steps
+        /// cannot help
+        invalid_state: bool,
     },
     TooManySteps {
         t: f64,
@@ -97,7 +100,7 @@ pub enum SolverError {
 impl std::fmt::Display for SolverError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SolverError::StepTooSmall { t, h, reason } => write!(
+            SolverError::StepTooSmall { t, h, reason, .. } => write!(
                 f,
                 "step size {h:e} s at t = {t} s fell below the minimum ({reason})"
             ),
@@ -290,8 +293,10 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         }
     }
 
+    /// Within round-off of `target`: closer than the smallest step the solver would take.
     fn reached(&self, target: f64) -> bool {
-        (self.state.t - target).abs() <= 4.0 * f64::EPSILON * target.abs().max(1.0)
+        let slack = (4.0 * f64::EPSILON).max(self.config.h_min_rel) * target.abs().max(1.0);
+        (self.state.t - target).abs() <= slack
     }
 
     /// One accepted step (with its rejections), cut short at the first located event.
@@ -327,6 +332,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
             initial_step(&st.x, &f0, &atol, cfg.rtol).min(span)
         };
         let mut last_failure = String::from("error test");
+        let mut invalid_state = false;
         let (res, h_acc) = loop {
             *attempts += 1;
             if *attempts > cfg.max_steps_per_call {
@@ -350,6 +356,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                     t,
                     h,
                     reason: last_failure,
+                    invalid_state,
                 });
             }
             let attempt = rodas::step(
@@ -373,6 +380,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 Err(fail) => {
                     st.stats.rhs += stage_rhs;
                     st.stats.rejected += 1;
+                    invalid_state = matches!(fail, StepFailure::Invalid(_));
                     last_failure = match fail {
                         StepFailure::Singular => "singular iteration matrix".into(),
                         StepFailure::Invalid(r) => r,
@@ -415,6 +423,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                     st.stats.rejected += 1;
                     c.rejected_last = true;
                     last_failure = format!("error test failed with norm {err:.3e}");
+                    invalid_state = false;
                     h /= fac;
                 }
             }
