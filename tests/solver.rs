@@ -387,3 +387,74 @@ fn chattering_ends_in_a_clear_error_with_bounded_cost() {
     assert!(ev.len() <= 101, "{} events", ev.len());
     assert!(attempts < 2000, "{attempts} step attempts");
 }
+
+/// What MODEL.md's scenario table says must show, beyond the check points: the opening and
+/// closing pressures, p2 following p1, the valve holding p1 after a defect, and the valve
+/// shutting on every excitation of the magnet valve.
+#[test]
+fn scenarios_show_what_the_paper_describes() {
+    let at = |r: &Run, var: &str, t: f64| r.value_at(var, t).unwrap_or(f64::NAN);
+    let bar = 1e5;
+
+    let fill = run_ok(&scenario("fill-up"), 1e-8, Grid::Multiply(1e-3));
+    let open = fill.crossings.first().map_or(f64::NAN, |c| c.t);
+    let p1_open = at(&fill, "p1", open) / bar;
+    assert!(
+        (p1_open - 7.20).abs() < 0.01,
+        "fill-up opens at p1 = {p1_open} bar"
+    );
+    for t in [2.0, 5.0, 10.0, 20.0] {
+        let gap = (at(&fill, "p1", t) - at(&fill, "p2", t)) / bar;
+        assert!(
+            (0.0..0.01).contains(&gap),
+            "p2 does not follow p1 at {t} s: {gap} bar"
+        );
+    }
+    let (t_peak, _) = fill
+        .rows
+        .iter()
+        .map(|r| (r[0], at(&fill, "T2", r[0])))
+        .fold((0.0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+    assert!((1.0..1.1).contains(&t_peak), "T2 peaks at {t_peak} s");
+
+    let defect = run_ok(&scenario("circuit-defect"), 1e-8, Grid::Multiply(1e-3));
+    let shut = defect.crossings.last().map_or(f64::NAN, |c| c.t);
+    let p1_shut = at(&defect, "p1", shut) / bar;
+    assert!(
+        (p1_shut - 6.2).abs() < 0.05,
+        "defect closes at p1 = {p1_shut} bar"
+    );
+    let held = (at(&defect, "p1", 5.0) - at(&defect, "p1", 1.5)).abs() / bar;
+    assert!(held < 0.02, "p1 drifts by {held} bar after closing");
+    assert!(
+        at(&defect, "p2", 5.0) / bar < 1.01,
+        "p2 does not fall to penv"
+    );
+
+    let scn = scenario("pressure-limiting");
+    let lim = run_ok(&scn, 1e-8, Grid::Multiply(1e-3));
+    let xpv = lim.column("xPV").unwrap_or_default();
+    let time = lim.column("time").unwrap_or_default();
+    for k in 0..6 {
+        let (on, off) = (0.045 + 0.083 * k as f64, 0.083 * (k + 1) as f64);
+        let open_before = time
+            .iter()
+            .zip(&xpv)
+            .any(|(t, x)| *t > on - 0.045 && *t < on && *x > 1e-3);
+        let shut_in = time
+            .iter()
+            .zip(&xpv)
+            .any(|(t, x)| *t > on && *t < off && *x < 1e-5);
+        assert!(
+            open_before && shut_in,
+            "excitation {k} at {on} s: open {open_before}, shut {shut_in}"
+        );
+    }
+    let steps = [0.0, 0.083, 0.166].map(|t| at(&lim, "p2", t) / bar);
+    assert!(
+        (steps[0] - 7.0).abs() < 0.05
+            && (steps[1] - 9.6).abs() < 0.1
+            && (steps[2] - 12.6).abs() < 0.1,
+        "{steps:?}"
+    );
+}

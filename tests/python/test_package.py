@@ -64,3 +64,18 @@ def test_oldest_glibc_is_the_one_the_readme_states(fmu):
     newest = ".".join(str(x) for x in max(versions))
     readme = (fmu_readme := __import__("pathlib").Path(__file__).resolve().parents[2] / "README.md").read_text()
     assert f"glibc {newest}" in readme, f"README must state that the binary needs glibc {newest} ({fmu_readme})"
+
+
+def test_packaging_is_reproducible(tmp_path):
+    """The same build packs to the same bytes (fixed order, timestamps and permissions)."""
+    root = __import__("pathlib").Path(__file__).resolve().parents[2]
+    tool = root / "target" / "release" / "package-fmu"
+    outs = []
+    for i in range(2):
+        out = tmp_path / f"fmu{i}.fmu"
+        subprocess.run([str(tool), "--extra", str(root / "extra"), "--out", str(out)],
+                       check=True, capture_output=True)
+        outs.append(out.read_bytes())
+    assert outs[0] == outs[1]
+    with zipfile.ZipFile(tmp_path / "fmu0.fmu") as z:
+        assert all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in z.infolist())
