@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{6f110e13-403c-37e2-3009-011eb5d23032}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{aa3e3066-8b43-c6c1-f808-8875ac976f29}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ProtectionValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg/s">
@@ -424,6 +424,46 @@
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="solverJacobians" valueReference="204" description="Jacobian evaluations of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="hybrid.energy1" valueReference="220" description="active hybrid state of energy, chamber 1: 0 = PV flow forward, MV inlet forward; 1 = PV flow forward, MV inlet back; 2 = PV flow back, MV inlet forward; 3 = PV flow back, MV inlet back" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="hybrid.energy2" valueReference="221" description="active hybrid state of energy, chamber 2: 0 = PV flow forward, sigmaS out; 1 = PV flow forward, sigmaS back; 2 = PV flow back, sigmaS out; 3 = PV flow back, sigmaS back" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="hybrid.energy3" valueReference="222" description="active hybrid state of energy, chamber 3: 0 = MV inlet forward; 1 = MV inlet back" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="hybrid.pvSection" valueReference="223" description="active hybrid state of PV cross-section: 0 = shut; 1 = open" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="hybrid.mvSection" valueReference="224" description="active hybrid state of MV cross-sections: 0 = pulled in (exhaust shut); 1 = exhaust opening; 2 = both ports full; 3 = inlet closing; 4 = released (inlet shut)" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="hybrid.pvLimiter" valueReference="225" description="active hybrid state of PV stroke limiter: 0 = seat contact; 1 = free; 2 = upper stop" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="hybrid.mvLimiter" valueReference="226" description="active hybrid state of MV stroke limiter: 0 = lower stop; 1 = free; 2 = upper stop" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="hybrid.pvFlow" valueReference="227" description="active hybrid state of PV flow and speed: 0 = closed; 1 = forward subsonic; 2 = forward choked; 3 = back subsonic; 4 = back choked" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="hybrid.mvInletFlow" valueReference="228" description="active hybrid state of MV inlet flow: 0 = forward subsonic; 1 = forward choked; 2 = back subsonic; 3 = back choked" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="hybrid.mvExhaustFlow" valueReference="229" description="active hybrid state of MV exhaust flow: 0 = subsonic; 1 = choked" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>

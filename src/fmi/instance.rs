@@ -4,6 +4,7 @@
 use super::logger::{Category, Logger};
 use super::types::fmi2Status;
 use crate::model::mode::Mode;
+use crate::model::mode::{HybridReport, HYBRID_ITEMS, LOCATED_ITEMS};
 use crate::model::params::Params;
 use crate::model::state::{check_inputs, check_state, q, Inputs, State, NQ};
 use crate::model::surfaces::SURFACES;
@@ -175,6 +176,8 @@ pub struct Instance {
     /// are logged when the FMU's clock reaches them, and dropped if an input change moves the
     /// solver back before them (then they never happened)
     pending_events: Vec<(f64, String)>,
+    /// hybrid states at the last communication point, for logging the tracked changes
+    last_report: Option<HybridReport>,
     vars: Vec<Variable>,
     guid: String,
 }
@@ -188,6 +191,7 @@ impl Instance {
             core: Core::new(),
             poisoned: false,
             pending_events: Vec::new(),
+            last_report: None,
             vars,
             guid,
         }
@@ -300,6 +304,7 @@ impl Instance {
         self.core.last_successful_time = self.core.start_time;
         self.core.running = Some(Running { system, integrator });
         self.core.phase = Phase::StepComplete;
+        self.last_report = Some(HybridReport::of(&x0, &self.core.inputs, &self.core.params));
         self.logger.debug(
             Category::Events,
             &format!(
@@ -320,16 +325,46 @@ impl Instance {
         Ok(fmi2Status::OK)
     }
 
+    /// Log the hybrid states that changed without a located event (flow direction, choking)
+    /// since the last communication point `from`: their time is known to that interval.
+    fn log_tracked_changes(&mut self, from: f64) {
+        let c = &self.core;
+        let now = HybridReport::of(&c.x, &c.inputs, &c.params);
+        if let Some(before) = self.last_report {
+            for (k, ((item, names), (a, b))) in HYBRID_ITEMS
+                .iter()
+                .zip(before.0.iter().zip(now.0.iter()))
+                .enumerate()
+            {
+                if a != b && !LOCATED_ITEMS.contains(&k) {
+                    let name = |i: &usize| names.get(*i).copied().unwrap_or("?");
+                    self.logger.debug(
+                        Category::Events,
+                        &format!(
+                            "between t = {from:.6} s and {:.6} s: {item}: {} -> {}",
+                            c.time,
+                            name(a),
+                            name(b)
+                        ),
+                    );
+                }
+            }
+        }
+        self.last_report = Some(now);
+    }
+
     /// `fmi2SetFMUstate`: the saved core, with no log lines pending from the abandoned run.
     pub fn set_core(&mut self, core: Core) {
         self.core = core;
         self.pending_events.clear();
+        self.last_report = None;
     }
 
     pub fn reset(&mut self) -> Outcome {
         self.core = Core::new();
         self.poisoned = false;
         self.pending_events.clear();
+        self.last_report = None;
         Ok(fmi2Status::OK)
     }
 
@@ -361,6 +396,7 @@ impl Instance {
                 .get(k)
                 .map_or(f64::NAN, |o| (o.get)(&eval())),
             Binding::Counter(k) => self.counter(k) as f64,
+            Binding::Hybrid(_) => f64::NAN,
         }
     }
 
@@ -395,13 +431,22 @@ impl Instance {
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
         self.require("fmi2GetInteger", allowed::GET)?;
+        let (x, _) = self.core.current();
+        let c = &self.core;
+        let mut report = None;
         let mut vals = Vec::with_capacity(vrs.len());
         for vr in vrs {
             let v = self.lookup(*vr, VarType::Integer)?;
-            let Binding::Counter(k) = v.binding else {
-                return error(format!("value reference {vr} is not an Integer"));
+            let value = match v.binding {
+                Binding::Counter(k) => self.counter(k).clamp(0, i32::MAX as i64) as i32,
+                Binding::Hybrid(k) => {
+                    let r =
+                        report.get_or_insert_with(|| HybridReport::of(&x, &c.inputs, &c.params));
+                    r.0.get(k).map_or(-1, |s| *s as i32)
+                }
+                _ => return error(format!("value reference {vr} is not an Integer")),
             };
-            vals.push(self.counter(k).clamp(0, i32::MAX as i64) as i32);
+            vals.push(value);
         }
         out.copy_from_slice(&vals);
         Ok(fmi2Status::OK)
@@ -601,10 +646,14 @@ impl Instance {
         );
         match outcome {
             Ok((x, mode)) => {
+                let from = c.time;
                 c.x = x;
                 c.mode = mode;
                 c.time = target;
                 c.last_successful_time = target;
+                if log_events {
+                    self.log_tracked_changes(from);
+                }
                 Ok(fmi2Status::OK)
             }
             Err(e) => {

@@ -183,6 +183,23 @@ pub const HYBRID_ITEMS: [(&str, &[&str]); 10] = [
     ("MV exhaust flow", &["subsonic", "choked"]),
 ];
 
+/// The FMU's Integer variables that report the active state of each hybrid item.
+pub const HYBRID_VARIABLES: [&str; 10] = [
+    "hybrid.energy1",
+    "hybrid.energy2",
+    "hybrid.energy3",
+    "hybrid.pvSection",
+    "hybrid.mvSection",
+    "hybrid.pvLimiter",
+    "hybrid.mvLimiter",
+    "hybrid.pvFlow",
+    "hybrid.mvInletFlow",
+    "hybrid.mvExhaustFlow",
+];
+
+/// Items whose every change happens on a located surface (logged with its exact time).
+pub const LOCATED_ITEMS: [usize; 4] = [3, 4, 5, 6];
+
 /// Total number of hybrid states.
 pub const N_HYBRID_STATES: usize = 34;
 

@@ -53,6 +53,8 @@ pub enum Binding {
     Local(usize),
     /// solver counter k: steps, rejected, events, rhs, jacobians
     Counter(usize),
+    /// active state of hybrid item k (`mode::HYBRID_ITEMS`)
+    Hybrid(usize),
 }
 
 /// One row of the table.
@@ -101,6 +103,7 @@ pub const VR_OUTPUT: u32 = 40;
 pub const VR_LOCAL: u32 = 60;
 pub const VR_PARAM: u32 = 100;
 pub const VR_COUNTER: u32 = 200;
+pub const VR_HYBRID: u32 = 220;
 
 const STATE_UNITS: [&str; 11] = [
     "kg", "Pa", "kg", "Pa", "kg", "Pa", "m", "m/s", "m", "m/s", "A",
@@ -241,6 +244,26 @@ pub fn table() -> Vec<Variable> {
             unit: "",
             description: (*text).into(),
             binding: Binding::Counter(k),
+        });
+    }
+    let items = super::mode::HYBRID_ITEMS.iter();
+    for (k, (name, (item, states))) in super::mode::HYBRID_VARIABLES.iter().zip(items).enumerate() {
+        let listed: Vec<String> = states
+            .iter()
+            .enumerate()
+            .map(|(i, s)| format!("{i} = {s}"))
+            .collect();
+        v.push(Variable {
+            name,
+            vr: VR_HYBRID + k as u32,
+            ty: VarType::Integer,
+            causality: Causality::Local,
+            variability: Variability::Discrete,
+            initial: Initial::Calculated,
+            start: None,
+            unit: "",
+            description: format!("active hybrid state of {item}: {}", listed.join("; ")),
+            binding: Binding::Hybrid(k),
         });
     }
     v

@@ -409,3 +409,36 @@ def test_wrong_guid_and_null_name_give_no_instance(fmu):
     lib.fmi2FreeInstance.argtypes = [ctypes.c_void_p]
     lib.fmi2FreeInstance(ctypes.c_void_p(c))
     lib.fmi2FreeInstance(None)
+
+
+def test_hybrid_state_variables_report_the_34_states(fmu, scenarios):
+    """The Integer locals hybrid.* name the active state of each hybrid item, consistent with
+    the strokes they are read from, and tracked changes are logged with their interval."""
+    scn = scenarios["pressure-limiting"]
+    log = Log()
+    s = fmu.slave("hybrid", log, logging_on=True)
+    s.setupExperiment(startTime=0.0, stopTime=scn.stop_time)
+    for k, v in scn.start.items():
+        s.setReal([fmu.vr[k]], [v])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    names = [v.name for v in fmu.md.modelVariables if v.name.startswith("hybrid.")]
+    assert len(names) == 10
+    vrs = [fmu.vr[n] for n in names]
+    seen = {n: set() for n in names}
+    t = 0.0
+    for _ in range(500):
+        s.setReal([fmu.vr["U"]], [scn.inputs_at(t)["U"]])
+        s.doStep(t, 1e-3)
+        t += 1e-3
+        states = dict(zip(names, s.getInteger(vrs)))
+        xpv, xmv = s.getReal([fmu.vr["xPV"], fmu.vr["xMV"]])
+        assert states["hybrid.pvSection"] == (1 if xpv > 0 else 0)
+        assert states["hybrid.mvSection"] == (0 if xmv <= 0 else 4 if xmv >= 7e-4 else states["hybrid.mvSection"])
+        for n, v in states.items():
+            seen[n].add(v)
+    s.freeInstance()
+    assert seen["hybrid.pvSection"] == {0, 1}
+    assert {0, 4} <= seen["hybrid.mvSection"]
+    assert len(seen["hybrid.mvInletFlow"]) >= 2
+    assert any(m.startswith("between t = ") and "MV inlet flow" in m for *_, m in log.messages)
