@@ -69,17 +69,24 @@ fn run_bdf(scn: &Scenario, rtol: f64, max_steps: usize) -> Result<Outcome, Strin
                     }
                 },
             )
-            .init(move |_: &[f64], _: f64, y: &mut [f64]| y.copy_from_slice(&x0), NQ)
+            .init(
+                move |_: &[f64], _: f64, y: &mut [f64]| y.copy_from_slice(&x0),
+                NQ,
+            )
             .build()
             .map_err(|e| e.to_string())?;
         let mut solver = problem.bdf::<LS>().map_err(|e| e.to_string())?;
         solver.config_mut().maximum_number_timesteps = max_steps;
         solver.set_stop_time(b).map_err(|e| e.to_string())?;
         loop {
-            let reason = solver.step().map_err(|e| format!("at t = {}: {e}", solver.state().t))?;
+            let reason = solver
+                .step()
+                .map_err(|e| format!("at t = {}: {e}", solver.state().t))?;
             let t = solver.state().t;
             while gi < grid.len() && grid[gi] <= t + 1e-12 && grid[gi] <= b + 1e-12 {
-                let y = solver.interpolate(grid[gi].min(t)).map_err(|e| e.to_string())?;
+                let y = solver
+                    .interpolate(grid[gi].min(t))
+                    .map_err(|e| e.to_string())?;
                 p2.push(y.get_index(q::P2));
                 gi += 1;
             }
@@ -103,6 +110,19 @@ fn run_bdf(scn: &Scenario, rtol: f64, max_steps: usize) -> Result<Outcome, Strin
         error_test_failures: fails,
         p2,
     })
+}
+
+fn row(name: &str, rtol: f64, solver: &str, wall_s: f64, steps: u64, rejected: u64, dev: f64) {
+    println!(
+        "{:<18} {:>6.0e} {:>8} {:>10.1} {:>9} {:>10} {:>10.2e}",
+        name,
+        rtol,
+        solver,
+        wall_s * 1e3,
+        steps,
+        rejected,
+        dev
+    );
 }
 
 fn main() {
@@ -138,35 +158,35 @@ fn main() {
                     .map(|(a, b)| (a - b).abs())
                     .fold(0.0, f64::max)
                     / range;
-                println!(
-                    "{:<18} {:>6.0e} {:>8} {:>10.1} {:>9} {:>10} {:>10.2e}",
+                row(
                     name,
                     rtol,
-                    protection_valve::solver::Config::default().method.tableau().name,
-                    r.wall_seconds * 1e3,
+                    protection_valve::solver::Config::default()
+                        .method
+                        .tableau()
+                        .name,
+                    r.wall_seconds,
                     r.stats.steps,
                     r.stats.rejected,
-                    dev
+                    dev,
                 );
             }
             match run_bdf(&scn, rtol, 3_000_000) {
                 Ok(o) => {
-                    let dev = o
-                        .p2
-                        .iter()
-                        .zip(p2_ref.iter())
-                        .map(|(a, b)| (a - b).abs())
-                        .fold(0.0, f64::max)
-                        / range;
-                    println!(
-                        "{:<18} {:>6.0e} {:>8} {:>10.1} {:>9} {:>10} {:>10.2e}",
+                    let dev =
+                        o.p2.iter()
+                            .zip(p2_ref.iter())
+                            .map(|(a, b)| (a - b).abs())
+                            .fold(0.0, f64::max)
+                            / range;
+                    row(
                         name,
                         rtol,
                         "BDF",
-                        o.wall * 1e3,
-                        o.steps,
-                        o.error_test_failures,
-                        dev
+                        o.wall,
+                        o.steps as u64,
+                        o.error_test_failures as u64,
+                        dev,
                     );
                 }
                 Err(e) => println!("{name:<18} {rtol:>6.0e} {:>8} failed: {e}", "BDF"),

@@ -232,19 +232,26 @@ pub fn table() -> Vec<Variable> {
             binding: Binding::Param(k),
         });
     }
+    // Integers the FMU computes: solver counters and hybrid-state indices.
+    let integer = |name, vr, description, binding| Variable {
+        name,
+        vr,
+        ty: VarType::Integer,
+        causality: Causality::Local,
+        variability: Variability::Discrete,
+        initial: Initial::Calculated,
+        start: None,
+        unit: "",
+        description,
+        binding,
+    };
     for (k, (name, text)) in COUNTERS.iter().enumerate() {
-        v.push(Variable {
+        v.push(integer(
             name,
-            vr: VR_COUNTER + k as u32,
-            ty: VarType::Integer,
-            causality: Causality::Local,
-            variability: Variability::Discrete,
-            initial: Initial::Calculated,
-            start: None,
-            unit: "",
-            description: (*text).into(),
-            binding: Binding::Counter(k),
-        });
+            VR_COUNTER + k as u32,
+            (*text).into(),
+            Binding::Counter(k),
+        ));
     }
     let items = super::mode::HYBRID_ITEMS.iter();
     for (k, (name, (item, states))) in super::mode::HYBRID_VARIABLES.iter().zip(items).enumerate() {
@@ -253,18 +260,13 @@ pub fn table() -> Vec<Variable> {
             .enumerate()
             .map(|(i, s)| format!("{i} = {s}"))
             .collect();
-        v.push(Variable {
+        let text = format!("active hybrid state of {item}: {}", listed.join("; "));
+        v.push(integer(
             name,
-            vr: VR_HYBRID + k as u32,
-            ty: VarType::Integer,
-            causality: Causality::Local,
-            variability: Variability::Discrete,
-            initial: Initial::Calculated,
-            start: None,
-            unit: "",
-            description: format!("active hybrid state of {item}: {}", listed.join("; ")),
-            binding: Binding::Hybrid(k),
-        });
+            VR_HYBRID + k as u32,
+            text,
+            Binding::Hybrid(k),
+        ));
     }
     v
 }
