@@ -442,3 +442,23 @@ def test_hybrid_state_variables_report_the_34_states(fmu, scenarios):
     assert {0, 4} <= seen["hybrid.mvSection"]
     assert len(seen["hybrid.mvInletFlow"]) >= 2
     assert any(m.startswith("between t = ") and "MV inlet flow" in m for *_, m in log.messages)
+
+
+def test_multiplied_and_accumulated_grids_give_the_same_results(fmu, scenarios):
+    """A master building its grid as t = n*h passes the same h as one doing t += h; the FMU
+    keeps its own clock, so both get bit-identical results, and the drift between the two
+    clocks over a long run stays inside the FMU's slack."""
+    scn = scenarios["circuit-defect"]
+    h = 1e-3
+    runs = []
+    for multiply in (True, False):
+        s = start_slave(fmu, scn, name="grid")
+        t, out = 0.0, []
+        for n in range(5000):
+            tc = n * h if multiply else t
+            s.doStep(tc, h)
+            t += h
+            out.append(s.getReal([fmu.vr["p1"], fmu.vr["p2"]]))
+        s.freeInstance()
+        runs.append(np.array(out))
+    assert np.array_equal(runs[0], runs[1])
