@@ -292,3 +292,150 @@ fn a_panic_becomes_error_and_poisons_only_its_instance() {
         fmi2FreeInstance(b);
     }
 }
+
+/// SplitMix64 for the random call sequences.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+    fn real(&mut self) -> f64 {
+        match self.below(8) {
+            0 => f64::NAN,
+            1 => f64::INFINITY,
+            2 => -1.0,
+            3 => 0.0,
+            _ => (self.next() >> 11) as f64 / (1u64 << 53) as f64 * 1e6,
+        }
+    }
+}
+
+/// Twenty thousand random calls in random order with random arguments: every one returns a
+/// status, none panics inside the FMU (a caught panic would poison the instance and log
+/// "internal error"), and the instance always finds its way back through fmi2Reset.
+#[test]
+fn random_call_sequences_never_panic() {
+    let vars = variables::table();
+    let real_vrs: Vec<u32> = vars.iter().map(|v| v.vr).chain([0, 9999]).collect();
+    let mut rng = Rng(4242);
+    unsafe {
+        let c = instantiate("random");
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        let mut time = 0.0;
+        let mut steps_done = 0;
+        for _ in 0..20000 {
+            let vr = [real_vrs[rng.below(real_vrs.len() as u64) as usize]];
+            let status = match rng.below(16) {
+                0 => fmi2SetupExperiment(
+                    c,
+                    rng.below(2) as i32,
+                    1e-6,
+                    0.0,
+                    rng.below(2) as i32,
+                    rng.real(),
+                ),
+                1 => fmi2EnterInitializationMode(c),
+                2 => {
+                    // Back to a running instance, as an importer recovering from an error does.
+                    time = 0.0;
+                    fmi2Reset(c);
+                    fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+                    fmi2EnterInitializationMode(c);
+                    fmi2ExitInitializationMode(c)
+                }
+                3..=5 => {
+                    let h = if rng.below(4) == 0 { rng.real() } else { 1e-3 };
+                    let t = if rng.below(8) == 0 { rng.real() } else { time };
+                    let s = fmi2DoStep(c, t, h, 1);
+                    if s == fmi2Status::OK {
+                        time += h;
+                        steps_done += 1;
+                    }
+                    s
+                }
+                6 | 7 => {
+                    let v = [rng.real()];
+                    fmi2SetReal(c, vr.as_ptr(), 1, v.as_ptr())
+                }
+                8 => {
+                    let mut v = [0.0];
+                    fmi2GetReal(c, vr.as_ptr(), 1, v.as_mut_ptr())
+                }
+                9 => {
+                    let mut v = [0];
+                    fmi2GetInteger(c, vr.as_ptr(), 1, v.as_mut_ptr())
+                }
+                10 => fmi2GetFMUstate(c, &mut state),
+                11 => {
+                    if state.is_null() {
+                        fmi2Status::OK
+                    } else {
+                        let s = fmi2SetFMUstate(c, state);
+                        if s == fmi2Status::OK {
+                            let mut t = 0.0;
+                            if fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut t)
+                                == fmi2Status::OK
+                            {
+                                time = t;
+                            }
+                        }
+                        s
+                    }
+                }
+                12 => {
+                    // Random bytes, sometimes a real buffer with a flipped byte.
+                    let mut buf: Vec<fmi2Byte> = (0..rng.below(300))
+                        .map(|_| rng.next() as fmi2Byte)
+                        .collect();
+                    if !state.is_null() && rng.below(2) == 0 {
+                        let mut size = 0usize;
+                        if fmi2SerializedFMUstateSize(c, state, &mut size) == fmi2Status::OK {
+                            buf = vec![0; size];
+                            fmi2SerializeFMUstate(c, state, buf.as_mut_ptr(), size);
+                            let i = rng.below(size as u64) as usize;
+                            if let Some(b) = buf.get_mut(i) {
+                                *b ^= 1;
+                            }
+                        }
+                    }
+                    let mut out: fmi2FMUstate = std::ptr::null_mut();
+                    let s = fmi2DeSerializeFMUstate(c, buf.as_ptr(), buf.len(), &mut out);
+                    fmi2FreeFMUstate(c, &mut out);
+                    s
+                }
+                13 => fmi2Terminate(c),
+                14 => {
+                    time = 0.0;
+                    fmi2Reset(c)
+                }
+                _ => {
+                    let mut b = 0;
+                    fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut b)
+                }
+            };
+            assert!(status <= fmi2Status::Error, "{status:?}");
+        }
+        fmi2FreeFMUstate(c, &mut state);
+        fmi2FreeInstance(c);
+        println!("{steps_done} successful steps");
+        assert!(
+            steps_done > 200,
+            "only {steps_done} steps: the sequence hardly ran"
+        );
+    }
+    let caught = LOG
+        .lock()
+        .map(|l| {
+            l.iter()
+                .any(|m| m.0 == "random" && m.3.contains("internal error"))
+        })
+        .unwrap_or(true);
+    assert!(!caught, "a panic was caught inside the FMU");
+}
