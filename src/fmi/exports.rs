@@ -14,7 +14,8 @@ use super::types::*;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// What an `fmi2Component` points to.
+/// What an `fmi2Component` points to; the tag comes first so that it can be checked alone.
+#[repr(C)]
 struct Component {
     tag: u64,
     inst: Instance,
@@ -30,9 +31,15 @@ unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
     if c.is_null() {
         return None;
     }
-    // SAFETY: by the contract above, c points to a live Component.
-    let comp = unsafe { &mut *c.cast::<Component>() };
-    (comp.tag == COMPONENT_TAG).then_some(comp)
+    // Read the tag alone before forming a reference to the whole struct, so that a foreign
+    // pointer is refused without reading beyond its first word.
+    // SAFETY: by the contract above, c points to at least a u64 (our tag comes first).
+    let tag = unsafe { c.cast::<u64>().read_unaligned() };
+    if tag != COMPONENT_TAG {
+        return None;
+    }
+    // SAFETY: the tag says c is a live Component made by fmi2Instantiate.
+    Some(unsafe { &mut *c.cast::<Component>() })
 }
 
 /// Run `f` on the instance behind `c`, catching panics.
@@ -490,15 +497,16 @@ unsafe fn fmu_state<'a>(p: fmi2FMUstate) -> Result<&'a mut FmuState, (fmi2Status
     if p.is_null() {
         return Err((fmi2Status::Error, "FMUstate is NULL".into()));
     }
-    // SAFETY: contract above.
-    let s = unsafe { &mut *p.cast::<FmuState>() };
-    if s.tag != TAG {
+    // SAFETY: contract above; only the leading tag is read before the type is known.
+    let tag = unsafe { p.cast::<u64>().read_unaligned() };
+    if tag != TAG {
         return Err((
             fmi2Status::Error,
             "FMUstate was not made by this FMU".into(),
         ));
     }
-    Ok(s)
+    // SAFETY: the tag says p is an FmuState handed out by this FMU.
+    Ok(unsafe { &mut *p.cast::<FmuState>() })
 }
 
 /// # Safety

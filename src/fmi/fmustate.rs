@@ -13,7 +13,9 @@ use crate::solver::{Config, Integrator, IntegratorState, Method, Segment, Stats}
 const MAGIC: &[u8; 8] = b"PVFMUst\0";
 const VERSION: u32 = 1;
 
-/// What `fmi2GetFMUstate` hands out: a tag to recognise our own pointers, and the copy.
+/// What `fmi2GetFMUstate` hands out: a tag to recognise our own pointers (first, so that it
+/// can be checked alone), and the copy.
+#[repr(C)]
 pub struct FmuState {
     pub tag: u64,
     pub core: Core,
