@@ -112,6 +112,13 @@ fn run_bdf(scn: &Scenario, rtol: f64, max_steps: usize) -> Result<Outcome, Strin
     })
 }
 
+fn max_deviation(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b.iter())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
 fn row(name: &str, rtol: f64, solver: &str, wall_s: f64, steps: u64, rejected: u64, dev: f64) {
     println!(
         "{:<18} {:>6.0e} {:>8} {:>10.1} {:>9} {:>10} {:>10.2e}",
@@ -150,14 +157,7 @@ fn main() {
             - p2_ref.iter().cloned().fold(f64::MAX, f64::min);
         for rtol in [1e-4, 1e-6] {
             if let Ok(r) = run(&scn, rtol, Grid::Multiply(1e-3), None) {
-                let dev = r
-                    .column("p2")
-                    .unwrap_or_default()
-                    .iter()
-                    .zip(p2_ref.iter())
-                    .map(|(a, b)| (a - b).abs())
-                    .fold(0.0, f64::max)
-                    / range;
+                let dev = max_deviation(&r.column("p2").unwrap_or_default(), &p2_ref) / range;
                 row(
                     name,
                     rtol,
@@ -173,12 +173,7 @@ fn main() {
             }
             match run_bdf(&scn, rtol, 3_000_000) {
                 Ok(o) => {
-                    let dev =
-                        o.p2.iter()
-                            .zip(p2_ref.iter())
-                            .map(|(a, b)| (a - b).abs())
-                            .fold(0.0, f64::max)
-                            / range;
+                    let dev = max_deviation(&o.p2, &p2_ref) / range;
                     row(
                         name,
                         rtol,
