@@ -72,22 +72,21 @@ fn real(x: f64) -> String {
 struct Xml(Writer<Vec<u8>>);
 
 impl Xml {
-    fn open(&mut self, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
+    fn element<'a>(name: &'a str, attrs: &[(&str, String)]) -> BytesStart<'a> {
         let mut e = BytesStart::new(name);
         for (k, v) in attrs {
             e.push_attribute((*k, v.as_str()));
         }
+        e
+    }
+    fn open(&mut self, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
         self.0
-            .write_event(Event::Start(e))
+            .write_event(Event::Start(Self::element(name, attrs)))
             .map_err(|e| e.to_string())
     }
     fn empty(&mut self, name: &str, attrs: &[(&str, String)]) -> Result<(), String> {
-        let mut e = BytesStart::new(name);
-        for (k, v) in attrs {
-            e.push_attribute((*k, v.as_str()));
-        }
         self.0
-            .write_event(Event::Empty(e))
+            .write_event(Event::Empty(Self::element(name, attrs)))
             .map_err(|e| e.to_string())
     }
     fn close(&mut self, name: &str) -> Result<(), String> {

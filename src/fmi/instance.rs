@@ -179,6 +179,8 @@ pub struct Instance {
     /// hybrid states at the last communication point, for logging the tracked changes
     last_report: Option<HybridReport>,
     vars: Vec<Variable>,
+    /// (value reference, type) -> position in `vars`: every get and set looks up through it
+    index: std::collections::HashMap<(u32, VarType), usize>,
     guid: String,
 }
 
@@ -192,6 +194,11 @@ impl Instance {
             poisoned: false,
             pending_events: Vec::new(),
             last_report: None,
+            index: vars
+                .iter()
+                .enumerate()
+                .map(|(i, v)| ((v.vr, v.ty), i))
+                .collect(),
             vars,
             guid,
         }
@@ -369,9 +376,9 @@ impl Instance {
     }
 
     fn lookup(&self, vr: u32, ty: VarType) -> Result<&Variable, (fmi2Status, String)> {
-        self.vars
-            .iter()
-            .find(|v| v.vr == vr && v.ty == ty)
+        self.index
+            .get(&(vr, ty))
+            .and_then(|i| self.vars.get(*i))
             .map_or_else(|| error(format!("unknown {ty:?} value reference {vr}")), Ok)
     }
 
@@ -681,28 +688,44 @@ impl Instance {
         }
     }
 
-    pub fn status_real(&self, kind: i32) -> Result<f64, (fmi2Status, String)> {
-        self.require("fmi2GetRealStatus", allowed::STATUS)?;
-        if kind == super::types::FMI2_LAST_SUCCESSFUL_TIME {
-            Ok(self.core.last_successful_time)
+    /// A status the FMU answers: `value` for the one `kind` it knows, Discard for the rest.
+    fn status<T>(
+        &self,
+        call: &str,
+        kind: i32,
+        known: (i32, &str),
+        value: T,
+    ) -> Result<T, (fmi2Status, String)> {
+        self.require(call, allowed::STATUS)?;
+        if kind == known.0 {
+            Ok(value)
         } else {
             Err((
                 fmi2Status::Discard,
-                format!("fmi2GetRealStatus: status kind {kind} is not available; only fmi2LastSuccessfulTime (2)"),
+                format!(
+                    "{call}: status kind {kind} is not available; only {} ({})",
+                    known.1, known.0
+                ),
             ))
         }
     }
 
+    pub fn status_real(&self, kind: i32) -> Result<f64, (fmi2Status, String)> {
+        let known = (
+            super::types::FMI2_LAST_SUCCESSFUL_TIME,
+            "fmi2LastSuccessfulTime",
+        );
+        self.status(
+            "fmi2GetRealStatus",
+            kind,
+            known,
+            self.core.last_successful_time,
+        )
+    }
+
     pub fn status_boolean(&self, kind: i32) -> Result<bool, (fmi2Status, String)> {
-        self.require("fmi2GetBooleanStatus", allowed::STATUS)?;
-        if kind == super::types::FMI2_TERMINATED {
-            Ok(self.core.terminated)
-        } else {
-            Err((
-                fmi2Status::Discard,
-                format!("fmi2GetBooleanStatus: status kind {kind} is not available; only fmi2Terminated (3)"),
-            ))
-        }
+        let known = (super::types::FMI2_TERMINATED, "fmi2Terminated");
+        self.status("fmi2GetBooleanStatus", kind, known, self.core.terminated)
     }
 
     pub fn status_other(&self, call: &str, kind: i32) -> Outcome {

@@ -30,7 +30,7 @@ pub enum Initial {
     Calculated,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum VarType {
     Real,
     Integer,

@@ -274,28 +274,25 @@ impl Check {
                 expected,
                 unit,
                 ..
-            } => (
-                format!("max {variable}"),
-                printed(expected, unit)?,
-                run.column(variable)
-                    .ok_or_else(|| missing(variable))?
-                    .into_iter()
-                    .fold(f64::NEG_INFINITY, f64::max),
-                false,
-            ),
-            Check::Min {
+            }
+            | Check::Min {
                 variable,
                 expected,
                 unit,
-            } => (
-                format!("min {variable}"),
-                printed(expected, unit)?,
-                run.column(variable)
-                    .ok_or_else(|| missing(variable))?
-                    .into_iter()
-                    .fold(f64::INFINITY, f64::min),
-                false,
-            ),
+            } => {
+                let col = run.column(variable).ok_or_else(|| missing(variable))?;
+                let (label, extreme) = if matches!(self, Check::Max { .. }) {
+                    ("max", col.into_iter().fold(f64::NEG_INFINITY, f64::max))
+                } else {
+                    ("min", col.into_iter().fold(f64::INFINITY, f64::min))
+                };
+                (
+                    format!("{label} {variable}"),
+                    printed(expected, unit)?,
+                    extreme,
+                    false,
+                )
+            }
         };
         Ok(Outcome {
             label,
