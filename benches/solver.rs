@@ -4,11 +4,12 @@
 //! (pointwise, and for p2 also forgiving a 1 us shift of the valve's snap opening).
 
 use protection_valve::model::mode::Mode;
+use protection_valve::model::state::Inputs;
 use protection_valve::model::state::{q, State, NQ};
 use protection_valve::model::surfaces::{self, N_LOCATED};
 use protection_valve::simulation::scenario::Scenario;
 use protection_valve::simulation::{deviation, run, run_with, Grid, ValveSystem};
-use protection_valve::solver::{Config, Integrator, Method, System};
+use protection_valve::solver::{CoSimulation, Config, Driven, Method, System};
 
 /// The valve with the flow-direction surfaces `p1 = p2` and `p1 = p3` located as well: each
 /// crossing stops the step and restarts, though the right-hand side does not change mode.
@@ -55,39 +56,46 @@ impl System<NQ, { N_LOCATED + 2 }> for LocateFlows {
     }
 }
 
+impl Driven<NQ, { N_LOCATED + 2 }> for LocateFlows {
+    type Inputs = Inputs;
+    fn inputs(&self) -> &Inputs {
+        self.0.inputs()
+    }
+    fn set_inputs(&mut self, inputs: Inputs) {
+        self.0.set_inputs(inputs)
+    }
+    fn inputs_differ(a: &Inputs, b: &Inputs) -> bool {
+        ValveSystem::inputs_differ(a, b)
+    }
+}
+
 /// A 1 ms co-simulation loop with the flow surfaces located: (wall s, steps, rejected,
 /// events, p2 on the grid).
 fn run_locating_flows(scn: &Scenario, rtol: f64) -> Option<(f64, u64, u64, u64, Vec<f64>)> {
     let p = scn.params().ok()?;
     let x0 = scn.start_state(&p);
-    let mut sys = LocateFlows(ValveSystem::new(p, scn.inputs_at(0.0)));
+    let sys = LocateFlows(ValveSystem::new(p, scn.inputs_at(0.0)));
     let mode = (
         sys.0.mode_of(&x0),
         [x0[q::P1] > x0[q::P2], x0[q::P1] > x0[q::P3]],
     );
     let start = std::time::Instant::now();
-    let mut integ = Integrator::new(
-        Config {
-            rtol,
-            ..Config::default()
-        },
-        0.0,
-        x0,
-        mode,
-    );
+    let config = Config {
+        rtol,
+        ..Config::default()
+    };
+    let mut cosim = CoSimulation::new(sys, config, 0.0, x0, mode);
     let pts = Grid::Multiply(1e-3).points(scn.stop_time, &scn.switch_times());
     let mut p2 = vec![x0[q::P2]];
     let mut t_prev = 0.0;
     for &t in pts.iter().skip(1) {
-        let inputs = scn.inputs_at(t_prev);
-        if inputs != sys.0.inputs {
-            integ.restart_at(t_prev);
-            sys.0.inputs = inputs;
-        }
-        let x = integ.advance(&sys, t, scn.stop_time, |_| ()).ok()?;
+        let (x, _, _) = cosim
+            .step(&scn.inputs_at(t_prev), t_prev, t, scn.stop_time, |_| ())
+            .ok()?;
         p2.push(x[q::P2]);
         t_prev = t;
     }
+    let integ = &cosim.integrator;
     let s = integ.state.stats;
     Some((
         start.elapsed().as_secs_f64(),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{aa3e3066-8b43-c6c1-f808-8875ac976f29}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{3e1e8a45-f955-d95f-7dd3-b1b3198026b1}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ProtectionValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg/s">
@@ -80,31 +80,31 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="sigmaC" valueReference="20" description="compressor flow into the input chamber (&gt;= 0, assumption A6)" causality="input" variability="continuous">
-      <Real unit="kg/s" start="0.01"/>
+      <Real unit="kg/s" min="0.0" nominal="0.01" start="0.01"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="TC" valueReference="21" description="temperature of the compressor flow" causality="input" variability="continuous">
-      <Real unit="K" start="293.0"/>
+      <Real unit="K" min="1.0" max="10000.0" nominal="293.0" start="293.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="sigmaS" valueReference="22" description="flow out of the output chamber into the brake system (&lt; 0: back-flow)" causality="input" variability="continuous">
-      <Real unit="kg/s" start="0.0"/>
+      <Real unit="kg/s" nominal="0.01" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="TS" valueReference="23" description="temperature of back-flow from the brake system" causality="input" variability="continuous">
-      <Real unit="K" start="293.0"/>
+      <Real unit="K" min="1.0" max="10000.0" nominal="293.0" start="293.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="Tenv" valueReference="24" description="environment temperature" causality="input" variability="continuous">
-      <Real unit="K" start="293.0"/>
+      <Real unit="K" min="1.0" max="10000.0" nominal="293.0" start="293.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="penv" valueReference="25" description="environment pressure" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0"/>
+      <Real unit="Pa" displayUnit="bar" min="1.0" max="10000000.0" nominal="100000.0" start="100000.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="U" valueReference="26" description="magnet valve (solenoid) voltage" causality="input" variability="continuous">
-      <Real unit="V" start="0.0"/>
+      <Real unit="V" nominal="24.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="m1" valueReference="1" description="gas mass in the input chamber; at the start p1*V1/(R*T1_0) (state)" causality="output" variability="continuous" initial="calculated">

@@ -6,7 +6,9 @@
 use nalgebra::{SMatrix, SVector};
 use protection_valve::simulation::scenario::Scenario;
 use protection_valve::simulation::{deviation, run, Grid, Run, ValveSystem};
-use protection_valve::solver::{rodas, Config, Integrator, Observed, SolverError, System};
+use protection_valve::solver::{
+    rodas, CoSimulation, Config, Integrator, Observed, SolverError, System,
+};
 
 fn scenario(name: &str) -> Scenario {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -153,39 +155,67 @@ fn save_and_restore_replays_bit_for_bit() {
     let scn = scenario("pressure-limiting");
     let p = scn.params().unwrap_or_default();
     let x0 = scn.start_state(&p);
-    let mut sys = ValveSystem::new(p, scn.inputs_at(0.0));
+    let sys = ValveSystem::new(p, scn.inputs_at(0.0));
     let mode = sys.mode_of(&x0);
-    let mut integ = Integrator::new(Config::default(), 0.0, x0, mode);
-    let step = |integ: &mut Integrator<11, _>, sys: &mut ValveSystem, from: f64, to: f64| {
+    let mut cosim = CoSimulation::new(sys, Config::default(), 0.0, x0, mode);
+    let step = |cosim: &mut CoSimulation<ValveSystem, 11, 6>, from: f64, to: f64| {
         let mut out = Vec::new();
         let mut t = from;
         while t < to - 1e-12 {
             let next = t + 1e-3;
-            let inputs = scn.inputs_at(t);
-            if inputs != sys.inputs {
-                integ.restart_at(t);
-                sys.inputs = inputs;
-            }
-            let x = integ
-                .advance(sys, next, 1.0, |_| ())
-                .unwrap_or([f64::NAN; 11]);
+            let x = cosim
+                .step(&scn.inputs_at(t), t, next, 1.0, |_| ())
+                .map_or([f64::NAN; 11], |r| r.0);
             out.push(x);
             t = next;
         }
         out
     };
-    let _ = step(&mut integ, &mut sys, 0.0, 0.1);
-    let saved = (integ.clone(), sys.clone());
-    let first = step(&mut integ, &mut sys, 0.1, 0.3);
-    let (mut integ2, mut sys2) = saved;
-    let second = step(&mut integ2, &mut sys2, 0.1, 0.3);
+    let _ = step(&mut cosim, 0.0, 0.1);
+    let saved = cosim.clone();
+    let first = step(&mut cosim, 0.1, 0.3);
+    let mut again = saved;
+    let second = step(&mut again, 0.1, 0.3);
     assert_eq!(first.len(), second.len());
     for (a, b) in first.iter().zip(second.iter()) {
         for (x, y) in a.iter().zip(b.iter()) {
             assert_eq!(x.to_bits(), y.to_bits());
         }
     }
-    assert_eq!(integ.state, integ2.state);
+    assert_eq!(cosim, again);
+}
+
+/// A master that moves the solver back before an event its look-ahead located, again and again
+/// (the fill-up: from 0.11 s the first step reaches the seat crossing near 0.86 s): the events
+/// rolled back count neither towards chattering nor in `events`.
+#[test]
+fn events_rolled_back_by_restarts_do_not_count() {
+    let scn = scenario("fill-up");
+    let p = scn.params().unwrap_or_default();
+    let x0 = scn.start_state(&p);
+    let mut sys = ValveSystem::new(p, scn.inputs_at(0.0));
+    let mode = sys.mode_of(&x0);
+    let mut integ = Integrator::new(Config::default(), 0.0, x0, mode);
+    assert!(integ.advance(&sys, 0.11, 20.0, |_| ()).is_ok());
+    let standing = integ.state.stats.events;
+    let mut seen = 0;
+    for k in 0..300 {
+        let t = 0.11 + k as f64 * 1e-3;
+        integ.restart_at(t);
+        sys.inputs.d[0] *= 1.0 + 1e-9;
+        let r = integ.advance(&sys, t + 1e-3, 20.0, |o| {
+            if let Observed::Event(e) = o {
+                assert!(e.t > t + 1e-3, "an event at {} s before the target", e.t);
+                seen += 1;
+            }
+        });
+        assert!(r.is_ok(), "restart {k} at t = {t} s: {r:?}");
+    }
+    assert!(seen > 150, "the look-ahead located only {seen} events");
+    // The last event, past 0.41 s, still stands until a restart takes it back.
+    assert!(integ.state.stats.events <= standing + 1);
+    integ.restart_at(0.41);
+    assert_eq!(integ.state.stats.events, standing);
 }
 
 /// y' = -y^2, y(0) = 1: y = 1/(1+t). Fixed steps give each tableau's order, and the dense

@@ -217,6 +217,11 @@ pub fn generate(vars: &[Variable], guid: &str) -> Result<String, String> {
                         ta.push(("displayUnit", s("bar")));
                     }
                 }
+                for (name, value) in [("min", v.min), ("max", v.max), ("nominal", v.nominal)] {
+                    if let Some(value) = value {
+                        ta.push((name, real(value)));
+                    }
+                }
                 if let Some(st) = v.start {
                     ta.push(("start", real(st)));
                 }

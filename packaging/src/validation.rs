@@ -76,6 +76,27 @@ pub fn validate(vars: &[Variable]) -> Vec<String> {
                 bad(format!("start value {s} is not finite"));
             }
         }
+        // fmpy's rules: min <= max, and a start value within them.
+        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+            if lo > hi {
+                bad(format!("min {lo} is greater than max {hi}"));
+            }
+        }
+        if let (Some(s), Some(lo)) = (v.start, v.min) {
+            if s < lo {
+                bad(format!("start value {s} is below min {lo}"));
+            }
+        }
+        if let (Some(s), Some(hi)) = (v.start, v.max) {
+            if s > hi {
+                bad(format!("start value {s} is above max {hi}"));
+            }
+        }
+        if let Some(n) = v.nominal {
+            if !(n.is_finite() && n > 0.0) {
+                bad(format!("nominal {n} must be finite and positive"));
+            }
+        }
         if v.ty == VarType::Integer && v.variability == Variability::Continuous {
             bad("an Integer cannot be continuous".into());
         }
@@ -160,10 +181,16 @@ mod tests {
             variability: Variability::Continuous,
             initial: Initial::Exact,
             start: None,
+            min: None,
+            max: None,
+            nominal: None,
             unit: "",
             description: String::new(),
             binding: Binding::Counter(0),
         });
+        // An input whose start lies outside its declared bounds.
+        let tc = t.iter().position(|v| v.name == "TC").unwrap_or(0);
+        t[tc].min = Some(400.0);
         let p = validate(&t);
         let has = |needle: &str| p.iter().any(|m| m.contains(needle));
         assert!(
@@ -175,6 +202,10 @@ mod tests {
             "{p:#?}"
         );
         assert!(has("unit \"furlong\""), "{p:#?}");
+        assert!(
+            has("\"TC\"") && has("start value 293 is below min 400"),
+            "{p:#?}"
+        );
         assert!(has("name repeated at index 4"), "{p:#?}");
         assert!(has("\"broken\"") && has("has no description"), "{p:#?}");
         assert!(has("needs a start value"), "{p:#?}");

@@ -11,7 +11,7 @@ use crate::solver::integrator::Controller;
 use crate::solver::{Config, Integrator, IntegratorState, Method, Segment, Stats};
 
 const MAGIC: &[u8; 8] = b"PVFMUst\0";
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 
 /// What `fmi2GetFMUstate` hands out: a tag to recognise our own pointers (first, so that it
 /// can be checked alone), and the copy.
@@ -186,6 +186,8 @@ fn write_payload(c: &Core, w: &mut Writer) {
         }
         w.u(u64::from(s.chatter_count));
         w.f(s.last_event_t);
+        w.u(u64::from(s.before_last_event.0));
+        w.f(s.before_last_event.1);
     }
 }
 
@@ -279,7 +281,10 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
         let chatter_count =
             u32::try_from(r.u()?).map_err(|_| "chatter count out of range".to_string())?;
         let last_event_t = r.f()?;
-        if last_event_t.is_nan() {
+        let before_count =
+            u32::try_from(r.u()?).map_err(|_| "chatter count out of range".to_string())?;
+        let before_t = r.f()?;
+        if last_event_t.is_nan() || before_t.is_nan() {
             return Err("last event time is NaN".into());
         }
         Some(Running {
@@ -296,6 +301,7 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
                     stats,
                     chatter_count,
                     last_event_t,
+                    before_last_event: (before_count, before_t),
                 },
             },
         })

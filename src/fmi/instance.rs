@@ -6,12 +6,12 @@ use super::types::fmi2Status;
 use crate::model::mode::Mode;
 use crate::model::mode::{HybridReport, HYBRID_ITEMS, LOCATED_ITEMS};
 use crate::model::params::Params;
-use crate::model::state::{check_inputs, check_state, q, Inputs, State, NQ};
-use crate::model::surfaces::SURFACES;
+use crate::model::state::{check_inputs, check_state, q, Inputs, State, INPUTS, NQ};
+use crate::model::surfaces::{N_LOCATED, SURFACES};
 use crate::model::variables::{self, Binding, Causality, Initial, VarType, Variable};
 use crate::model::{evaluate, outputs};
 use crate::simulation::ValveSystem;
-use crate::solver::{Config, Integrator, Observed, SolverError};
+use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
 
 /// The states of the co-simulation state machine (FMI 2.0.5, section 4.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -77,12 +77,8 @@ pub mod allowed {
     pub const OUTPUT_DERIVATIVES: &[Phase] = &[StepComplete, StepFailed, Terminated, Error];
 }
 
-/// The running simulation: system with held inputs and the integrator.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Running {
-    pub system: ValveSystem,
-    pub integrator: Integrator<NQ, Mode>,
-}
+/// The running simulation: the valve with held inputs and its integrator.
+pub type Running = CoSimulation<ValveSystem, NQ, N_LOCATED>;
 
 /// Everything an FMU state holds: the instance less its name and callbacks.
 #[derive(Clone, Debug, PartialEq)]
@@ -151,12 +147,17 @@ impl Core {
     }
 }
 
-/// Whether two input sets differ by more than round-off. Masters that interpolate a constant
-/// input (`w0*v + (1-w0)*v`) hand over values a few ulps apart at every step; moving the
-/// solver back for those would cost a restart per step and change nothing.
-fn inputs_differ(a: &Inputs, b: &Inputs) -> bool {
-    let apart = |x: f64, y: f64| (x - y).abs() > 1e-13 * x.abs().max(y.abs());
-    a.d.iter().zip(b.d.iter()).any(|(x, y)| apart(*x, *y)) || apart(a.u, b.u)
+/// The `logEvents` line of a located event.
+fn event_line(e: &Event<Mode>) -> String {
+    let name = SURFACES.get(e.surface).map_or("?", |s| s.name);
+    format!(
+        "t = {:.9} s: {} crossed {}; {} -> {}",
+        e.t,
+        name,
+        if e.upward { "upwards" } else { "downwards" },
+        e.before.describe(),
+        e.after.describe()
+    )
 }
 
 /// The outcome of a call: a status, with its reason when not OK.
@@ -304,12 +305,11 @@ impl Instance {
             rtol: self.core.tolerance,
             ..Config::default()
         };
-        let integrator = Integrator::new(config, self.core.start_time, x0, mode);
         self.core.x = x0;
         self.core.mode = mode;
         self.core.time = self.core.start_time;
         self.core.last_successful_time = self.core.start_time;
-        self.core.running = Some(Running { system, integrator });
+        self.core.running = Some(Running::new(system, config, self.core.start_time, x0, mode));
         self.core.phase = Phase::StepComplete;
         self.last_report = Some(HybridReport::of(&x0, &self.core.inputs, &self.core.params));
         self.logger.debug(
@@ -393,8 +393,7 @@ impl Instance {
         let c = &self.core;
         match v.binding {
             Binding::Param(k) => c.params.to_array().get(k).copied().unwrap_or(f64::NAN),
-            Binding::Disturbance(k) => c.inputs.d.get(k).copied().unwrap_or(f64::NAN),
-            Binding::Voltage => c.inputs.u,
+            Binding::Input(k) => c.inputs.get(k).unwrap_or(f64::NAN),
             Binding::State(k) => x.get(k).copied().unwrap_or(f64::NAN),
             Binding::Output(k) => outputs::OUTPUTS
                 .get(k)
@@ -488,48 +487,52 @@ impl Instance {
         }
     }
 
+    /// Values are checked before any is written: a call with an error writes none. An input
+    /// outside its domain (`state::INPUTS`) by more than round-off is refused alone with
+    /// `fmi2Discard` and keeps its value; within round-off it is taken as the bound.
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Outcome {
         self.require("fmi2SetReal", allowed::SET)?;
-        // Check everything first: an error writes none of the values.
-        let mut writes = Vec::with_capacity(vrs.len());
-        let mut inputs = self.core.inputs;
         for (vr, val) in vrs.iter().zip(vals.iter()) {
             let v = self.lookup(*vr, VarType::Real)?;
             self.settable(v).or_else(error)?;
             if !val.is_finite() {
                 return error(format!("{} = {val} is not finite", v.name));
             }
-            match v.binding {
-                Binding::Disturbance(k) => {
-                    if let Some(s) = inputs.d.get_mut(k) {
-                        *s = *val;
-                    }
-                }
-                Binding::Voltage => inputs.u = *val,
-                _ => {}
-            }
-            writes.push((v.binding, *val));
         }
-        if let Err(e) = check_inputs(&inputs) {
-            return error(e.0);
-        }
-        for (b, val) in writes {
-            match b {
+        let mut refused = Vec::new();
+        for (vr, val) in vrs.iter().zip(vals.iter()) {
+            let binding = self.lookup(*vr, VarType::Real)?.binding;
+            let c = &mut self.core;
+            match binding {
+                Binding::Input(k) => match INPUTS.get(k).map(|spec| (spec, spec.admit(*val))) {
+                    Some((_, Ok(x))) => c.inputs.set(k, x),
+                    Some((spec, Err(why))) => refused.push(format!(
+                        "{}; {} keeps {:e} {}",
+                        why.0,
+                        spec.name,
+                        c.inputs.get(k).unwrap_or(f64::NAN),
+                        spec.unit
+                    )),
+                    None => {}
+                },
                 Binding::Param(k) => {
-                    if let Some(slot) = self.core.params.slots_mut().into_iter().nth(k) {
-                        *slot = val;
+                    if let Some(slot) = c.params.slots_mut().into_iter().nth(k) {
+                        *slot = *val;
                     }
                 }
                 Binding::State(k) => {
-                    if let Some(s) = self.core.start.get_mut(k) {
-                        *s = val;
+                    if let Some(s) = c.start.get_mut(k) {
+                        *s = *val;
                     }
                 }
                 _ => {}
             }
         }
-        self.core.inputs = inputs;
-        Ok(fmi2Status::OK)
+        if refused.is_empty() {
+            Ok(fmi2Status::OK)
+        } else {
+            Err((fmi2Status::Discard, refused.join("; ")))
+        }
     }
 
     pub fn set_other(&mut self, call: &str, vrs: &[u32]) -> Outcome {
@@ -584,41 +587,19 @@ impl Instance {
                 ));
             }
         }
-        let limit = c.stop_time.map_or(f64::INFINITY, |s| s.max(target));
+        let stop = c.stop_time.map_or(f64::INFINITY, |s| s.max(target));
         let Some(run) = c.running.as_mut() else {
             return error("the FMU is not initialised");
         };
-        if run.system.inputs != c.inputs {
-            if inputs_differ(&run.system.inputs, &c.inputs) {
-                run.integrator.restart_at(c.time);
-                let now = c.time;
-                self.pending_events.retain(|(t, _)| *t <= now);
-            }
-            run.system.inputs = c.inputs;
-        }
         let before = run.integrator.state.stats;
-        let mut events = Vec::new();
         let log_events = self.logger.enabled(Category::Events);
-        let res = run.integrator.advance(&run.system, target, limit, |o| {
-            if let (true, Observed::Event(e)) = (log_events, o) {
-                events.push(e);
-            }
+        let pending = &mut self.pending_events;
+        let res = run.step(&c.inputs, c.time, target, stop, |o| match o {
+            Observed::Event(e) if log_events => pending.push((e.t, event_line(&e))),
+            Observed::RolledBack(t) => pending.retain(|(te, _)| *te <= t),
+            _ => {}
         });
-        for e in &events {
-            let name = SURFACES.get(e.surface).map_or("?", |s| s.name);
-            self.pending_events.push((
-                e.t,
-                format!(
-                    "t = {:.9} s: {} crossed {}; {} -> {}",
-                    e.t,
-                    name,
-                    if e.upward { "upwards" } else { "downwards" },
-                    e.before.describe(),
-                    e.after.describe()
-                ),
-            ));
-        }
-        if res.is_ok() {
+        if res.is_ok() && !self.pending_events.is_empty() {
             let (due, later): (Vec<_>, Vec<_>) = std::mem::take(&mut self.pending_events)
                 .into_iter()
                 .partition(|(t, _)| *t <= target);
@@ -627,34 +608,32 @@ impl Instance {
                 self.logger.debug(Category::Events, &line);
             }
         }
-        let outcome = res.and_then(|_| {
-            let (x, mode) = run.integrator.state_at(target);
-            check_state(&x, &run.system.params)
-                .map(|_| (x, mode))
-                .map_err(|e| SolverError::InvalidState {
-                    t: target,
-                    reason: e.0,
-                })
-        });
-        let after = run.integrator.state.stats;
-        self.logger.debug(
-            Category::Solver,
-            &format!(
-                "doStep {} -> {} s: {} steps, {} rejected, {} events, {} rhs, {} Jacobians (totals {} / {} / {})",
-                c.time,
-                target,
-                after.steps - before.steps,
-                after.rejected - before.rejected,
-                after.events - before.events,
-                after.rhs - before.rhs,
-                after.jacobians - before.jacobians,
-                after.steps,
-                after.rejected,
-                after.events
-            ),
-        );
-        match outcome {
-            Ok((x, mode)) => {
+        if self.logger.enabled(Category::Solver) {
+            let after = run.integrator.state.stats;
+            let how = match &res {
+                Ok((_, _, r)) if r.retried => "; the look-ahead failed, retaken up to the target",
+                Ok((_, _, r)) if r.restarted => "; inputs changed: restarted",
+                _ => "",
+            };
+            self.logger.debug(
+                Category::Solver,
+                &format!(
+                    "doStep {} -> {} s: {} steps, {} rejected, {} events, {} rhs, {} Jacobians{how} (totals {} / {} / {})",
+                    c.time,
+                    target,
+                    after.steps - before.steps,
+                    after.rejected - before.rejected,
+                    after.events as i64 - before.events as i64,
+                    after.rhs - before.rhs,
+                    after.jacobians - before.jacobians,
+                    after.steps,
+                    after.rejected,
+                    after.events
+                ),
+            );
+        }
+        match res {
+            Ok((x, mode, _)) => {
                 let from = c.time;
                 c.x = x;
                 c.mode = mode;

@@ -34,7 +34,6 @@ pub mod d {
     pub const TS: usize = 3;
     pub const TENV: usize = 4;
     pub const PENV: usize = 5;
-    pub const NAMES: [&str; super::ND] = ["sigmaC", "TC", "sigmaS", "TS", "Tenv", "penv"];
 }
 
 pub type State = [f64; NQ];
@@ -48,12 +47,186 @@ pub struct Inputs {
 }
 
 impl Default for Inputs {
-    /// The paper's fill-up disturbances (59) with the magnet valve off.
+    /// The paper's fill-up disturbances (59) with the magnet valve off: the start values of
+    /// [`INPUTS`].
     fn default() -> Self {
-        Inputs {
-            d: [0.01, 293.0, 0.0, 293.0, 293.0, 1e5],
+        let mut i = Inputs {
+            d: [0.0; ND],
             u: 0.0,
+        };
+        for (k, spec) in INPUTS.iter().enumerate() {
+            i.set(k, spec.start);
         }
+        i
+    }
+}
+
+impl Inputs {
+    /// Input `k` in [`INPUTS`] order (the disturbances, then `U`).
+    pub fn get(&self, k: usize) -> Option<f64> {
+        if k == NI - 1 {
+            Some(self.u)
+        } else {
+            self.d.get(k).copied()
+        }
+    }
+
+    pub fn set(&mut self, k: usize, v: f64) {
+        if k == NI - 1 {
+            self.u = v;
+        } else if let Some(slot) = self.d.get_mut(k) {
+            *slot = v;
+        }
+    }
+
+    pub fn values(&self) -> [f64; NI] {
+        let mut a = [0.0; NI];
+        for (k, slot) in a.iter_mut().enumerate() {
+            *slot = self.get(k).unwrap_or(f64::NAN);
+        }
+        a
+    }
+}
+
+/// Number of inputs: the disturbances and the voltage.
+pub const NI: usize = ND + 1;
+
+/// One input of the FMU with its domain. This list is the one place where an input's name,
+/// unit, start value, bounds and nominal are written: `modelDescription.xml` declares them,
+/// `fmi2SetReal` and the start check enforce them.
+#[derive(Clone, Copy, Debug)]
+pub struct InputSpec {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub start: f64,
+    /// smallest value the model takes (inclusive)
+    pub min: Option<f64>,
+    /// largest value the model takes (inclusive)
+    pub max: Option<f64>,
+    /// typical magnitude: the scale of round-off and of the solver's restart rule
+    pub nominal: f64,
+    /// why the bounds are there, for messages
+    pub why: &'static str,
+}
+
+const GAS_TEMPERATURE: &str =
+    "a gas temperature is positive; the bound above keeps every flow and energy term finite";
+
+/// The inputs in the order of (38) and (39).
+pub const INPUTS: [InputSpec; NI] = [
+    InputSpec {
+        name: "sigmaC",
+        unit: "kg/s",
+        description: "compressor flow into the input chamber (>= 0, assumption A6)",
+        start: 0.01,
+        min: Some(0.0),
+        max: None,
+        nominal: 0.01,
+        why: "the compressor only delivers (assumption A6)",
+    },
+    InputSpec {
+        name: "TC",
+        unit: "K",
+        description: "temperature of the compressor flow",
+        start: 293.0,
+        min: Some(1.0),
+        max: Some(1e4),
+        nominal: 293.0,
+        why: GAS_TEMPERATURE,
+    },
+    InputSpec {
+        name: "sigmaS",
+        unit: "kg/s",
+        description: "flow out of the output chamber into the brake system (< 0: back-flow)",
+        start: 0.0,
+        min: None,
+        max: None,
+        nominal: 0.01,
+        why: "",
+    },
+    InputSpec {
+        name: "TS",
+        unit: "K",
+        description: "temperature of back-flow from the brake system",
+        start: 293.0,
+        min: Some(1.0),
+        max: Some(1e4),
+        nominal: 293.0,
+        why: GAS_TEMPERATURE,
+    },
+    InputSpec {
+        name: "Tenv",
+        unit: "K",
+        description: "environment temperature",
+        start: 293.0,
+        min: Some(1.0),
+        max: Some(1e4),
+        nominal: 293.0,
+        why: GAS_TEMPERATURE,
+    },
+    InputSpec {
+        name: "penv",
+        unit: "Pa",
+        description: "environment pressure",
+        start: 1e5,
+        min: Some(1.0),
+        max: Some(1e7),
+        nominal: 1e5,
+        why: "an absolute pressure is positive; 100 bar is ten times the valve's working pressures",
+    },
+    InputSpec {
+        name: "U",
+        unit: "V",
+        description: "magnet valve (solenoid) voltage",
+        start: 0.0,
+        min: None,
+        max: None,
+        nominal: 24.0,
+        why: "",
+    },
+];
+
+/// Why a value lies outside an input's domain.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OutOfDomain(pub String);
+
+impl InputSpec {
+    /// How far outside a bound a value may lie and still count as round-off of the bound (a
+    /// coupled FMU's `0` arriving as `-1e-18`): a few ulps of the nominal or the bound.
+    pub fn round_off(&self, bound: f64) -> f64 {
+        8.0 * f64::EPSILON * self.nominal.abs().max(bound.abs())
+    }
+
+    /// The value the model takes for `v`: `v` itself inside the domain, the nearest bound
+    /// within round-off of it, a reason otherwise. `v` must be finite.
+    pub fn admit(&self, v: f64) -> Result<f64, OutOfDomain> {
+        if let Some(lo) = self.min {
+            if v < lo {
+                return if lo - v <= self.round_off(lo) {
+                    Ok(lo)
+                } else {
+                    Err(self.refusal(v, "below its minimum", lo))
+                };
+            }
+        }
+        if let Some(hi) = self.max {
+            if v > hi {
+                return if v - hi <= self.round_off(hi) {
+                    Ok(hi)
+                } else {
+                    Err(self.refusal(v, "above its maximum", hi))
+                };
+            }
+        }
+        Ok(v)
+    }
+
+    fn refusal(&self, v: f64, side: &str, bound: f64) -> OutOfDomain {
+        OutOfDomain(format!(
+            "{} = {v:e} {} is {side} {bound:e} {} ({})",
+            self.name, self.unit, self.unit, self.why
+        ))
     }
 }
 
@@ -143,27 +316,23 @@ pub fn check_state(x: &State, p: &Params) -> Result<(), InvalidState> {
     Ok(())
 }
 
-/// Inputs that the model cannot take: non-finite values, `sigmaC < 0` (A6), non-positive
-/// temperatures or environment pressure.
+/// Inputs that the model cannot take: non-finite values, or values outside the domains of
+/// [`INPUTS`] (exactly: round-off is forgiven only where a value is set).
 pub fn check_inputs(i: &Inputs) -> Result<(), InvalidState> {
-    for (name, v) in d::NAMES.iter().zip(i.d.iter()) {
+    for (spec, v) in INPUTS.iter().zip(i.values()) {
         if !v.is_finite() {
-            return Err(InvalidState(format!("input {name} = {v} is not finite")));
+            return Err(InvalidState(format!(
+                "input {} = {v} is not finite",
+                spec.name
+            )));
         }
-    }
-    if !i.u.is_finite() {
-        return Err(InvalidState(format!("input U = {} is not finite", i.u)));
-    }
-    if i.d[d::SIGMA_C] < 0.0 {
-        return Err(InvalidState(format!(
-            "input sigmaC = {} kg/s is negative (the compressor only delivers, A6)",
-            i.d[d::SIGMA_C]
-        )));
-    }
-    for (k, (name, v)) in d::NAMES.iter().zip(i.d.iter()).enumerate() {
-        let must_be_positive = matches!(k, d::TC | d::TS | d::TENV | d::PENV);
-        if must_be_positive && *v <= 0.0 {
-            return Err(InvalidState(format!("input {name} = {v} must be > 0")));
+        let inside = spec.min.is_none_or(|lo| v >= lo) && spec.max.is_none_or(|hi| v <= hi);
+        if !inside {
+            let msg = spec.admit(v).err().map_or_else(
+                || format!("input {} = {v} is outside its domain", spec.name),
+                |e| e.0,
+            );
+            return Err(InvalidState(format!("input {msg}")));
         }
     }
     Ok(())

@@ -5,7 +5,7 @@
 
 use super::outputs::{LOCALS, OUTPUTS};
 use super::params::{Params, PARAMETERS};
-use super::state::{d, q};
+use super::state::{q, INPUTS};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -41,10 +41,8 @@ pub enum VarType {
 pub enum Binding {
     /// `Params` field by index into `PARAMETERS`
     Param(usize),
-    /// disturbance `d[k]`
-    Disturbance(usize),
-    /// the solenoid voltage
-    Voltage,
+    /// input `k` of `state::INPUTS` (the disturbances `d`, then `U`)
+    Input(usize),
     /// state `q[k]` (its start value is settable before initialisation unless a mass)
     State(usize),
     /// `OUTPUTS[k]`
@@ -67,6 +65,10 @@ pub struct Variable {
     pub variability: Variability,
     pub initial: Initial,
     pub start: Option<f64>,
+    /// declared bounds and nominal (inputs: their domain, `state::INPUTS`)
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
     pub unit: &'static str,
     pub description: String,
     pub binding: Binding,
@@ -121,52 +123,28 @@ const STATE_TEXT: [&str; 11] = [
     "magnet valve body speed",
     "solenoid current",
 ];
-const INPUT_UNITS: [&str; 6] = ["kg/s", "K", "kg/s", "K", "K", "Pa"];
-const INPUT_TEXT: [&str; 6] = [
-    "compressor flow into the input chamber (>= 0, assumption A6)",
-    "temperature of the compressor flow",
-    "flow out of the output chamber into the brake system (< 0: back-flow)",
-    "temperature of back-flow from the brake system",
-    "environment temperature",
-    "environment pressure",
-];
-
 /// The whole table, in `ModelVariables` order.
 pub fn table() -> Vec<Variable> {
     let defaults = Params::default();
     let start_values = start_defaults(&defaults);
     let mut v = Vec::new();
-    let input_defaults = super::state::Inputs::default();
-    let inputs = d::NAMES
-        .iter()
-        .zip(input_defaults.d)
-        .zip(INPUT_UNITS.iter().zip(INPUT_TEXT.iter()));
-    for (k, ((name, start), (unit, text))) in inputs.enumerate() {
+    for (k, spec) in INPUTS.iter().enumerate() {
         v.push(Variable {
-            name,
+            name: spec.name,
             vr: VR_INPUT + k as u32,
             ty: VarType::Real,
             causality: Causality::Input,
             variability: Variability::Continuous,
             initial: Initial::Unset,
-            start: Some(start),
-            unit,
-            description: text.to_string(),
-            binding: Binding::Disturbance(k),
+            start: Some(spec.start),
+            min: spec.min,
+            max: spec.max,
+            nominal: Some(spec.nominal),
+            unit: spec.unit,
+            description: spec.description.to_string(),
+            binding: Binding::Input(k),
         });
     }
-    v.push(Variable {
-        name: "U",
-        vr: VR_INPUT + 6,
-        ty: VarType::Real,
-        causality: Causality::Input,
-        variability: Variability::Continuous,
-        initial: Initial::Unset,
-        start: Some(0.0),
-        unit: "V",
-        description: "magnet valve (solenoid) voltage".into(),
-        binding: Binding::Voltage,
-    });
     let states = q::NAMES
         .iter()
         .zip(start_values)
@@ -185,6 +163,9 @@ pub fn table() -> Vec<Variable> {
                 Initial::Exact
             },
             start: if is_mass { None } else { Some(start) },
+            min: None,
+            max: None,
+            nominal: None,
             unit,
             description: format!("{text} (state)"),
             binding: Binding::State(k),
@@ -198,6 +179,9 @@ pub fn table() -> Vec<Variable> {
         variability: Variability::Continuous,
         initial: Initial::Calculated,
         start: None,
+        min: None,
+        max: None,
+        nominal: None,
         unit: o.unit,
         description: o.description.into(),
         binding,
@@ -227,6 +211,9 @@ pub fn table() -> Vec<Variable> {
             variability: Variability::Fixed,
             initial: Initial::Exact,
             start: Some(spec.default),
+            min: None,
+            max: None,
+            nominal: None,
             unit: spec.unit,
             description: spec.description.into(),
             binding: Binding::Param(k),
@@ -241,6 +228,9 @@ pub fn table() -> Vec<Variable> {
         variability: Variability::Discrete,
         initial: Initial::Calculated,
         start: None,
+        min: None,
+        max: None,
+        nominal: None,
         unit: "",
         description,
         binding,
@@ -281,19 +271,26 @@ pub fn canonical_text(vars: &[Variable]) -> String {
     let mut s = String::new();
     for v in vars {
         s.push_str(&format!(
-            "{}|{}|{:?}|{:?}|{:?}|{:?}|{}|{}|{}\n",
+            "{}|{}|{:?}|{:?}|{:?}|{:?}|{}|{}|{}|{}|{}|{}\n",
             v.vr,
             v.name,
             v.ty,
             v.causality,
             v.variability,
             v.initial,
-            v.start.map_or_else(String::new, |x| format!("{x:e}")),
+            num(v.start),
+            num(v.min),
+            num(v.max),
+            num(v.nominal),
             v.unit,
             v.description
         ));
     }
     s
+}
+
+fn num(x: Option<f64>) -> String {
+    x.map_or_else(String::new, |x| format!("{x:e}"))
 }
 
 /// The GUID: SHA-256 of the canonical text, as a braced 8-4-4-4-12 hex string.

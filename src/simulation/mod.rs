@@ -1,6 +1,7 @@
-//! Running a scenario through the stiff solver as a co-simulation master would: inputs are
-//! held between communication points, the solver may step past a point and is moved back to
-//! it only when an input changes there.
+//! Running a scenario as a co-simulation master would, through the same co-simulation step
+//! as `fmi2DoStep` ([`crate::solver::CoSimulation::step`]): inputs are held between
+//! communication points, the solver may step past a point while they are held and moves back
+//! to it when one changes there.
 
 pub mod scenario;
 pub mod valve;
@@ -8,7 +9,7 @@ pub mod valve;
 use crate::model::outputs::OUTPUTS;
 use crate::model::state::{q, State, NQ};
 use crate::model::{evaluate, Mode};
-use crate::solver::{Config, Integrator, Observed, Segment, Stats};
+use crate::solver::{CoSimulation, Config, Observed, Segment, Stats};
 use scenario::Scenario;
 pub use valve::ValveSystem;
 
@@ -135,32 +136,31 @@ pub fn run_with(
         return Err(msgs.join("; "));
     }
     let x0 = scn.start_state(&p);
-    let mut sys = ValveSystem::new(p, scn.inputs_at(0.0));
+    let sys = ValveSystem::new(p, scn.inputs_at(0.0));
     let mode0 = sys.mode_of(&x0);
-    let mut integ = Integrator::new(config, 0.0, x0, mode0);
+    let mut cosim = CoSimulation::new(sys, config, 0.0, x0, mode0);
     let points = grid.points(scn.stop_time, &scn.switch_times());
     let mut rows = Vec::with_capacity(points.len());
     let mut crossings: Vec<Crossing> = Vec::new();
-    rows.push(row(&sys, 0.0, &x0, mode0));
+    rows.push(row(&cosim.system, 0.0, &x0, mode0));
     let mut t_prev = 0.0;
     for &t in points.iter().skip(1) {
         let inputs = scn.inputs_at(t_prev);
-        if inputs != sys.inputs {
-            integ.restart_at(t_prev);
-            crossings.retain(|c| c.t <= t_prev);
-            sys.inputs = inputs;
-        }
-        let x = integ
-            .advance(&sys, t, scn.stop_time, |obs| {
-                if let (Observed::Segment(seg), Some((k, level))) = (obs, probe) {
-                    level_crossings(seg, k, level, &mut crossings);
+        let (x, mode, _) = cosim
+            .step(&inputs, t_prev, t, scn.stop_time, |obs| {
+                match (obs, probe) {
+                    (Observed::Segment(seg), Some((k, level))) => {
+                        level_crossings(seg, k, level, &mut crossings)
+                    }
+                    (Observed::RolledBack(t0), _) => crossings.retain(|c| c.t <= t0),
+                    _ => {}
                 }
             })
             .map_err(|e| e.to_string())?;
-        let mode = integ.state_at(t).1;
-        rows.push(row(&sys, t, &x, mode));
+        rows.push(row(&cosim.system, t, &x, mode));
         t_prev = t;
     }
+    let integ = &cosim.integrator;
     Ok(Run {
         names: column_names(),
         rows,

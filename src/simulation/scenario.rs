@@ -3,7 +3,7 @@
 //! and the main job.
 
 use crate::model::params::Params;
-use crate::model::state::{d, start_state, Inputs, State};
+use crate::model::state::{start_state, Inputs, State, INPUTS};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
@@ -178,21 +178,10 @@ impl Scenario {
     /// Inputs in force at `t` (held until the next switch).
     pub fn inputs_at(&self, t: f64) -> Inputs {
         let mut i = Inputs::default();
-        let names = [
-            (d::SIGMA_C, "sigmaC"),
-            (d::TC, "TC"),
-            (d::SIGMA_S, "sigmaS"),
-            (d::TS, "TS"),
-            (d::TENV, "Tenv"),
-            (d::PENV, "penv"),
-        ];
-        for (k, name) in names {
-            if let (Some(s), Some(slot)) = (self.inputs.get(name), i.d.get_mut(k)) {
-                *slot = s.at(t);
+        for (k, spec) in INPUTS.iter().enumerate() {
+            if let Some(s) = self.inputs.get(spec.name) {
+                i.set(k, s.at(t));
             }
-        }
-        if let Some(s) = self.inputs.get("U") {
-            i.u = s.at(t);
         }
         i
     }

@@ -7,7 +7,7 @@ use crate::model::orifice::Gas;
 use crate::model::params::Params;
 use crate::model::state::{check_state, is_valid, q, Inputs, State, NQ};
 use crate::model::surfaces::{self, N_LOCATED, SURFACES};
-use crate::solver::System;
+use crate::solver::{Driven, System};
 
 /// The model with its parameters and the inputs held over the current interval.
 #[derive(Clone, Debug, PartialEq)]
@@ -119,3 +119,26 @@ impl System<NQ, N_LOCATED> for ValveSystem {
             .map_or_else(|| format!("surface {k}"), |s| s.name.to_string())
     }
 }
+
+impl Driven<NQ, N_LOCATED> for ValveSystem {
+    type Inputs = Inputs;
+
+    fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+
+    fn set_inputs(&mut self, inputs: Inputs) {
+        self.inputs = inputs;
+    }
+
+    /// Masters that interpolate a constant input (`w0*v + (1-w0)*v`) hand over values a few
+    /// ulps apart at every step; moving the solver back for those would cost a restart per
+    /// step and change nothing.
+    fn inputs_differ(a: &Inputs, b: &Inputs) -> bool {
+        let apart = |x: f64, y: f64| (x - y).abs() > ROUND_OFF * x.abs().max(y.abs());
+        a.d.iter().zip(b.d.iter()).any(|(x, y)| apart(*x, *y)) || apart(a.u, b.u)
+    }
+}
+
+/// Relative change of an input below which it counts as round-off.
+pub const ROUND_OFF: f64 = 1e-13;

@@ -60,7 +60,10 @@ impl Default for Config {
     }
 }
 
-/// Work counters.
+/// Work counters. `steps`, `rejected`, `rhs`, `jacobians` and `lu` count all work done,
+/// including steps past a communication point that a later input change threw away; `events`
+/// counts the located events that stand (one rolled back by [`Integrator::restart_at`] is taken
+/// off again).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
     pub steps: u64,
@@ -146,13 +149,15 @@ impl<const N: usize, Mo> Segment<N, Mo> {
     }
 }
 
-/// What [`Integrator::advance`] reports to its observer.
+/// What [`Integrator::advance`] and [`super::CoSimulation::step`] report to their observer.
 #[derive(Debug)]
 pub enum Observed<'a, const N: usize, Mo> {
     /// an accepted step's dense output
     Segment(&'a Segment<N, Mo>),
     /// a located event
     Event(Event<Mo>),
+    /// the solver moved back to this time: what was observed after it never happened
+    RolledBack(f64),
 }
 
 /// A located event: surface `surface` crossed at `t`, the mode changed from `before` to
@@ -202,6 +207,9 @@ pub struct IntegratorState<const N: usize, Mo> {
     /// events in a row closer together than the chattering interval
     pub chatter_count: u32,
     pub last_event_t: f64,
+    /// `(chatter_count, last_event_t)` before the last event, restored when a restart rolls
+    /// that event back: an event that never happened must not count towards chattering
+    pub before_last_event: (u32, f64),
 }
 
 impl<const N: usize, Mo: Copy> IntegratorState<N, Mo> {
@@ -216,6 +224,7 @@ impl<const N: usize, Mo: Copy> IntegratorState<N, Mo> {
             stats: Stats::default(),
             chatter_count: 0,
             last_event_t: f64::NEG_INFINITY,
+            before_last_event: (0, f64::NEG_INFINITY),
         }
     }
 }
@@ -250,12 +259,21 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
 
     /// Move back to `t` inside the last step (the solver stepped past a point where an input
     /// now changes): the state there comes from the dense output and the next step is fresh.
+    ///
+    /// An event located beyond `t` is rolled back with it. Only the last event can lie there:
+    /// [`Integrator::advance`] stops at the first event past its target.
     pub fn restart_at(&mut self, t: f64) {
         if t < self.state.t {
             let (x, mode) = self.state_at(t);
             self.state.x = x;
             self.state.mode = mode;
             self.state.t = t;
+        }
+        let s = &mut self.state;
+        if s.last_event_t > t {
+            s.stats.events = s.stats.events.saturating_sub(1);
+            (s.chatter_count, s.last_event_t) = s.before_last_event;
+            s.before_last_event = (0, f64::NEG_INFINITY);
         }
         self.state.segment = None;
         self.state.controller = Controller::default();
@@ -471,6 +489,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                     }
                 }
                 st.stats.events += 1;
+                st.before_last_event = (st.chatter_count, st.last_event_t);
                 let close = t_e - st.last_event_t <= cfg.chatter_dt_rel * t_e.abs().max(1.0);
                 st.chatter_count = if close { st.chatter_count + 1 } else { 0 };
                 st.last_event_t = t_e;

@@ -4,11 +4,13 @@
 //!
 //! The solver knows nothing of valves: a model enters through [`System`].
 
+pub mod cosim;
 pub mod events;
 pub mod integrator;
 pub mod lu;
 pub mod rodas;
 
+pub use cosim::{CoSimulation, Driven, StepReport};
 pub use integrator::{
     Config, Event, Integrator, IntegratorState, Method, Observed, Segment, SolverError, Stats,
 };

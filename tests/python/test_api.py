@@ -132,8 +132,6 @@ BAD_VALUES = [
     ("fmi2GetBoolean", lambda s, f: s.getBoolean([1])),
     ("fmi2GetString", lambda s, f: s.getString([1])),
     ("is not finite", lambda s, f: s.setReal([f.vr["sigmaC"], f.vr["TC"]], [0.02, math.nan])),
-    ("A6", lambda s, f: s.setReal([f.vr["sigmaC"]], [-0.01])),
-    ("penv = 0 must be > 0", lambda s, f: s.setReal([f.vr["penv"]], [0.0])),
     ("T2 is calculated by the FMU and cannot be set", lambda s, f: s.setReal([f.vr["T2"]], [300.0])),
     ("U = inf is not finite", lambda s, f: s.setReal([f.vr["U"]], [math.inf])),
 ]

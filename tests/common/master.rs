@@ -1,0 +1,201 @@
+//! A co-simulation master over the FMU's C API, as an importer drives it: instantiate with a
+//! logger, set parameters and start values, initialise, then set inputs, `fmi2DoStep` and get
+//! outputs at every communication point. Shared by the coupling tests and the FMU bench.
+// Each user takes what it needs of this helper.
+#![allow(dead_code)]
+
+use protection_valve::fmi::exports::*;
+use protection_valve::fmi::types::*;
+use protection_valve::model::variables::{self, VarType};
+use std::ffi::{c_char, c_int, CStr, CString};
+
+/// The messages one instance logged: `(status, category, text)`.
+type Messages = std::sync::Mutex<Vec<(c_int, String, String)>>;
+
+/// The logger as the FMU calls it: `logger(env, name, status, category, "%s", text)`. Rust
+/// cannot define a variadic function; on x86-64 a fixed-argument callee with these pointer
+/// arguments is ABI-compatible with the variadic call, which is how C importers see it too.
+unsafe extern "C" fn logger_fixed(
+    env: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    status: c_int,
+    category: fmi2String,
+    _message: fmi2String,
+    text: *const c_char,
+) {
+    let s = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    // SAFETY: env is the `Messages` box of the master that instantiated this instance.
+    let messages = unsafe { &*(env as *const Messages) };
+    if let Ok(mut m) = messages.lock() {
+        m.push((status, s(category), s(text)));
+    }
+}
+
+type Fixed = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    c_int,
+    fmi2String,
+    fmi2String,
+    *const c_char,
+);
+
+type Variadic =
+    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, c_int, fmi2String, fmi2String, ...);
+
+/// The value reference of a Real or Integer variable by name.
+pub fn vr(name: &str) -> u32 {
+    variables::table()
+        .iter()
+        .find(|v| v.name == name)
+        .map(|v| v.vr)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+pub fn vr_of(name: &str, ty: VarType) -> u32 {
+    variables::table()
+        .iter()
+        .find(|v| v.name == name && v.ty == ty)
+        .map(|v| v.vr)
+        .unwrap_or_else(|| panic!("no {ty:?} variable {name}"))
+}
+
+/// One FMU instance driven through the C API.
+pub struct Master {
+    c: fmi2Component,
+    messages: Box<Messages>,
+    /// the master's clock: the last communication point reached
+    pub t: f64,
+}
+
+impl Master {
+    /// Instantiate, set up (`tolerance`, start 0, `stop`), set `values` in initialisation
+    /// mode, and initialise.
+    pub fn start(name: &str, tolerance: f64, stop: f64, values: &[(u32, f64)]) -> Master {
+        let messages: Box<Messages> = Box::default();
+        let env = (&*messages as *const Messages).cast_mut().cast();
+        // SAFETY: see logger_fixed.
+        let logger = Some(unsafe { std::mem::transmute::<Fixed, Variadic>(logger_fixed) });
+        let cb = fmi2CallbackFunctions {
+            logger,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: env,
+        };
+        let cname = CString::new(name).unwrap_or_default();
+        let guid = CString::new(variables::guid(&variables::table())).unwrap_or_default();
+        // SAFETY: valid strings and callbacks for the duration of the call.
+        let c = unsafe {
+            fmi2Instantiate(
+                cname.as_ptr(),
+                FMI2_COSIMULATION,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &cb,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null(), "fmi2Instantiate failed");
+        let m = Master {
+            c,
+            messages,
+            t: 0.0,
+        };
+        // SAFETY: c is a live instance.
+        unsafe {
+            assert_eq!(
+                fmi2SetupExperiment(c, 1, tolerance, 0.0, 1, stop),
+                fmi2Status::OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+        }
+        assert_eq!(m.set(values), fmi2Status::OK, "{}", m.log());
+        // SAFETY: c is a live instance.
+        let s = unsafe { fmi2ExitInitializationMode(c) };
+        assert_eq!(s, fmi2Status::OK, "{}", m.log());
+        m
+    }
+
+    /// Switch the FMI logging categories on (all of them).
+    pub fn log_all(&self) {
+        // SAFETY: c is a live instance; no category list.
+        let s = unsafe { fmi2SetDebugLogging(self.c, 1, 0, std::ptr::null()) };
+        assert_eq!(s, fmi2Status::OK);
+    }
+
+    pub fn set(&self, values: &[(u32, f64)]) -> fmi2Status {
+        let vrs: Vec<u32> = values.iter().map(|v| v.0).collect();
+        let vals: Vec<f64> = values.iter().map(|v| v.1).collect();
+        // SAFETY: arrays of the announced length.
+        unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+    }
+
+    pub fn get(&self, vrs: &[u32]) -> Vec<f64> {
+        let mut out = vec![f64::NAN; vrs.len()];
+        // SAFETY: arrays of the announced length.
+        let s = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        assert_eq!(s, fmi2Status::OK, "{}", self.log());
+        out
+    }
+
+    /// Integer variables (the solver counters, the hybrid states).
+    pub fn get_integers(&self, vrs: &[u32]) -> Vec<i32> {
+        let mut out = vec![0; vrs.len()];
+        // SAFETY: arrays of the announced length.
+        let s = unsafe { fmi2GetInteger(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        assert_eq!(s, fmi2Status::OK, "{}", self.log());
+        out
+    }
+
+    /// `fmi2DoStep(t, h)`; the clock moves on when it returns OK.
+    pub fn step(&mut self, h: f64) -> fmi2Status {
+        // SAFETY: c is a live instance.
+        let s = unsafe { fmi2DoStep(self.c, self.t, h, 1) };
+        if s == fmi2Status::OK {
+            self.t += h;
+        }
+        s
+    }
+
+    /// `solverSteps`, `solverRejected`, `solverEvents`, `solverRhs`, `solverJacobians`.
+    pub fn counters(&self) -> [i64; 5] {
+        let names = variables::COUNTERS.map(|(n, _)| vr_of(n, VarType::Integer));
+        let v = self.get_integers(&names);
+        let mut out = [0; 5];
+        for (o, x) in out.iter_mut().zip(v) {
+            *o = i64::from(x);
+        }
+        out
+    }
+
+    pub fn log(&self) -> String {
+        self.messages
+            .lock()
+            .map(|m| {
+                m.iter()
+                    .map(|(s, c, t)| format!("[{s}] {c}: {t}"))
+                    .collect::<Vec<_>>()
+                    .join("\n")
+            })
+            .unwrap_or_default()
+    }
+
+    pub fn logged(&self, needle: &str) -> bool {
+        self.messages
+            .lock()
+            .map(|m| m.iter().any(|(_, _, t)| t.contains(needle)))
+            .unwrap_or(false)
+    }
+}
+
+impl Drop for Master {
+    fn drop(&mut self) {
+        // SAFETY: c is a live instance, not used again.
+        unsafe {
+            let _ = fmi2Terminate(self.c);
+            fmi2FreeInstance(self.c);
+        }
+    }
+}

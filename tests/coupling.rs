@@ -1,0 +1,290 @@
+//! The FMU inside a coupled loop, through its C API: inputs that change at every communication
+//! point, as a compressor FMU, a brake circuit, a controller or a tool's signal source hands
+//! them over. Every run of the matrix (the paper's three cases, 1 ms and 10 ms steps, five
+//! kinds of input) completes without Discard, stays physical and agrees with the same run at
+//! a ten times smaller tolerance. Also the input domains: round-off taken as the bound, a real
+//! violation refused with Discard while the instance goes on.
+
+mod common;
+
+use common::master::{vr, Master};
+use protection_valve::fmi::types::fmi2Status;
+use protection_valve::model::state::INPUTS;
+use protection_valve::simulation::scenario::Scenario;
+use protection_valve::simulation::Grid;
+
+fn scenario(name: &str) -> Scenario {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios")
+        .join(format!("{name}.json"));
+    Scenario::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// How the inputs change from one communication point to the next.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Drive {
+    /// `sigmaC` rises by 1 g/s over the run
+    Ramp,
+    /// `sigmaC` swings by 1 g/s around 1 g/s above the scenario's, ten periods per run
+    Sine,
+    /// every input off by a few ulps of its nominal at every point (an input at 0 goes
+    /// slightly negative too)
+    RoundOff,
+    /// `U` with +-0.1 V of noise around the scenario's 0 V and 24 V
+    NoisyU,
+    /// a brake circuit drawing `sigmaS = k*(p2 - 6 bar)`, clipped at 0, from the FMU's own `p2`
+    Circuit,
+}
+
+const DRIVES: [Drive; 5] = [
+    Drive::Ramp,
+    Drive::Sine,
+    Drive::RoundOff,
+    Drive::NoisyU,
+    Drive::Circuit,
+];
+
+/// The circuit's draw per pascal above 6 bar: 3 g/s at 9 bar.
+const CIRCUIT_K: f64 = 1e-8;
+
+/// A small deterministic generator, so that both tolerances see the same noise.
+struct Noise(u64);
+
+impl Noise {
+    /// Uniform in [-1, 1].
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+}
+
+const RECORDED: [&str; 11] = [
+    "p1", "p2", "p3", "T1", "T2", "T3", "m1", "m2", "m3", "xPV", "xMV",
+];
+
+/// The recorded outputs at every communication point.
+struct Trace {
+    rows: Vec<[f64; 11]>,
+    steps: i64,
+}
+
+fn run(scn: &Scenario, drive: Drive, h: f64, tolerance: f64) -> Result<Trace, String> {
+    let mut start: Vec<(u32, f64)> = scn
+        .parameters
+        .iter()
+        .chain(scn.start.iter())
+        .map(|(k, v)| (vr(k), *v))
+        .collect();
+    let input_vrs: Vec<u32> = INPUTS.iter().map(|s| vr(s.name)).collect();
+    let with_inputs = |vals: [f64; 7]| -> Vec<(u32, f64)> {
+        input_vrs.iter().copied().zip(vals).collect::<Vec<_>>()
+    };
+    start.extend(with_inputs(scn.inputs_at(0.0).values()));
+    let name = format!("{}-{drive:?}-{h}-{tolerance}", scn.name);
+    let mut m = Master::start(&name, tolerance, scn.stop_time, &start);
+    let out_vrs: Vec<u32> = RECORDED.iter().map(|n| vr(n)).collect();
+    let record = |m: &Master| -> [f64; 11] {
+        let v = m.get(&out_vrs);
+        let mut a = [0.0; 11];
+        a.copy_from_slice(&v);
+        a
+    };
+    let mut rows = vec![record(&m)];
+    let mut noise = Noise(0x9E37_79B9_7F4A_7C15);
+    let points = Grid::Multiply(h).points(scn.stop_time, &scn.switch_times());
+    for pair in points.windows(2) {
+        let (t, next) = (pair[0], pair[1]);
+        let mut u = scn.inputs_at(t).values();
+        let p2 = rows.last().map_or(0.0, |r| r[1]);
+        let phase = t / scn.stop_time;
+        match drive {
+            Drive::Ramp => u[0] += 1e-3 * phase,
+            Drive::Sine => u[0] += 1e-3 * (1.0 + (20.0 * std::f64::consts::PI * phase).sin()),
+            Drive::RoundOff => {
+                for (v, spec) in u.iter_mut().zip(INPUTS.iter()) {
+                    *v += 4.0 * f64::EPSILON * spec.nominal * noise.next();
+                }
+            }
+            Drive::NoisyU => u[6] += 0.1 * noise.next(),
+            Drive::Circuit => u[2] = (CIRCUIT_K * (p2 - 6e5)).max(0.0),
+        }
+        let status = m.set(&with_inputs(u));
+        if status != fmi2Status::OK {
+            return Err(format!("fmi2SetReal at t = {t}: {status:?}\n{}", m.log()));
+        }
+        let status = m.step(next - t);
+        if status != fmi2Status::OK {
+            return Err(format!("fmi2DoStep at t = {t}: {status:?}\n{}", m.log()));
+        }
+        rows.push(record(&m));
+    }
+    Ok(Trace {
+        rows,
+        steps: m.counters()[0],
+    })
+}
+
+/// Masses, pressures and temperatures positive and plausible, strokes within their limiters.
+fn assert_physical(scn: &Scenario, label: &str, tr: &Trace) {
+    let p = scn.params().unwrap_or_default();
+    for r in &tr.rows {
+        let [p1, p2, p3, t1, t2, t3, m1, m2, m3, xpv, xmv] = *r;
+        for (name, v) in [("p1", p1), ("p2", p2), ("p3", p3)] {
+            assert!(v > 1e4 && v < 2e6, "{label}: {name} = {v} Pa");
+        }
+        for (name, v) in [("T1", t1), ("T2", t2), ("T3", t3)] {
+            assert!(v > 100.0 && v < 600.0, "{label}: {name} = {v} K");
+        }
+        for (name, v) in [("m1", m1), ("m2", m2), ("m3", m3)] {
+            assert!(v > 0.0, "{label}: {name} = {v} kg");
+        }
+        // The limiters let a body sink in by micrometres, never by a millimetre.
+        assert!(xpv > -1e-5 && xpv < p.xPVmax + 1e-5, "{label}: xPV = {xpv}");
+        assert!(xmv > -1e-5 && xmv < p.xMVmax + 1e-5, "{label}: xMV = {xmv}");
+    }
+}
+
+/// Largest pointwise difference of pressure `k` relative to the reference's range (at least
+/// 1 kPa, a fiftieth of the limiter's 500 mbar band, for a pressure that hardly moves).
+fn deviation(a: &Trace, b: &Trace, k: usize) -> f64 {
+    let col = |t: &Trace| t.rows.iter().map(|r| r[k]).collect::<Vec<_>>();
+    let (x, y) = (col(a), col(b));
+    let hi = y.iter().copied().fold(f64::MIN, f64::max);
+    let lo = y.iter().copied().fold(f64::MAX, f64::min);
+    let worst = x
+        .iter()
+        .zip(&y)
+        .map(|(u, v)| (u - v).abs())
+        .fold(0.0, f64::max);
+    worst / (hi - lo).max(1e3)
+}
+
+fn matrix(name: &str) {
+    let scn = scenario(name);
+    let mut failures = Vec::new();
+    for h in [1e-3, 1e-2] {
+        for drive in DRIVES {
+            let label = format!("{name}, {drive:?}, h = {h}");
+            let (coarse, fine) = match (run(&scn, drive, h, 1e-6), run(&scn, drive, h, 1e-7)) {
+                (Ok(c), Ok(f)) => (c, f),
+                (Err(e), _) | (_, Err(e)) => {
+                    failures.push(format!("{label}: {e}"));
+                    continue;
+                }
+            };
+            assert_physical(&scn, &label, &coarse);
+            assert_physical(&scn, &label, &fine);
+            assert_eq!(coarse.rows.len(), fine.rows.len());
+            let mut devs = Vec::new();
+            for (k, p) in ["p1", "p2", "p3"].iter().enumerate() {
+                let dev = deviation(&coarse, &fine, k);
+                devs.push(format!("{p} {dev:.1e}"));
+                if dev > 1e-4 {
+                    failures.push(format!(
+                        "{label}: {p} differs from the rtol 1e-7 run by {dev:.2e} of its range"
+                    ));
+                }
+            }
+            println!(
+                "{label}: {} solver steps for {} points; deviations {}",
+                coarse.steps,
+                coarse.rows.len() - 1,
+                devs.join(", ")
+            );
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn fill_up_with_inputs_changing_at_every_point() {
+    matrix("fill-up");
+}
+
+#[test]
+fn circuit_defect_with_inputs_changing_at_every_point() {
+    matrix("circuit-defect");
+}
+
+#[test]
+fn pressure_limiting_with_inputs_changing_at_every_point() {
+    matrix("pressure-limiting");
+}
+
+/// With inputs that change at every point, the work per point is one restart: not much more
+/// than one solver step per communication point on the fill-up's smooth stretches.
+#[test]
+fn a_changing_input_costs_one_restart_per_point() {
+    let scn = scenario("fill-up");
+    let tr = run(&scn, Drive::Ramp, 1e-3, 1e-6).unwrap_or_else(|e| panic!("{e}"));
+    let points = (tr.rows.len() - 1) as i64;
+    assert!(
+        tr.steps < points + points / 5,
+        "{} steps for {points} points",
+        tr.steps
+    );
+}
+
+fn fill_up_master(name: &str) -> Master {
+    let scn = scenario("fill-up");
+    let start: Vec<(u32, f64)> = scn.start.iter().map(|(k, v)| (vr(k), *v)).collect();
+    Master::start(name, 1e-6, scn.stop_time, &start)
+}
+
+#[test]
+fn round_off_below_a_bound_is_taken_as_the_bound() {
+    let mut m = fill_up_master("round-off");
+    let sigma_c = vr("sigmaC");
+    assert_eq!(m.set(&[(sigma_c, -1e-18)]), fmi2Status::OK, "{}", m.log());
+    assert_eq!(m.get(&[sigma_c]), vec![0.0]);
+    assert_eq!(m.step(1e-3), fmi2Status::OK, "{}", m.log());
+    // A temperature a few ulps above its upper bound likewise.
+    let tc = vr("TC");
+    assert_eq!(
+        m.set(&[(tc, 1e4 * (1.0 + 2.0 * f64::EPSILON))]),
+        fmi2Status::OK
+    );
+    assert_eq!(m.get(&[tc]), vec![1e4]);
+}
+
+#[test]
+fn a_value_outside_its_domain_is_refused_with_discard_and_the_instance_goes_on() {
+    let mut m = fill_up_master("domain");
+    m.log_all();
+    let (sigma_c, u) = (vr("sigmaC"), vr("U"));
+    assert_eq!(m.set(&[(sigma_c, 0.02)]), fmi2Status::OK);
+    assert_eq!(m.step(1e-3), fmi2Status::OK);
+    // One call, one value refused and one taken.
+    assert_eq!(
+        m.set(&[(sigma_c, -1e-3), (u, 1.5)]),
+        fmi2Status::Discard,
+        "{}",
+        m.log()
+    );
+    assert!(
+        m.logged("sigmaC = -1e-3 kg/s is below its minimum 0e0 kg/s"),
+        "{}",
+        m.log()
+    );
+    assert!(m.logged("sigmaC keeps 2e-2 kg/s"), "{}", m.log());
+    assert_eq!(m.get(&[sigma_c, u]), vec![0.02, 1.5]);
+    // The instance is not in the error state: it steps on with the value it kept...
+    let p1_before = m.get(&[vr("p1")])[0];
+    assert_eq!(m.step(1e-3), fmi2Status::OK, "{}", m.log());
+    assert!(m.get(&[vr("p1")])[0] > p1_before);
+    // ...and takes the next valid value.
+    assert_eq!(m.set(&[(sigma_c, 0.0)]), fmi2Status::OK);
+    assert_eq!(m.step(1e-3), fmi2Status::OK);
+    assert_eq!(m.get(&[sigma_c]), vec![0.0]);
+    let penv = vr("penv");
+    assert_eq!(m.set(&[(penv, 0.0)]), fmi2Status::Discard);
+    assert!(
+        m.logged("penv = 0e0 Pa is below its minimum 1e0 Pa"),
+        "{}",
+        m.log()
+    );
+    assert_eq!(m.get(&[penv]), vec![1e5]);
+    assert_eq!(m.step(1e-3), fmi2Status::OK);
+}
