@@ -150,6 +150,7 @@ fn write_payload(c: &Core, w: &mut Writer) {
     if let Some(r) = &c.running {
         w.fs(&r.system.inputs.d);
         w.f(r.system.inputs.u);
+        w.b(u8::from(r.changing));
         let cfg = &r.integrator.config;
         w.b(cfg.method.code());
         w.fs(&[cfg.rtol, cfg.h_max, cfg.h_min_rel, cfg.chatter_dt_rel]);
@@ -221,6 +222,7 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
             d: r.fs("held input")?,
             u: r.finite("held U")?,
         };
+        let changing = r.flag("inputs changing")?;
         let code = r.b()?;
         let method = Method::from_code(code)
             .ok_or_else(|| format!("solver method code {code} out of range"))?;
@@ -304,6 +306,7 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
                     before_last_event: (before_count, before_t),
                 },
             },
+            changing,
         })
     } else {
         None

@@ -1,7 +1,8 @@
 //! One co-simulation step, the same for every caller: `fmi2DoStep`, `simulation::run`, the
 //! benches and the tests. Inputs are taken at the communication point; the solver moves back
-//! there when they changed by more than round-off; it looks ahead past the target only while
-//! the inputs are held; and a failure in that look-ahead is never charged to the step.
+//! there when they changed by more than round-off; it looks ahead past the target unless the
+//! inputs change at every point; and a failure in that look-ahead is never charged to the
+//! step.
 
 use super::integrator::{Integrator, Observed, SolverError, Stats};
 use super::{Config, System};
@@ -28,6 +29,8 @@ where
 {
     pub system: S,
     pub integrator: Integrator<N, S::Mode>,
+    /// the inputs changed at the previous communication point too
+    pub changing: bool,
 }
 
 /// How a step was taken, for the solver log.
@@ -47,6 +50,7 @@ where
         CoSimulation {
             system,
             integrator: Integrator::new(config, t0, x0, mode),
+            changing: false,
         }
     }
 
@@ -76,13 +80,15 @@ where
         if self.system.inputs() != inputs {
             self.system.set_inputs(*inputs);
         }
-        // A master that changed the inputs here will most likely change them at the next
-        // point too: a step past the target would be thrown away there.
-        let limit = if report.restarted {
+        // A master that changed the inputs at this point and the one before will most likely
+        // change them at the next too: a step past the target would be thrown away there. A
+        // single switch (a master holding its inputs between switches) keeps the look-ahead.
+        let limit = if report.restarted && self.changing {
             target
         } else {
             stop.max(target)
         };
+        self.changing = report.restarted;
         if self.integrator.state.t >= target {
             return self.at_target(target).map(|(x, m)| (x, m, report));
         }
@@ -131,5 +137,103 @@ where
             ..work
         };
         observe(Observed::RolledBack(saved.t));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::SolverError;
+
+    /// `x' = u`, one located surface at `x = 1 + 1e-6`; with a chattering limit of 0 every
+    /// event fails, so the look-ahead past `t = 1` fails where the step to 1 cannot.
+    #[derive(Clone, Debug, PartialEq)]
+    struct Line(f64);
+
+    impl System<1, 1> for Line {
+        type Mode = bool;
+        fn rhs(&self, _: &[f64; 1], _: bool) -> [f64; 1] {
+            [self.0]
+        }
+        fn rhs_and_jacobian(&self, x: &[f64; 1], m: bool) -> ([f64; 1], [[f64; 1]; 1]) {
+            (self.rhs(x, m), [[0.0]])
+        }
+        fn indicators(&self, x: &[f64; 1]) -> [f64; 1] {
+            [x[0] - (1.0 + 1e-6)]
+        }
+        fn mode_side(&self, m: bool, _: usize) -> bool {
+            m
+        }
+        fn mode_after(&self, _: bool, _: usize, upward: bool) -> bool {
+            upward
+        }
+        fn check(&self, _: &[f64; 1]) -> Result<(), String> {
+            Ok(())
+        }
+        fn atol(&self, _: f64) -> [f64; 1] {
+            [1e-9]
+        }
+    }
+
+    impl Driven<1, 1> for Line {
+        type Inputs = f64;
+        fn inputs(&self) -> &f64 {
+            &self.0
+        }
+        fn set_inputs(&mut self, u: f64) {
+            self.0 = u;
+        }
+        fn inputs_differ(a: &f64, b: &f64) -> bool {
+            a != b
+        }
+    }
+
+    fn line() -> CoSimulation<Line, 1, 1> {
+        let config = Config {
+            max_chatter_events: 0,
+            ..Config::default()
+        };
+        CoSimulation::new(Line(1.0), config, 0.0, [0.0], false)
+    }
+
+    #[test]
+    fn a_failure_past_the_target_is_retaken_up_to_the_target() {
+        let mut c = line();
+        let mut rolled_back = Vec::new();
+        let r = c.step(&1.0, 0.0, 1.0, 10.0, |o| {
+            if let Observed::RolledBack(t) = o {
+                rolled_back.push(t);
+            }
+        });
+        assert!(r.is_ok(), "{r:?}");
+        let Ok((x, mode, report)) = r else { return };
+        assert!((x[0] - 1.0).abs() < 1e-12 && !mode, "{x:?} {mode}");
+        assert!(report.retried && !report.restarted);
+        assert_eq!(rolled_back, vec![0.0]);
+        // A failure within the requested interval is the step's: Discard, solver back at 1 s.
+        let r = c.step(&1.0, 1.0, 2.0, 10.0, |_| ());
+        assert!(matches!(r, Err(SolverError::Chattering { .. })), "{r:?}");
+        assert_eq!(c.integrator.state.t, 1.0);
+        assert_eq!(c.integrator.state.stats.events, 0);
+    }
+
+    fn restarted<X>(r: &Result<X, SolverError>, report: impl Fn(&X) -> StepReport) -> bool {
+        r.as_ref().is_ok_and(|x| report(x).restarted)
+    }
+
+    #[test]
+    fn inputs_changing_at_every_point_restart_there_without_look_ahead() {
+        let mut c = line();
+        assert!(c.step(&1.0, 0.0, 0.5, 0.9, |_| ()).is_ok());
+        // A single switch still looks ahead...
+        let r = c.step(&0.5, 0.5, 0.6, 0.9, |_| ());
+        assert!(restarted(&r, |x| x.2), "{r:?}");
+        assert!(c.integrator.state.t > 0.6);
+        // ...a second change in a row does not.
+        let r = c.step(&0.25, 0.6, 0.7, 0.9, |_| ());
+        assert!(restarted(&r, |x| x.2), "{r:?}");
+        assert_eq!(c.integrator.state.t, 0.7);
+        let Ok((x, _, _)) = r else { return };
+        assert!((x[0] - 0.575).abs() < 1e-12, "{x:?}");
     }
 }

@@ -1,1 +1,2 @@
+pub mod coupled;
 pub mod master;

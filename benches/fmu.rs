@@ -1,0 +1,84 @@
+//! The FMU as an importer runs it (`cargo bench --bench fmu`): each paper scenario through the
+//! C API at a 1 ms communication step (`fmi2SetReal` of all seven inputs, `fmi2DoStep`,
+//! `fmi2GetReal` of eleven outputs at every point), with the scenario's inputs held between
+//! their switches and with inputs that change at every point. Prints the wall time (median of
+//! repeats, one core), the solver counters, and the largest deviation of p2 from the same run
+//! at rtol 1e-10, relative to its range.
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use common::coupled::{run, scenario, Drive, Trace};
+
+fn p2_deviation(a: &Trace, b: &Trace) -> f64 {
+    let col = |t: &Trace| t.rows.iter().map(|r| r[1]).collect::<Vec<_>>();
+    let (x, y) = (col(a), col(b));
+    let hi = y.iter().copied().fold(f64::MIN, f64::max);
+    let lo = y.iter().copied().fold(f64::MAX, f64::min);
+    let worst = x
+        .iter()
+        .zip(&y)
+        .map(|(u, v)| (u - v).abs())
+        .fold(0.0, f64::max);
+    worst / (hi - lo).max(1e3)
+}
+
+fn main() {
+    let repeats: usize = std::env::var("BENCH_REPEATS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5);
+    let drives = [
+        Drive::Held,
+        Drive::Ramp,
+        Drive::RoundOff,
+        Drive::NoisyU,
+        Drive::Circuit,
+    ];
+    println!(
+        "{:<18} {:<9} {:>6} {:>9} {:>7} {:>6} {:>8} {:>6} {:>6} {:>9}",
+        "scenario", "inputs", "rtol", "wall ms", "steps", "rej", "rhs", "jac", "events", "dev p2"
+    );
+    for name in ["fill-up", "circuit-defect", "pressure-limiting"] {
+        let scn = scenario(name);
+        for drive in drives {
+            let Ok(reference) = run(&scn, drive, 1e-3, 1e-10) else {
+                println!("{name:<18} {drive:?}: the rtol 1e-10 reference failed");
+                continue;
+            };
+            for rtol in [1e-4, 1e-6] {
+                let mut walls = Vec::new();
+                let mut last = None;
+                for _ in 0..repeats {
+                    match run(&scn, drive, 1e-3, rtol) {
+                        Ok(t) => {
+                            walls.push(t.seconds);
+                            last = Some(t);
+                        }
+                        Err(e) => {
+                            println!("{name:<18} {drive:?} {rtol:e} failed: {e}");
+                            break;
+                        }
+                    }
+                }
+                let Some(t) = last else { continue };
+                walls.sort_by(f64::total_cmp);
+                let median = walls.get(walls.len() / 2).copied().unwrap_or(f64::NAN);
+                let [steps, rej, events, rhs, jac] = t.counters;
+                println!(
+                    "{:<18} {:<9} {:>6.0e} {:>9.1} {:>7} {:>6} {:>8} {:>6} {:>6} {:>9.1e}",
+                    name,
+                    format!("{drive:?}"),
+                    rtol,
+                    median * 1e3,
+                    steps,
+                    rej,
+                    rhs,
+                    jac,
+                    events,
+                    p2_deviation(&t, &reference)
+                );
+            }
+        }
+    }
+}
