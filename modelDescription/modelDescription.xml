@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{3e1e8a45-f955-d95f-7dd3-b1b3198026b1}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{8ecd35e1-81cd-8612-a035-e0863d7c18e5}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ProtectionValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg/s">
@@ -407,23 +407,23 @@
       <Real unit="K" start="293.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="solverSteps" valueReference="200" description="accepted steps of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="solverSteps" valueReference="200" description="accepted steps of the internal solver so far (all work, including steps past a communication point that a later input change discarded)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="solverRejected" valueReference="201" description="rejected steps of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="solverRejected" valueReference="201" description="rejected step attempts of the internal solver so far (all work)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="solverEvents" valueReference="202" description="located hybrid events (switching-surface crossings) so far" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="solverEvents" valueReference="202" description="located hybrid events (switching-surface crossings) so far that stand: an event past a communication point that an input change there undid is not counted" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="solverRhs" valueReference="203" description="right-hand side evaluations of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="solverRhs" valueReference="203" description="right-hand side evaluations of the internal solver so far (all work)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="solverJacobians" valueReference="204" description="Jacobian evaluations of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+    <ScalarVariable name="solverJacobians" valueReference="204" description="Jacobian evaluations of the internal solver so far (all work)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 88 -->

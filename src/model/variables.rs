@@ -78,23 +78,23 @@ pub struct Variable {
 pub const COUNTERS: [(&str, &str); 5] = [
     (
         "solverSteps",
-        "accepted steps of the internal solver so far",
+        "accepted steps of the internal solver so far (all work, including steps past a communication point that a later input change discarded)",
     ),
     (
         "solverRejected",
-        "rejected steps of the internal solver so far",
+        "rejected step attempts of the internal solver so far (all work)",
     ),
     (
         "solverEvents",
-        "located hybrid events (switching-surface crossings) so far",
+        "located hybrid events (switching-surface crossings) so far that stand: an event past a communication point that an input change there undid is not counted",
     ),
     (
         "solverRhs",
-        "right-hand side evaluations of the internal solver so far",
+        "right-hand side evaluations of the internal solver so far (all work)",
     ),
     (
         "solverJacobians",
-        "Jacobian evaluations of the internal solver so far",
+        "Jacobian evaluations of the internal solver so far (all work)",
     ),
 ];
 

@@ -5,7 +5,7 @@ use crate::model::jacobian;
 use crate::model::mode::Mode;
 use crate::model::orifice::Gas;
 use crate::model::params::Params;
-use crate::model::state::{check_state, is_valid, q, Inputs, State, NQ};
+use crate::model::state::{check_state, is_valid, q, Inputs, State, INPUTS, NQ};
 use crate::model::surfaces::{self, N_LOCATED, SURFACES};
 use crate::solver::{Driven, System};
 
@@ -132,13 +132,19 @@ impl Driven<NQ, N_LOCATED> for ValveSystem {
     }
 
     /// Masters that interpolate a constant input (`w0*v + (1-w0)*v`) hand over values a few
-    /// ulps apart at every step; moving the solver back for those would cost a restart per
-    /// step and change nothing.
+    /// ulps apart at every step, and an input at 0 may arrive as 1e-18; moving the solver back
+    /// for those would cost a restart per step and change nothing.
     fn inputs_differ(a: &Inputs, b: &Inputs) -> bool {
-        let apart = |x: f64, y: f64| (x - y).abs() > ROUND_OFF * x.abs().max(y.abs());
-        a.d.iter().zip(b.d.iter()).any(|(x, y)| apart(*x, *y)) || apart(a.u, b.u)
+        let (a, b) = (a.values(), b.values());
+        INPUTS
+            .iter()
+            .zip(a.iter().zip(b.iter()))
+            .any(|(spec, (x, y))| {
+                (x - y).abs() > ROUND_OFF * x.abs().max(y.abs()).max(spec.nominal)
+            })
     }
 }
 
-/// Relative change of an input below which it counts as round-off.
+/// Change of an input, relative to the larger of its values and its nominal, below which it
+/// counts as round-off.
 pub const ROUND_OFF: f64 = 1e-13;

@@ -72,12 +72,12 @@ where
         O: FnMut(Observed<'_, N, S::Mode>),
     {
         let mut report = StepReport::default();
-        if S::inputs_differ(self.system.inputs(), inputs) {
-            self.integrator.restart_at(from);
-            observe(Observed::RolledBack(from));
-            report.restarted = true;
-        }
         if self.system.inputs() != inputs {
+            if S::inputs_differ(self.system.inputs(), inputs) {
+                self.integrator.restart_at(from);
+                observe(Observed::RolledBack(from));
+                report.restarted = true;
+            }
             self.system.set_inputs(*inputs);
         }
         // A master that changed the inputs at this point and the one before will most likely
