@@ -22,20 +22,38 @@ pub fn index_html(vars: &[Variable], guid: &str, model_text: Option<&str>) -> St
     ));
     h.push_str("<h2>What the model is</h2>\n<p>A lumped hybrid model of a single protection valve of a truck air-brake system with its electronically actuated 3/2-way magnet valve: three gas chambers (input, output, control) with mass and energy balances, compressible orifice flows with choking and flow reversal, the protection valve piston and the magnet valve body with stiff stroke limiters, and the solenoid's magnetic circuit. State <code>q = [m1, p1, m2, p2, m3, p3, xPV, vPV, xMV, vMV, I]</code>; inputs are the disturbances <code>sigmaC, TC, sigmaS, TS, Tenv, penv</code> and the voltage <code>U</code>. All 34 hybrid states of the paper are modelled. With nothing set, the FMU runs the paper's fill-up experiment (Fig. 6).</p>\n");
     h.push_str("<h2>Solver and its limits</h2>\n<p>Inside <code>fmi2DoStep</code> an L-stable, stiffly accurate Rosenbrock method (Rodas5P of Steinebach, order 5 with an embedded order-4 estimate and an order-4 dense output; RODAS4 of Hairer and Wanner is built in as an alternative) integrates with the exact Jacobian. The FMI tolerance is the relative tolerance (default 1e-6); absolute tolerances resolve strokes to 1e-10 m and speeds to 1e-7 m/s whatever the tolerance. Stroke-limiter contacts, valve opening and closing and the magnet valve's port-area breakpoints are located as events on the dense output; flow reversal and choking are smooth enough to be stepped over. The solver may step past a communication point and answers it from the dense output; when an input changes there it restarts from that point. Inputs are held constant over each communication step (<code>canInterpolateInputs=\"false\"</code>). A step the solver cannot complete (a chamber emptied by a prescribed outflow, chattering, a step-size underflow) returns <code>fmi2Discard</code> with the FMU left at the start of the step; <code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code> and <code>fmi2GetBooleanStatus(fmi2Terminated)</code> answer. Directional derivatives, input derivatives and output derivatives are not provided.</p>\n");
+    h.push_str("<h2>Platforms</h2>\n<ul>\n");
+    for p in &crate::binaries::PLATFORMS {
+        h.push_str(&format!(
+            "<li><code>binaries/{}</code>: {}</li>\n",
+            p.dir,
+            esc(p.minimum)
+        ));
+    }
+    h.push_str("</ul>\n<p>Inputs may change at every communication point. Each input declares <code>min</code>, <code>max</code> and <code>nominal</code>: a value within a few ulps of a bound is taken as the bound, one further outside is refused with <code>fmi2Discard</code> and the input keeps its value.</p>\n");
     for (title, pred) in [
         ("Inputs", Causality::Input),
         ("Outputs", Causality::Output),
         ("Parameters", Causality::Parameter),
         ("Local variables", Causality::Local),
     ] {
-        h.push_str(&format!("<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>value reference</th><th>start</th><th>unit</th><th>description</th></tr>\n"));
+        h.push_str(&format!("<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>value reference</th><th>start</th><th>range</th><th>unit</th><th>description</th></tr>\n"));
         for v in vars.iter().filter(|v| v.causality == pred) {
+            let bound = |b: Option<f64>, open: &str| {
+                b.map_or_else(|| open.to_string(), |x| format!("{x:?}"))
+            };
+            let range = if v.min.is_some() || v.max.is_some() {
+                format!("[{}, {}]", bound(v.min, "-inf"), bound(v.max, "inf"))
+            } else {
+                String::new()
+            };
             h.push_str(&format!(
-                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
                 esc(v.name),
                 v.vr,
                 v.start
                     .map_or_else(|| "calculated".into(), |s| format!("{s:?}")),
+                range,
                 esc(v.unit),
                 esc(&v.description)
             ));

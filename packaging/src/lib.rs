@@ -2,6 +2,7 @@
 //! generated from the variable table; the archive is reproducible byte for byte.
 
 pub mod archive;
+pub mod binaries;
 pub mod docs;
 pub mod model_description;
 pub mod units;

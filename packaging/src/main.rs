@@ -1,8 +1,12 @@
-//! `package-fmu`: writes `target/fmu/ProtectionValve.fmu` from the release library.
+//! `package-fmu`: writes `target/fmu/ProtectionValve.fmu` with the binary of every platform
+//! of `binaries::PLATFORMS`, each checked before it is packed.
 //!
-//! Usage: `package-fmu [--lib PATH] [--out PATH] [--write-model-description] [--extra DIR]`
+//! Usage: `package-fmu [--binary PLATFORM=PATH]... [--out PATH] [--write-model-description]
+//! [--extra DIR]`; a platform without `--binary` is taken from where `./run build` leaves it.
+//! With `--write-model-description` alone it only rewrites the committed
+//! `modelDescription/modelDescription.xml`.
 
-use packaging::{archive, docs, model_description, validation};
+use packaging::{archive, binaries, docs, model_description, validation};
 use protection_valve::model::variables;
 use std::path::{Path, PathBuf};
 
@@ -11,14 +15,26 @@ fn run() -> Result<(), String> {
         .parent()
         .ok_or("no workspace root")?
         .to_path_buf();
-    let mut lib = root.join("target/release/libprotection_valve.so");
+    let mut given: Vec<(String, PathBuf)> = Vec::new();
     let mut out = root.join("target/fmu/ProtectionValve.fmu");
     let mut extra: Option<PathBuf> = None;
     let mut write_md = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
-            "--lib" => lib = args.next().ok_or("--lib needs a path")?.into(),
+            "--binary" => {
+                let v = args.next().ok_or("--binary needs PLATFORM=PATH")?;
+                let (p, path) = v
+                    .split_once('=')
+                    .ok_or_else(|| format!("--binary {v:?}: expected PLATFORM=PATH"))?;
+                if binaries::platform(p).is_none() {
+                    return Err(format!(
+                        "--binary {v:?}: unknown platform {p:?}; the FMU ships {:?}",
+                        binaries::PLATFORMS.map(|p| p.dir)
+                    ));
+                }
+                given.push((p.to_string(), path.into()));
+            }
             "--out" => out = args.next().ok_or("--out needs a path")?.into(),
             "--extra" => extra = Some(args.next().ok_or("--extra needs a folder")?.into()),
             "--write-model-description" => write_md = true,
@@ -48,27 +64,50 @@ fn run() -> Result<(), String> {
             ));
         }
     }
-    let binary = std::fs::read(&lib).map_err(|e| {
-        format!(
-            "{}: {e} (build with cargo build --release first)",
-            lib.display()
-        )
-    })?;
-    let model_text = std::fs::read_to_string(root.join("docs/model.md")).ok();
-    let mut entries = vec![
-        ("modelDescription.xml".to_string(), md.into_bytes()),
-        (
+    if write_md && given.is_empty() {
+        return Ok(());
+    }
+    let mut entries = vec![("modelDescription.xml".to_string(), md.into_bytes())];
+    let mut problems = Vec::new();
+    for platform in &binaries::PLATFORMS {
+        let path = given
+            .iter()
+            .rev()
+            .find(|(p, _)| p == platform.dir)
+            .map_or_else(|| root.join(platform.built), |(_, path)| path.clone());
+        let bytes = match std::fs::read(&path) {
+            Ok(b) => b,
+            Err(e) => {
+                problems.push(format!(
+                    "binaries/{}: {}: {e} (./run build builds every platform)",
+                    platform.dir,
+                    path.display()
+                ));
+                continue;
+            }
+        };
+        problems.extend(binaries::check(platform, &path));
+        entries.push((
             format!(
-                "binaries/linux64/{}.so",
-                model_description::MODEL_IDENTIFIER
+                "binaries/{}/{}.{}",
+                platform.dir,
+                model_description::MODEL_IDENTIFIER,
+                platform.ext
             ),
-            binary,
-        ),
-        (
-            "documentation/index.html".to_string(),
-            docs::index_html(&vars, &guid, model_text.as_deref()).into_bytes(),
-        ),
-    ];
+            bytes,
+        ));
+    }
+    if !problems.is_empty() {
+        return Err(format!(
+            "no FMU written; the binaries are not fit to ship:\n{}",
+            problems.join("\n")
+        ));
+    }
+    let model_text = std::fs::read_to_string(root.join("docs/model.md")).ok();
+    entries.extend([(
+        "documentation/index.html".to_string(),
+        docs::index_html(&vars, &guid, model_text.as_deref()).into_bytes(),
+    )]);
     if let Some(dir) = extra {
         collect(&dir, &dir, "extra", &mut entries)?;
     }

@@ -3,6 +3,7 @@
 import re
 import subprocess
 import zipfile
+from pathlib import Path
 
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
@@ -16,7 +17,9 @@ def test_archive_layout(fmu_path):
     with zipfile.ZipFile(fmu_path) as z:
         names = z.namelist()
         assert "modelDescription.xml" in names
-        assert "binaries/linux64/ProtectionValve.so" in names
+        for binary in ["linux64/ProtectionValve.so", "win64/ProtectionValve.dll",
+                       "aarch64-linux/ProtectionValve.so"]:
+            assert f"binaries/{binary}" in names
         assert "documentation/index.html" in names
         for info in z.infolist():
             assert not info.filename.startswith(("/", "./")) and "\\" not in info.filename
@@ -53,17 +56,20 @@ def test_only_fmi2_symbols_and_only_system_libraries(fmu, tmp_path):
     assert all(n.startswith("fmi2") for n in names), names
     libs = subprocess.run(["ldd", so], capture_output=True, text=True, check=True).stdout
     found = set(re.findall(r"^\s*(\S+)", libs, re.M))
-    allowed = {"linux-vdso.so.1", "libc.so.6", "libm.so.6", "libgcc_s.so.1", "/lib64/ld-linux-x86-64.so.2"}
+    allowed = {"linux-vdso.so.1", "libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2",
+               "ld-linux-x86-64.so.2", "/lib64/ld-linux-x86-64.so.2"}
     assert found <= allowed, found - allowed
 
 
-def test_oldest_glibc_is_the_one_the_readme_states(fmu):
-    so = f"{fmu.dir}/binaries/linux64/ProtectionValve.so"
-    out = subprocess.run(["objdump", "-T", so], capture_output=True, text=True, check=True).stdout
-    versions = {tuple(int(x) for x in m.split(".")) for m in re.findall(r"GLIBC_([0-9.]+)", out)}
-    newest = ".".join(str(x) for x in max(versions))
-    readme = (fmu_readme := __import__("pathlib").Path(__file__).resolve().parents[2] / "README.md").read_text()
-    assert f"glibc {newest}" in readme, f"README must state that the binary needs glibc {newest} ({fmu_readme})"
+def test_linux_binaries_need_no_glibc_newer_than_2_17_as_the_readme_states(fmu):
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
+    for platform in ["linux64", "aarch64-linux"]:
+        so = f"{fmu.dir}/binaries/{platform}/ProtectionValve.so"
+        out = subprocess.run(["readelf", "--dyn-syms", "-W", so], capture_output=True, text=True,
+                             check=True).stdout
+        versions = {tuple(int(x) for x in m.split(".")) for m in re.findall(r"@GLIBC_([0-9.]+)", out)}
+        assert versions and max(versions) <= (2, 17), (platform, max(versions))
+    assert "glibc 2.17 or newer" in readme
 
 
 def test_packaging_is_reproducible(tmp_path):

@@ -1,0 +1,73 @@
+# Toolchains and builds for every platform the FMU ships for; sourced by ./run.
+#   linux64        x86_64-unknown-linux-gnu, linked by zig (cargo-zigbuild) against glibc 2.17
+#   win64          x86_64-pc-windows-gnu, linked by MinGW-w64
+#   aarch64-linux  aarch64-unknown-linux-gnu, linked by zig against glibc 2.17
+# The tools come from the package registries: rustup targets, Debian packages, and zig and
+# cargo-zigbuild from PyPI (requirements.txt, in .venv). A missing tool that cannot be
+# installed stops the build with its name; the FMU is never packed with fewer platforms.
+
+CROSS_TARGETS="x86_64-pc-windows-gnu aarch64-unknown-linux-gnu"
+
+# apt_need PROBE PACKAGE [PROBE PACKAGE ...]: install each PACKAGE whose PROBE (a command, or
+# an absolute path) is missing.
+apt_need() {
+  local missing=()
+  while [ $# -gt 0 ]; do
+    local probe="$1" pkg="$2"
+    shift 2
+    if [[ "$probe" == /* ]]; then
+      [ -e "$probe" ] || missing+=("$pkg")
+    else
+      command -v "$probe" >/dev/null 2>&1 || missing+=("$pkg")
+    fi
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "missing: ${missing[*]}; install them with: sudo apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+  echo "== installing ${missing[*]}"
+  apt-get update -q >/dev/null
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -q "${missing[@]}" >/dev/null
+}
+
+build_tools() {
+  apt_need readelf binutils x86_64-w64-mingw32-gcc gcc-mingw-w64-x86-64 \
+    x86_64-w64-mingw32-objdump binutils-mingw-w64-x86-64
+  local installed
+  installed="$(rustup target list --installed)"
+  for t in $CROSS_TARGETS; do
+    if ! grep -qx "$t" <<<"$installed"; then
+      echo "== adding the Rust target $t"
+      rustup target add "$t"
+    fi
+  done
+  if [ ! -x .venv/bin/cargo-zigbuild ]; then
+    echo "cargo-zigbuild is missing from .venv (requirements.txt)" >&2
+    exit 1
+  fi
+}
+
+test_tools() {
+  apt_need valgrind valgrind nm binutils wine wine64 qemu-aarch64 qemu-user \
+    /usr/aarch64-linux-gnu/lib/ld-linux-aarch64.so.1 libc6-arm64-cross
+}
+
+# The release library of every platform, where package-fmu looks for it.
+build_platforms() {
+  echo "== building linux64 (glibc 2.17), aarch64-linux (glibc 2.17) and win64 binaries"
+  # The native target's flags go here, not in .cargo/config.toml, where they would also
+  # apply to the native build.
+  CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUSTFLAGS='-C strip=symbols -C link-arg=-Wl,-rpath,$ORIGIN' \
+    cargo zigbuild --release --lib -p protection_valve --target x86_64-unknown-linux-gnu.2.17
+  cargo zigbuild --release --lib -p protection_valve --target aarch64-unknown-linux-gnu.2.17
+  cargo build --release --lib -p protection_valve --target x86_64-pc-windows-gnu
+}
+
+# The Rust C-boundary tests on the other platforms: under Wine and under qemu-aarch64.
+test_platforms() {
+  echo "== the C-boundary tests under Wine (win64)"
+  cargo test --release --target x86_64-pc-windows-gnu --test fmi_api --test coupling
+  echo "== the C-boundary tests under qemu-aarch64 (aarch64-linux)"
+  cargo-zigbuild test --release --target aarch64-unknown-linux-gnu.2.17 --test fmi_api --test coupling
+}

@@ -1,0 +1,125 @@
+"""Every platform's binary inside the FMU, run the way an importer on that platform calls it:
+a small C master (tests/platform/driver.c) compiled for each target and run natively, under
+Wine (win64) and under qemu-aarch64 (aarch64-linux) on the paper's three cases, compared with
+the native x86-64 build (target/release). The Linux binaries give the same bits; the Windows
+DLL stays within the bound the README states (msvcrt's pow differs from glibc's in the last
+bit, and the adaptive solver carries that on)."""
+
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pvfmu.scenario import Scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+DRIVER = ROOT / "tests" / "platform" / "driver.c"
+WINE_RUNNER = ROOT / "tests" / "platform" / "wine-runner"
+NAMES = ["fill-up", "circuit-defect", "pressure-limiting"]
+RECORDED = ["p1", "p2", "p3", "xPV", "xMV", "T2"]
+COUNTERS = ["solverSteps", "solverRejected", "solverEvents"]
+# The stated bound for win64 against Linux at the default tolerance: pressures within 5e-6 of
+# their range (at least 1 kPa). Measured: 1.2e-6 at most, the size of the solver's own error
+# at rtol 1e-6 (README), since a different last bit of pow moves the adaptive steps.
+WIN64_BOUND = 5e-6
+
+
+def compile_driver(out, compiler):
+    subprocess.run([*compiler, "-O2", "-std=c99", "-o", str(out), str(DRIVER)],
+                   check=True, capture_output=True, text=True)
+    return out
+
+
+@pytest.fixture(scope="session")
+def work(tmp_path_factory, fmu, fmu_path):
+    """Drivers for each platform, the binaries from the FMU, and one experiment file per case."""
+    d = tmp_path_factory.mktemp("platforms")
+    with zipfile.ZipFile(fmu_path) as z:
+        for name in z.namelist():
+            if name.startswith("binaries/"):
+                z.extract(name, d)
+    drivers = {
+        "native": compile_driver(d / "driver", ["gcc", "-Wall"]),
+        "win64": compile_driver(d / "driver.exe", ["x86_64-w64-mingw32-gcc"]),
+        "aarch64-linux": compile_driver(
+            d / "driver-aarch64", [sys.executable, "-m", "ziglang", "cc", "-target", "aarch64-linux-gnu.2.17"]),
+    }
+    shutil.copy(d / "binaries" / "win64" / "ProtectionValve.dll", d / "ProtectionValve.dll")
+    for name in NAMES:
+        scn = Scenario.load(name)
+        lines = [f"guid {fmu.md.guid}", "tolerance 1e-6", f"stop {scn.stop_time!r}", "step 0.001"]
+        for k, v in {**scn.parameters, **scn.start, **scn.inputs_at(0.0)}.items():
+            lines.append(f"set {fmu.vr[k]} {v!r}")
+        for t in scn.switch_times():
+            for k, v in scn.inputs_at(t).items():
+                lines.append(f"at {t!r} {fmu.vr[k]} {v!r}")
+        lines += [f"out {fmu.vr[k]}" for k in RECORDED]
+        lines += [f"count {fmu.vr[k]}" for k in COUNTERS]
+        (d / f"{name}.txt").write_text("\n".join(lines) + "\n")
+    return d, drivers
+
+
+def parse(text):
+    rows, counters = [], None
+    for line in text.splitlines():
+        if line.startswith("counters"):
+            counters = [int(x) for x in line.split()[1:]]
+        elif line.strip():
+            rows.append([struct.unpack(">d", bytes.fromhex(h))[0] for h in line.split()])
+    return np.array(rows), counters, text
+
+
+def run(work, platform, library, name):
+    d, drivers = work
+    exe = drivers[platform]
+    if platform == "win64":
+        cmd = [str(WINE_RUNNER), exe.name, library, f"{name}.txt"]
+    elif platform == "aarch64-linux":
+        cmd = ["qemu-aarch64", "-L", "/usr/aarch64-linux-gnu", str(exe), str(library), f"{name}.txt"]
+    else:
+        cmd = [str(exe), str(library), f"{name}.txt"]
+    env = {**os.environ, "WINEPREFIX": str(ROOT / "target" / "wine")}
+    p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, env=env, timeout=600)
+    assert p.returncode == 0, f"{platform} {name}: exit {p.returncode}\n{p.stderr[-2000:]}"
+    return parse(p.stdout)
+
+
+@pytest.fixture(scope="session")
+def native(work):
+    lib = ROOT / "target" / "release" / "libprotection_valve.so"
+    return {name: run(work, "native", lib, name) for name in NAMES}
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_linux64_binary_gives_the_native_builds_bits(work, native, name):
+    rows, counters, text = run(work, "native", work[0] / "binaries" / "linux64" / "ProtectionValve.so", name)
+    assert text == native[name][2]
+    assert len(rows) > 100 and counters[0] > 100
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_aarch64_linux_binary_under_qemu_gives_the_same_bits(work, native, name):
+    _, _, text = run(work, "aarch64-linux", work[0] / "binaries" / "aarch64-linux" / "ProtectionValve.so", name)
+    assert text == native[name][2]
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_win64_binary_under_wine_stays_within_the_stated_bound(work, native, name):
+    rows, counters, _ = run(work, "win64", "ProtectionValve.dll", name)
+    ref, ref_counters, _ = native[name]
+    assert rows.shape == ref.shape
+    assert np.array_equal(rows[:, 0], ref[:, 0])
+    for j, k in enumerate(RECORDED[:3], start=1):
+        span = max(np.ptp(ref[:, j]), 1e3)
+        dev = np.max(np.abs(rows[:, j] - ref[:, j])) / span
+        print(f"{name}: win64 {k} differs from linux by {dev:.2e} of its range")
+        assert dev <= WIN64_BOUND, f"{name}: {k} differs by {dev:.2e} of its range"
+    # Located events are the same; step counts may differ by a few.
+    assert counters[2] == ref_counters[2]
+    assert abs(counters[0] - ref_counters[0]) <= 0.01 * ref_counters[0]
