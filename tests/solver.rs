@@ -227,7 +227,7 @@ fn rosenbrock_tableaus_have_their_orders() {
         (&rodas::RODAS5P, 4.6, 5.7, 3.6),
     ] {
         let f = |y: &SVector<f64, 1>| SVector::<f64, 1>::new(-y[0] * y[0]);
-        let ok = |_: &SVector<f64, 1>| Ok(());
+        let ok = |_: &SVector<f64, 1>| true;
         let solve = |h: f64| {
             let mut y = SVector::<f64, 1>::new(1.0);
             let mut t = 0.0;

@@ -167,6 +167,47 @@ fn error<T>(msg: impl Into<String>) -> Result<T, (fmi2Status, String)> {
     Err((fmi2Status::Error, msg.into()))
 }
 
+/// Positions in the variable table by value reference, one dense table per type.
+struct VrIndex {
+    real: Vec<Option<u16>>,
+    integer: Vec<Option<u16>>,
+}
+
+impl VrIndex {
+    fn new(vars: &[Variable]) -> Self {
+        let mut ix = VrIndex {
+            real: Vec::new(),
+            integer: Vec::new(),
+        };
+        for (i, v) in vars.iter().enumerate() {
+            let table = match v.ty {
+                VarType::Real => &mut ix.real,
+                VarType::Integer => &mut ix.integer,
+            };
+            let at = v.vr as usize;
+            if table.len() <= at {
+                table.resize(at + 1, None);
+            }
+            if let Some(slot) = table.get_mut(at) {
+                *slot = u16::try_from(i).ok();
+            }
+        }
+        ix
+    }
+
+    fn get(&self, vr: u32, ty: VarType) -> Option<usize> {
+        let table = match ty {
+            VarType::Real => &self.real,
+            VarType::Integer => &self.integer,
+        };
+        table
+            .get(usize::try_from(vr).ok()?)
+            .copied()
+            .flatten()
+            .map(usize::from)
+    }
+}
+
 /// An FMU instance.
 pub struct Instance {
     pub logger: Logger,
@@ -180,8 +221,9 @@ pub struct Instance {
     /// hybrid states at the last communication point, for logging the tracked changes
     last_report: Option<HybridReport>,
     vars: Vec<Variable>,
-    /// (value reference, type) -> position in `vars`: every get and set looks up through it
-    index: std::collections::HashMap<(u32, VarType), usize>,
+    /// position in `vars` by type and value reference: every get and set looks up through it
+    /// (the references are small and dense, so a table beats hashing)
+    index: VrIndex,
     guid: String,
 }
 
@@ -195,11 +237,7 @@ impl Instance {
             poisoned: false,
             pending_events: Vec::new(),
             last_report: None,
-            index: vars
-                .iter()
-                .enumerate()
-                .map(|(i, v)| ((v.vr, v.ty), i))
-                .collect(),
+            index: VrIndex::new(&vars),
             vars,
             guid,
         }
@@ -377,8 +415,8 @@ impl Instance {
 
     fn lookup(&self, vr: u32, ty: VarType) -> Result<&Variable, (fmi2Status, String)> {
         self.index
-            .get(&(vr, ty))
-            .and_then(|i| self.vars.get(*i))
+            .get(vr, ty)
+            .and_then(|i| self.vars.get(i))
             .map_or_else(|| error(format!("unknown {ty:?} value reference {vr}")), Ok)
     }
 
@@ -420,30 +458,37 @@ impl Instance {
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
         self.require("fmi2GetReal", allowed::GET)?;
+        // Every reference is checked before any value is written.
+        for vr in vrs {
+            self.lookup(*vr, VarType::Real)?;
+        }
         let (x, mode) = self.core.current();
         let c = &self.core;
         let mut cached = None;
         let mut eval = || {
             *cached.get_or_insert_with(|| evaluate(&c.params, &x, &c.inputs.d, c.inputs.u, mode))
         };
-        let mut vals = Vec::with_capacity(vrs.len());
-        for vr in vrs {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = self.lookup(*vr, VarType::Real)?;
-            vals.push(self.value(v, &x, &mut eval));
+            *slot = self.value(v, &x, &mut eval);
         }
-        out.copy_from_slice(&vals);
         Ok(fmi2Status::OK)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
         self.require("fmi2GetInteger", allowed::GET)?;
+        for vr in vrs {
+            let v = self.lookup(*vr, VarType::Integer)?;
+            if !matches!(v.binding, Binding::Counter(_) | Binding::Hybrid(_)) {
+                return error(format!("value reference {vr} is not an Integer"));
+            }
+        }
         let (x, _) = self.core.current();
         let c = &self.core;
         let mut report = None;
-        let mut vals = Vec::with_capacity(vrs.len());
-        for vr in vrs {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = self.lookup(*vr, VarType::Integer)?;
-            let value = match v.binding {
+            *slot = match v.binding {
                 Binding::Counter(k) => self.counter(k).clamp(0, i32::MAX as i64) as i32,
                 Binding::Hybrid(k) => {
                     let r =
@@ -452,9 +497,7 @@ impl Instance {
                 }
                 _ => return error(format!("value reference {vr} is not an Integer")),
             };
-            vals.push(value);
         }
-        out.copy_from_slice(&vals);
         Ok(fmi2Status::OK)
     }
 

@@ -100,6 +100,10 @@ impl System<NQ, N_LOCATED> for ValveSystem {
         check_state(x, &self.params).map_err(|e| e.0)
     }
 
+    fn is_valid(&self, x: &State) -> bool {
+        is_valid(x, &self.params)
+    }
+
     fn atol(&self, rtol: f64) -> State {
         let mut a = [0.0; NQ];
         for (i, (ai, nom)) in a.iter_mut().zip(self.nominal.iter()).enumerate() {

@@ -349,8 +349,9 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         } else {
             initial_step(&st.x, &f0, &atol, cfg.rtol).min(span)
         };
-        let mut last_failure = String::from("error test");
-        let mut invalid_state = false;
+        // Why the last attempt failed; a message is only made when the step gives up, so
+        // that a step allocates nothing.
+        let mut last_failure = Failure::ErrorTest(f64::NAN);
         let (res, h_acc) = loop {
             *attempts += 1;
             if *attempts > cfg.max_steps_per_call {
@@ -373,8 +374,8 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 return Err(SolverError::StepTooSmall {
                     t,
                     h,
-                    reason: last_failure,
-                    invalid_state,
+                    invalid_state: matches!(last_failure, Failure::Invalid(_) | Failure::NonFinite),
+                    reason: last_failure.message(sys),
                 });
             }
             let attempt = rodas::step(
@@ -385,7 +386,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 },
                 |y: &SVector<f64, N>| {
                     let a: [f64; N] = (*y).into();
-                    sys.check(&a)
+                    sys.is_valid(&a)
                 },
                 &y0,
                 &f0v,
@@ -398,10 +399,10 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 Err(fail) => {
                     st.stats.rhs += stage_rhs;
                     st.stats.rejected += 1;
-                    invalid_state = matches!(fail, StepFailure::Invalid(_));
                     last_failure = match fail {
-                        StepFailure::Singular => "singular iteration matrix".into(),
-                        StepFailure::Invalid(r) => r,
+                        StepFailure::Singular => Failure::Singular,
+                        StepFailure::Invalid(y) => Failure::Invalid(y.into()),
+                        StepFailure::NonFiniteDerivative => Failure::NonFinite,
                     };
                     h *= 0.25;
                     st.controller.rejected_last = true;
@@ -440,8 +441,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                     }
                     st.stats.rejected += 1;
                     c.rejected_last = true;
-                    last_failure = format!("error test failed with norm {err:.3e}");
-                    invalid_state = false;
+                    last_failure = Failure::ErrorTest(err);
                     h /= fac;
                 }
             }
@@ -517,6 +517,29 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                     after: new_mode,
                 }))
             }
+        }
+    }
+}
+
+/// Why a step attempt failed.
+enum Failure<const N: usize> {
+    ErrorTest(f64),
+    Singular,
+    /// a stage left the valid region: the state it reached
+    Invalid([f64; N]),
+    NonFinite,
+}
+
+impl<const N: usize> Failure<N> {
+    fn message<S: System<N, M>, const M: usize>(self, sys: &S) -> String {
+        match self {
+            Failure::ErrorTest(err) => format!("error test failed with norm {err:.3e}"),
+            Failure::Singular => "singular iteration matrix".into(),
+            Failure::Invalid(y) => sys
+                .check(&y)
+                .err()
+                .unwrap_or_else(|| "a stage left the valid region".into()),
+            Failure::NonFinite => "non-finite derivative".into(),
         }
     }
 }

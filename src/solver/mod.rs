@@ -43,6 +43,11 @@ pub trait System<const N: usize, const M: usize> {
     /// Whether `x` is physically valid; a reason if not.
     fn check(&self, x: &[f64; N]) -> Result<(), String>;
 
+    /// [`System::check`] without the reason, for the hot path (no message is made).
+    fn is_valid(&self, x: &[f64; N]) -> bool {
+        self.check(x).is_ok()
+    }
+
     /// Absolute tolerance of each component for a relative tolerance `rtol`.
     fn atol(&self, rtol: f64) -> [f64; N];
 

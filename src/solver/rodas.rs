@@ -234,11 +234,14 @@ pub struct StepResult<const N: usize> {
 
 /// Why a step attempt failed (the caller shrinks the step and tries again).
 #[derive(Debug, Clone, PartialEq)]
-pub enum StepFailure {
+pub enum StepFailure<const N: usize> {
     /// `I/(gamma*h) - J` was singular
     Singular,
-    /// a stage left the valid region or produced non-finite values
-    Invalid(String),
+    /// a stage (or the result) left the valid region: that state, so that the caller can say
+    /// why if it gives up (no message is made on the way)
+    Invalid(SVector<f64, N>),
+    /// a stage's derivative was not finite
+    NonFiniteDerivative,
 }
 
 /// Attempt one step of size `h` from `y0` with `f0 = f(y0)` and Jacobian `jac`.
@@ -250,10 +253,10 @@ pub fn step<const N: usize, F, C>(
     f0: &SVector<f64, N>,
     jac: &SMatrix<f64, N, N>,
     h: f64,
-) -> Result<StepResult<N>, StepFailure>
+) -> Result<StepResult<N>, StepFailure<N>>
 where
     F: Fn(&SVector<f64, N>) -> SVector<f64, N>,
-    C: Fn(&SVector<f64, N>) -> Result<(), String>,
+    C: Fn(&SVector<f64, N>) -> bool,
 {
     let w = SMatrix::<f64, N, N>::identity() * (1.0 / (tab.gamma * h)) - jac;
     let lu = Lu::new(w).ok_or(StepFailure::Singular)?;
@@ -273,10 +276,12 @@ where
                 }
                 y
             };
-            check(&y_stage).map_err(StepFailure::Invalid)?;
+            if !check(&y_stage) {
+                return Err(StepFailure::Invalid(y_stage));
+            }
             let fy = f(&y_stage);
             if !fy.iter().all(|v| v.is_finite()) {
-                return Err(StepFailure::Invalid("non-finite derivative".into()));
+                return Err(StepFailure::NonFiniteDerivative);
             }
             fy
         };
@@ -291,7 +296,9 @@ where
     }
     let last = k[tab.stages - 1];
     let y1 = y_stage + last;
-    check(&y1).map_err(StepFailure::Invalid)?;
+    if !check(&y1) {
+        return Err(StepFailure::Invalid(y1));
+    }
     let mut dense = [SVector::<f64, N>::zeros(); 3];
     for (d, hr) in dense.iter_mut().zip(tab.h.iter()) {
         for (kj, hj) in k.iter().zip(hr.iter()).take(tab.stages) {

@@ -118,6 +118,11 @@ impl Master {
         m
     }
 
+    /// The instance, for calls made directly (the instruction-count bench).
+    pub fn component(&self) -> fmi2Component {
+        self.c
+    }
+
     /// Switch the FMI logging categories on (all of them).
     pub fn log_all(&self) {
         // SAFETY: c is a live instance; no category list.

@@ -1,0 +1,97 @@
+//! What a communication point costs, in instructions (`cargo bench --bench points`; runs
+//! itself under valgrind's callgrind, whose counts are stable on a noisy machine). The
+//! fill-up through the C API on the 1 ms grid, as an importer drives it (`fmi2SetReal` of
+//! `sigmaC`, `fmi2DoStep`, `fmi2GetReal` of `p1` and `p2` at every point, logging off), against
+//! the same 20 s in one `fmi2DoStep`: the difference is what the 20 000 points add.
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use common::master::{vr, Master};
+use protection_valve::fmi::exports::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
+use std::process::Command;
+
+const CASE: &str = "PV_POINTS_CASE";
+
+fn run_case(case: &str) {
+    let m = Master::start("points", 1e-6, 20.0, &[]);
+    let c = m.component();
+    let set = [vr("sigmaC")];
+    let get = [vr("p1"), vr("p2")];
+    let mut out = [0.0; 2];
+    match case {
+        "grid" => {
+            for k in 0..20_000u32 {
+                let t = f64::from(k) * 1e-3;
+                // SAFETY: arrays of the announced lengths; c is live.
+                unsafe {
+                    fmi2SetReal(c, set.as_ptr(), 1, [0.01].as_ptr());
+                    fmi2DoStep(c, t, 1e-3, 1);
+                    fmi2GetReal(c, get.as_ptr(), 2, out.as_mut_ptr());
+                }
+            }
+        }
+        "single" => {
+            // SAFETY: as above.
+            unsafe {
+                fmi2SetReal(c, set.as_ptr(), 1, [0.01].as_ptr());
+                fmi2DoStep(c, 0.0, 20.0, 1);
+                fmi2GetReal(c, get.as_ptr(), 2, out.as_mut_ptr());
+            }
+        }
+        _ => {}
+    }
+    println!(
+        "{case}: p2(20 s) = {} Pa, {} solver steps",
+        out[1],
+        m.counters()[0]
+    );
+}
+
+fn instructions(case: &str) -> Option<u64> {
+    let exe = std::env::current_exe().ok()?;
+    let out = Command::new("valgrind")
+        .args(["--tool=callgrind", "--callgrind-out-file=/dev/null"])
+        .arg(exe)
+        .env(CASE, case)
+        .output()
+        .ok()?;
+    let text = String::from_utf8_lossy(&out.stderr);
+    let line = text.lines().find(|l| l.contains("Collected :"))?;
+    line.rsplit(':')
+        .next()?
+        .trim()
+        .replace(',', "")
+        .parse()
+        .ok()
+}
+
+fn main() {
+    if let Ok(case) = std::env::var(CASE) {
+        run_case(&case);
+        return;
+    }
+    let counts: Vec<(&str, Option<u64>)> = ["setup", "single", "grid"]
+        .into_iter()
+        .map(|c| (c, instructions(c)))
+        .collect();
+    let get = |name: &str| {
+        counts
+            .iter()
+            .find(|(c, _)| *c == name)
+            .and_then(|(_, n)| *n)
+    };
+    let (Some(setup), Some(single), Some(grid)) = (get("setup"), get("single"), get("grid")) else {
+        eprintln!("valgrind did not report instruction counts (is it installed?)");
+        std::process::exit(1);
+    };
+    println!("fill-up (20 s), instructions under callgrind:");
+    println!("  instantiate and initialise only      {:>12}", setup);
+    println!("  the 20 s in one fmi2DoStep            {:>12}", single);
+    println!("  20 000 points of 1 ms                 {:>12}", grid);
+    println!(
+        "  the points add {:.1} M, {:.0} per point (set 1 input, step, get 2 outputs)",
+        (grid - single) as f64 / 1e6,
+        (grid - single) as f64 / 20_000.0
+    );
+}
