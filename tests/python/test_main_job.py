@@ -43,11 +43,15 @@ def test_fresh_run_reproduces_the_shipped_reference(fmu_path, scenarios, name):
     # of an identical copy; constants are judged by the tighter check below.
     varying = [k for k in REF_OUTPUTS if np.ptp(ref[k]) > 1e-9 * np.abs(ref[k]).max()]
     assert validate_result(res[idx][["time"] + varying], ref[["time"] + varying]) == 0
-    # Tighter: within 0.1 % of each signal's range.
+    # Tighter: within 0.1 % of each signal's range; a signal constant to round-off (the same
+    # 1e-9 of its size as above) must stay constant to that round-off.
     for k in REF_OUTPUTS:
-        span = ref[k].max() - ref[k].min() or abs(ref[k]).max() or 1.0
-        dev = np.abs(res[k][idx] - ref[k]).max() / span
-        assert dev < 1e-3, f"{name}: {k} deviates by {dev:.2e} of its range"
+        diff = np.abs(res[k][idx] - ref[k]).max()
+        if k in varying:
+            dev = diff / (ref[k].max() - ref[k].min())
+            assert dev < 1e-3, f"{name}: {k} deviates by {dev:.2e} of its range"
+        else:
+            assert diff <= 1e-9 * np.abs(ref[k]).max(), f"{name}: constant {k} moves by {diff:.2e}"
 
 
 def test_reference_results_travel_in_the_fmu(fmu_path):
