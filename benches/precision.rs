@@ -29,7 +29,9 @@ fn main() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(3);
-    let mut csv = String::from("scenario,rtol,wall_ms,steps,rejected,rhs,events,events_tight,dev_p2,dev_xpv\n");
+    let mut csv = String::from(
+        "scenario,rtol,wall_ms,steps,rejected,rhs,events,events_tight,dev_p2,dev_xpv\n",
+    );
     println!(
         "{:<18} {:>6} {:>9} {:>7} {:>6} {:>8} {:>11} {:>9} {:>9}",
         "scenario", "rtol", "wall ms", "steps", "rej", "rhs", "events", "dev p2", "dev xPV"

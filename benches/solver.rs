@@ -9,7 +9,7 @@ use protection_valve::model::state::{q, State, NQ};
 use protection_valve::model::surfaces::{self, N_LOCATED};
 use protection_valve::simulation::scenario::Scenario;
 use protection_valve::simulation::{deviation, run, run_with, Grid, ValveSystem};
-use protection_valve::solver::{CoSimulation, Config, Driven, Method, System};
+use protection_valve::solver::{CoSimulation, Config, Driven, Method, StepControl, System};
 
 /// The valve with the flow-direction surfaces `p1 = p2` and `p1 = p3` located as well: each
 /// crossing stops the step and restarts, though the right-hand side does not change mode.
@@ -106,12 +106,75 @@ fn run_locating_flows(scn: &Scenario, rtol: f64) -> Option<(f64, u64, u64, u64, 
     ))
 }
 
+/// The step-size controllers side by side: today's default (H211b with the step size
+/// remembered per hybrid mode) against the predictive controller and without the memory.
+fn step_control(dir: &std::path::Path, repeats: usize) {
+    println!("\nStep control (Rodas5P):");
+    println!(
+        "{:<18} {:>6} {:<22} {:>9} {:>7} {:>6} {:>8} {:>6} {:>9}",
+        "scenario", "rtol", "controller", "wall ms", "steps", "rej", "rhs", "events", "dev p2"
+    );
+    for name in ["fill-up", "circuit-defect", "pressure-limiting"] {
+        let Ok(scn) = Scenario::load(&dir.join(format!("{name}.json"))) else {
+            continue;
+        };
+        let Ok(reference) = run(&scn, 1e-11, Grid::Multiply(1e-3), None) else {
+            continue;
+        };
+        for rtol in [1e-4, 1e-6] {
+            for (label, step_control, mode_memory) in [
+                ("predictive", StepControl::Predictive, false),
+                ("predictive + memory", StepControl::Predictive, true),
+                ("H211b", StepControl::H211b, false),
+                ("H211b + memory", StepControl::H211b, true),
+            ] {
+                let config = Config {
+                    rtol,
+                    step_control,
+                    mode_memory,
+                    ..Config::default()
+                };
+                let mut walls = Vec::new();
+                let mut last = None;
+                for _ in 0..repeats {
+                    if let Ok(r) = run_with(&scn, config, Grid::Multiply(1e-3), None) {
+                        walls.push(r.wall_seconds);
+                        last = Some(r);
+                    }
+                }
+                let Some(r) = last else {
+                    println!("{name:<18} {rtol:>6.0e} {label:<22} failed");
+                    continue;
+                };
+                walls.sort_by(f64::total_cmp);
+                let s = r.stats;
+                println!(
+                    "{:<18} {:>6.0e} {:<22} {:>9.2} {:>7} {:>6} {:>8} {:>6} {:>9.1e}",
+                    name,
+                    rtol,
+                    label,
+                    walls[walls.len() / 2] * 1e3,
+                    s.steps,
+                    s.rejected,
+                    s.rhs,
+                    s.events,
+                    deviation(&r, &reference, "p2", 0.0).unwrap_or(f64::NAN)
+                );
+            }
+        }
+    }
+}
+
 fn main() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
     let repeats: usize = std::env::var("BENCH_REPEATS")
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(7);
+    if std::env::var("BENCH_ONLY").as_deref() == Ok("control") {
+        step_control(&dir, repeats);
+        return;
+    }
     println!(
         "{:<18} {:<8} {:>6} {:>10} {:>7} {:>6} {:>8} {:>7} {:>6} {:>10} {:>10} {:>10}",
         "scenario",
@@ -235,4 +298,5 @@ fn main() {
             );
         }
     }
+    step_control(&dir, repeats);
 }

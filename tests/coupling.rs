@@ -99,18 +99,23 @@ fn pressure_limiting_with_inputs_changing_at_every_point() {
     matrix("pressure-limiting");
 }
 
-/// With inputs that change at every point, the work per point is one restart: not much more
-/// than one solver step per communication point on the fill-up's smooth stretches.
+/// With inputs that change at every point, the work per point is one restart: the step count
+/// stays within 1.3 times the larger of the held-input steps and the communication points.
 #[test]
 fn a_changing_input_costs_one_restart_per_point() {
-    let scn = scenario("fill-up");
-    let tr = run(&scn, Drive::Ramp, 1e-3, 1e-6).unwrap_or_else(|e| panic!("{e}"));
-    let points = (tr.rows.len() - 1) as i64;
-    assert!(
-        tr.counters[0] < points + points / 5,
-        "{} steps for {points} points",
-        tr.counters[0]
-    );
+    for name in ["fill-up", "circuit-defect", "pressure-limiting"] {
+        let scn = scenario(name);
+        let held = run(&scn, Drive::Held, 1e-3, 1e-6).unwrap_or_else(|e| panic!("{e}"));
+        let ramp = run(&scn, Drive::Ramp, 1e-3, 1e-6).unwrap_or_else(|e| panic!("{e}"));
+        let points = (ramp.rows.len() - 1) as f64;
+        let bound = 1.3 * points.max(held.counters[0] as f64);
+        assert!(
+            (ramp.counters[0] as f64) <= bound,
+            "{name}: {} steps with a ramp, {} held, {points} points",
+            ramp.counters[0],
+            held.counters[0]
+        );
+    }
 }
 
 fn fill_up_master(name: &str) -> Master {

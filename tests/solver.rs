@@ -488,3 +488,20 @@ fn scenarios_show_what_the_paper_describes() {
         "{steps:?}"
     );
 }
+
+/// The tolerance policy at the default tolerance: p2 within 1e-5 of its range of a tight run,
+/// and every event the tight run locates is located.
+#[test]
+fn default_tolerance_keeps_every_event_and_p2_within_1e_5() {
+    for name in SCENARIOS {
+        let scn = scenario(name);
+        let tight = run_ok(&scn, 1e-10, Grid::Multiply(1e-3));
+        let default = run_ok(&scn, 1e-6, Grid::Multiply(1e-3));
+        assert_eq!(
+            default.stats.events, tight.stats.events,
+            "{name}: located events"
+        );
+        let dev = deviation(&default, &tight, "p2", 0.0).unwrap_or(f64::NAN);
+        assert!(dev <= 1e-5, "{name}: p2 deviates by {dev:.2e} of its range");
+    }
+}

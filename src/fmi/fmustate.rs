@@ -8,10 +8,11 @@ use crate::model::params::{Params, NP};
 use crate::model::state::{Inputs, NQ};
 use crate::simulation::ValveSystem;
 use crate::solver::integrator::Controller;
-use crate::solver::{Config, Integrator, IntegratorState, Method, Segment, Stats};
+use crate::solver::integrator::MODE_MEMORY;
+use crate::solver::{Config, Integrator, IntegratorState, Method, Segment, Stats, StepControl};
 
 const MAGIC: &[u8; 8] = b"PVFMUst\0";
-const VERSION: u32 = 2;
+const VERSION: u32 = 3;
 
 /// What `fmi2GetFMUstate` hands out: a tag to recognise our own pointers (first, so that it
 /// can be checked alone), and the copy.
@@ -156,6 +157,8 @@ fn write_payload(c: &Core, w: &mut Writer) {
         w.fs(&[cfg.rtol, cfg.h_max, cfg.h_min_rel, cfg.chatter_dt_rel]);
         w.u(cfg.max_steps_per_call);
         w.u(u64::from(cfg.max_chatter_events));
+        w.b(cfg.step_control.code());
+        w.b(u8::from(cfg.mode_memory));
         let s = &r.integrator.state;
         w.f(s.t);
         w.fs(&s.x);
@@ -189,6 +192,12 @@ fn write_payload(c: &Core, w: &mut Writer) {
         w.f(s.last_event_t);
         w.u(u64::from(s.before_last_event.0));
         w.f(s.before_last_event.1);
+        for entry in &s.mode_steps {
+            w.b(u8::from(entry.is_some()));
+            let (m, h) = entry.unwrap_or((s.mode, 0.0));
+            w.mode(m);
+            w.f(h);
+        }
     }
 }
 
@@ -238,6 +247,10 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
         let max_steps_per_call = r.u()?;
         let max_chatter_events =
             u32::try_from(r.u()?).map_err(|_| "chatter limit out of range".to_string())?;
+        let code = r.b()?;
+        let step_control = StepControl::from_code(code)
+            .ok_or_else(|| format!("step control code {code} out of range"))?;
+        let mode_memory = r.flag("mode memory")?;
         let config = Config {
             method,
             rtol,
@@ -246,6 +259,8 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
             max_steps_per_call,
             max_chatter_events,
             chatter_dt_rel,
+            step_control,
+            mode_memory,
         };
         let t = r.finite("solver time")?;
         let sx: [f64; NQ] = r.fs("solver state")?;
@@ -289,6 +304,13 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
         if last_event_t.is_nan() || before_t.is_nan() {
             return Err("last event time is NaN".into());
         }
+        let mut mode_steps = [None; MODE_MEMORY];
+        for slot in mode_steps.iter_mut() {
+            let used = r.flag("mode step")?;
+            let m = r.mode()?;
+            let h = r.finite("mode step size")?;
+            *slot = used.then_some((m, h));
+        }
         Some(Running {
             system: ValveSystem::new(params.clone(), sys_inputs),
             integrator: Integrator {
@@ -304,6 +326,7 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
                     chatter_count,
                     last_event_t,
                     before_last_event: (before_count, before_t),
+                    mode_steps,
                 },
             },
             changing,

@@ -27,6 +27,30 @@ impl Method {
     }
 }
 
+/// How an accepted step chooses the next step size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepControl {
+    /// Gustafsson's predictive controller as in Hairer's RODAS
+    Predictive,
+    /// Soederlind's H211b digital filter (b = 4): it damps the step-size oscillations the
+    /// predictive controller shows while a contact rings
+    H211b,
+}
+
+impl StepControl {
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+    pub fn from_code(c: u8) -> Option<Self> {
+        [StepControl::Predictive, StepControl::H211b]
+            .get(c as usize)
+            .copied()
+    }
+}
+
+/// Hybrid modes whose last step size the integrator remembers.
+pub const MODE_MEMORY: usize = 16;
+
 /// Solver settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Config {
@@ -44,6 +68,10 @@ pub struct Config {
     pub max_chatter_events: u32,
     /// events closer than this (relative to `max(1, |t|)`) count towards chattering
     pub chatter_dt_rel: f64,
+    pub step_control: StepControl,
+    /// after an event, start with the step size last accepted in the new mode (a body landing
+    /// on its limiter needs the small step it needed there before, not the free-flight one)
+    pub mode_memory: bool,
 }
 
 impl Default for Config {
@@ -56,6 +84,8 @@ impl Default for Config {
             max_steps_per_call: 5_000_000,
             max_chatter_events: 100,
             chatter_dt_rel: 1e-10,
+            step_control: StepControl::Predictive,
+            mode_memory: true,
         }
     }
 }
@@ -210,6 +240,8 @@ pub struct IntegratorState<const N: usize, Mo> {
     /// `(chatter_count, last_event_t)` before the last event, restored when a restart rolls
     /// that event back: an event that never happened must not count towards chattering
     pub before_last_event: (u32, f64),
+    /// the last accepted step size in each recently visited mode, most recent first
+    pub mode_steps: [Option<(Mo, f64)>; MODE_MEMORY],
 }
 
 impl<const N: usize, Mo: Copy> IntegratorState<N, Mo> {
@@ -225,6 +257,7 @@ impl<const N: usize, Mo: Copy> IntegratorState<N, Mo> {
             chatter_count: 0,
             last_event_t: f64::NEG_INFINITY,
             before_last_event: (0, f64::NEG_INFINITY),
+            mode_steps: [None; MODE_MEMORY],
         }
     }
 }
@@ -237,6 +270,8 @@ pub struct Integrator<const N: usize, Mo> {
 }
 
 const SAFE: f64 = 0.9;
+/// The filter order of H211b.
+const H211B_B: f64 = 4.0;
 const FAC_SHRINK: f64 = 5.0;
 const FAC_GROW: f64 = 1.0 / 6.0;
 
@@ -423,9 +458,22 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                     let mut fac = (err.powf(expo) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
                     if err <= 1.0 {
                         if !c.first {
-                            let pred = (c.h_old / h * (err * err / c.err_old).powf(expo) / SAFE)
-                                .clamp(FAC_GROW, FAC_SHRINK);
-                            fac = fac.max(pred);
+                            fac = match cfg.step_control {
+                                StepControl::Predictive => {
+                                    let pred = (c.h_old / h
+                                        * (err * err / c.err_old.max(1e-2)).powf(expo)
+                                        / SAFE)
+                                        .clamp(FAC_GROW, FAC_SHRINK);
+                                    fac.max(pred)
+                                }
+                                StepControl::H211b => {
+                                    let e = err.max(1e-10);
+                                    let b = H211B_B;
+                                    ((e * c.err_old).powf(expo / b) * (h / c.h_old).powf(1.0 / b)
+                                        / SAFE)
+                                        .clamp(FAC_GROW, FAC_SHRINK)
+                                }
+                            };
                         }
                         let mut h_new = h / fac;
                         if c.rejected_last {
@@ -433,7 +481,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                         }
                         c.first = false;
                         c.h_old = h;
-                        c.err_old = err.max(1e-2);
+                        c.err_old = err.max(1e-10);
                         c.rejected_last = false;
                         st.h = h_new;
                         let h_acc = if lands { span } else { h };
@@ -447,6 +495,9 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
             }
         };
         st.stats.steps += 1;
+        if cfg.mode_memory {
+            remember(&mut st.mode_steps, mode, h_acc);
+        }
         let seg = Segment {
             t0: t,
             h: h_acc,
@@ -506,8 +557,17 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 st.x = x_e;
                 st.mode = new_mode;
                 st.segment = Some(seg);
-                // A fresh start after the event: the dynamics on the other side differ.
+                // A fresh start after the event: the dynamics on the other side differ, and a
+                // mode visited before (a body landing on its limiter again) needs no larger a
+                // first step than it took there.
                 st.h = st.h.min(h_acc.max(h_min * 10.0));
+                if let Some(h_mode) = cfg
+                    .mode_memory
+                    .then(|| recalled(&st.mode_steps, new_mode))
+                    .flatten()
+                {
+                    st.h = st.h.min(h_mode);
+                }
                 st.controller = Controller::default();
                 Ok(Some(Event {
                     t: t_e,
@@ -519,6 +579,31 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
             }
         }
     }
+}
+
+/// Note `h` as the last step accepted in `mode`, most recent first.
+fn remember<Mo: Copy + PartialEq>(table: &mut [Option<(Mo, f64)>; MODE_MEMORY], mode: Mo, h: f64) {
+    let at = table
+        .iter()
+        .position(|e| e.is_none_or(|(m, _)| m == mode))
+        .unwrap_or(MODE_MEMORY - 1);
+    if let Some(slice) = table.get_mut(..=at) {
+        slice.rotate_right(1);
+    }
+    if let Some(first) = table.first_mut() {
+        *first = Some((mode, h));
+    }
+}
+
+fn recalled<Mo: Copy + PartialEq>(
+    table: &[Option<(Mo, f64)>; MODE_MEMORY],
+    mode: Mo,
+) -> Option<f64> {
+    table
+        .iter()
+        .flatten()
+        .find(|(m, _)| *m == mode)
+        .map(|(_, h)| *h)
 }
 
 /// Why a step attempt failed.

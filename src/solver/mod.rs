@@ -13,6 +13,7 @@ pub mod rodas;
 pub use cosim::{CoSimulation, Driven, StepReport};
 pub use integrator::{
     Config, Event, Integrator, IntegratorState, Method, Observed, Segment, SolverError, Stats,
+    StepControl,
 };
 
 use std::fmt::Debug;
