@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{8ecd35e1-81cd-8612-a035-e0863d7c18e5}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{29dcaf38-4d37-1d55-1c12-af185b8cbfa8}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ProtectionValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg/s">
@@ -252,11 +252,11 @@
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="alphaMV" valueReference="105" description="contraction coefficient of the magnet valve ports" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.7"/>
+      <Real max="1.0" start="0.7"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="alphaPV" valueReference="106" description="contraction coefficient of the protection valve" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.8"/>
+      <Real max="1.0" start="0.8"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="cMV" valueReference="107" description="stiffness of the magnet valve spring" causality="parameter" variability="fixed" initial="exact">
@@ -296,23 +296,23 @@
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="k1" valueReference="116" description="heat transfer coefficient of the input chamber" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W/(m2.K)" start="100.0"/>
+      <Real unit="W/(m2.K)" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="k2" valueReference="117" description="heat transfer coefficient of the output chamber" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W/(m2.K)" start="100.0"/>
+      <Real unit="W/(m2.K)" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="k3" valueReference="118" description="heat transfer coefficient of the control chamber" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W/(m2.K)" start="100.0"/>
+      <Real unit="W/(m2.K)" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="kMV" valueReference="119" description="damping coefficient of the magnet valve body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="10.0"/>
+      <Real unit="N.s/m" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="kPV" valueReference="120" description="damping coefficient of the protection valve piston" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="50.0"/>
+      <Real unit="N.s/m" min="0.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="kappa" valueReference="121" description="adiabatic exponent of air" causality="parameter" variability="fixed" initial="exact">
@@ -320,11 +320,11 @@
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="mMV" valueReference="122" description="mass of the magnet valve body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.002"/>
+      <Real unit="kg" min="1e-5" max="10.0" start="0.002"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="mPV" valueReference="123" description="mass of the protection valve piston" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.02"/>
+      <Real unit="kg" min="1e-5" max="10.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="N" valueReference="124" description="number of solenoid turns" causality="parameter" variability="fixed" initial="exact">
@@ -356,15 +356,15 @@
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="V1" valueReference="131" description="input chamber volume" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" start="0.1"/>
+      <Real unit="m3" min="1e-7" max="10.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="V2" valueReference="132" description="output chamber volume" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" start="0.001"/>
+      <Real unit="m3" min="1e-7" max="10.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="V3" valueReference="133" description="control chamber volume (with the magnet valve&apos;s inner volume, A8)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" start="5e-6"/>
+      <Real unit="m3" min="1e-7" max="10.0" start="5e-6"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="x0MV" valueReference="134" description="spring preset stroke of the magnet valve (Table 1&apos;s x_MV0)" causality="parameter" variability="fixed" initial="exact">
@@ -384,11 +384,11 @@
     </ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="alphaS" valueReference="138" description="contraction coefficient of the leak orifice (circuit defect, 4.1.2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.8"/>
+      <Real max="1.0" start="0.8"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="dS" valueReference="139" description="diameter of the leak orifice from the output chamber to the environment (0 = no leak)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="dpLam" valueReference="140" description="pressure difference below which orifice flows are blended to a finite slope" causality="parameter" variability="fixed" initial="exact">

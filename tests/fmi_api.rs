@@ -204,11 +204,12 @@ fn percent_signs_in_messages_are_not_formats() {
         let c = instantiate("pct");
         let cat = CString::new("no%sSuch%n").unwrap_or_default();
         let cats = [cat.as_ptr()];
+        // An unknown category is ignored with a Warning (what importers expect).
         assert_eq!(
             fmi2SetDebugLogging(c, 1, 1, cats.as_ptr()),
-            fmi2Status::Error
+            fmi2Status::Warning
         );
-        assert!(logged("unknown log category \"no%sSuch%n\""));
+        assert!(logged("unknown log categories [\"no%sSuch%n\"] ignored"));
         fmi2FreeInstance(c);
     }
 }
@@ -273,6 +274,8 @@ fn a_panic_becomes_error_and_poisons_only_its_instance() {
             fmi2EnterInitializationMode(c);
             fmi2ExitInitializationMode(c);
         }
+        let mut saved: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(a, &mut saved), fmi2Status::OK);
         let vr = [PANIC_VR];
         let v = [1.0];
         assert_eq!(
@@ -280,6 +283,9 @@ fn a_panic_becomes_error_and_poisons_only_its_instance() {
             fmi2Status::Error
         );
         assert!(logged("panic injected"));
+        // The poisoned instance still frees the importer's saved state (no leak).
+        assert_eq!(fmi2FreeFMUstate(a, &mut saved), fmi2Status::OK);
+        assert!(saved.is_null());
         assert_eq!(fmi2DoStep(a, 0.0, 1e-3, 1), fmi2Status::Error);
         assert!(logged("only fmi2Reset and fmi2FreeInstance"));
         assert_eq!(fmi2DoStep(b, 0.0, 1e-3, 1), fmi2Status::OK);

@@ -9,7 +9,7 @@
 
 use super::fmustate::{self, FmuState, TAG};
 use super::instance::{allowed, Instance};
-use super::logger::Logger;
+use super::logger::{Logger, CATEGORIES};
 use super::types::*;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -81,6 +81,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], (fm
     if n == 0 {
         return Ok(&[]);
     }
+    check_count(n, what)?;
     if p.is_null() {
         return Err((
             fmi2Status::Error,
@@ -89,6 +90,20 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], (fm
     }
     // SAFETY: non-NULL with n elements by the contract.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// Arrays longer than any importer needs (every variable a thousand times over) are refused
+/// before anything is read: a count like 2^40 is a bug of the caller, not a request.
+const MAX_ELEMENTS: usize = 1 << 20;
+
+fn check_count(n: usize, what: &str) -> Result<(), (fmi2Status, String)> {
+    if n > MAX_ELEMENTS {
+        return Err((
+            fmi2Status::Error,
+            format!("{n} elements announced for {what}; at most {MAX_ELEMENTS} are accepted"),
+        ));
+    }
+    Ok(())
 }
 
 /// # Safety
@@ -101,6 +116,7 @@ unsafe fn slice_mut<'a, T>(
     if n == 0 {
         return Ok(&mut []);
     }
+    check_count(n, what)?;
     if p.is_null() {
         return Err((
             fmi2Status::Error,
@@ -195,8 +211,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         }
         if loggingOn != FMI2_FALSE {
-            let _ = inst.logger.set_debug(true, None);
+            inst.logger.set_debug(true, None);
         }
+        inst.logger.fix_initial();
         Box::into_raw(Box::new(Component {
             tag: COMPONENT_TAG,
             inst,
@@ -239,9 +256,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             let cats = slice(categories, nCategories, "categories")?;
             let on = loggingOn != FMI2_FALSE;
             if cats.is_empty() {
-                inst.logger
-                    .set_debug(on, None)
-                    .map_err(|e| (fmi2Status::Error, e))?;
+                inst.logger.set_debug(on, None);
                 return Ok(fmi2Status::OK);
             }
             let mut names = Vec::with_capacity(cats.len());
@@ -251,10 +266,18 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 }
                 names.push(CStr::from_ptr(*p).to_string_lossy().into_owned());
             }
-            inst.logger
-                .set_debug(on, Some(&names))
-                .map_err(|e| (fmi2Status::Error, e))?;
-            Ok(fmi2Status::OK)
+            let unknown = inst.logger.set_debug(on, Some(&names));
+            if unknown.is_empty() {
+                return Ok(fmi2Status::OK);
+            }
+            let known: Vec<&str> = CATEGORIES.iter().map(|c| c.0).collect();
+            Err((
+                fmi2Status::Warning,
+                format!(
+                    "unknown log categories {unknown:?} ignored; the FMU has {}",
+                    known.join(", ")
+                ),
+            ))
         })
     }
 }
@@ -561,7 +584,10 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     // SAFETY: contracts forwarded.
     unsafe {
         call(c, "fmi2FreeFMUstate", |inst| {
-            inst.require("fmi2FreeFMUstate", allowed::FMU_STATE)?;
+            // Even a poisoned instance frees the importer's saved states: they would leak.
+            if !inst.poisoned {
+                inst.require("fmi2FreeFMUstate", allowed::FMU_STATE)?;
+            }
             if FMUstate.is_null() || (*FMUstate).is_null() {
                 return Ok(fmi2Status::OK);
             }

@@ -334,7 +334,7 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
     } else {
         None
     };
-    Ok(Core {
+    let core = Core {
         phase,
         params,
         start,
@@ -348,7 +348,91 @@ fn read_payload(r: &mut Reader<'_>) -> R<Core> {
         running,
         last_successful_time,
         terminated,
-    })
+    };
+    check_contents(&core)?;
+    Ok(core)
+}
+
+/// A state is taken only if the API itself could have made it: a forged buffer with a valid
+/// checksum is refused with the reason, as `fmi2SetReal`, `fmi2SetupExperiment` and
+/// `fmi2ExitInitializationMode` would refuse its values.
+fn check_contents(c: &Core) -> R<()> {
+    use crate::model::state::{check_inputs, check_state};
+    let (lo, hi) = super::instance::TOLERANCE_RANGE;
+    if !(lo..=hi).contains(&c.tolerance) {
+        return Err(format!(
+            "tolerance {:e} lies outside [{lo:e}, {hi:e}]",
+            c.tolerance
+        ));
+    }
+    check_inputs(&c.inputs).map_err(|e| e.0)?;
+    if let Some(stop) = c.stop_time {
+        if stop < c.start_time {
+            return Err(format!(
+                "stop time {stop} before start time {}",
+                c.start_time
+            ));
+        }
+    }
+    let initialised = !matches!(c.phase, Phase::Instantiated | Phase::InitializationMode);
+    if c.running.is_some() != initialised && c.phase != Phase::Error {
+        return Err(format!(
+            "phase {:?} does not go with {} solver",
+            c.phase,
+            if c.running.is_some() { "a" } else { "no" }
+        ));
+    }
+    let Some(r) = &c.running else {
+        return Ok(());
+    };
+    let violations = c.params.validate();
+    if let Some(v) = violations.first() {
+        return Err(format!(
+            "{} parameter violation(s), as fmi2ExitInitializationMode would refuse: {v}",
+            violations.len()
+        ));
+    }
+    if r.system.params != c.params {
+        return Err("the solver's parameters differ from the instance's".into());
+    }
+    check_inputs(&r.system.inputs).map_err(|e| format!("held inputs: {}", e.0))?;
+    check_state(&c.x, &c.params).map_err(|e| format!("state: {}", e.0))?;
+    let s = &r.integrator.state;
+    check_state(&s.x, &c.params).map_err(|e| format!("solver state: {}", e.0))?;
+    let expected = Config {
+        rtol: c.tolerance,
+        ..Config::default()
+    };
+    if r.integrator.config != expected {
+        return Err(format!(
+            "solver settings {:?} are not the ones the FMU uses ({expected:?})",
+            r.integrator.config
+        ));
+    }
+    if !(c.time >= c.start_time && s.t >= c.start_time && c.last_successful_time <= c.time) {
+        return Err(format!(
+            "clock t = {} s, solver t = {} s, last successful t = {} s are inconsistent with start t = {} s",
+            c.time, s.t, c.last_successful_time, c.start_time
+        ));
+    }
+    // The solver is at the FMU's clock or past it, with the step that covers the clock.
+    let slack = 1e-9 * c.time.abs().max(1.0);
+    let covered = s.segment.as_ref().is_some_and(|g| g.t0 <= c.time + slack);
+    if s.t < c.time - slack || (s.t > c.time + slack && !covered) {
+        return Err(format!(
+            "clock t = {} s is inconsistent with the solver at t = {} s",
+            c.time, s.t
+        ));
+    }
+    if let Some(g) = &s.segment {
+        if !(g.h > 0.0 && g.t0 <= g.t_end && g.t_end <= g.t0 + g.h * (1.0 + 1e-12)) {
+            return Err("solver segment inconsistent".into());
+        }
+    }
+    if s.h < 0.0 {
+        return Err(format!("solver step size {} is negative", s.h));
+    }
+    Ok(())
 }
 
 /// The serialised bytes of a core, for an FMU with this GUID.

@@ -104,6 +104,11 @@ pub struct Core {
 /// Default relative tolerance (DefaultExperiment).
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 
+/// The tolerances the solver works in: tighter than 1e-12 is below what double precision
+/// resolves in the pressures (a step would take minutes), looser than 1e-2 leaves the
+/// pressures a tenth of their range off.
+pub const TOLERANCE_RANGE: (f64, f64) = (1e-12, 1e-2);
+
 impl Core {
     fn new() -> Self {
         let params = Params::default();
@@ -293,11 +298,25 @@ impl Instance {
         if !start.is_finite() {
             return error(format!("startTime = {start} is not finite"));
         }
-        if let Some(tol) = tolerance {
-            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+        let mut status = fmi2Status::OK;
+        let tolerance = match tolerance {
+            Some(tol) if !(tol.is_finite() && tol > 0.0 && tol < 1.0) => {
                 return error(format!("tolerance = {tol} must lie in (0, 1)"));
             }
-        }
+            Some(tol) if !(TOLERANCE_RANGE.0..=TOLERANCE_RANGE.1).contains(&tol) => {
+                let taken = tol.clamp(TOLERANCE_RANGE.0, TOLERANCE_RANGE.1);
+                self.logger.status(
+                    fmi2Status::Warning,
+                    &format!(
+                        "fmi2SetupExperiment: tolerance = {tol:e} is outside [{:e}, {:e}], the range the solver works in; taken as {taken:e}",
+                        TOLERANCE_RANGE.0, TOLERANCE_RANGE.1
+                    ),
+                );
+                status = fmi2Status::Warning;
+                Some(taken)
+            }
+            other => other,
+        };
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
                 return error(format!(
@@ -309,7 +328,7 @@ impl Instance {
         self.core.start_time = start;
         self.core.stop_time = stop;
         self.core.time = start;
-        Ok(fmi2Status::OK)
+        Ok(status)
     }
 
     pub fn enter_initialization_mode(&mut self) -> Outcome {
@@ -407,6 +426,8 @@ impl Instance {
 
     pub fn reset(&mut self) -> Outcome {
         self.core = Core::new();
+        // As after fmi2Instantiate: the logging set there, not what was set since.
+        self.logger.restore_initial();
         self.poisoned = false;
         self.pending_events.clear();
         self.last_report = None;
@@ -471,6 +492,14 @@ impl Instance {
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = self.lookup(*vr, VarType::Real)?;
             *slot = self.value(v, &x, &mut eval);
+            if !slot.is_finite() {
+                // Never a NaN or infinity with fmi2OK: the state or the parameters set so far
+                // (before initialisation checks them) do not give this value.
+                return error(format!(
+                    "{} is {} here (the parameters or start values set so far do not give a finite value; fmi2ExitInitializationMode names what is wrong)",
+                    v.name, slot
+                ));
+            }
         }
         Ok(fmi2Status::OK)
     }
@@ -623,6 +652,12 @@ impl Instance {
             ));
         }
         let target = c.time + h;
+        if !(target.is_finite() && target > c.time) {
+            return error(format!(
+                "the step from t = {} s by {h:e} s does not move the clock (t + h = {target}): the step is below the clock's resolution or leaves the range of numbers",
+                c.time
+            ));
+        }
         if let Some(stop) = c.stop_time {
             if target > stop + 1e-10 * stop.abs().max(1.0) + 1e-6 * h {
                 return error(format!(

@@ -35,6 +35,8 @@ pub struct Logger {
     name: CString,
     /// debug logging on, per category (`CATEGORIES` order, without logAll)
     enabled: [bool; 6],
+    /// the setting of fmi2Instantiate, which fmi2Reset restores
+    initial: [bool; 6],
 }
 
 impl Logger {
@@ -44,40 +46,44 @@ impl Logger {
             env,
             name,
             enabled: [false; 6],
+            initial: [false; 6],
         }
+    }
+
+    /// Make the current setting the one fmi2Reset restores (at the end of fmi2Instantiate).
+    pub fn fix_initial(&mut self) {
+        self.initial = self.enabled;
+    }
+
+    pub fn restore_initial(&mut self) {
+        self.enabled = self.initial;
     }
 
     pub fn name(&self) -> &str {
         self.name.to_str().unwrap_or("?")
     }
 
-    /// `fmi2SetDebugLogging`: `None` for all categories, else the named ones.
-    pub fn set_debug(&mut self, on: bool, categories: Option<&[String]>) -> Result<(), String> {
+    /// `fmi2SetDebugLogging`: `None` for all categories, else the named ones. Unknown names
+    /// are ignored and returned, so that the call can answer fmi2Warning naming them.
+    pub fn set_debug(&mut self, on: bool, categories: Option<&[String]>) -> Vec<String> {
+        let mut unknown = Vec::new();
         match categories {
             None => self.enabled = [on; 6],
             Some(names) => {
-                let mut idx = Vec::new();
                 for n in names {
                     match CATEGORIES.iter().position(|(c, _)| c == n) {
-                        Some(6) => idx.extend(0..6),
-                        Some(i) => idx.push(i),
-                        None => {
-                            let known: Vec<&str> = CATEGORIES.iter().map(|c| c.0).collect();
-                            return Err(format!(
-                                "unknown log category \"{n}\"; expected one of {}",
-                                known.join(", ")
-                            ));
+                        Some(6) => self.enabled = [on; 6],
+                        Some(i) => {
+                            if let Some(e) = self.enabled.get_mut(i) {
+                                *e = on;
+                            }
                         }
-                    }
-                }
-                for i in idx {
-                    if let Some(e) = self.enabled.get_mut(i) {
-                        *e = on;
+                        None => unknown.push(n.clone()),
                     }
                 }
             }
         }
-        Ok(())
+        unknown
     }
 
     pub fn enabled(&self, c: Category) -> bool {

@@ -20,6 +20,11 @@ pub enum Rule {
     GreaterThanOne,
     /// finite
     Finite,
+    /// a chamber volume a real valve can have: [1e-7, 10] m3 (0.1 cm3 to 10 L); smaller ones
+    /// make the chamber's pressure dynamics so fast that a step would take minutes
+    Volume,
+    /// a moving body's mass a real valve can have: [1e-5, 10] kg
+    BodyMass,
 }
 
 impl Rule {
@@ -31,7 +36,21 @@ impl Rule {
                 Rule::Fraction => x > 0.0 && x <= 1.0,
                 Rule::GreaterThanOne => x > 1.0,
                 Rule::Finite => true,
+                Rule::Volume => (1e-7..=10.0).contains(&x),
+                Rule::BodyMass => (1e-5..=10.0).contains(&x),
             }
+    }
+
+    /// The inclusive bounds the rule sets, for `modelDescription.xml` (an exclusive bound such
+    /// as `> 0` is not declared: `min` is inclusive).
+    pub fn bounds(self) -> (Option<f64>, Option<f64>) {
+        match self {
+            Rule::NonNegative => (Some(0.0), None),
+            Rule::Fraction => (None, Some(1.0)),
+            Rule::Volume => (Some(1e-7), Some(10.0)),
+            Rule::BodyMass => (Some(1e-5), Some(10.0)),
+            Rule::Positive | Rule::GreaterThanOne | Rule::Finite => (None, None),
+        }
     }
 
     pub fn text(self) -> &'static str {
@@ -41,6 +60,10 @@ impl Rule {
             Rule::Fraction => "must lie in (0, 1]",
             Rule::GreaterThanOne => "must be finite and > 1",
             Rule::Finite => "must be finite",
+            Rule::Volume => {
+                "must lie in [1e-7, 10] m3 (0.1 cm3 to 10 L; no real valve chamber is outside)"
+            }
+            Rule::BodyMass => "must lie in [1e-5, 10] kg (no real valve body is outside)",
         }
     }
 }
@@ -106,8 +129,8 @@ parameters! {
     kMV = 10.0, "N.s/m", NonNegative, "damping coefficient of the magnet valve body";
     kPV = 50.0, "N.s/m", NonNegative, "damping coefficient of the protection valve piston";
     kappa = 1.4, "", GreaterThanOne, "adiabatic exponent of air";
-    mMV = 0.002, "kg", Positive, "mass of the magnet valve body";
-    mPV = 0.02, "kg", Positive, "mass of the protection valve piston";
+    mMV = 0.002, "kg", BodyMass, "mass of the magnet valve body";
+    mPV = 0.02, "kg", BodyMass, "mass of the protection valve piston";
     N = 2200.0, "", Positive, "number of solenoid turns";
     Rel = 30.0, "Ohm", Positive, "electric resistance of the solenoid (Table 1's R)";
     RMB = 1e4, "A/(V.s)", Positive, "magnetic resistance of the valve body";
@@ -115,9 +138,9 @@ parameters! {
     RMF = 1e4, "A/(V.s)", Positive, "magnetic resistance of the magnet valve frame";
     RMP = 1e4, "A/(V.s)", Positive, "magnetic resistance of the plug part";
     R = 287.14, "J/(kg.K)", Positive, "specific gas constant of air";
-    V1 = 0.1, "m3", Positive, "input chamber volume";
-    V2 = 0.001, "m3", Positive, "output chamber volume";
-    V3 = 5e-6, "m3", Positive, "control chamber volume (with the magnet valve's inner volume, A8)";
+    V1 = 0.1, "m3", Volume, "input chamber volume";
+    V2 = 0.001, "m3", Volume, "output chamber volume";
+    V3 = 5e-6, "m3", Volume, "control chamber volume (with the magnet valve's inner volume, A8)";
     x0MV = 0.0025, "m", Positive, "spring preset stroke of the magnet valve (Table 1's x_MV0)";
     xMVmax = 0.0007, "m", Positive, "maximal magnet valve stroke (air gap when released)";
     x0PV = 0.0125, "m", Finite, "spring preset stroke of the protection valve (Table 1's x_PV0)";

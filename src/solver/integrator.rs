@@ -62,7 +62,9 @@ pub struct Config {
     pub h_max: f64,
     /// step size below which a step is given up, relative to `max(1, |t|)`
     pub h_min_rel: f64,
-    /// step attempts one call of [`Integrator::advance`] may take
+    /// step attempts one call of [`Integrator::advance`] may take: a few tenths of a second of
+    /// work, so that no call blocks its host for long (a master that needs more in one
+    /// communication step gets Discard and can take shorter ones)
     pub max_steps_per_call: u64,
     /// consecutive events closer than `chatter_dt` to each other that count as chattering
     pub max_chatter_events: u32,
@@ -81,7 +83,7 @@ impl Default for Config {
             rtol: 1e-6,
             h_max: f64::INFINITY,
             h_min_rel: 1e-14,
-            max_steps_per_call: 5_000_000,
+            max_steps_per_call: 50_000,
             max_chatter_events: 100,
             chatter_dt_rel: 1e-10,
             step_control: StepControl::Predictive,

@@ -384,8 +384,11 @@ def test_logging_categories_and_events(fmu, scenarios):
     s.setDebugLogging(True, ["logSolver"])
     s.doStep(t + 1e-3, 1e-3)
     assert log.messages[-1][2] == "logSolver"
-    assert status_of(s.setDebugLogging, True, ["noSuchCategory"]) == ERROR
-    assert any("unknown log category" in m for *_, m in log.messages)
+    # An unknown category is ignored with a Warning, and the instance goes on.
+    assert status_of(s.setDebugLogging, True, ["noSuchCategory"]) in (0, 1)
+    assert any("unknown log categories ['noSuchCategory'] ignored".replace("'", '"') in m
+               for *_, m in log.messages), log.text()
+    s.doStep(t + 2e-3, 1e-3)
     s.freeInstance()
 
 

@@ -1,0 +1,281 @@
+//! Inputs, states and sequences that once hung, aborted or fooled the FMU: each gets a clear
+//! answer within a second, never fmi2OK with a wrong or non-finite value.
+
+mod common;
+
+use common::master::{vr, Master};
+use protection_valve::fmi::exports::*;
+use protection_valve::fmi::fmustate::{deserialize, serialize};
+use protection_valve::fmi::instance::{Core, Instance};
+use protection_valve::fmi::logger::Logger;
+use protection_valve::fmi::types::*;
+use protection_valve::model::state::q;
+use std::time::{Duration, Instant};
+
+/// A running instance's core, as `fmi2GetFMUstate` copies it.
+fn running_core() -> (Core, String) {
+    let mut inst = Instance::new(Logger::new(None, std::ptr::null_mut(), c"t".to_owned()));
+    let ok = inst
+        .setup_experiment(None, 0.0, Some(1.0))
+        .and_then(|_| inst.enter_initialization_mode())
+        .and_then(|_| inst.exit_initialization_mode())
+        .and_then(|_| inst.do_step(0.0, 0.1));
+    assert!(ok.is_ok(), "{ok:?}");
+    (inst.core.clone(), inst.guid().to_string())
+}
+
+#[test]
+fn forged_states_with_a_valid_checksum_are_refused_with_the_reason() {
+    let (core, guid) = running_core();
+    assert!(deserialize(&serialize(&core, &guid), &guid).is_ok());
+    type Forge = fn(&mut Core);
+    let forgeries: [(&str, Forge, &str); 7] = [
+        (
+            "step budget",
+            |c| {
+                if let Some(r) = c.running.as_mut() {
+                    r.integrator.config.max_steps_per_call = u64::MAX;
+                }
+            },
+            "solver settings",
+        ),
+        (
+            "minimum step",
+            |c| {
+                if let Some(r) = c.running.as_mut() {
+                    r.integrator.config.h_min_rel = 0.0;
+                }
+            },
+            "solver settings",
+        ),
+        ("tolerance", |c| c.tolerance = 1e-300, "tolerance"),
+        ("gas constant", |c| c.params.R = -287.0, "parameter R"),
+        (
+            "negative mass",
+            |c| {
+                c.x[q::M2] = -1e-3;
+            },
+            "m2",
+        ),
+        ("clock", |c| c.time = 1.7e308, "inconsistent"),
+        ("input", |c| c.inputs.d[0] = -1.0, "sigmaC"),
+    ];
+    for (what, forge, needle) in forgeries {
+        let mut forged = core.clone();
+        forge(&mut forged);
+        let r = deserialize(&serialize(&forged, &guid), &guid);
+        match r {
+            Ok(_) => panic!("a forged {what} was accepted"),
+            Err(e) => assert!(e.contains(needle), "{what}: {e}"),
+        }
+    }
+}
+
+fn fresh(name: &str, values: &[(u32, f64)]) -> Master {
+    Master::start(name, 1e-6, 20.0, values)
+}
+
+fn quick<T>(what: &str, f: impl FnOnce() -> T) -> T {
+    let t0 = Instant::now();
+    let r = f();
+    eprintln!("{what}: {:?}", t0.elapsed());
+    assert!(
+        t0.elapsed() < Duration::from_secs(1),
+        "{what} took {:?}",
+        t0.elapsed()
+    );
+    r
+}
+
+#[test]
+fn volumes_no_real_valve_has_are_refused_at_initialisation() {
+    let c = unsafe_instance();
+    // SAFETY: c is live; arrays of the announced length.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+        let vrs = [vr("V1"), vr("V2"), vr("V3")];
+        let vals = [1e-12; 3];
+        assert_eq!(
+            fmi2SetReal(c, vrs.as_ptr(), 3, vals.as_ptr()),
+            fmi2Status::OK
+        );
+        let s = quick("exit", || fmi2ExitInitializationMode(c));
+        assert_eq!(s, fmi2Status::Error);
+        fmi2FreeInstance(c);
+    }
+}
+
+/// An instance with no logger, for the calls made here directly.
+fn unsafe_instance() -> fmi2Component {
+    let guid = std::ffi::CString::new(protection_valve::model::variables::guid(
+        &protection_valve::model::variables::table(),
+    ))
+    .unwrap_or_default();
+    let cb = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    // SAFETY: valid strings and callbacks during the call.
+    let c = unsafe {
+        fmi2Instantiate(
+            c"hard".as_ptr(),
+            FMI2_COSIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    c
+}
+
+#[test]
+fn a_huge_step_without_a_stop_time_answers_within_a_second() {
+    let c = unsafe_instance();
+    // SAFETY: c is live.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
+        let s = quick("doStep(0, 1e300)", || fmi2DoStep(c, 0.0, 1e300, 1));
+        assert!(matches!(s, fmi2Status::OK | fmi2Status::Discard), "{s:?}");
+        if s == fmi2Status::OK {
+            let vrs = [vr("p1"), vr("p2"), vr("T2")];
+            let mut out = [0.0; 3];
+            let g = fmi2GetReal(c, vrs.as_ptr(), 3, out.as_mut_ptr());
+            assert!(g != fmi2Status::OK || out.iter().all(|v| v.is_finite()));
+        }
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn an_absurd_tolerance_is_clamped_with_a_warning() {
+    let c = unsafe_instance();
+    // SAFETY: c is live.
+    unsafe {
+        assert_eq!(
+            fmi2SetupExperiment(c, 1, 1e-300, 0.0, 0, 0.0),
+            fmi2Status::Warning
+        );
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
+        let s = quick("a 10 ms step at the clamped tolerance", || {
+            fmi2DoStep(c, 0.0, 1e-2, 1)
+        });
+        assert_eq!(s, fmi2Status::OK);
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn an_absurd_element_count_is_an_error_not_an_abort() {
+    let m = fresh("nvr", &[]);
+    let c = m.component();
+    let vrs = [vr("p1")];
+    let mut out = [0.0];
+    // SAFETY: the count is refused before either array is read.
+    unsafe {
+        let n = 1usize << 40;
+        assert_eq!(
+            fmi2GetReal(c, vrs.as_ptr(), n, out.as_mut_ptr()),
+            fmi2Status::Error
+        );
+    }
+    assert!(m.logged("at most"), "{}", m.log());
+}
+
+#[test]
+fn a_step_that_does_not_move_the_clock_is_an_error() {
+    for (start, h) in [(1.7e308, 1.7e308), (1e17, 1.0)] {
+        let c = unsafe_instance();
+        // SAFETY: c is live.
+        unsafe {
+            assert_eq!(
+                fmi2SetupExperiment(c, 0, 0.0, start, 0, 0.0),
+                fmi2Status::OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+            assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
+            assert_eq!(
+                fmi2DoStep(c, start, h, 1),
+                fmi2Status::Error,
+                "t = {start}, h = {h}"
+            );
+            let mut t = 0.0;
+            fmi2FreeInstance(c);
+            let _ = &mut t;
+        }
+    }
+}
+
+#[test]
+fn a_value_that_is_not_finite_is_never_returned_with_ok() {
+    let c = unsafe_instance();
+    // SAFETY: c is live; arrays of the announced lengths.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+        let v2 = [vr("V2")];
+        assert_eq!(
+            fmi2SetReal(c, v2.as_ptr(), 1, [0.0].as_ptr()),
+            fmi2Status::OK
+        );
+        let t2 = [vr("T2")];
+        let mut out = [0.0];
+        let s = fmi2GetReal(c, t2.as_ptr(), 1, out.as_mut_ptr());
+        assert!(
+            s == fmi2Status::Error || out[0].is_finite(),
+            "{s:?} {}",
+            out[0]
+        );
+        fmi2FreeInstance(c);
+    }
+    // An environment pressure that would give an infinite exhaust flow is refused.
+    let m = fresh("penv", &[]);
+    assert_eq!(m.set(&[(vr("penv"), 1e160)]), fmi2Status::Discard);
+    assert!(m.get(&[vr("sigmaMVexh")])[0].is_finite());
+}
+
+#[test]
+fn an_unknown_log_category_is_a_warning_and_the_rest_are_set() {
+    let mut m = fresh("categories", &[]);
+    let c = m.component();
+    let names = [c"logEvents".as_ptr(), c"logNoSuchThing".as_ptr()];
+    // SAFETY: two valid C strings.
+    let s = unsafe { fmi2SetDebugLogging(c, 1, 2, names.as_ptr()) };
+    assert_eq!(s, fmi2Status::Warning);
+    assert!(m.logged("logNoSuchThing"), "{}", m.log());
+    // Not in the error state, and logEvents is on: the opening is logged.
+    assert_eq!(m.step(1.0), fmi2Status::OK, "{}", m.log());
+    assert!(m.logged("xPV = 0"), "{}", m.log());
+}
+
+#[test]
+fn reset_restores_the_logging_of_instantiation() {
+    let mut m = fresh("reset-logging", &[]);
+    m.log_all();
+    let c = m.component();
+    // SAFETY: c is live.
+    unsafe {
+        assert_eq!(fmi2Reset(c), fmi2Status::OK);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
+    }
+    let before = m.log().len();
+    m.t = 0.0;
+    assert_eq!(m.step(1.0), fmi2Status::OK);
+    assert_eq!(
+        m.log().len(),
+        before,
+        "debug lines after fmi2Reset: {}",
+        m.log()
+    );
+}
