@@ -279,3 +279,105 @@ fn reset_restores_the_logging_of_instantiation() {
         m.log()
     );
 }
+
+/// What the re-entrant logger saw: the status and value of its own fmi2GetReal.
+static REENTRANT: std::sync::Mutex<Vec<(fmi2Status, f64)>> = std::sync::Mutex::new(Vec::new());
+
+/// A logger that calls back into the instance that logs, as an importer that reads values
+/// when a message arrives does. Its environment is a cell holding the instance, filled in
+/// after fmi2Instantiate. The FMU sends messages only after it has let go of the instance, so
+/// this is no aliasing.
+unsafe extern "C" fn reentrant_logger(
+    env: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    _status: std::ffi::c_int,
+    _category: fmi2String,
+    _message: fmi2String,
+    _text: *const std::ffi::c_char,
+) {
+    // SAFETY: env is the cell made in the test, alive while the instance is.
+    let c = unsafe { (*env.cast::<std::cell::Cell<fmi2Component>>()).get() };
+    if c.is_null() {
+        return;
+    }
+    let vrs = [vr("p1")];
+    let mut out = [0.0];
+    // SAFETY: c is the live instance.
+    let s = unsafe { fmi2GetReal(c, vrs.as_ptr(), 1, out.as_mut_ptr()) };
+    if let Ok(mut r) = REENTRANT.lock() {
+        r.push((s, out[0]));
+    }
+}
+
+#[test]
+fn a_logger_may_call_back_into_the_instance() {
+    type Fixed = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        std::ffi::c_int,
+        fmi2String,
+        fmi2String,
+        *const std::ffi::c_char,
+    );
+    type Variadic = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        std::ffi::c_int,
+        fmi2String,
+        fmi2String,
+        ...
+    );
+    let guid = std::ffi::CString::new(protection_valve::model::variables::guid(
+        &protection_valve::model::variables::table(),
+    ))
+    .unwrap_or_default();
+    let cell = Box::new(std::cell::Cell::new(
+        std::ptr::null_mut::<std::ffi::c_void>(),
+    ));
+    // SAFETY: see the logger in tests/common/master.rs for the variadic/fixed ABI.
+    let logger = Some(unsafe { std::mem::transmute::<Fixed, Variadic>(reentrant_logger) });
+    let cb = fmi2CallbackFunctions {
+        logger,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: (&*cell as *const std::cell::Cell<fmi2Component>)
+            .cast_mut()
+            .cast(),
+    };
+    // SAFETY: valid strings and callbacks during the calls; c is live until freed.
+    unsafe {
+        let c = fmi2Instantiate(
+            c"re".as_ptr(),
+            FMI2_COSIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        cell.set(c);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
+        // A call that logs (an unknown category: a Warning), and one with debug logging on.
+        let names = [c"logNothing".as_ptr()];
+        assert_eq!(
+            fmi2SetDebugLogging(c, 1, 1, names.as_ptr()),
+            fmi2Status::Warning
+        );
+        assert_eq!(
+            fmi2SetDebugLogging(c, 1, 0, std::ptr::null()),
+            fmi2Status::OK
+        );
+        assert_eq!(fmi2DoStep(c, 0.0, 1.0, 1), fmi2Status::OK);
+        fmi2FreeInstance(c);
+    }
+    let seen = REENTRANT.lock().map(|r| r.clone()).unwrap_or_default();
+    assert!(seen.len() >= 2, "{seen:?}");
+    assert!(
+        seen.iter().all(|(s, p1)| *s == fmi2Status::OK && *p1 > 7e5),
+        "{seen:?}"
+    );
+}

@@ -55,7 +55,8 @@ where
         return fmi2Status::Error;
     };
     let inst = &mut comp.inst;
-    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
+    inst.logger.defer();
+    let status = match catch_unwind(AssertUnwindSafe(|| f(inst))) {
         Ok(r) => inst.finish(name, r),
         Err(payload) => {
             let what = payload
@@ -70,7 +71,13 @@ where
             );
             fmi2Status::Error
         }
+    };
+    // The messages go out after the last use of the instance: an importer that calls back
+    // into it from its logger finds it free.
+    if let Some((target, messages)) = inst.logger.release() {
+        target.send(messages);
     }
+    status
 }
 
 /// A slice from a C array; an empty one for `n == 0` whatever the pointer.

@@ -1,6 +1,7 @@
 //! Logging through the importer's callback, with the FMU's log categories.
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use std::cell::{Cell, RefCell};
 use std::ffi::CString;
 
 /// The log categories of INTERFACE.md, in modelDescription order.
@@ -37,6 +38,49 @@ pub struct Logger {
     enabled: [bool; 6],
     /// the setting of fmi2Instantiate, which fmi2Reset restores
     initial: [bool; 6],
+    /// while a call holds the instance, messages wait here and are sent after it lets go:
+    /// an importer may call back into the instance from its logger
+    deferring: Cell<bool>,
+    queued: RefCell<Vec<Message>>,
+}
+
+/// A message waiting for the importer's logger.
+pub struct Message {
+    status: fmi2Status,
+    category: &'static std::ffi::CStr,
+    text: CString,
+}
+
+/// Where messages go: copied out of the instance, so that sending needs no borrow of it.
+#[derive(Clone)]
+pub struct Target {
+    callback: fmi2CallbackLogger,
+    env: fmi2ComponentEnvironment,
+    name: CString,
+}
+
+impl Target {
+    pub fn send(&self, messages: Vec<Message>) {
+        for m in messages {
+            send(self, &m);
+        }
+    }
+}
+
+fn send(t: &Target, m: &Message) {
+    let Some(cb) = t.callback else { return };
+    // SAFETY: the callback was given by the importer for exactly this call; all strings
+    // are NUL-terminated and outlive the call; "%s" keeps a '%' in the message literal.
+    unsafe {
+        cb(
+            t.env,
+            t.name.as_ptr(),
+            m.status as std::ffi::c_int,
+            m.category.as_ptr(),
+            c"%s".as_ptr(),
+            m.text.as_ptr(),
+        );
+    }
 }
 
 impl Logger {
@@ -47,7 +91,31 @@ impl Logger {
             name,
             enabled: [false; 6],
             initial: [false; 6],
+            deferring: Cell::new(false),
+            queued: RefCell::new(Vec::new()),
         }
+    }
+
+    /// Hold messages back until [`Logger::release`]: the caller holds the instance.
+    pub fn defer(&self) {
+        self.deferring.set(true);
+    }
+
+    /// Stop holding back; the messages held and where to send them, once the instance is let
+    /// go.
+    pub fn release(&self) -> Option<(Target, Vec<Message>)> {
+        self.deferring.set(false);
+        if self.queued.borrow().is_empty() {
+            return None;
+        }
+        Some((
+            Target {
+                callback: self.callback,
+                env: self.env,
+                name: self.name.clone(),
+            },
+            self.queued.take(),
+        ))
     }
 
     /// Make the current setting the one fmi2Reset restores (at the end of fmi2Instantiate).
@@ -109,23 +177,41 @@ impl Logger {
     }
 
     fn emit(&self, status: fmi2Status, c: Category, msg: &str) {
-        let Some(cb) = self.callback else { return };
-        let category = CATEGORIES.get(c as usize).map_or("logAll", |x| x.0);
-        let (Ok(cat), Ok(text)) = (CString::new(category), CString::new(msg.replace('\0', " ")))
-        else {
+        if self.callback.is_none() {
+            return;
+        }
+        let category = match CATEGORY_NAMES.get(c as usize) {
+            Some(name) => *name,
+            None => c"logAll",
+        };
+        let Ok(text) = CString::new(msg.replace('\0', " ")) else {
             return;
         };
-        // SAFETY: the callback was given by the importer for exactly this call; all strings
-        // are NUL-terminated and outlive the call; "%s" keeps a '%' in the message literal.
-        unsafe {
-            cb(
-                self.env,
-                self.name.as_ptr(),
-                status as std::ffi::c_int,
-                cat.as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            );
+        let m = Message {
+            status,
+            category,
+            text,
+        };
+        if self.deferring.get() {
+            self.queued.borrow_mut().push(m);
+        } else {
+            let t = Target {
+                callback: self.callback,
+                env: self.env,
+                name: self.name.clone(),
+            };
+            send(&t, &m);
         }
     }
 }
+
+/// `CATEGORIES`' names as C strings.
+const CATEGORY_NAMES: [&std::ffi::CStr; 7] = [
+    c"logEvents",
+    c"logSolver",
+    c"logStatusWarning",
+    c"logStatusDiscard",
+    c"logStatusError",
+    c"logStatusFatal",
+    c"logAll",
+];
