@@ -8,20 +8,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use common::coupled::{run, scenario, Drive, Trace};
-
-fn p2_deviation(a: &Trace, b: &Trace) -> f64 {
-    let col = |t: &Trace| t.rows.iter().map(|r| r[1]).collect::<Vec<_>>();
-    let (x, y) = (col(a), col(b));
-    let hi = y.iter().copied().fold(f64::MIN, f64::max);
-    let lo = y.iter().copied().fold(f64::MAX, f64::min);
-    let worst = x
-        .iter()
-        .zip(&y)
-        .map(|(u, v)| (u - v).abs())
-        .fold(0.0, f64::max);
-    worst / (hi - lo).max(1e3)
-}
+use common::coupled::{median_run, run, scenario, Drive};
 
 fn main() {
     let repeats: usize = std::env::var("BENCH_REPEATS")
@@ -47,23 +34,14 @@ fn main() {
                 continue;
             };
             for rtol in [1e-4, 1e-6] {
-                let mut walls = Vec::new();
-                let mut last = None;
-                for _ in 0..repeats {
-                    match run(&scn, drive, 1e-3, rtol) {
-                        Ok(t) => {
-                            walls.push(t.seconds);
-                            last = Some(t);
-                        }
-                        Err(e) => {
-                            println!("{name:<18} {drive:?} {rtol:e} failed: {e}");
-                            break;
-                        }
+                let t = match median_run(&scn, drive, 1e-3, rtol, repeats) {
+                    Ok(t) => t,
+                    Err(e) => {
+                        println!("{name:<18} {drive:?} {rtol:e} failed: {e}");
+                        continue;
                     }
-                }
-                let Some(t) = last else { continue };
-                walls.sort_by(f64::total_cmp);
-                let median = walls.get(walls.len() / 2).copied().unwrap_or(f64::NAN);
+                };
+                let median = t.seconds;
                 let [steps, rej, events, rhs, jac] = t.counters;
                 println!(
                     "{:<18} {:<9} {:>6.0e} {:>9.1} {:>7} {:>6} {:>8} {:>6} {:>6} {:>9.1e}",
@@ -76,7 +54,7 @@ fn main() {
                     rhs,
                     jac,
                     events,
-                    p2_deviation(&t, &reference)
+                    t.deviation(&reference, 1, None)
                 );
             }
         }

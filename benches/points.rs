@@ -9,7 +9,6 @@ mod common;
 
 use common::master::{vr, Master};
 use protection_valve::fmi::exports::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
-use std::process::Command;
 
 const CASE: &str = "PV_POINTS_CASE";
 
@@ -49,21 +48,7 @@ fn run_case(case: &str) {
 }
 
 fn instructions(case: &str) -> Option<u64> {
-    let exe = std::env::current_exe().ok()?;
-    let out = Command::new("valgrind")
-        .args(["--tool=callgrind", "--callgrind-out-file=/dev/null"])
-        .arg(exe)
-        .env(CASE, case)
-        .output()
-        .ok()?;
-    let text = String::from_utf8_lossy(&out.stderr);
-    let line = text.lines().find(|l| l.contains("Collected :"))?;
-    line.rsplit(':')
-        .next()?
-        .trim()
-        .replace(',', "")
-        .parse()
-        .ok()
+    common::callgrind::instructions(CASE, case)
 }
 
 fn main() {

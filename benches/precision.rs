@@ -8,21 +8,8 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use common::coupled::{run, scenario, Drive, Trace};
+use common::coupled::{median_run, run, scenario, Drive};
 use std::fmt::Write as _;
-
-fn deviation(a: &Trace, b: &Trace, k: usize, scale: Option<f64>) -> f64 {
-    let col = |t: &Trace| t.rows.iter().map(|r| r[k]).collect::<Vec<_>>();
-    let (x, y) = (col(a), col(b));
-    let hi = y.iter().copied().fold(f64::MIN, f64::max);
-    let lo = y.iter().copied().fold(f64::MAX, f64::min);
-    let worst = x
-        .iter()
-        .zip(&y)
-        .map(|(u, v)| (u - v).abs())
-        .fold(0.0, f64::max);
-    worst / scale.unwrap_or((hi - lo).max(1e3))
-}
 
 fn main() {
     let repeats: usize = std::env::var("BENCH_REPEATS")
@@ -44,26 +31,17 @@ fn main() {
             continue;
         };
         for rtol in [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9] {
-            let mut walls = Vec::new();
-            let mut last = None;
-            for _ in 0..repeats {
-                match run(&scn, Drive::Held, 1e-3, rtol) {
-                    Ok(t) => {
-                        walls.push(t.seconds);
-                        last = Some(t);
-                    }
-                    Err(e) => {
-                        println!("{name:<18} {rtol:>6.0e} failed: {e}");
-                        break;
-                    }
+            let t = match median_run(&scn, Drive::Held, 1e-3, rtol, repeats) {
+                Ok(t) => t,
+                Err(e) => {
+                    println!("{name:<18} {rtol:>6.0e} failed: {e}");
+                    continue;
                 }
-            }
-            let Some(t) = last else { continue };
-            walls.sort_by(f64::total_cmp);
-            let wall = walls.get(walls.len() / 2).copied().unwrap_or(f64::NAN) * 1e3;
+            };
+            let wall = t.seconds * 1e3;
             let [steps, rej, events, rhs, _] = t.counters;
-            let dev_p2 = deviation(&t, &tight, 1, None);
-            let dev_x = deviation(&t, &tight, 9, Some(xpv_max));
+            let dev_p2 = t.deviation(&tight, 1, None);
+            let dev_x = t.deviation(&tight, 9, Some(xpv_max));
             println!(
                 "{name:<18} {rtol:>6.0e} {wall:>9.2} {steps:>7} {rej:>6} {rhs:>8} {:>5} / {:>3} {dev_p2:>9.1e} {dev_x:>9.1e}",
                 events, tight.counters[2]

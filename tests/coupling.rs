@@ -32,21 +32,6 @@ fn assert_physical(scn: &Scenario, label: &str, tr: &Trace) {
     }
 }
 
-/// Largest pointwise difference of pressure `k` relative to the reference's range (at least
-/// 1 kPa, a fiftieth of the limiter's 500 mbar band, for a pressure that hardly moves).
-fn deviation(a: &Trace, b: &Trace, k: usize) -> f64 {
-    let col = |t: &Trace| t.rows.iter().map(|r| r[k]).collect::<Vec<_>>();
-    let (x, y) = (col(a), col(b));
-    let hi = y.iter().copied().fold(f64::MIN, f64::max);
-    let lo = y.iter().copied().fold(f64::MAX, f64::min);
-    let worst = x
-        .iter()
-        .zip(&y)
-        .map(|(u, v)| (u - v).abs())
-        .fold(0.0, f64::max);
-    worst / (hi - lo).max(1e3)
-}
-
 fn matrix(name: &str) {
     let scn = scenario(name);
     let mut failures = Vec::new();
@@ -65,7 +50,7 @@ fn matrix(name: &str) {
             assert_eq!(coarse.rows.len(), fine.rows.len());
             let mut devs = Vec::new();
             for (k, p) in ["p1", "p2", "p3"].iter().enumerate() {
-                let dev = deviation(&coarse, &fine, k);
+                let dev = coarse.deviation(&fine, k, None);
                 devs.push(format!("{p} {dev:.1e}"));
                 if dev > 1e-4 {
                     failures.push(format!(

@@ -146,21 +146,7 @@ const CASE: &str = "BENCH_FMU_CASE";
 
 /// Instructions of one FMU run through the C API (this program under callgrind).
 fn fmu_instructions(name: &str, rtol: f64) -> Option<u64> {
-    let exe = std::env::current_exe().ok()?;
-    let out = std::process::Command::new("valgrind")
-        .args(["--tool=callgrind", "--callgrind-out-file=/dev/null"])
-        .arg(exe)
-        .env(CASE, format!("{name} {rtol:e}"))
-        .output()
-        .ok()?;
-    let text = String::from_utf8_lossy(&out.stderr);
-    let line = text.lines().find(|l| l.contains("Collected :"))?;
-    line.rsplit(':')
-        .next()?
-        .trim()
-        .replace(',', "")
-        .parse()
-        .ok()
+    common::callgrind::instructions(CASE, &format!("{name} {rtol:e}"))
 }
 
 fn scenario_dir() -> std::path::PathBuf {

@@ -450,6 +450,28 @@ pub fn serialize(core: &Core, guid: &str) -> Vec<u8> {
     out
 }
 
+/// Recompute the checksum of a serialised state whose payload was changed in place: what a
+/// forger would do (the checksum guards against corruption, not forgery), for the fuzzer and
+/// the tests that show the contents are checked on their own.
+pub fn reseal(buf: &mut [u8]) {
+    let n = buf.len();
+    if n < 8 + 4 + 4 + 8 + 8 {
+        return;
+    }
+    let glen = buf
+        .get(12..16)
+        .and_then(|b| <[u8; 4]>::try_from(b).ok())
+        .map_or(0, |b| u32::from_le_bytes(b) as usize);
+    let start = 16 + glen + 8;
+    if start > n - 8 {
+        return;
+    }
+    let sum = buf.get(start..n - 8).map_or(0, fnv1a);
+    if let Some(tail) = buf.get_mut(n - 8..) {
+        tail.copy_from_slice(&sum.to_le_bytes());
+    }
+}
+
 /// Read bytes written by [`serialize`] for this GUID; every field is checked.
 pub fn deserialize(buf: &[u8], guid: &str) -> R<Core> {
     let mut r = Reader { buf, pos: 0 };

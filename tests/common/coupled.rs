@@ -130,3 +130,42 @@ pub fn run(scn: &Scenario, drive: Drive, h: f64, tolerance: f64) -> Result<Trace
         seconds,
     })
 }
+
+impl Trace {
+    /// Largest pointwise difference of recorded column `k` from `reference`, relative to
+    /// `scale`, or else to the reference's range (at least 1 kPa, a fiftieth of the limiter's
+    /// 500 mbar band, for a pressure that hardly moves).
+    pub fn deviation(&self, reference: &Trace, k: usize, scale: Option<f64>) -> f64 {
+        let col = |t: &Trace| t.rows.iter().map(|r| r[k]).collect::<Vec<_>>();
+        let (x, y) = (col(self), col(reference));
+        let hi = y.iter().copied().fold(f64::MIN, f64::max);
+        let lo = y.iter().copied().fold(f64::MAX, f64::min);
+        let worst = x
+            .iter()
+            .zip(&y)
+            .map(|(u, v)| (u - v).abs())
+            .fold(0.0, f64::max);
+        worst / scale.unwrap_or((hi - lo).max(1e3))
+    }
+}
+
+/// `repeats` runs; the last, with the median wall time of all in its `seconds`.
+pub fn median_run(
+    scn: &Scenario,
+    drive: Drive,
+    h: f64,
+    tolerance: f64,
+    repeats: usize,
+) -> Result<Trace, String> {
+    let mut walls = Vec::new();
+    let mut last = None;
+    for _ in 0..repeats.max(1) {
+        let t = run(scn, drive, h, tolerance)?;
+        walls.push(t.seconds);
+        last = Some(t);
+    }
+    walls.sort_by(f64::total_cmp);
+    let mut t = last.ok_or("no run")?;
+    t.seconds = walls.get(walls.len() / 2).copied().unwrap_or(f64::NAN);
+    Ok(t)
+}

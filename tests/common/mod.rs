@@ -1,2 +1,3 @@
+pub mod callgrind;
 pub mod coupled;
 pub mod master;
