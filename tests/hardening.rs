@@ -75,12 +75,17 @@ fn fresh(name: &str, values: &[(u32, f64)]) -> Master {
     Master::start(name, 1e-6, 20.0, values)
 }
 
+/// `f` answers within a second (times `PV_TIME_SCALE`, for instrumented builds such as
+/// AddressSanitizer's, which run several times slower).
 fn quick<T>(what: &str, f: impl FnOnce() -> T) -> T {
+    let scale: f64 = std::env::var("PV_TIME_SCALE")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1.0);
     let t0 = Instant::now();
     let r = f();
-    eprintln!("{what}: {:?}", t0.elapsed());
     assert!(
-        t0.elapsed() < Duration::from_secs(1),
+        t0.elapsed() < Duration::from_secs_f64(scale),
         "{what} took {:?}",
         t0.elapsed()
     );
