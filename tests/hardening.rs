@@ -6,15 +6,14 @@ mod common;
 use common::master::{vr, Master};
 use protection_valve::fmi::exports::*;
 use protection_valve::fmi::fmustate::{deserialize, serialize};
-use protection_valve::fmi::instance::{Core, Instance};
-use protection_valve::fmi::logger::Logger;
+use protection_valve::fmi::instance::{logger, Core, Instance};
 use protection_valve::fmi::types::*;
 use protection_valve::model::state::q;
 use std::time::{Duration, Instant};
 
 /// A running instance's core, as `fmi2GetFMUstate` copies it.
 fn running_core() -> (Core, String) {
-    let mut inst = Instance::new(Logger::new(None, std::ptr::null_mut(), c"t".to_owned()));
+    let mut inst = Instance::new(logger(None, c"t".to_owned()));
     let ok = inst
         .setup_experiment(None, 0.0, Some(1.0))
         .and_then(|_| inst.enter_initialization_mode())
@@ -33,7 +32,7 @@ fn forged_states_with_a_valid_checksum_are_refused_with_the_reason() {
         (
             "step budget",
             |c| {
-                if let Some(r) = c.running.as_mut() {
+                if let Some(r) = c.model.running.as_mut() {
                     r.integrator.config.max_steps_per_call = u64::MAX;
                 }
             },
@@ -42,23 +41,27 @@ fn forged_states_with_a_valid_checksum_are_refused_with_the_reason() {
         (
             "minimum step",
             |c| {
-                if let Some(r) = c.running.as_mut() {
+                if let Some(r) = c.model.running.as_mut() {
                     r.integrator.config.h_min_rel = 0.0;
                 }
             },
             "solver settings",
         ),
-        ("tolerance", |c| c.tolerance = 1e-300, "tolerance"),
-        ("gas constant", |c| c.params.R = -287.0, "parameter R"),
+        (
+            "tolerance",
+            |c| c.experiment.tolerance = 1e-300,
+            "tolerance",
+        ),
+        ("gas constant", |c| c.model.params.R = -287.0, "parameter R"),
         (
             "negative mass",
             |c| {
-                c.x[q::M2] = -1e-3;
+                c.model.x[q::M2] = -1e-3;
             },
             "m2",
         ),
         ("clock", |c| c.time = 1.7e308, "inconsistent"),
-        ("input", |c| c.inputs.d[0] = -1.0, "sigmaC"),
+        ("input", |c| c.model.inputs.d[0] = -1.0, "sigmaC"),
     ];
     for (what, forge, needle) in forgeries {
         let mut forged = core.clone();

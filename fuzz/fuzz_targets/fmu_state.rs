@@ -6,15 +6,14 @@
 
 use libfuzzer_sys::fuzz_target;
 use protection_valve::fmi::fmustate::{deserialize, reseal, serialize};
-use protection_valve::fmi::instance::Instance;
-use protection_valve::fmi::logger::Logger;
+use protection_valve::fmi::instance::{logger, Instance};
 use protection_valve::model::variables;
 use std::sync::OnceLock;
 
 fn base() -> &'static (Vec<u8>, String) {
     static B: OnceLock<(Vec<u8>, String)> = OnceLock::new();
     B.get_or_init(|| {
-        let mut inst = Instance::new(Logger::new(None, std::ptr::null_mut(), c"fuzz".to_owned()));
+        let mut inst = Instance::new(logger(None, c"fuzz".to_owned()));
         let _ = inst
             .setup_experiment(None, 0.0, Some(20.0))
             .and_then(|_| inst.enter_initialization_mode())
@@ -40,7 +39,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(core) = deserialize(&buf, guid) else {
         return;
     };
-    let mut inst = Instance::new(Logger::new(None, std::ptr::null_mut(), c"fuzz".to_owned()));
+    let mut inst = Instance::new(logger(None, c"fuzz".to_owned()));
     inst.set_core(core);
     let t = inst.core.time;
     let _ = inst.do_step(t, 1e-2);

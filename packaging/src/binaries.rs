@@ -5,7 +5,7 @@
 //! Each problem is returned with the binary it concerns. The tables are read with binutils
 //! (`readelf`, and MinGW's `objdump` for the DLL), which handle every target from this host.
 
-use protection_valve::fmi::EXPORTS;
+use fmi2_shell::exports::EXPORTS;
 use std::collections::BTreeSet;
 use std::path::Path;
 use std::process::Command;
@@ -29,8 +29,8 @@ pub struct Platform {
     pub dir: &'static str,
     /// the file name ending of the binary in the FMU
     pub ext: &'static str,
-    /// where the build (`./run build`) leaves it, relative to the workspace root
-    pub built: &'static str,
+    /// the Rust target the binary is built for
+    pub triple: &'static str,
     pub format: Format,
     /// the oldest system it runs on, for the README and the documentation
     pub minimum: &'static str,
@@ -40,7 +40,7 @@ pub const PLATFORMS: [Platform; 3] = [
     Platform {
         dir: "linux64",
         ext: "so",
-        built: "target/x86_64-unknown-linux-gnu/release/libprotection_valve.so",
+        triple: "x86_64-unknown-linux-gnu",
         format: Format::Elf {
             machine: "Advanced Micro Devices X86-64",
             glibc_floor: (2, 17),
@@ -50,14 +50,14 @@ pub const PLATFORMS: [Platform; 3] = [
     Platform {
         dir: "win64",
         ext: "dll",
-        built: "target/x86_64-pc-windows-gnu/release/protection_valve.dll",
+        triple: "x86_64-pc-windows-gnu",
         format: Format::Pe,
         minimum: "64-bit Windows 10 or newer",
     },
     Platform {
         dir: "aarch64-linux",
         ext: "so",
-        built: "target/aarch64-unknown-linux-gnu/release/libprotection_valve.so",
+        triple: "aarch64-unknown-linux-gnu",
         format: Format::Elf {
             machine: "AArch64",
             glibc_floor: (2, 17),
@@ -65,6 +65,18 @@ pub const PLATFORMS: [Platform; 3] = [
         minimum: "64-bit ARM Linux with glibc 2.17 or newer",
     },
 ];
+
+impl Platform {
+    /// Where the build (`./run build`) leaves the binary of crate library `lib`, relative to
+    /// the workspace root.
+    pub fn built(&self, lib: &str) -> String {
+        let file = match self.format {
+            Format::Pe => format!("{lib}.dll"),
+            Format::Elf { .. } => format!("lib{lib}.so"),
+        };
+        format!("target/{}/release/{file}", self.triple)
+    }
+}
 
 pub fn platform(dir: &str) -> Option<&'static Platform> {
     PLATFORMS.iter().find(|p| p.dir == dir)

@@ -1,6 +1,7 @@
 //! `documentation/index.html` of the FMU, generated from the variable table.
 
-use protection_valve::model::variables::{Causality, Variable};
+use fmi2_shell::variable::{Causality, Variable};
+use fmi2_shell::Info;
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -9,21 +10,32 @@ fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// The page; `model_text` is the project's model description (Markdown, shown as text).
-pub fn index_html(vars: &[Variable], guid: &str, model_text: Option<&str>) -> String {
+/// The page: `about` is the model's own HTML (what it is, its solver and limits), `model_text`
+/// its longer description (Markdown, shown as text), `platforms` the binaries it ships.
+pub fn index_html<B>(
+    info: &Info,
+    vars: &[Variable<B>],
+    guid: &str,
+    about: &str,
+    model_text: Option<&str>,
+    platforms: &[&crate::binaries::Platform],
+) -> String {
     let mut h = String::new();
-    h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>ProtectionValve FMU</title>\n");
+    h.push_str(&format!("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{} FMU</title>\n", esc(info.identifier)));
     h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto;line-height:1.4}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 6px;text-align:left;vertical-align:top}th{background:#eee}pre{background:#f6f6f6;padding:1em;overflow-x:auto}</style>\n</head>\n<body>\n");
-    h.push_str("<h1>ProtectionValve: electronically actuated protection valve (FMI 2.0 co-simulation)</h1>\n");
+    h.push_str(&format!(
+        "<h1>{}: {} (FMI 2.0 co-simulation)</h1>\n",
+        esc(info.identifier),
+        esc(info.description)
+    ));
     h.push_str(&format!(
         "<p>GUID <code>{}</code>, version {}.</p>\n",
         esc(guid),
         env!("CARGO_PKG_VERSION")
     ));
-    h.push_str("<h2>What the model is</h2>\n<p>A lumped hybrid model of a single protection valve of a truck air-brake system with its electronically actuated 3/2-way magnet valve: three gas chambers (input, output, control) with mass and energy balances, compressible orifice flows with choking and flow reversal, the protection valve piston and the magnet valve body with stiff stroke limiters, and the solenoid's magnetic circuit. State <code>q = [m1, p1, m2, p2, m3, p3, xPV, vPV, xMV, vMV, I]</code>; inputs are the disturbances <code>sigmaC, TC, sigmaS, TS, Tenv, penv</code> and the voltage <code>U</code>. All 34 hybrid states of the paper are modelled. With nothing set, the FMU runs the paper's fill-up experiment (Fig. 6).</p>\n");
-    h.push_str("<h2>Solver and its limits</h2>\n<p>Inside <code>fmi2DoStep</code> an L-stable, stiffly accurate Rosenbrock method (Rodas5P of Steinebach, order 5 with an embedded order-4 estimate and an order-4 dense output; RODAS4 of Hairer and Wanner is built in as an alternative) integrates with the exact Jacobian. The FMI tolerance (default 1e-6) sets the accuracy of every state: each absolute tolerance is the tolerance times a physical scale (pressures 1 bar, strokes 20 um, speeds the stroke tolerance times the limiter frequency, current 1 A), strokes never resolved worse than 1 nm; at the default every valve contact of a tight run is located and the pressures stay within 5e-6 of their range. Stroke-limiter contacts, valve opening and closing and the magnet valve's port-area breakpoints are located as events on the dense output; flow reversal and choking are smooth enough to be stepped over. The solver may step past a communication point and answers it from the dense output; when an input changes there it restarts from that point. Inputs are held constant over each communication step (<code>canInterpolateInputs=\"false\"</code>). A step the solver cannot complete (a chamber emptied by a prescribed outflow, chattering, a step-size underflow) returns <code>fmi2Discard</code> with the FMU left at the start of the step; <code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code> and <code>fmi2GetBooleanStatus(fmi2Terminated)</code> answer. Directional derivatives, input derivatives and output derivatives are not provided.</p>\n");
+    h.push_str(about);
     h.push_str("<h2>Platforms</h2>\n<ul>\n");
-    for p in &crate::binaries::PLATFORMS {
+    for p in platforms {
         h.push_str(&format!(
             "<li><code>binaries/{}</code>: {}</li>\n",
             p.dir,

@@ -1,19 +1,11 @@
 //! `modelDescription.xml` from the variable table.
 
 use crate::units;
-use protection_valve::fmi::logger::CATEGORIES;
-use protection_valve::model::variables::{Causality, Initial, VarType, Variability, Variable};
+use fmi2_shell::logger::all_categories;
+use fmi2_shell::model::Info;
+use fmi2_shell::variable::{Causality, Initial, VarType, Variability, Variable};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
-
-pub const MODEL_IDENTIFIER: &str = "ProtectionValve";
-
-/// Names of the outputs that depend directly on inputs (through the environment):
-/// the exhaust and the leak see `penv` and `Tenv` without integration.
-const FEEDTHROUGH: [(&str, &[&str]); 2] = [
-    ("sigmaMVexh", &["Tenv", "penv"]),
-    ("sigmaLeak", &["Tenv", "penv"]),
-];
 
 /// `<ModelStructure>` as 1-based variable indices.
 pub struct Structure {
@@ -23,7 +15,7 @@ pub struct Structure {
     pub initial_unknowns: Vec<usize>,
 }
 
-pub fn structure(vars: &[Variable]) -> Structure {
+pub fn structure<B>(vars: &[Variable<B>]) -> Structure {
     let index = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
     let mut outputs = Vec::new();
     let mut initial_unknowns = Vec::new();
@@ -31,11 +23,7 @@ pub fn structure(vars: &[Variable]) -> Structure {
         if v.causality != Causality::Output {
             continue;
         }
-        let mut deps: Vec<usize> = FEEDTHROUGH
-            .iter()
-            .find(|(n, _)| *n == v.name)
-            .map(|(_, ds)| ds.iter().filter_map(|d| index(d)).collect())
-            .unwrap_or_default();
+        let mut deps: Vec<usize> = v.depends_on.iter().filter_map(|d| index(d)).collect();
         deps.sort_unstable();
         outputs.push((i + 1, deps));
         if v.initial == Initial::Calculated {
@@ -101,7 +89,7 @@ fn s(x: &str) -> String {
 }
 
 /// The XML text for the given table and GUID.
-pub fn generate(vars: &[Variable], guid: &str) -> Result<String, String> {
+pub fn generate<B>(info: &Info, vars: &[Variable<B>], guid: &str) -> Result<String, String> {
     let mut x = Xml(Writer::new_with_indent(Vec::new(), b' ', 2));
     x.0.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
         .map_err(|e| e.to_string())?;
@@ -109,13 +97,19 @@ pub fn generate(vars: &[Variable], guid: &str) -> Result<String, String> {
         "fmiModelDescription",
         &[
             ("fmiVersion", s("2.0")),
-            ("modelName", s(MODEL_IDENTIFIER)),
+            ("modelName", s(info.identifier)),
             ("guid", s(guid)),
-            ("description", s("Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events")),
+            ("description", s(info.description)),
             ("author", s("Protection valve FMU developers")),
             ("version", s(env!("CARGO_PKG_VERSION"))),
             ("license", s("MIT")),
-            ("generationTool", s(concat!("protection_valve packaging ", env!("CARGO_PKG_VERSION")))),
+            (
+                "generationTool",
+                s(concat!(
+                    "protection_valve packaging ",
+                    env!("CARGO_PKG_VERSION")
+                )),
+            ),
             ("variableNamingConvention", s("structured")),
             ("numberOfEventIndicators", s("0")),
         ],
@@ -123,7 +117,7 @@ pub fn generate(vars: &[Variable], guid: &str) -> Result<String, String> {
     x.empty(
         "CoSimulation",
         &[
-            ("modelIdentifier", s(MODEL_IDENTIFIER)),
+            ("modelIdentifier", s(info.identifier)),
             ("needsExecutionTool", s("false")),
             ("canHandleVariableCommunicationStepSize", s("true")),
             ("canInterpolateInputs", s("false")),
@@ -173,18 +167,31 @@ pub fn generate(vars: &[Variable], guid: &str) -> Result<String, String> {
     x.close("UnitDefinitions")?;
 
     x.open("LogCategories", &[])?;
-    for (name, text) in CATEGORIES {
-        x.empty("Category", &[("name", s(name)), ("description", s(text))])?;
+    for c in all_categories(info.log_categories) {
+        let name = c.name.to_str().map_err(|e| e.to_string())?;
+        x.empty(
+            "Category",
+            &[("name", s(name)), ("description", s(c.description))],
+        )?;
     }
     x.close("LogCategories")?;
 
+    let d = info.default_experiment;
+    // Whole numbers without a fraction, others in exponent form: "0", "20", "1e-6".
+    let short = |x: f64| {
+        if x == x.trunc() && x.abs() < 1e15 {
+            format!("{}", x as i64)
+        } else {
+            format!("{x:e}")
+        }
+    };
     x.empty(
         "DefaultExperiment",
         &[
-            ("startTime", s("0")),
-            ("stopTime", s("20")),
-            ("tolerance", s("1e-6")),
-            ("stepSize", s("1e-3")),
+            ("startTime", short(d.start)),
+            ("stopTime", short(d.stop)),
+            ("tolerance", short(d.tolerance)),
+            ("stepSize", short(d.step)),
         ],
     )?;
 
@@ -213,8 +220,8 @@ pub fn generate(vars: &[Variable], guid: &str) -> Result<String, String> {
             VarType::Real => {
                 if !v.unit.is_empty() {
                     ta.push(("unit", s(v.unit)));
-                    if v.unit == "Pa" {
-                        ta.push(("displayUnit", s("bar")));
+                    if let Some(d) = v.display_unit {
+                        ta.push(("displayUnit", s(d)));
                     }
                 }
                 for (name, value) in [("min", v.min), ("max", v.max), ("nominal", v.nominal)] {

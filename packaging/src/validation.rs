@@ -4,7 +4,7 @@
 
 use crate::model_description::structure;
 use crate::units;
-use protection_valve::model::variables::{Causality, Initial, VarType, Variability, Variable};
+use fmi2_shell::variable::{Causality, Initial, VarType, Variability, Variable};
 
 /// Whether (causality, variability, initial) is a legal combination, by the table of 2.2.7.
 fn combination_ok(c: Causality, v: Variability, i: Initial) -> bool {
@@ -33,7 +33,7 @@ fn structured_name_ok(name: &str) -> bool {
 }
 
 /// Every problem found, as "variable (index n): problem".
-pub fn validate(vars: &[Variable]) -> Vec<String> {
+pub fn validate<B>(vars: &[Variable<B>]) -> Vec<String> {
     let mut problems = Vec::new();
     if vars.is_empty() {
         problems.push("ModelVariables must hold at least one variable".into());
@@ -154,7 +154,7 @@ pub fn validate(vars: &[Variable]) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use protection_valve::model::variables::{table, Binding};
+    use protection_valve::model::variables::{table, Binding, Counter};
 
     #[test]
     fn the_table_passes_every_rule() {
@@ -185,8 +185,10 @@ mod tests {
             max: None,
             nominal: None,
             unit: "",
+            display_unit: None,
             description: String::new(),
-            binding: Binding::Counter(0),
+            depends_on: Vec::new(),
+            binding: Binding::Counter(Counter::Steps),
         });
         // An input whose start lies outside its declared bounds.
         let tc = t.iter().position(|v| v.name == "TC").unwrap_or(0);

@@ -1,14 +1,16 @@
 //! The committed `modelDescription/modelDescription.xml` is what the variable table generates,
 //! and the archive is reproducible.
 
+use fmi2_shell::Model;
 use packaging::{archive, model_description};
+use protection_valve::fmi::valve::Valve;
 use protection_valve::model::variables;
 use std::path::Path;
 
 #[test]
 fn committed_model_description_matches_the_table() {
     let vars = variables::table();
-    let generated = model_description::generate(&vars, &variables::guid(&vars));
+    let generated = model_description::generate(&Valve::INFO, &vars, &variables::guid(&vars));
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
     let committed = std::fs::read_to_string(&path).unwrap_or_default();

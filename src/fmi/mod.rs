@@ -1,48 +1,50 @@
-//! The FMI 2.0 co-simulation shell: C types, logging, the instance state machine, FMU states,
-//! and the exported C functions.
+//! The valve served by the FMI shell (`fmi2-shell`): the model's side in [`valve`] and
+//! [`valve_state`], the C functions from the shell's [`export_fmi2!`](fmi2_shell::export_fmi2).
 
-pub mod exports;
-pub mod fmustate;
-pub mod instance;
-pub mod logger;
-pub mod types;
+pub mod valve;
+pub mod valve_state;
 
-/// The functions the FMU's binary exports, and nothing else: the 34 of the FMI 2.0
-/// co-simulation API (`fmi2FunctionTypes.h`, common and co-simulation parts). Packaging checks
-/// every platform's binary against this list.
-pub const EXPORTS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetDebugLogging",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+pub use fmi2_shell::exports::EXPORTS;
+pub use fmi2_shell::{logger, types};
+
+/// The 34 C functions of the valve's binary.
+pub mod exports {
+    fmi2_shell::export_fmi2!(super::valve::Valve);
+    #[cfg(feature = "panic-injection")]
+    pub use fmi2_shell::exports::PANIC_VR;
+}
+
+/// An instance of the valve FMU and what its FMU states hold.
+pub mod instance {
+    pub use super::valve::{Running, DEFAULT_TOLERANCE, TOLERANCE_RANGE};
+    pub type Instance = fmi2_shell::Instance<super::valve::Valve>;
+    pub type Core = fmi2_shell::Core<super::valve::Valve>;
+    pub use fmi2_shell::Phase;
+
+    /// A logger of the valve's categories, for instances made outside `fmi2Instantiate`.
+    pub fn logger(
+        callback: super::types::fmi2CallbackLogger,
+        name: std::ffi::CString,
+    ) -> fmi2_shell::logger::Logger {
+        fmi2_shell::logger::Logger::new(
+            callback,
+            std::ptr::null_mut(),
+            name,
+            &super::valve::LOG_CATEGORIES,
+        )
+    }
+}
+
+/// Serialised FMU states of the valve.
+pub mod fmustate {
+    use super::instance::Core;
+    pub use fmi2_shell::state::reseal;
+
+    pub fn serialize(core: &Core, guid: &str) -> Vec<u8> {
+        fmi2_shell::state::serialize(core, guid)
+    }
+
+    pub fn deserialize(buf: &[u8], guid: &str) -> Result<Core, String> {
+        fmi2_shell::state::deserialize(buf, guid)
+    }
+}

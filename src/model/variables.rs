@@ -7,34 +7,10 @@ use super::outputs::{LOCALS, OUTPUTS};
 use super::params::{Params, PARAMETERS};
 use super::state::{q, INPUTS};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-    Local,
-}
+pub use fmi2_shell::variable::{Causality, Initial, VarType, Variability};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Discrete,
-    Continuous,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Initial {
-    /// no `initial` attribute (inputs)
-    Unset,
-    Exact,
-    Calculated,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum VarType {
-    Real,
-    Integer,
-}
+/// A row of the valve's table.
+pub type Variable = fmi2_shell::Variable<Binding>;
 
 /// Where a variable's value lives.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -49,53 +25,70 @@ pub enum Binding {
     Output(usize),
     /// `LOCALS[k]`
     Local(usize),
-    /// solver counter k: steps, rejected, events, rhs, jacobians
-    Counter(usize),
+    /// a solver counter
+    Counter(Counter),
     /// active state of hybrid item k (`mode::HYBRID_ITEMS`)
     Hybrid(usize),
 }
 
-/// One row of the table.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Variable {
-    pub name: &'static str,
-    pub vr: u32,
-    pub ty: VarType,
-    pub causality: Causality,
-    pub variability: Variability,
-    pub initial: Initial,
-    pub start: Option<f64>,
-    /// declared bounds and nominal (inputs: their domain, `state::INPUTS`)
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    pub nominal: Option<f64>,
-    pub unit: &'static str,
-    pub description: String,
-    pub binding: Binding,
+/// The solver counters the FMU reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Counter {
+    Steps,
+    Rejected,
+    Events,
+    Rhs,
+    Jacobians,
 }
 
-/// Solver counters, in the order of [`Binding::Counter`].
-pub const COUNTERS: [(&str, &str); 5] = [
-    (
-        "solverSteps",
-        "accepted steps of the internal solver so far (all work, including steps past a communication point that a later input change discarded)",
-    ),
-    (
-        "solverRejected",
-        "rejected step attempts of the internal solver so far (all work)",
-    ),
-    (
-        "solverEvents",
-        "located hybrid events (switching-surface crossings) so far that stand: an event past a communication point that an input change there undid is not counted",
-    ),
-    (
-        "solverRhs",
-        "right-hand side evaluations of the internal solver so far (all work)",
-    ),
-    (
-        "solverJacobians",
-        "Jacobian evaluations of the internal solver so far (all work)",
-    ),
+impl Counter {
+    /// In value-reference order.
+    pub const ALL: [Counter; 5] = [
+        Counter::Steps,
+        Counter::Rejected,
+        Counter::Events,
+        Counter::Rhs,
+        Counter::Jacobians,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Counter::Steps => "solverSteps",
+            Counter::Rejected => "solverRejected",
+            Counter::Events => "solverEvents",
+            Counter::Rhs => "solverRhs",
+            Counter::Jacobians => "solverJacobians",
+        }
+    }
+
+    pub fn description(self) -> &'static str {
+        match self {
+            Counter::Steps => "accepted steps of the internal solver so far (all work, including steps past a communication point that a later input change discarded)",
+            Counter::Rejected => "rejected step attempts of the internal solver so far (all work)",
+            Counter::Events => "located hybrid events (switching-surface crossings) so far that stand: an event past a communication point that an input change there undid is not counted",
+            Counter::Rhs => "right-hand side evaluations of the internal solver so far (all work)",
+            Counter::Jacobians => "Jacobian evaluations of the internal solver so far (all work)",
+        }
+    }
+
+    /// The counter's value in the solver's statistics.
+    pub fn of(self, s: &crate::solver::Stats) -> u64 {
+        match self {
+            Counter::Steps => s.steps,
+            Counter::Rejected => s.rejected,
+            Counter::Events => s.events,
+            Counter::Rhs => s.rhs,
+            Counter::Jacobians => s.jacobians,
+        }
+    }
+}
+
+/// The outputs that depend directly on inputs (through the environment): the exhaust and
+/// the leak see `penv` and `Tenv` without integration. Derived from the model's own
+/// derivatives over the inputs by a test, and written into `ModelStructure` from here.
+pub const DIRECT_FEEDTHROUGH: [(&str, &[&str]); 2] = [
+    ("sigmaMVexh", &["Tenv", "penv"]),
+    ("sigmaLeak", &["Tenv", "penv"]),
 ];
 
 /// Value-reference bases of the groups (Real and Integer references do not overlap either).
@@ -142,6 +135,8 @@ pub fn table() -> Vec<Variable> {
             nominal: Some(spec.nominal),
             unit: spec.unit,
             description: spec.description.to_string(),
+            display_unit: None,
+            depends_on: Vec::new(),
             binding: Binding::Input(k),
         });
     }
@@ -168,6 +163,8 @@ pub fn table() -> Vec<Variable> {
             nominal: None,
             unit,
             description: format!("{text} (state)"),
+            display_unit: None,
+            depends_on: Vec::new(),
             binding: Binding::State(k),
         });
     }
@@ -183,7 +180,9 @@ pub fn table() -> Vec<Variable> {
         max: None,
         nominal: None,
         unit: o.unit,
+        display_unit: None,
         description: o.description.into(),
+        depends_on: Vec::new(),
         binding,
     };
     for (k, o) in OUTPUTS.iter().enumerate() {
@@ -216,6 +215,8 @@ pub fn table() -> Vec<Variable> {
             nominal: None,
             unit: spec.unit,
             description: spec.description.into(),
+            display_unit: None,
+            depends_on: Vec::new(),
             binding: Binding::Param(k),
         });
     }
@@ -232,15 +233,17 @@ pub fn table() -> Vec<Variable> {
         max: None,
         nominal: None,
         unit: "",
+        display_unit: None,
         description,
+        depends_on: Vec::new(),
         binding,
     };
-    for (k, (name, text)) in COUNTERS.iter().enumerate() {
+    for (k, c) in Counter::ALL.into_iter().enumerate() {
         v.push(integer(
-            name,
+            c.name(),
             VR_COUNTER + k as u32,
-            (*text).into(),
-            Binding::Counter(k),
+            c.description().into(),
+            Binding::Counter(c),
         ));
     }
     let items = super::mode::HYBRID_ITEMS.iter();
@@ -258,6 +261,14 @@ pub fn table() -> Vec<Variable> {
             Binding::Hybrid(k),
         ));
     }
+    for row in v.iter_mut() {
+        if row.unit == "Pa" {
+            row.display_unit = Some("bar");
+        }
+        if let Some((_, inputs)) = DIRECT_FEEDTHROUGH.iter().find(|(n, _)| *n == row.name) {
+            row.depends_on = inputs.to_vec();
+        }
+    }
     v
 }
 
@@ -266,46 +277,9 @@ pub fn start_defaults(p: &Params) -> [f64; 11] {
     super::state::start_state(p, [7.1e5, 1e5, 1e5], [0.0, 0.0, 7e-4, 0.0, 0.0])
 }
 
-/// The table as canonical text, one line per variable: what the GUID hashes.
-pub fn canonical_text(vars: &[Variable]) -> String {
-    let mut s = String::new();
-    for v in vars {
-        s.push_str(&format!(
-            "{}|{}|{:?}|{:?}|{:?}|{:?}|{}|{}|{}|{}|{}|{}\n",
-            v.vr,
-            v.name,
-            v.ty,
-            v.causality,
-            v.variability,
-            v.initial,
-            num(v.start),
-            num(v.min),
-            num(v.max),
-            num(v.nominal),
-            v.unit,
-            v.description
-        ));
-    }
-    s
-}
-
-fn num(x: Option<f64>) -> String {
-    x.map_or_else(String::new, |x| format!("{x:e}"))
-}
-
-/// The GUID: SHA-256 of the canonical text, as a braced 8-4-4-4-12 hex string.
+/// The GUID: a hash of the table's text (the shell's rule).
 pub fn guid(vars: &[Variable]) -> String {
-    use sha2::{Digest, Sha256};
-    let h = Sha256::digest(canonical_text(vars).as_bytes());
-    let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    )
+    fmi2_shell::variable::guid(vars)
 }
 
 #[cfg(test)]

@@ -166,7 +166,7 @@ impl Master {
 
     /// `solverSteps`, `solverRejected`, `solverEvents`, `solverRhs`, `solverJacobians`.
     pub fn counters(&self) -> [i64; 5] {
-        let names = variables::COUNTERS.map(|(n, _)| vr_of(n, VarType::Integer));
+        let names = variables::Counter::ALL.map(|c| vr_of(c.name(), VarType::Integer));
         let v = self.get_integers(&names);
         let mut out = [0; 5];
         for (o, x) in out.iter_mut().zip(v) {

@@ -1,22 +1,39 @@
-//! `package-fmu`: writes `target/fmu/ProtectionValve.fmu` with the binary of every platform
-//! of `binaries::PLATFORMS`, each checked before it is packed.
+//! Writing one FMU: its `modelDescription.xml` (checked against the committed copy), its
+//! binaries (each checked before it is packed), its documentation page and extra files.
 //!
-//! Usage: `package-fmu [--binary PLATFORM=PATH]... [--out PATH] [--write-model-description]
-//! [--extra DIR]`; a platform without `--binary` is taken from where `./run build` leaves it.
-//! With `--write-model-description` alone it only rewrites the committed
-//! `modelDescription/modelDescription.xml`.
+//! Usage of the `package-*` programs: `[--binary PLATFORM=PATH]... [--out PATH]
+//! [--write-model-description] [--extra DIR]`; a platform without `--binary` is taken from
+//! where `./run build` leaves it. With `--write-model-description` alone it only rewrites the
+//! committed model description.
 
-use packaging::{archive, binaries, docs, model_description, validation};
-use protection_valve::model::variables;
+use crate::{archive, binaries, docs, model_description, validation};
+use fmi2_shell::{Info, Variable};
 use std::path::{Path, PathBuf};
 
-fn run() -> Result<(), String> {
+/// What one FMU is made of.
+pub struct Product<'a, B> {
+    pub info: &'a Info,
+    pub vars: Vec<Variable<B>>,
+    /// the crate whose library is the FMU's binary
+    pub lib: &'a str,
+    /// the platforms it ships for
+    pub platforms: Vec<&'static binaries::Platform>,
+    /// the committed model description, relative to the workspace root
+    pub model_description: &'a str,
+    /// the model's own part of the documentation page (HTML)
+    pub about: &'a str,
+    /// a longer description in Markdown, relative to the workspace root
+    pub model_text: Option<&'a str>,
+}
+
+/// Package `product` as the command line asks; the error says what is wrong.
+pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .ok_or("no workspace root")?
         .to_path_buf();
     let mut given: Vec<(String, PathBuf)> = Vec::new();
-    let mut out = root.join("target/fmu/ProtectionValve.fmu");
+    let mut out = root.join(format!("target/fmu/{}.fmu", product.info.identifier));
     let mut extra: Option<PathBuf> = None;
     let mut write_md = false;
     let mut args = std::env::args().skip(1);
@@ -41,17 +58,17 @@ fn run() -> Result<(), String> {
             other => return Err(format!("unknown argument {other:?}")),
         }
     }
-    let vars = variables::table();
-    let problems = validation::validate(&vars);
+    let vars = &product.vars;
+    let problems = validation::validate(vars);
     if !problems.is_empty() {
         return Err(format!(
             "the variable table breaks the rules:\n{}",
             problems.join("\n")
         ));
     }
-    let guid = variables::guid(&vars);
-    let md = model_description::generate(&vars, &guid)?;
-    let committed = root.join("modelDescription/modelDescription.xml");
+    let guid = fmi2_shell::variable::guid(vars);
+    let md = model_description::generate(product.info, vars, &guid)?;
+    let committed = root.join(product.model_description);
     if write_md {
         std::fs::write(&committed, &md).map_err(|e| format!("{}: {e}", committed.display()))?;
         println!("wrote {}", committed.display());
@@ -69,12 +86,15 @@ fn run() -> Result<(), String> {
     }
     let mut entries = vec![("modelDescription.xml".to_string(), md.into_bytes())];
     let mut problems = Vec::new();
-    for platform in &binaries::PLATFORMS {
+    for platform in &product.platforms {
         let path = given
             .iter()
             .rev()
             .find(|(p, _)| p == platform.dir)
-            .map_or_else(|| root.join(platform.built), |(_, path)| path.clone());
+            .map_or_else(
+                || root.join(platform.built(product.lib)),
+                |(_, path)| path.clone(),
+            );
         let bytes = match std::fs::read(&path) {
             Ok(b) => b,
             Err(e) => {
@@ -90,9 +110,7 @@ fn run() -> Result<(), String> {
         entries.push((
             format!(
                 "binaries/{}/{}.{}",
-                platform.dir,
-                model_description::MODEL_IDENTIFIER,
-                platform.ext
+                platform.dir, product.info.identifier, platform.ext
             ),
             bytes,
         ));
@@ -103,11 +121,18 @@ fn run() -> Result<(), String> {
             problems.join("\n")
         ));
     }
-    let model_text = std::fs::read_to_string(root.join("docs/model.md")).ok();
-    entries.extend([(
-        "documentation/index.html".to_string(),
-        docs::index_html(&vars, &guid, model_text.as_deref()).into_bytes(),
-    )]);
+    let model_text = product
+        .model_text
+        .and_then(|p| std::fs::read_to_string(root.join(p)).ok());
+    let page = docs::index_html(
+        product.info,
+        vars,
+        &guid,
+        product.about,
+        model_text.as_deref(),
+        &product.platforms,
+    );
+    entries.push(("documentation/index.html".to_string(), page.into_bytes()));
     if let Some(dir) = extra {
         collect(&dir, &dir, "extra", &mut entries)?;
     }
@@ -160,11 +185,4 @@ fn collect(
         }
     }
     Ok(())
-}
-
-fn main() {
-    if let Err(e) = run() {
-        eprintln!("package-fmu: {e}");
-        std::process::exit(1);
-    }
 }

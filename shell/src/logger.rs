@@ -1,31 +1,48 @@
-//! Logging through the importer's callback, with the FMU's log categories.
+//! Logging through the importer's callback, by category: the model's own debug categories,
+//! then the standard's status categories and `logAll`.
 
-use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use std::cell::{Cell, RefCell};
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 
-/// The log categories of INTERFACE.md, in modelDescription order.
-pub const CATEGORIES: [(&str, &str); 7] = [
-    (
-        "logEvents",
-        "each hybrid-state change by name, with its time",
-    ),
-    ("logSolver", "solver statistics per fmi2DoStep"),
-    ("logStatusWarning", "calls that returned fmi2Warning"),
-    ("logStatusDiscard", "calls that returned fmi2Discard"),
-    ("logStatusError", "calls that returned fmi2Error"),
-    ("logStatusFatal", "calls that returned fmi2Fatal"),
-    ("logAll", "everything"),
+/// A log category as `modelDescription.xml` lists it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LogCategory {
+    pub name: &'static CStr,
+    pub description: &'static str,
+}
+
+/// One of a model's own debug categories, by its position in the model's list.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Category(pub usize);
+
+/// The categories every FMU of the shell has after its own, in this order.
+pub const STATUS_CATEGORIES: [LogCategory; 5] = [
+    LogCategory {
+        name: c"logStatusWarning",
+        description: "calls that returned fmi2Warning",
+    },
+    LogCategory {
+        name: c"logStatusDiscard",
+        description: "calls that returned fmi2Discard",
+    },
+    LogCategory {
+        name: c"logStatusError",
+        description: "calls that returned fmi2Error",
+    },
+    LogCategory {
+        name: c"logStatusFatal",
+        description: "calls that returned fmi2Fatal",
+    },
+    LogCategory {
+        name: c"logAll",
+        description: "everything",
+    },
 ];
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Category {
-    Events = 0,
-    Solver = 1,
-    Warning = 2,
-    Discard = 3,
-    Error = 4,
-    Fatal = 5,
+/// All categories of a model, in modelDescription order.
+pub fn all_categories(own: &'static [LogCategory]) -> impl Iterator<Item = &'static LogCategory> {
+    own.iter().chain(STATUS_CATEGORIES.iter())
 }
 
 /// The importer's logger, its environment pointer (kept by value, as passed) and the
@@ -34,10 +51,11 @@ pub struct Logger {
     callback: fmi2CallbackLogger,
     env: fmi2ComponentEnvironment,
     name: CString,
-    /// debug logging on, per category (`CATEGORIES` order, without logAll)
-    enabled: [bool; 6],
+    own: &'static [LogCategory],
+    /// debug logging on, per category (the model's, then the four status ones; not logAll)
+    enabled: Vec<bool>,
     /// the setting of fmi2Instantiate, which fmi2Reset restores
-    initial: [bool; 6],
+    initial: Vec<bool>,
     /// while a call holds the instance, messages wait here and are sent after it lets go:
     /// an importer may call back into the instance from its logger
     deferring: Cell<bool>,
@@ -47,7 +65,7 @@ pub struct Logger {
 /// A message waiting for the importer's logger.
 pub struct Message {
     status: fmi2Status,
-    category: &'static std::ffi::CStr,
+    category: &'static CStr,
     text: CString,
 }
 
@@ -69,8 +87,8 @@ impl Target {
 
 fn send(t: &Target, m: &Message) {
     let Some(cb) = t.callback else { return };
-    // SAFETY: the callback was given by the importer for exactly this call; all strings
-    // are NUL-terminated and outlive the call; "%s" keeps a '%' in the message literal.
+    // SAFETY: the callback was given by the importer for exactly this use; all strings are
+    // NUL-terminated and outlive the call; "%s" keeps a '%' in the message literal.
     unsafe {
         cb(
             t.env,
@@ -84,13 +102,20 @@ fn send(t: &Target, m: &Message) {
 }
 
 impl Logger {
-    pub fn new(callback: fmi2CallbackLogger, env: fmi2ComponentEnvironment, name: CString) -> Self {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        name: CString,
+        own: &'static [LogCategory],
+    ) -> Self {
+        let n = own.len() + STATUS_CATEGORIES.len() - 1;
         Logger {
             callback,
             env,
             name,
-            enabled: [false; 6],
-            initial: [false; 6],
+            own,
+            enabled: vec![false; n],
+            initial: vec![false; n],
             deferring: Cell::new(false),
             queued: RefCell::new(Vec::new()),
         }
@@ -120,11 +145,11 @@ impl Logger {
 
     /// Make the current setting the one fmi2Reset restores (at the end of fmi2Instantiate).
     pub fn fix_initial(&mut self) {
-        self.initial = self.enabled;
+        self.initial.clone_from(&self.enabled);
     }
 
     pub fn restore_initial(&mut self) {
-        self.enabled = self.initial;
+        self.enabled.clone_from(&self.initial);
     }
 
     pub fn name(&self) -> &str {
@@ -135,55 +160,61 @@ impl Logger {
     /// are ignored and returned, so that the call can answer fmi2Warning naming them.
     pub fn set_debug(&mut self, on: bool, categories: Option<&[String]>) -> Vec<String> {
         let mut unknown = Vec::new();
-        match categories {
-            None => self.enabled = [on; 6],
-            Some(names) => {
-                for n in names {
-                    match CATEGORIES.iter().position(|(c, _)| c == n) {
-                        Some(6) => self.enabled = [on; 6],
-                        Some(i) => {
-                            if let Some(e) = self.enabled.get_mut(i) {
-                                *e = on;
-                            }
-                        }
-                        None => unknown.push(n.clone()),
+        let Some(names) = categories else {
+            self.enabled.fill(on);
+            return unknown;
+        };
+        let all = self.enabled.len();
+        for n in names {
+            match all_categories(self.own).position(|c| c.name.to_bytes() == n.as_bytes()) {
+                Some(i) if i == all => self.enabled.fill(on),
+                Some(i) => {
+                    if let Some(e) = self.enabled.get_mut(i) {
+                        *e = on;
                     }
                 }
+                None => unknown.push(n.clone()),
             }
         }
         unknown
     }
 
+    /// The names of all categories, for messages.
+    pub fn category_names(&self) -> Vec<&'static str> {
+        all_categories(self.own)
+            .map(|c| c.name.to_str().unwrap_or("?"))
+            .collect()
+    }
+
     pub fn enabled(&self, c: Category) -> bool {
-        self.enabled.get(c as usize).copied().unwrap_or(false)
+        c.0 < self.own.len() && self.enabled.get(c.0).copied().unwrap_or(false)
     }
 
     /// Log a debug message if its category is on.
     pub fn debug(&self, c: Category, msg: &str) {
         if self.enabled(c) {
-            self.emit(fmi2Status::OK, c, msg);
+            if let Some(cat) = self.own.get(c.0) {
+                self.emit(fmi2Status::OK, cat.name, msg);
+            }
         }
     }
 
     /// Log the reason for a non-OK status: always, since the importer needs to know why.
     pub fn status(&self, status: fmi2Status, msg: &str) {
-        let c = match status {
-            fmi2Status::Warning => Category::Warning,
-            fmi2Status::Discard => Category::Discard,
-            fmi2Status::Fatal => Category::Fatal,
-            _ => Category::Error,
+        let k = match status {
+            fmi2Status::Warning => 0,
+            fmi2Status::Discard => 1,
+            fmi2Status::Fatal => 3,
+            _ => 2,
         };
-        self.emit(status, c, msg);
+        let name = STATUS_CATEGORIES.get(k).map_or(c"logAll", |c| c.name);
+        self.emit(status, name, msg);
     }
 
-    fn emit(&self, status: fmi2Status, c: Category, msg: &str) {
+    fn emit(&self, status: fmi2Status, category: &'static CStr, msg: &str) {
         if self.callback.is_none() {
             return;
         }
-        let category = match CATEGORY_NAMES.get(c as usize) {
-            Some(name) => *name,
-            None => c"logAll",
-        };
         let Ok(text) = CString::new(msg.replace('\0', " ")) else {
             return;
         };
@@ -204,14 +235,3 @@ impl Logger {
         }
     }
 }
-
-/// `CATEGORIES`' names as C strings.
-const CATEGORY_NAMES: [&std::ffi::CStr; 7] = [
-    c"logEvents",
-    c"logSolver",
-    c"logStatusWarning",
-    c"logStatusDiscard",
-    c"logStatusError",
-    c"logStatusFatal",
-    c"logAll",
-];

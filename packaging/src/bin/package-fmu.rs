@@ -1,0 +1,31 @@
+//! `package-fmu`: writes `target/fmu/ProtectionValve.fmu`, the valve FMU, with the binary of
+//! every platform of `binaries::PLATFORMS`, each checked before it is packed (usage in
+//! `packaging::package`).
+
+use fmi2_shell::Model;
+use packaging::binaries::PLATFORMS;
+use packaging::package::{run, Product};
+use protection_valve::fmi::valve::Valve;
+
+/// The valve's part of the documentation page.
+const ABOUT: &str = r#"<h2>What the model is</h2>
+<p>A lumped hybrid model of a single protection valve of a truck air-brake system with its electronically actuated 3/2-way magnet valve: three gas chambers (input, output, control) with mass and energy balances, compressible orifice flows with choking and flow reversal, the protection valve piston and the magnet valve body with stiff stroke limiters, and the solenoid's magnetic circuit. State <code>q = [m1, p1, m2, p2, m3, p3, xPV, vPV, xMV, vMV, I]</code>; inputs are the disturbances <code>sigmaC, TC, sigmaS, TS, Tenv, penv</code> and the voltage <code>U</code>. All 34 hybrid states of the paper are modelled. With nothing set, the FMU runs the paper's fill-up experiment (Fig. 6).</p>
+<h2>Solver and its limits</h2>
+<p>Inside <code>fmi2DoStep</code> an L-stable, stiffly accurate Rosenbrock method (Rodas5P of Steinebach, order 5 with an embedded order-4 estimate and an order-4 dense output; RODAS4 of Hairer and Wanner is built in as an alternative) integrates with the exact Jacobian. The FMI tolerance (default 1e-6) sets the accuracy of every state: each absolute tolerance is the tolerance times a physical scale (pressures 1 bar, strokes 20 um, speeds the stroke tolerance times the limiter frequency, current 1 A), strokes never resolved worse than 1 nm; at the default every valve contact of a tight run is located and the pressures stay within 5e-6 of their range. Stroke-limiter contacts, valve opening and closing and the magnet valve's port-area breakpoints are located as events on the dense output; flow reversal and choking are smooth enough to be stepped over. The solver may step past a communication point and answers it from the dense output; when an input changes there it restarts from that point. Inputs are held constant over each communication step (<code>canInterpolateInputs="false"</code>). A step the solver cannot complete (a chamber emptied by a prescribed outflow, chattering, a step-size underflow) returns <code>fmi2Discard</code> with the FMU left at the start of the step; <code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code> and <code>fmi2GetBooleanStatus(fmi2Terminated)</code> answer. Directional derivatives, input derivatives and output derivatives are not provided.</p>
+"#;
+
+fn main() {
+    let product = Product {
+        info: &Valve::INFO,
+        vars: Valve::variables(),
+        lib: "protection_valve",
+        platforms: PLATFORMS.iter().collect(),
+        model_description: "modelDescription/modelDescription.xml",
+        about: ABOUT,
+        model_text: Some("docs/model.md"),
+    };
+    if let Err(e) = run(&product) {
+        eprintln!("package-fmu: {e}");
+        std::process::exit(1);
+    }
+}

@@ -1,0 +1,161 @@
+//! Why a call did not return fmi2OK: typed all the way to the C boundary, where the export
+//! layer turns it into a status and one log line.
+
+use crate::call::Phase;
+use crate::types::fmi2Status;
+use crate::variable::{Causality, VarType};
+use std::fmt;
+
+/// An error of the model: its own type, with the status it calls for.
+pub trait ModelError: fmt::Display + fmt::Debug {
+    /// fmi2Error, or fmi2Discard for what a smaller step or another input may mend
+    fn status(&self) -> fmi2Status;
+    /// after a failed step: the simulation cannot go on whatever the importer does (reported
+    /// as `fmi2Terminated` by `fmi2GetBooleanStatus`)
+    fn terminal(&self) -> bool {
+        false
+    }
+}
+
+/// Why a call was not carried out as asked.
+#[derive(Debug)]
+pub enum CallError<E> {
+    /// a panic was caught in an earlier call
+    Poisoned,
+    WrongState {
+        phase: Phase,
+        allowed: &'static [Phase],
+    },
+    /// an array pointer is NULL although elements were announced
+    NullArray {
+        what: &'static str,
+        n: usize,
+    },
+    /// a pointer argument is NULL
+    Null(&'static str),
+    /// more elements announced than any importer needs
+    TooMany {
+        what: &'static str,
+        n: usize,
+        max: usize,
+    },
+    UnknownReference {
+        ty: VarType,
+        vr: u32,
+    },
+    /// a value reference that no variable of this call's type has
+    NoSuchVariables {
+        vr: u32,
+    },
+    Calculated {
+        name: &'static str,
+    },
+    NotSettable {
+        name: &'static str,
+        causality: Causality,
+        phase: Phase,
+    },
+    NotFinite {
+        name: &'static str,
+        value: f64,
+    },
+    /// an argument outside what the standard or the FMU allows, with the reason
+    Argument(String),
+    /// a function whose capability flag is false
+    Unsupported(&'static str),
+    /// a call done in part or not at all, with the status it calls for
+    Refused {
+        status: fmi2Status,
+        reason: String,
+    },
+    BufferTooSmall {
+        size: usize,
+        needed: usize,
+    },
+    /// a serialised state that is not one this FMU could have made
+    StateRefused(String),
+    /// a step that did not reach the communication point
+    StepFailed {
+        from: f64,
+        to: f64,
+        error: E,
+    },
+    Model(E),
+}
+
+impl<E: ModelError> CallError<E> {
+    pub fn status(&self) -> fmi2Status {
+        match self {
+            CallError::Refused { status, .. } => *status,
+            CallError::StepFailed { .. } => fmi2Status::Discard,
+            CallError::Model(e) => e.status(),
+            _ => fmi2Status::Error,
+        }
+    }
+}
+
+impl<E> From<E> for CallError<E>
+where
+    E: ModelError,
+{
+    fn from(e: E) -> Self {
+        CallError::Model(e)
+    }
+}
+
+impl<E: fmt::Display> fmt::Display for CallError<E> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CallError::Poisoned => write!(
+                f,
+                "a panic was caught in an earlier call; only fmi2Reset and fmi2FreeInstance are accepted"
+            ),
+            CallError::WrongState { phase, allowed } => {
+                let names: Vec<&str> = allowed.iter().map(|p| p.name()).collect();
+                write!(
+                    f,
+                    "not allowed in state {}; expected one of: {}",
+                    phase.name(),
+                    names.join(", ")
+                )
+            }
+            CallError::NullArray { what, n } => {
+                write!(f, "{what} is NULL but {n} elements were announced")
+            }
+            CallError::Null(what) => write!(f, "{what} is NULL"),
+            CallError::TooMany { what, n, max } => write!(
+                f,
+                "{n} elements announced for {what}; at most {max} are accepted"
+            ),
+            CallError::UnknownReference { ty, vr } => write!(f, "unknown {ty:?} value reference {vr}"),
+            CallError::NoSuchVariables { vr } => write!(
+                f,
+                "unknown value reference {vr}: the FMU has no such variables"
+            ),
+            CallError::Calculated { name } => {
+                write!(f, "{name} is calculated by the FMU and cannot be set")
+            }
+            CallError::NotSettable {
+                name,
+                causality,
+                phase,
+            } => write!(
+                f,
+                "{name} ({causality:?}) cannot be set in state {}",
+                phase.name()
+            ),
+            CallError::NotFinite { name, value } => write!(f, "{name} = {value} is not finite"),
+            CallError::Argument(why) | CallError::Refused { reason: why, .. } => f.write_str(why),
+            CallError::Unsupported(why) => write!(f, "not supported: {why}"),
+            CallError::BufferTooSmall { size, needed } => {
+                write!(f, "buffer of {size} bytes is too small, expected {needed}")
+            }
+            CallError::StateRefused(why) => write!(f, "refused: {why}"),
+            CallError::StepFailed { from, to, error } => write!(
+                f,
+                "step {from} -> {to} s not completed: {error}; the FMU stays at t = {from} s"
+            ),
+            CallError::Model(e) => e.fmt(f),
+        }
+    }
+}

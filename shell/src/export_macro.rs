@@ -1,0 +1,346 @@
+//! [`export_fmi2!`]: the `extern "C"` symbols of one FMU's binary, each a call of the shell's
+//! generic function for the model.
+
+/// Export the 34 functions of the FMI 2.0 co-simulation API for `$model` from the crate this
+/// is invoked in (a `cdylib`). Invoke it once per FMU, in a module of its own.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        use $crate::call::Call as __Call;
+        use $crate::exports as __x;
+        use $crate::types::*;
+
+        #[no_mangle]
+        pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
+            __x::fmi2GetTypesPlatform()
+        }
+
+        #[no_mangle]
+        pub extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
+            __x::fmi2GetVersion()
+        }
+
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2Instantiate(
+            instanceName: fmi2String,
+            fmuType: fmi2Type,
+            fmuGUID: fmi2String,
+            fmuResourceLocation: fmi2String,
+            functions: *const fmi2CallbackFunctions,
+            visible: fmi2Boolean,
+            loggingOn: fmi2Boolean,
+        ) -> fmi2Component {
+            // the FMU needs no resources and has no window
+            let _ = (fmuResourceLocation, visible);
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe {
+                __x::fmi2Instantiate::<$model>(instanceName, fmuType, fmuGUID, functions, loggingOn)
+            }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU, not used again afterwards.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2FreeInstance::<$model>(c) }
+        }
+
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2SetDebugLogging(
+            c: fmi2Component,
+            loggingOn: fmi2Boolean,
+            nCategories: usize,
+            categories: *const fmi2String,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2SetDebugLogging::<$model>(c, loggingOn, nCategories, categories) }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2SetupExperiment(
+            c: fmi2Component,
+            toleranceDefined: fmi2Boolean,
+            tolerance: fmi2Real,
+            startTime: fmi2Real,
+            stopTimeDefined: fmi2Boolean,
+            stopTime: fmi2Real,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe {
+                __x::fmi2SetupExperiment::<$model>(
+                    c,
+                    toleranceDefined,
+                    tolerance,
+                    startTime,
+                    stopTimeDefined,
+                    stopTime,
+                )
+            }
+        }
+
+        $crate::export_fmi2!(@simple $model, fmi2EnterInitializationMode, EnterInitializationMode);
+        $crate::export_fmi2!(@simple $model, fmi2ExitInitializationMode, ExitInitializationMode);
+        $crate::export_fmi2!(@simple $model, fmi2Terminate, Terminate);
+        $crate::export_fmi2!(@simple $model, fmi2Reset, Reset);
+        $crate::export_fmi2!(@simple $model, fmi2CancelStep, CancelStep);
+
+        $crate::export_fmi2!(@get $model, fmi2GetReal, fmi2Real, fmi2GetReal::<$model>);
+        $crate::export_fmi2!(@get $model, fmi2GetInteger, fmi2Integer, fmi2GetInteger::<$model>);
+        $crate::export_fmi2!(@get_none $model, fmi2GetBoolean, fmi2Boolean, GetBoolean);
+        $crate::export_fmi2!(@get_none $model, fmi2GetString, fmi2String, GetString);
+
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetReal(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const fmi2Real,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2SetReal::<$model>(c, vr, nvr, value) }
+        }
+        $crate::export_fmi2!(@set_none $model, fmi2SetInteger, fmi2Integer, SetInteger);
+        $crate::export_fmi2!(@set_none $model, fmi2SetBoolean, fmi2Boolean, SetBoolean);
+        $crate::export_fmi2!(@set_none $model, fmi2SetString, fmi2String, SetString);
+
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2GetFMUstate(
+            c: fmi2Component,
+            FMUstate: *mut fmi2FMUstate,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2GetFMUstate::<$model>(c, FMUstate) }
+        }
+
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2SetFMUstate(
+            c: fmi2Component,
+            FMUstate: fmi2FMUstate,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2SetFMUstate::<$model>(c, FMUstate) }
+        }
+
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2FreeFMUstate(
+            c: fmi2Component,
+            FMUstate: *mut fmi2FMUstate,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2FreeFMUstate::<$model>(c, FMUstate) }
+        }
+
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+            c: fmi2Component,
+            FMUstate: fmi2FMUstate,
+            size: *mut usize,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2SerializedFMUstateSize::<$model>(c, FMUstate, size) }
+        }
+
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2SerializeFMUstate(
+            c: fmi2Component,
+            FMUstate: fmi2FMUstate,
+            serializedState: *mut fmi2Byte,
+            size: usize,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2SerializeFMUstate::<$model>(c, FMUstate, serializedState, size) }
+        }
+
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+            c: fmi2Component,
+            serializedState: *const fmi2Byte,
+            size: usize,
+            FMUstate: *mut fmi2FMUstate,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2DeSerializeFMUstate::<$model>(c, serializedState, size, FMUstate) }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU; the arrays are not read.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+            c: fmi2Component,
+            vUnknown_ref: *const fmi2ValueReference,
+            nUnknown: usize,
+            vKnown_ref: *const fmi2ValueReference,
+            nKnown: usize,
+            dvKnown: *const fmi2Real,
+            dvUnknown: *mut fmi2Real,
+        ) -> fmi2Status {
+            let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2GetDirectionalDerivative::<$model>(c) }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU; the arrays are not read.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            order: *const fmi2Integer,
+            value: *const fmi2Real,
+        ) -> fmi2Status {
+            let _ = (vr, order, value);
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::derivatives::<$model>(c, __Call::SetRealInputDerivatives, nvr) }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU; the arrays are not touched.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            order: *const fmi2Integer,
+            value: *mut fmi2Real,
+        ) -> fmi2Status {
+            let _ = (vr, order, value);
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::derivatives::<$model>(c, __Call::GetRealOutputDerivatives, nvr) }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2DoStep(
+            c: fmi2Component,
+            currentCommunicationPoint: fmi2Real,
+            communicationStepSize: fmi2Real,
+            noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+        ) -> fmi2Status {
+            // the FMU keeps no history either way
+            let _ = noSetFMUStatePriorToCurrentPoint;
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe {
+                __x::fmi2DoStep::<$model>(c, currentCommunicationPoint, communicationStepSize)
+            }
+        }
+
+        $crate::export_fmi2!(@status_none $model, fmi2GetStatus, fmi2Status, GetStatus);
+        $crate::export_fmi2!(@status $model, fmi2GetRealStatus, fmi2Real);
+        $crate::export_fmi2!(@status_none $model, fmi2GetIntegerStatus, fmi2Integer, GetIntegerStatus);
+        $crate::export_fmi2!(@status $model, fmi2GetBooleanStatus, fmi2Boolean);
+        $crate::export_fmi2!(@status_none $model, fmi2GetStringStatus, fmi2String, GetStringStatus);
+    };
+
+    (@simple $model:ty, $name:ident, $call:ident) => {
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::simple::<$model>(c, __Call::$call) }
+        }
+    };
+    (@get $model:ty, $name:ident, $t:ty, $f:ident :: <$m:ty>) => {
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::$f::<$m>(c, vr, nvr, value) }
+        }
+    };
+    (@get_none $model:ty, $name:ident, $t:ty, $call:ident) => {
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::get_none::<$model, $t>(c, __Call::$call, vr, nvr, value) }
+        }
+    };
+    (@set_none $model:ty, $name:ident, $t:ty, $call:ident) => {
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $t,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::set_none::<$model, $t>(c, __Call::$call, vr, nvr, value) }
+        }
+    };
+    (@status_none $model:ty, $name:ident, $t:ty, $call:ident) => {
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU; `value` is not written.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            s: fmi2StatusKind,
+            value: *mut $t,
+        ) -> fmi2Status {
+            let _ = value;
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::status_none::<$model>(c, __Call::$call, s) }
+        }
+    };
+    (@status $model:ty, $name:ident, $t:ty) => {
+        /// # Safety
+        /// The FMI 2.0 pointer contracts of this function.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            s: fmi2StatusKind,
+            value: *mut $t,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::$name::<$model>(c, s, value) }
+        }
+    };
+}

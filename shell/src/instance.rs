@@ -1,0 +1,447 @@
+//! One FMU instance: the co-simulation state machine around a model. No FFI here: the export
+//! layer turns C arguments into these calls and the typed errors into a status and a log line.
+
+use crate::call::{Call, Phase};
+use crate::error::{CallError, ModelError};
+use crate::logger::Logger;
+use crate::model::{Experiment, Log, Model, Pending, StepRequest};
+use crate::types::{fmi2Status, FMI2_LAST_SUCCESSFUL_TIME, FMI2_TERMINATED};
+use crate::variable::{self, Causality, Initial, VarType, Variable, VrIndex};
+
+/// Everything an FMU state holds: the instance less its name, callbacks and log memory.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Core<M> {
+    pub phase: Phase,
+    pub experiment: Experiment,
+    /// the FMU's own clock: the last communication point reached
+    pub time: f64,
+    pub last_successful_time: f64,
+    pub terminated: bool,
+    pub model: M,
+}
+
+impl<M: Model> Core<M> {
+    fn new() -> Self {
+        let d = M::INFO.default_experiment;
+        Core {
+            phase: Phase::Instantiated,
+            experiment: Experiment {
+                tolerance: d.tolerance,
+                start_time: 0.0,
+                stop_time: None,
+            },
+            time: 0.0,
+            last_successful_time: 0.0,
+            terminated: false,
+            model: M::new(),
+        }
+    }
+}
+
+/// The outcome of a call: a status (OK or a Warning already logged), or why not.
+pub type Outcome<M> = Result<fmi2Status, CallError<<M as Model>::Error>>;
+
+/// An FMU instance.
+pub struct Instance<M: Model> {
+    pub logger: Logger,
+    pub core: Core<M>,
+    /// set when a panic was caught in a call: only Reset and FreeInstance are accepted
+    pub poisoned: bool,
+    pending: Pending,
+    memo: M::Memo,
+    vars: Vec<Variable<M::Binding>>,
+    index: VrIndex,
+    guid: String,
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(logger: Logger) -> Self {
+        let vars = M::variables();
+        let guid = variable::guid(&vars);
+        Instance {
+            logger,
+            core: Core::new(),
+            poisoned: false,
+            pending: Pending::default(),
+            memo: M::Memo::default(),
+            index: VrIndex::new(&vars),
+            vars,
+            guid,
+        }
+    }
+
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+
+    pub fn variables(&self) -> &[Variable<M::Binding>] {
+        &self.vars
+    }
+
+    /// Reject a call in a phase the state machine does not allow it in.
+    pub fn require(&self, call: Call) -> Result<(), CallError<M::Error>> {
+        if self.poisoned {
+            return Err(CallError::Poisoned);
+        }
+        let allowed = call.allowed();
+        if allowed.contains(&self.core.phase) {
+            Ok(())
+        } else {
+            Err(CallError::WrongState {
+                phase: self.core.phase,
+                allowed,
+            })
+        }
+    }
+
+    /// Log the reason of a failed call. After `fmi2Error` the standard's rule holds: "the
+    /// simulation cannot be continued with this FMU instance": the instance moves to the error
+    /// state, where values can still be read, and only fmi2SetFMUstate, fmi2Reset and
+    /// fmi2FreeInstance lead on.
+    pub fn finish(&mut self, call: Call, r: Outcome<M>) -> fmi2Status {
+        match r {
+            Ok(s) => s,
+            Err(e) => {
+                let status = e.status();
+                self.logger.status(status, &format!("{}: {e}", call.name()));
+                if status == fmi2Status::Error {
+                    self.core.phase = Phase::Error;
+                }
+                status
+            }
+        }
+    }
+
+    fn log(&mut self) -> (&mut M, &mut M::Memo, Log<'_>) {
+        (
+            &mut self.core.model,
+            &mut self.memo,
+            Log {
+                logger: &self.logger,
+                pending: &mut self.pending,
+            },
+        )
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Outcome<M> {
+        self.require(Call::SetupExperiment)?;
+        if !start.is_finite() {
+            return Err(CallError::Argument(format!(
+                "startTime = {start} is not finite"
+            )));
+        }
+        let mut status = fmi2Status::OK;
+        let (lo, hi) = M::INFO.tolerance_range;
+        let tolerance = match tolerance {
+            Some(tol) if !(tol.is_finite() && tol > 0.0 && tol < 1.0) => {
+                return Err(CallError::Argument(format!(
+                    "tolerance = {tol} must lie in (0, 1)"
+                )));
+            }
+            Some(tol) if !(lo..=hi).contains(&tol) => {
+                let taken = tol.clamp(lo, hi);
+                self.logger.status(
+                    fmi2Status::Warning,
+                    &format!(
+                        "fmi2SetupExperiment: tolerance = {tol:e} is outside [{lo:e}, {hi:e}], the range the solver works in; taken as {taken:e}"
+                    ),
+                );
+                status = fmi2Status::Warning;
+                Some(taken)
+            }
+            other => other,
+        };
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(CallError::Argument(format!(
+                    "stopTime = {stop} must be finite and >= startTime = {start}"
+                )));
+            }
+        }
+        self.core.experiment = Experiment {
+            tolerance: tolerance.unwrap_or(M::INFO.default_experiment.tolerance),
+            start_time: start,
+            stop_time: stop,
+        };
+        self.core.time = start;
+        Ok(status)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Outcome<M> {
+        self.require(Call::EnterInitializationMode)?;
+        self.core.phase = Phase::InitializationMode;
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Outcome<M> {
+        self.require(Call::ExitInitializationMode)?;
+        let exp = self.core.experiment;
+        let (model, memo, mut log) = self.log();
+        model.initialize(&exp, memo, &mut log)?;
+        self.core.time = exp.start_time;
+        self.core.last_successful_time = exp.start_time;
+        self.core.phase = Phase::StepComplete;
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn terminate(&mut self) -> Outcome<M> {
+        self.require(Call::Terminate)?;
+        self.core.phase = Phase::Terminated;
+        Ok(fmi2Status::OK)
+    }
+
+    /// `fmi2SetFMUstate`: the saved core, with no log lines pending from the abandoned run.
+    pub fn set_core(&mut self, core: Core<M>) {
+        self.core = core;
+        self.pending.clear();
+        self.memo = M::Memo::default();
+    }
+
+    pub fn reset(&mut self) -> Outcome<M> {
+        self.core = Core::new();
+        // As after fmi2Instantiate: the logging set there, not what was set since.
+        self.logger.restore_initial();
+        self.poisoned = false;
+        self.pending.clear();
+        self.memo = M::Memo::default();
+        Ok(fmi2Status::OK)
+    }
+
+    fn lookup(&self, vr: u32, ty: VarType) -> Result<&Variable<M::Binding>, CallError<M::Error>> {
+        self.index
+            .get(vr, ty)
+            .and_then(|i| self.vars.get(i))
+            .ok_or(CallError::UnknownReference { ty, vr })
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome<M> {
+        self.require(Call::GetReal)?;
+        // Every reference is checked before any value is written.
+        for vr in vrs {
+            self.lookup(*vr, VarType::Real)?;
+        }
+        let mut cache = M::Cache::default();
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.lookup(*vr, VarType::Real)?;
+            *slot = self.core.model.real(v.binding, &mut cache);
+            if !slot.is_finite() {
+                // Never a NaN or infinity with fmi2OK: the state or the parameters set so far
+                // (before initialisation checks them) do not give this value.
+                return Err(CallError::Argument(format!(
+                    "{} is {} here (the parameters or start values set so far do not give a finite value; fmi2ExitInitializationMode names what is wrong)",
+                    v.name, slot
+                )));
+            }
+        }
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome<M> {
+        self.require(Call::GetInteger)?;
+        for vr in vrs {
+            self.lookup(*vr, VarType::Integer)?;
+        }
+        let mut cache = M::Cache::default();
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.lookup(*vr, VarType::Integer)?;
+            *slot = self.core.model.integer(v.binding, &mut cache);
+        }
+        Ok(fmi2Status::OK)
+    }
+
+    /// Whether `v` may be set now (FMI 2.0.5 table of section 4.2.4; inputs also before
+    /// initialisation, as FMPy and the Compliance Checker do).
+    fn settable(&self, v: &Variable<M::Binding>) -> Result<(), CallError<M::Error>> {
+        let phase = self.core.phase;
+        let ok = match v.causality {
+            Causality::Input => true,
+            Causality::Parameter | Causality::Output => {
+                v.initial == Initial::Exact
+                    && matches!(phase, Phase::Instantiated | Phase::InitializationMode)
+            }
+            Causality::Local => false,
+        };
+        if ok {
+            Ok(())
+        } else if v.initial == Initial::Calculated {
+            Err(CallError::Calculated { name: v.name })
+        } else {
+            Err(CallError::NotSettable {
+                name: v.name,
+                causality: v.causality,
+                phase,
+            })
+        }
+    }
+
+    /// Values are checked before any is written: a call with an error writes none. A value the
+    /// model does not admit (an input outside its domain) is refused alone with `fmi2Discard`
+    /// and keeps its value.
+    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Outcome<M> {
+        self.require(Call::SetReal)?;
+        for (vr, val) in vrs.iter().zip(vals.iter()) {
+            let v = self.lookup(*vr, VarType::Real)?;
+            self.settable(v)?;
+            if !val.is_finite() {
+                return Err(CallError::NotFinite {
+                    name: v.name,
+                    value: *val,
+                });
+            }
+        }
+        let mut refused = Vec::new();
+        for (vr, val) in vrs.iter().zip(vals.iter()) {
+            let b = self.lookup(*vr, VarType::Real)?.binding;
+            match self.core.model.admit(b, *val) {
+                Ok(x) => self.core.model.set_real(b, x),
+                Err(why) => refused.push(why),
+            }
+        }
+        if refused.is_empty() {
+            Ok(fmi2Status::OK)
+        } else {
+            Err(CallError::Refused {
+                status: fmi2Status::Discard,
+                reason: refused.join("; "),
+            })
+        }
+    }
+
+    /// `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: the FMU has no variable these may
+    /// set.
+    pub fn set_other(&mut self, call: Call, vrs: &[u32]) -> Outcome<M> {
+        self.require(call)?;
+        match vrs.first() {
+            None => Ok(fmi2Status::OK),
+            Some(vr) => match self.vars.iter().find(|v| v.vr == *vr) {
+                Some(v) if v.ty == VarType::Integer => Err(CallError::Calculated { name: v.name }),
+                _ => Err(CallError::NoSuchVariables { vr: *vr }),
+            },
+        }
+    }
+
+    /// `fmi2GetBoolean`, `fmi2GetString`: the FMU has no such variables.
+    pub fn get_other(&mut self, call: Call, vrs: &[u32]) -> Outcome<M> {
+        self.require(call)?;
+        match vrs.first() {
+            None => Ok(fmi2Status::OK),
+            Some(vr) => Err(CallError::NoSuchVariables { vr: *vr }),
+        }
+    }
+
+    /// The communication point `tc + h` after checking it against the FMU's clock.
+    fn target(&self, tc: f64, h: f64) -> Result<StepRequest, CallError<M::Error>> {
+        let c = &self.core;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(CallError::Argument(format!(
+                "communicationStepSize = {h} must be finite and > 0"
+            )));
+        }
+        // The importer's time may differ from the FMU's clock by the round-off its own grid
+        // accumulates (a t = n*h master against the FMU's sum of steps drifts by up to about
+        // n*eps*t): 1e-9 relative covers ten million steps.
+        let slack = 1e-9 * c.time.abs().max(1.0) + 1e-6 * h;
+        if !tc.is_finite() || (tc - c.time).abs() > slack {
+            return Err(CallError::Argument(format!(
+                "currentCommunicationPoint = {tc} s, but the FMU is at t = {} s (expected within {slack:e} s)",
+                c.time
+            )));
+        }
+        let to = c.time + h;
+        if !(to.is_finite() && to > c.time) {
+            return Err(CallError::Argument(format!(
+                "the step from t = {} s by {h:e} s does not move the clock (t + h = {to}): the step is below the clock's resolution or leaves the range of numbers",
+                c.time
+            )));
+        }
+        let stop_time = c.experiment.stop_time;
+        if let Some(stop) = stop_time {
+            if to > stop + 1e-10 * stop.abs().max(1.0) + 1e-6 * h {
+                return Err(CallError::Argument(format!(
+                    "the step to t = {to} s passes stopTime = {stop} s"
+                )));
+            }
+        }
+        Ok(StepRequest {
+            from: c.time,
+            to,
+            stop: stop_time.map_or(f64::INFINITY, |s| s.max(to)),
+        })
+    }
+
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Outcome<M> {
+        self.require(Call::DoStep)?;
+        let req = self.target(tc, h)?;
+        let (model, memo, mut log) = self.log();
+        match model.step(&req, memo, &mut log) {
+            Ok(()) => {
+                log.send_due(req.to);
+                self.core.time = req.to;
+                self.core.last_successful_time = req.to;
+                Ok(fmi2Status::OK)
+            }
+            Err(e) => {
+                let c = &mut self.core;
+                c.phase = Phase::StepFailed;
+                c.last_successful_time = c.time;
+                c.terminated = match &e {
+                    CallError::StepFailed { error, .. } | CallError::Model(error) => {
+                        error.terminal()
+                    }
+                    _ => false,
+                };
+                Err(e)
+            }
+        }
+    }
+
+    /// A status the FMU answers: `value` for the one `kind` it knows, Discard for the rest.
+    fn status<T>(
+        &self,
+        call: Call,
+        kind: i32,
+        known: (i32, &str),
+        value: T,
+    ) -> Result<T, CallError<M::Error>> {
+        self.require(call)?;
+        if kind == known.0 {
+            Ok(value)
+        } else {
+            Err(CallError::Refused {
+                status: fmi2Status::Discard,
+                reason: format!(
+                    "status kind {kind} is not available; only {} ({})",
+                    known.1, known.0
+                ),
+            })
+        }
+    }
+
+    pub fn status_real(&self, kind: i32) -> Result<f64, CallError<M::Error>> {
+        let known = (FMI2_LAST_SUCCESSFUL_TIME, "fmi2LastSuccessfulTime");
+        self.status(
+            Call::GetRealStatus,
+            kind,
+            known,
+            self.core.last_successful_time,
+        )
+    }
+
+    pub fn status_boolean(&self, kind: i32) -> Result<bool, CallError<M::Error>> {
+        let known = (FMI2_TERMINATED, "fmi2Terminated");
+        self.status(Call::GetBooleanStatus, kind, known, self.core.terminated)
+    }
+
+    pub fn status_other(&self, call: Call, kind: i32) -> Outcome<M> {
+        self.require(call)?;
+        Err(CallError::Refused {
+            status: fmi2Status::Discard,
+            reason: format!("status kind {kind} is not available (the FMU runs synchronously)"),
+        })
+    }
+}

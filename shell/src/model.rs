@@ -1,0 +1,164 @@
+//! What a model provides to be served as an FMU by the shell.
+
+use crate::error::{CallError, ModelError};
+use crate::logger::{Category, LogCategory, Logger};
+use crate::state::{Reader, Writer};
+use crate::variable::Variable;
+use std::fmt::Debug;
+
+/// Facts about an FMU that are not variables.
+#[derive(Clone, Copy, Debug)]
+pub struct Info {
+    /// `modelIdentifier`: the binary's name and the model's name
+    pub identifier: &'static str,
+    pub description: &'static str,
+    /// the model's own debug log categories; the status categories follow
+    pub log_categories: &'static [LogCategory],
+    pub default_experiment: DefaultExperiment,
+    /// the relative tolerances the model's solver works in; others are clamped with a warning
+    pub tolerance_range: (f64, f64),
+    /// magic and format version of serialised FMU states
+    pub state_magic: [u8; 8],
+    pub state_version: u32,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DefaultExperiment {
+    pub start: f64,
+    pub stop: f64,
+    pub tolerance: f64,
+    pub step: f64,
+}
+
+/// What `fmi2SetupExperiment` fixed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Experiment {
+    pub tolerance: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+/// The shell's part of an FMU state being read back, for the model's checks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Restore {
+    pub phase: crate::call::Phase,
+    pub experiment: Experiment,
+    /// the FMU's clock
+    pub time: f64,
+}
+
+/// One communication step asked of the model: from `from` to `to` with the inputs held; the
+/// model may integrate up to `stop` (the stop time, or `to`) to look ahead.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepRequest {
+    pub from: f64,
+    pub to: f64,
+    pub stop: f64,
+}
+
+/// Log lines of events inside steps: a line is sent when the FMU's clock reaches its time,
+/// and dropped if the model rolls back before it (then the event never happened).
+#[derive(Debug, Default)]
+pub struct Pending(Vec<(f64, Category, String)>);
+
+impl Pending {
+    pub fn roll_back(&mut self, t: f64) {
+        self.0.retain(|(te, _, _)| *te <= t);
+    }
+    pub fn clear(&mut self) {
+        self.0.clear();
+    }
+    /// The lines due at `t`, in order; the later ones stay.
+    fn take_due(&mut self, t: f64) -> Vec<(Category, String)> {
+        if self.0.is_empty() {
+            return Vec::new();
+        }
+        let (due, later): (Vec<_>, Vec<_>) = std::mem::take(&mut self.0)
+            .into_iter()
+            .partition(|(te, _, _)| *te <= t);
+        self.0 = later;
+        due.into_iter().map(|(_, c, l)| (c, l)).collect()
+    }
+}
+
+/// Where a model logs during a call.
+pub struct Log<'a> {
+    pub logger: &'a Logger,
+    pub pending: &'a mut Pending,
+}
+
+impl Log<'_> {
+    pub fn enabled(&self, c: Category) -> bool {
+        self.logger.enabled(c)
+    }
+    pub fn debug(&self, c: Category, msg: &str) {
+        self.logger.debug(c, msg);
+    }
+    /// A line about time `t`, held back until the FMU's clock reaches it.
+    pub fn at(&mut self, t: f64, c: Category, line: String) {
+        if self.logger.enabled(c) {
+            self.pending.0.push((t, c, line));
+        }
+    }
+    /// Send the held lines due at `t`: the step to `t` stands.
+    pub fn send_due(&mut self, t: f64) {
+        for (c, line) in self.pending.take_due(t) {
+            self.logger.debug(c, &line);
+        }
+    }
+}
+
+/// A model the shell serves: its variables and its behaviour between the calls. The shell
+/// checks states, arguments, references and settability; the model answers for its values.
+pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
+    /// where a value lives in the model: the `binding` of its variable
+    type Binding: Copy + Debug + PartialEq + Send + Sync + 'static;
+    /// values derived from the state, computed at most once per get call
+    type Cache: Default;
+    /// what only logging needs between calls: not part of an FMU state
+    type Memo: Default + Send;
+    type Error: ModelError;
+
+    const INFO: Info;
+
+    fn variables() -> Vec<Variable<Self::Binding>>;
+
+    /// The model as after `fmi2Instantiate`: default parameters and start values.
+    fn new() -> Self;
+
+    /// `fmi2ExitInitializationMode`: check everything set so far and get ready to step.
+    fn initialize(
+        &mut self,
+        exp: &Experiment,
+        memo: &mut Self::Memo,
+        log: &mut Log<'_>,
+    ) -> Result<(), Self::Error>;
+
+    /// The value of a Real; `NaN` or an infinity is refused by the shell with an error.
+    fn real(&self, b: Self::Binding, cache: &mut Self::Cache) -> f64;
+
+    fn integer(&self, b: Self::Binding, cache: &mut Self::Cache) -> i32;
+
+    /// Whether `value` is one the variable may take (an input's domain): the reason if not.
+    /// Called for every value of an `fmi2SetReal` before any is written.
+    fn admit(&self, b: Self::Binding, value: f64) -> Result<f64, String>;
+
+    /// Write a value `admit` let through.
+    fn set_real(&mut self, b: Self::Binding, value: f64);
+
+    /// Integrate one communication step.
+    fn step(
+        &mut self,
+        req: &StepRequest,
+        memo: &mut Self::Memo,
+        log: &mut Log<'_>,
+    ) -> Result<(), CallError<Self::Error>>;
+
+    /// Append the model's part of a serialised FMU state.
+    fn write_state(&self, w: &mut Writer);
+
+    /// Read what `write_state` wrote, for an instance with the shell's fields `at`. The
+    /// contents must be checked as strictly as the API checks them: a state the API could not
+    /// have made is refused with the reason.
+    fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, String>;
+}

@@ -1,0 +1,247 @@
+//! FMU states: a copy of an instance's [`Core`], and its serialised form: a versioned,
+//! pointer-free little-endian byte format with a header (magic, version, GUID, payload length)
+//! and a checksum, checked field by field when read back. The shell writes its own fields
+//! (phase, experiment, clock); the model writes and checks the rest.
+
+use crate::call::Phase;
+use crate::instance::Core;
+use crate::model::{Experiment, Model, Restore};
+
+/// What `fmi2GetFMUstate` hands out: a tag to recognise our own pointers (first, so that it
+/// can be checked alone), and the copy.
+#[repr(C)]
+pub struct FmuState<M> {
+    pub tag: u64,
+    pub core: Core<M>,
+}
+
+pub const TAG: u64 = 0x5056_414c_5645_5354;
+
+/// The byte writer of the payload.
+pub struct Writer(Vec<u8>);
+
+impl Writer {
+    pub fn f(&mut self, x: f64) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    pub fn fs(&mut self, xs: &[f64]) {
+        for x in xs {
+            self.f(*x);
+        }
+    }
+    pub fn u(&mut self, x: u64) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    pub fn b(&mut self, x: u8) {
+        self.0.push(x);
+    }
+}
+
+/// The byte reader of the payload: every read checks that the bytes are there.
+pub struct Reader<'a> {
+    buf: &'a [u8],
+    pos: usize,
+}
+
+pub type R<T> = Result<T, String>;
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> R<&'a [u8]> {
+        let end = self.pos.checked_add(n).ok_or("length overflow")?;
+        let s = self
+            .buf
+            .get(self.pos..end)
+            .ok_or_else(|| format!("truncated at byte {} (needed {n} more)", self.pos))?;
+        self.pos = end;
+        Ok(s)
+    }
+    fn arr<const K: usize>(&mut self) -> R<[u8; K]> {
+        let s = self.take(K)?;
+        let mut a = [0u8; K];
+        a.copy_from_slice(s);
+        Ok(a)
+    }
+    pub fn f(&mut self) -> R<f64> {
+        Ok(f64::from_le_bytes(self.arr()?))
+    }
+    pub fn finite(&mut self, what: &str) -> R<f64> {
+        let x = self.f()?;
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(format!("{what} = {x} is not finite"))
+        }
+    }
+    pub fn fs<const K: usize>(&mut self, what: &str) -> R<[f64; K]> {
+        let mut a = [0.0; K];
+        for x in a.iter_mut() {
+            *x = self.finite(what)?;
+        }
+        Ok(a)
+    }
+    pub fn u(&mut self) -> R<u64> {
+        Ok(u64::from_le_bytes(self.arr()?))
+    }
+    pub fn u32(&mut self, what: &str) -> R<u32> {
+        u32::try_from(self.u()?).map_err(|_| format!("{what} out of range"))
+    }
+    pub fn b(&mut self) -> R<u8> {
+        let [b] = self.arr::<1>()?;
+        Ok(b)
+    }
+    pub fn flag(&mut self, what: &str) -> R<bool> {
+        match self.b()? {
+            0 => Ok(false),
+            1 => Ok(true),
+            v => Err(format!("{what} flag is {v}, expected 0 or 1")),
+        }
+    }
+}
+
+/// FNV-1a, 64 bit: a checksum against corrupted buffers (not a security measure).
+fn fnv1a(data: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in data {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}
+
+fn write_payload<M: Model>(c: &Core<M>, w: &mut Writer) {
+    w.b(c.phase as u8);
+    w.f(c.experiment.tolerance);
+    w.f(c.experiment.start_time);
+    w.b(u8::from(c.experiment.stop_time.is_some()));
+    w.f(c.experiment.stop_time.unwrap_or(0.0));
+    w.f(c.time);
+    w.f(c.last_successful_time);
+    w.b(u8::from(c.terminated));
+    c.model.write_state(w);
+}
+
+fn read_payload<M: Model>(r: &mut Reader<'_>) -> R<Core<M>> {
+    let code = r.b()?;
+    let phase = Phase::from_code(code).ok_or_else(|| format!("phase code {code} out of range"))?;
+    let tolerance = r.finite("tolerance")?;
+    let (lo, hi) = M::INFO.tolerance_range;
+    if !(lo..=hi).contains(&tolerance) {
+        return Err(format!(
+            "tolerance {tolerance:e} lies outside [{lo:e}, {hi:e}]"
+        ));
+    }
+    let start_time = r.finite("start time")?;
+    let has_stop = r.flag("stop time")?;
+    let stop = r.finite("stop time")?;
+    if has_stop && stop < start_time {
+        return Err(format!("stop time {stop} before start time {start_time}"));
+    }
+    let time = r.finite("time")?;
+    let last_successful_time = r.finite("last successful time")?;
+    if !(time >= start_time && last_successful_time <= time) {
+        return Err(format!(
+            "clock t = {time} s and last successful t = {last_successful_time} s are inconsistent with start t = {start_time} s"
+        ));
+    }
+    let terminated = r.flag("terminated")?;
+    let experiment = Experiment {
+        tolerance,
+        start_time,
+        stop_time: has_stop.then_some(stop),
+    };
+    let at = Restore {
+        phase,
+        experiment,
+        time,
+    };
+    let model = M::read_state(r, &at)?;
+    Ok(Core {
+        phase,
+        experiment,
+        time,
+        last_successful_time,
+        terminated,
+        model,
+    })
+}
+
+/// The serialised bytes of a core, for an FMU with this GUID.
+pub fn serialize<M: Model>(core: &Core<M>, guid: &str) -> Vec<u8> {
+    let mut payload = Writer(Vec::with_capacity(1024));
+    write_payload(core, &mut payload);
+    let mut out = Vec::with_capacity(payload.0.len() + 80);
+    out.extend_from_slice(&M::INFO.state_magic);
+    out.extend_from_slice(&M::INFO.state_version.to_le_bytes());
+    out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+    out.extend_from_slice(guid.as_bytes());
+    out.extend_from_slice(&(payload.0.len() as u64).to_le_bytes());
+    out.extend_from_slice(&payload.0);
+    out.extend_from_slice(&fnv1a(&payload.0).to_le_bytes());
+    out
+}
+
+/// Recompute the checksum of a serialised state whose payload was changed in place: what a
+/// forger would do (the checksum guards against corruption, not forgery), for the fuzzer and
+/// the tests that show the contents are checked on their own.
+pub fn reseal(buf: &mut [u8]) {
+    let n = buf.len();
+    if n < 8 + 4 + 4 + 8 + 8 {
+        return;
+    }
+    let glen = buf
+        .get(12..16)
+        .and_then(|b| <[u8; 4]>::try_from(b).ok())
+        .map_or(0, |b| u32::from_le_bytes(b) as usize);
+    let start = 16 + glen + 8;
+    if start > n - 8 {
+        return;
+    }
+    let sum = buf.get(start..n - 8).map_or(0, fnv1a);
+    if let Some(tail) = buf.get_mut(n - 8..) {
+        tail.copy_from_slice(&sum.to_le_bytes());
+    }
+}
+
+/// Read bytes written by [`serialize`] for this GUID; every field is checked.
+pub fn deserialize<M: Model>(buf: &[u8], guid: &str) -> R<Core<M>> {
+    let mut r = Reader { buf, pos: 0 };
+    if r.take(8)? != M::INFO.state_magic {
+        return Err("not a serialised state of this FMU (bad magic)".into());
+    }
+    let version = u32::from_le_bytes(r.arr()?);
+    let expected = M::INFO.state_version;
+    if version != expected {
+        return Err(format!(
+            "serialised state has format version {version}, this FMU reads version {expected}"
+        ));
+    }
+    let glen = u32::from_le_bytes(r.arr()?) as usize;
+    let g = r.take(glen)?;
+    if g != guid.as_bytes() {
+        return Err(format!(
+            "serialised state belongs to FMU {}, this is {guid}",
+            String::from_utf8_lossy(g)
+        ));
+    }
+    let len = usize::try_from(r.u()?).map_err(|_| "payload length out of range".to_string())?;
+    let payload = r.take(len)?;
+    let sum = u64::from_le_bytes(r.arr()?);
+    if r.pos != buf.len() {
+        return Err(format!(
+            "{} trailing bytes after the serialised state",
+            buf.len() - r.pos
+        ));
+    }
+    if fnv1a(payload) != sum {
+        return Err("checksum mismatch: the serialised state is corrupted".into());
+    }
+    let mut pr = Reader {
+        buf: payload,
+        pos: 0,
+    };
+    let core = read_payload(&mut pr)?;
+    if pr.pos != payload.len() {
+        return Err("payload longer than its fields".into());
+    }
+    Ok(core)
+}

@@ -1,0 +1,176 @@
+//! The variable table every FMU of the shell declares: one row per variable with its value
+//! reference, causality, variability, initial, start value, bounds, unit, description, and
+//! where the model keeps its value (`binding`, the model's own key). The shell serves values
+//! through it, packaging writes `modelDescription.xml` from it, and the GUID hashes it.
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Local,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    /// no `initial` attribute (inputs)
+    Unset,
+    Exact,
+    Calculated,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum VarType {
+    Real,
+    Integer,
+}
+
+/// One row of the table; `B` says where the model keeps the value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable<B> {
+    pub name: &'static str,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Initial,
+    pub start: Option<f64>,
+    /// declared bounds and nominal: the same ones the model's checks apply
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
+    pub unit: &'static str,
+    /// the unit tools show the value in (a `DisplayUnit` of `unit`)
+    pub display_unit: Option<&'static str>,
+    pub description: String,
+    /// outputs: the inputs the value depends on directly (without integration), by name
+    pub depends_on: Vec<&'static str>,
+    pub binding: B,
+}
+
+impl<B> Variable<B> {
+    /// A row with no bounds, display unit or dependencies: the fields most rows leave empty.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        name: &'static str,
+        vr: u32,
+        ty: VarType,
+        causality: Causality,
+        variability: Variability,
+        initial: Initial,
+        start: Option<f64>,
+        unit: &'static str,
+        description: impl Into<String>,
+        binding: B,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            ty,
+            causality,
+            variability,
+            initial,
+            start,
+            min: None,
+            max: None,
+            nominal: None,
+            unit,
+            display_unit: None,
+            description: description.into(),
+            depends_on: Vec::new(),
+            binding,
+        }
+    }
+}
+
+/// The table as canonical text, one line per variable: what the GUID hashes.
+pub fn canonical_text<B>(vars: &[Variable<B>]) -> String {
+    let mut s = String::new();
+    for v in vars {
+        s.push_str(&format!(
+            "{}|{}|{:?}|{:?}|{:?}|{:?}|{}|{}|{}|{}|{}|{}\n",
+            v.vr,
+            v.name,
+            v.ty,
+            v.causality,
+            v.variability,
+            v.initial,
+            num(v.start),
+            num(v.min),
+            num(v.max),
+            num(v.nominal),
+            v.unit,
+            v.description
+        ));
+    }
+    s
+}
+
+fn num(x: Option<f64>) -> String {
+    x.map_or_else(String::new, |x| format!("{x:e}"))
+}
+
+/// The GUID: SHA-256 of the canonical text, as a braced 8-4-4-4-12 hex string.
+pub fn guid<B>(vars: &[Variable<B>]) -> String {
+    use sha2::{Digest, Sha256};
+    let h = Sha256::digest(canonical_text(vars).as_bytes());
+    let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    let part = |a: usize, b: usize| hex.get(a..b).unwrap_or_default();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        part(0, 8),
+        part(8, 12),
+        part(12, 16),
+        part(16, 20),
+        part(20, 32)
+    )
+}
+
+/// Positions in the variable table by value reference, one dense table per type: every get
+/// and set looks up through it (the references are small and dense, so a table beats hashing).
+pub struct VrIndex {
+    real: Vec<Option<u16>>,
+    integer: Vec<Option<u16>>,
+}
+
+impl VrIndex {
+    pub fn new<B>(vars: &[Variable<B>]) -> Self {
+        let mut ix = VrIndex {
+            real: Vec::new(),
+            integer: Vec::new(),
+        };
+        for (i, v) in vars.iter().enumerate() {
+            let table = match v.ty {
+                VarType::Real => &mut ix.real,
+                VarType::Integer => &mut ix.integer,
+            };
+            let at = v.vr as usize;
+            if table.len() <= at {
+                table.resize(at + 1, None);
+            }
+            if let Some(slot) = table.get_mut(at) {
+                *slot = u16::try_from(i).ok();
+            }
+        }
+        ix
+    }
+
+    pub fn get(&self, vr: u32, ty: VarType) -> Option<usize> {
+        let table = match ty {
+            VarType::Real => &self.real,
+            VarType::Integer => &self.integer,
+        };
+        table
+            .get(usize::try_from(vr).ok()?)
+            .copied()
+            .flatten()
+            .map(usize::from)
+    }
+}

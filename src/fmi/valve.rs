@@ -1,0 +1,407 @@
+//! The valve as a model of the FMI shell: what its variables are bound to, how it starts and
+//! steps, and what it logs. The state machine, argument checks and C functions are the shell's.
+
+use crate::model::mode::{HybridReport, Mode, HYBRID_ITEMS, LOCATED_ITEMS};
+use crate::model::params::{Params, Violation};
+use crate::model::state::{check_inputs, check_state, q, Inputs, InvalidState, State, INPUTS, NQ};
+use crate::model::surfaces::{N_LOCATED, SURFACES};
+use crate::model::variables::{self, Binding, Variable};
+use crate::model::{evaluate, outputs, Evaluation};
+use crate::simulation::ValveSystem;
+use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
+use fmi2_shell::logger::{Category, LogCategory};
+use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi2_shell::state::{Reader, Writer};
+use fmi2_shell::types::fmi2Status;
+use fmi2_shell::{CallError, Experiment, Model, ModelError};
+use std::fmt;
+
+/// The running simulation: the valve with held inputs and its integrator.
+pub type Running = CoSimulation<ValveSystem, NQ, N_LOCATED>;
+
+/// The valve's debug categories (INTERFACE.md); the shell adds the status ones.
+pub const LOG_CATEGORIES: [LogCategory; 2] = [
+    LogCategory {
+        name: c"logEvents",
+        description: "each hybrid-state change by name, with its time",
+    },
+    LogCategory {
+        name: c"logSolver",
+        description: "solver statistics per fmi2DoStep",
+    },
+];
+pub const EVENTS: Category = Category(0);
+pub const SOLVER: Category = Category(1);
+
+/// Default relative tolerance (DefaultExperiment).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// The tolerances the solver works in: tighter than 1e-12 is below what double precision
+/// resolves in the pressures (a step would take minutes), looser than 1e-2 leaves the
+/// pressures a tenth of their range off.
+pub const TOLERANCE_RANGE: (f64, f64) = (1e-12, 1e-2);
+
+/// The valve between calls: parameters, start values and inputs as set, and once
+/// initialised the state at the FMU's clock with the running integrator.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Valve {
+    pub params: Params,
+    /// start values of the states (masses are recomputed from pressure and temperature)
+    pub start: State,
+    pub inputs: Inputs,
+    /// state and mode at the FMU's clock
+    pub x: State,
+    pub mode: Mode,
+    pub running: Option<Running>,
+}
+
+/// Why the valve refused or could not do what was asked.
+#[derive(Debug)]
+pub enum ValveError {
+    Parameters(Vec<Violation>),
+    InvalidStart(InvalidState),
+    NotInitialised,
+    Solver(SolverError),
+}
+
+impl fmt::Display for ValveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ValveError::Parameters(v) => {
+                let msgs: Vec<&str> = v.iter().map(|v| v.message.as_str()).collect();
+                write!(
+                    f,
+                    "{} parameter violation(s): {}",
+                    msgs.len(),
+                    msgs.join("; ")
+                )
+            }
+            ValveError::InvalidStart(e) => write!(f, "invalid start: {}", e.0),
+            ValveError::NotInitialised => f.write_str("the FMU is not initialised"),
+            ValveError::Solver(e) => e.fmt(f),
+        }
+    }
+}
+
+impl ModelError for ValveError {
+    fn status(&self) -> fmi2Status {
+        match self {
+            ValveError::Solver(_) => fmi2Status::Discard,
+            _ => fmi2Status::Error,
+        }
+    }
+
+    /// A physically impossible state cannot be cured by a smaller step.
+    fn terminal(&self) -> bool {
+        matches!(
+            self,
+            ValveError::Solver(
+                SolverError::InvalidState { .. }
+                    | SolverError::StepTooSmall {
+                        invalid_state: true,
+                        ..
+                    }
+            )
+        )
+    }
+}
+
+impl Valve {
+    /// The state values are served from: the start state (masses from temperatures) before
+    /// initialisation is done, the state at the communication point afterwards.
+    fn current(&self) -> (State, Mode) {
+        if self.running.is_some() {
+            (self.x, self.mode)
+        } else {
+            let x = self.start_state();
+            (x, Mode::of_state(&x, &self.inputs, &self.params))
+        }
+    }
+
+    pub fn start_state(&self) -> State {
+        let s = &self.start;
+        crate::model::state::start_state(
+            &self.params,
+            [s[q::P1], s[q::P2], s[q::P3]],
+            [s[q::XPV], s[q::VPV], s[q::XMV], s[q::VMV], s[q::I]],
+        )
+    }
+
+    fn counter(&self, c: variables::Counter) -> u64 {
+        let s = self
+            .running
+            .as_ref()
+            .map(|r| r.integrator.state.stats)
+            .unwrap_or_default();
+        c.of(&s)
+    }
+
+    /// Log the hybrid states that changed without a located event (flow direction, choking)
+    /// since the last communication point `from`: their time is known to that interval.
+    fn log_tracked_changes(&self, memo: &mut Memo, from: f64, to: f64, log: &Log<'_>) {
+        let now = HybridReport::of(&self.x, &self.inputs, &self.params);
+        if let Some(before) = memo.last_report {
+            let items = HYBRID_ITEMS.iter().zip(before.0.iter().zip(now.0.iter()));
+            for (k, ((item, names), (a, b))) in items.enumerate() {
+                if a != b && !LOCATED_ITEMS.contains(&k) {
+                    let name = |i: &usize| names.get(*i).copied().unwrap_or("?");
+                    log.debug(
+                        EVENTS,
+                        &format!(
+                            "between t = {from:.6} s and {to:.6} s: {item}: {} -> {}",
+                            name(a),
+                            name(b)
+                        ),
+                    );
+                }
+            }
+        }
+        memo.last_report = Some(now);
+    }
+}
+
+/// The `logEvents` line of a located event.
+fn event_line(e: &Event<Mode>) -> String {
+    let name = SURFACES.get(e.surface).map_or("?", |s| s.name);
+    format!(
+        "t = {:.9} s: {} crossed {}; {} -> {}",
+        e.t,
+        name,
+        if e.upward { "upwards" } else { "downwards" },
+        e.before.describe(),
+        e.after.describe()
+    )
+}
+
+/// Hybrid states at the last communication point, for logging the tracked changes.
+#[derive(Default)]
+pub struct Memo {
+    last_report: Option<HybridReport>,
+}
+
+/// What the solver was asked to do with this experiment: only the tolerance is the user's.
+pub fn solver_config(exp: &Experiment) -> Config {
+    Config {
+        rtol: exp.tolerance,
+        ..Config::default()
+    }
+}
+
+impl Model for Valve {
+    type Binding = Binding;
+    type Cache = Option<Evaluation<f64>>;
+    type Memo = Memo;
+    type Error = ValveError;
+
+    const INFO: Info = Info {
+        identifier: "ProtectionValve",
+        description: "Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events",
+        log_categories: &LOG_CATEGORIES,
+        default_experiment: DefaultExperiment {
+            start: 0.0,
+            stop: 20.0,
+            tolerance: DEFAULT_TOLERANCE,
+            step: 1e-3,
+        },
+        tolerance_range: TOLERANCE_RANGE,
+        state_magic: *b"PVFMUst\0",
+        state_version: 4,
+    };
+
+    fn variables() -> Vec<Variable> {
+        variables::table()
+    }
+
+    fn new() -> Self {
+        let params = Params::default();
+        let start = variables::start_defaults(&params);
+        let inputs = Inputs::default();
+        Valve {
+            mode: Mode::of_state(&start, &inputs, &params),
+            params,
+            x: start,
+            start,
+            inputs,
+            running: None,
+        }
+    }
+
+    fn initialize(
+        &mut self,
+        exp: &Experiment,
+        memo: &mut Memo,
+        log: &mut Log<'_>,
+    ) -> Result<(), ValveError> {
+        let violations = self.params.validate();
+        if !violations.is_empty() {
+            return Err(ValveError::Parameters(violations));
+        }
+        let x0 = self.start_state();
+        check_state(&x0, &self.params)
+            .and_then(|_| check_inputs(&self.inputs))
+            .map_err(ValveError::InvalidStart)?;
+        let system = ValveSystem::new(self.params.clone(), self.inputs);
+        let mode = system.mode_of(&x0);
+        self.x = x0;
+        self.mode = mode;
+        self.running = Some(Running::new(
+            system,
+            solver_config(exp),
+            exp.start_time,
+            x0,
+            mode,
+        ));
+        let report = HybridReport::of(&x0, &self.inputs, &self.params);
+        memo.last_report = Some(report);
+        log.debug(
+            EVENTS,
+            &format!(
+                "t = {} s: start in {}; hybrid states: {}",
+                exp.start_time,
+                mode.describe(),
+                report.names().join("; ")
+            ),
+        );
+        Ok(())
+    }
+
+    fn real(&self, b: Binding, cache: &mut Self::Cache) -> f64 {
+        let (x, mode) = self.current();
+        let mut eval = || {
+            *cache.get_or_insert_with(|| {
+                evaluate(&self.params, &x, &self.inputs.d, self.inputs.u, mode)
+            })
+        };
+        let found = match b {
+            Binding::Param(k) => self.params.to_array().get(k).copied(),
+            Binding::Input(k) => self.inputs.get(k),
+            Binding::State(k) => x.get(k).copied(),
+            Binding::Output(k) => outputs::OUTPUTS.get(k).map(|o| (o.get)(&eval())),
+            Binding::Local(k) => outputs::LOCALS.get(k).map(|o| (o.get)(&eval())),
+            Binding::Counter(_) | Binding::Hybrid(_) => None,
+        };
+        debug_assert!(found.is_some(), "no Real value for {b:?}");
+        // The shell refuses a NaN with an error: a binding that is not in the table fails loudly.
+        found.unwrap_or(f64::NAN)
+    }
+
+    fn integer(&self, b: Binding, _cache: &mut Self::Cache) -> i32 {
+        match b {
+            Binding::Counter(c) => self.counter(c).min(i32::MAX as u64) as i32,
+            Binding::Hybrid(k) => {
+                let (x, _) = self.current();
+                let r = HybridReport::of(&x, &self.inputs, &self.params);
+                let s = r.0.get(k).map(|s| *s as i32);
+                debug_assert!(s.is_some(), "hybrid item {k}");
+                s.unwrap_or(-1)
+            }
+            _ => {
+                debug_assert!(false, "no Integer value for {b:?}");
+                -1
+            }
+        }
+    }
+
+    fn admit(&self, b: Binding, value: f64) -> Result<f64, String> {
+        match b {
+            Binding::Input(k) => match INPUTS.get(k) {
+                Some(spec) => spec.admit(value).map_err(|why| {
+                    format!(
+                        "{}; {} keeps {:e} {}",
+                        why.0,
+                        spec.name,
+                        self.inputs.get(k).unwrap_or(f64::NAN),
+                        spec.unit
+                    )
+                }),
+                None => Err(format!("input {k} is not in the table")),
+            },
+            _ => Ok(value),
+        }
+    }
+
+    fn set_real(&mut self, b: Binding, value: f64) {
+        let slot = match b {
+            Binding::Input(k) => {
+                self.inputs.set(k, value);
+                return;
+            }
+            Binding::Param(k) => self.params.slots_mut().into_iter().nth(k),
+            Binding::State(k) => self.start.get_mut(k),
+            _ => None,
+        };
+        debug_assert!(slot.is_some(), "{b:?} is not settable");
+        if let Some(slot) = slot {
+            *slot = value;
+        }
+    }
+
+    fn step(
+        &mut self,
+        req: &StepRequest,
+        memo: &mut Memo,
+        log: &mut Log<'_>,
+    ) -> Result<(), CallError<ValveError>> {
+        let inputs = self.inputs;
+        let Some(run) = self.running.as_mut() else {
+            return Err(CallError::Model(ValveError::NotInitialised));
+        };
+        let before = run.integrator.state.stats;
+        let log_events = log.enabled(EVENTS);
+        let res = run.step(&inputs, req.from, req.to, req.stop, |o| match o {
+            Observed::Event(e) if log_events => log.at(e.t, EVENTS, event_line(&e)),
+            Observed::RolledBack(t) => log.pending.roll_back(t),
+            _ => {}
+        });
+        if res.is_ok() {
+            log.send_due(req.to);
+        }
+        if log.enabled(SOLVER) {
+            let after = run.integrator.state.stats;
+            let how = match &res {
+                Ok((_, _, r)) if r.retried => "; the look-ahead failed, retaken up to the target",
+                Ok((_, _, r)) if r.restarted => "; inputs changed: restarted",
+                _ => "",
+            };
+            log.debug(
+                SOLVER,
+                &format!(
+                    "doStep {} -> {} s: {} steps, {} rejected, {} events, {} rhs, {} Jacobians{how} (totals {} / {} / {})",
+                    req.from,
+                    req.to,
+                    after.steps - before.steps,
+                    after.rejected - before.rejected,
+                    after.events as i64 - before.events as i64,
+                    after.rhs - before.rhs,
+                    after.jacobians - before.jacobians,
+                    after.steps,
+                    after.rejected,
+                    after.events
+                ),
+            );
+        }
+        match res {
+            Ok((x, mode, _)) => {
+                self.x = x;
+                self.mode = mode;
+                if log_events {
+                    self.log_tracked_changes(memo, req.from, req.to, log);
+                }
+                Ok(())
+            }
+            Err(e) => Err(CallError::StepFailed {
+                from: req.from,
+                to: req.to,
+                error: ValveError::Solver(e),
+            }),
+        }
+    }
+
+    fn write_state(&self, w: &mut Writer) {
+        super::valve_state::write(self, w);
+    }
+
+    fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, String> {
+        super::valve_state::read(r, at)
+    }
+}
