@@ -247,36 +247,41 @@ pub fn generate<B>(info: &Info, vars: &[Variable<B>], guid: &str) -> Result<Stri
 
     let st = structure(vars);
     x.open("ModelStructure", &[])?;
-    x.open("Outputs", &[])?;
-    for (index, deps) in &st.outputs {
-        let mut attrs = vec![
-            ("index", index.to_string()),
-            (
-                "dependencies",
-                deps.iter()
-                    .map(|d| d.to_string())
-                    .collect::<Vec<_>>()
-                    .join(" "),
-            ),
-        ];
-        if !deps.is_empty() {
-            attrs.push((
-                "dependenciesKind",
-                deps.iter()
-                    .map(|_| "dependent")
-                    .collect::<Vec<_>>()
-                    .join(" "),
-            ));
+    if !st.outputs.is_empty() {
+        x.open("Outputs", &[])?;
+        for (index, deps) in &st.outputs {
+            let mut attrs = vec![
+                ("index", index.to_string()),
+                (
+                    "dependencies",
+                    deps.iter()
+                        .map(|d| d.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ),
+            ];
+            if !deps.is_empty() {
+                attrs.push((
+                    "dependenciesKind",
+                    deps.iter()
+                        .map(|_| "dependent")
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ));
+            }
+            x.empty("Unknown", &attrs)?;
         }
-        x.empty("Unknown", &attrs)?;
+        x.close("Outputs")?;
     }
-    x.close("Outputs")?;
-    x.open("InitialUnknowns", &[])?;
-    for index in &st.initial_unknowns {
-        // No dependencies attribute: "may depend on all knowns", never a wrong list.
-        x.empty("Unknown", &[("index", index.to_string())])?;
+    // The schema wants at least one Unknown in a list that is there.
+    if !st.initial_unknowns.is_empty() {
+        x.open("InitialUnknowns", &[])?;
+        for index in &st.initial_unknowns {
+            // No dependencies attribute: "may depend on all knowns", never a wrong list.
+            x.empty("Unknown", &[("index", index.to_string())])?;
+        }
+        x.close("InitialUnknowns")?;
     }
-    x.close("InitialUnknowns")?;
     x.close("ModelStructure")?;
     x.close("fmiModelDescription")?;
     let mut text = String::from_utf8(x.0.into_inner()).map_err(|e| e.to_string())?;

@@ -38,6 +38,7 @@ pub const UNITS: &[UnitDef] = &[
         display: &[("bar", 1e-5), ("mbar", 1e-2)],
     },
     u("kg", 1, 0, 0, 0, 0),
+    u("s", 0, 0, 1, 0, 0),
     u("kg/s", 1, 0, -1, 0, 0),
     u("K", 0, 0, 0, 0, 1),
     UnitDef {

@@ -137,11 +137,20 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     /// The value of a Real; `NaN` or an infinity is refused by the shell with an error.
     fn real(&self, b: Self::Binding, cache: &mut Self::Cache) -> f64;
 
-    fn integer(&self, b: Self::Binding, cache: &mut Self::Cache) -> i32;
+    /// The value of an Integer (a model without Integer variables is never asked).
+    fn integer(&self, b: Self::Binding, cache: &mut Self::Cache) -> i32 {
+        let _ = cache;
+        debug_assert!(false, "{b:?} is not an Integer");
+        0
+    }
 
-    /// Whether `value` is one the variable may take (an input's domain): the reason if not.
-    /// Called for every value of an `fmi2SetReal` before any is written.
-    fn admit(&self, b: Self::Binding, value: f64) -> Result<f64, String>;
+    /// The value to take for `value` if the variable may take it (an input's domain), else the
+    /// reason; called for every value of an `fmi2SetReal` before any is written. By default
+    /// every finite value is taken as it is.
+    fn admit(&self, b: Self::Binding, value: f64) -> Result<f64, String> {
+        let _ = b;
+        Ok(value)
+    }
 
     /// Write a value `admit` let through.
     fn set_real(&mut self, b: Self::Binding, value: f64);

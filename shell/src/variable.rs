@@ -90,6 +90,90 @@ impl<B> Variable<B> {
     }
 }
 
+impl<B> Variable<B> {
+    /// A continuous Real input with its start value.
+    pub fn input(
+        name: &'static str,
+        vr: u32,
+        start: f64,
+        unit: &'static str,
+        text: &str,
+        b: B,
+    ) -> Self {
+        use self::{Causality as C, Initial as I, Variability as V};
+        Self::new(
+            name,
+            vr,
+            VarType::Real,
+            C::Input,
+            V::Continuous,
+            I::Unset,
+            Some(start),
+            unit,
+            text,
+            b,
+        )
+    }
+
+    /// A Real parameter with its default.
+    pub fn parameter(
+        name: &'static str,
+        vr: u32,
+        start: f64,
+        unit: &'static str,
+        text: &str,
+        b: B,
+    ) -> Self {
+        use self::{Causality as C, Initial as I, Variability as V};
+        Self::new(
+            name,
+            vr,
+            VarType::Real,
+            C::Parameter,
+            V::Fixed,
+            I::Exact,
+            Some(start),
+            unit,
+            text,
+            b,
+        )
+    }
+
+    /// A continuous Real output whose start value is set (a state).
+    pub fn state(
+        name: &'static str,
+        vr: u32,
+        start: f64,
+        unit: &'static str,
+        text: &str,
+        b: B,
+    ) -> Self {
+        use self::{Causality as C, Initial as I, Variability as V};
+        Self::new(
+            name,
+            vr,
+            VarType::Real,
+            C::Output,
+            V::Continuous,
+            I::Exact,
+            Some(start),
+            unit,
+            text,
+            b,
+        )
+    }
+
+    pub fn with_min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+
+    pub fn with_nominal(mut self, nominal: f64) -> Self {
+        self.nominal = Some(nominal);
+        self
+    }
+}
+
 /// The table as canonical text, one line per variable: what the GUID hashes.
 pub fn canonical_text<B>(vars: &[Variable<B>]) -> String {
     let mut s = String::new();

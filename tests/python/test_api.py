@@ -1,7 +1,7 @@
-"""The FMI calling sequence through fmpy's FMU2Slave: the state machine, bad arguments,
-reproducibility, FMU states across instances and processes, threads, Discard."""
+"""The valve FMU through fmpy's FMU2Slave: its own bad values, parameter rules, FMU states of
+its scenarios across instances and processes, threads, Discard, logging and hybrid states. The
+shell's behaviour common to every FMU is in test_shell.py."""
 
-import ctypes
 import math
 import subprocess
 import sys
@@ -10,19 +10,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy.fmi1 import FMICallException
 
 from pvfmu.runner import Log, run, start_slave
 
-ERROR, DISCARD = 3, 2
-
-
-def status_of(fn, *args, **kw):
-    try:
-        fn(*args, **kw)
-        return 0
-    except FMICallException as e:
-        return e.status
+from calls import DISCARD, ERROR, WARNING, status_of  # noqa: F401
 
 
 def fresh(fmu, log=None, name="api"):
@@ -57,75 +48,6 @@ def to_phase(s, phase):
     s.terminate()  # "terminated"
 
 
-def assert_in_error_state(s, fmu):
-    """After fmi2Error only reading, fmi2SetFMUstate, fmi2Reset and fmi2FreeInstance remain."""
-    assert status_of(s.doStep, 0.0, 1e-3) == ERROR
-    assert status_of(s.setReal, [fmu.vr["U"]], [1.0]) == ERROR
-    assert status_of(s.exitInitializationMode) == ERROR
-    s.getReal([fmu.vr["p1"]])  # values stay readable for debugging
-
-
-ILLEGAL = [
-    ("instantiated", "fmi2DoStep", lambda s, f: s.doStep(0.0, 1e-3)),
-    ("instantiated", "fmi2ExitInitializationMode", lambda s, f: s.exitInitializationMode()),
-    ("instantiated", "fmi2GetReal", lambda s, f: s.getReal([f.vr["p1"]])),
-    ("instantiated", "fmi2Terminate", lambda s, f: s.terminate()),
-    ("initializationMode", "fmi2SetupExperiment", lambda s, f: s.setupExperiment(startTime=0.0)),
-    ("initializationMode", "fmi2DoStep", lambda s, f: s.doStep(0.0, 1e-3)),
-    ("stepComplete", "fmi2EnterInitializationMode", lambda s, f: s.enterInitializationMode()),
-    ("stepComplete", "fmi2SetReal", lambda s, f: s.setReal([f.vr["kappa"]], [1.3])),
-    ("stepComplete", "fmi2SetReal", lambda s, f: s.setReal([f.vr["p1"]], [8e5])),
-    ("terminated", "fmi2DoStep", lambda s, f: s.doStep(1e-3, 1e-3)),
-    ("terminated", "fmi2SetReal", lambda s, f: s.setReal([f.vr["U"]], [1.0])),
-]
-
-
-@pytest.mark.parametrize("phase,name,call", ILLEGAL, ids=[f"{p}-{n}-{i}" for i, (p, n, _) in enumerate(ILLEGAL)])
-def test_illegal_calls_give_error_say_why_and_lead_to_the_error_state(fmu, phase, name, call):
-    log = Log()
-    s = fmu.slave("seq", log)
-    to_phase(s, phase)
-    assert status_of(call, s, fmu) == ERROR
-    assert any(f"{name}" in m and ("not allowed in state" in m or "cannot be set" in m)
-               for *_, m in log.messages), log.text()
-    assert all(n == "seq" for n, *_ in log.messages)
-    assert_in_error_state(s, fmu)
-    s.reset()
-    to_phase(s, "stepComplete")
-    s.doStep(0.0, 1e-3)
-    s.freeInstance()
-
-
-def test_bad_step_arguments_give_error(fmu):
-    for t, h in [(0.5, 1e-3), (0.0, -1e-3), (0.0, 0.0), (math.nan, 1e-3), (0.0, math.inf)]:
-        s = fmu.slave("steps")
-        to_phase(s, "stepComplete")
-        assert status_of(s.doStep, t, h) == ERROR, (t, h)
-        assert_in_error_state(s, fmu)
-        s.freeInstance()
-    # The stop time is a limit.
-    s = fmu.slave("stop")
-    s.setupExperiment(startTime=0.0, stopTime=1e-3)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-    s.doStep(0.0, 1e-3)
-    assert status_of(s.doStep, 1e-3, 1e-3) == ERROR
-    s.freeInstance()
-
-
-def test_a_saved_state_leads_out_of_the_error_state(fmu):
-    s = fmu.slave("restore")
-    to_phase(s, "stepComplete")
-    s.doStep(0.0, 1e-3)
-    saved = s.getFMUstate()
-    assert status_of(s.getReal, [99999]) == ERROR
-    assert_in_error_state(s, fmu)
-    s.setFMUstate(saved)
-    s.doStep(1e-3, 1e-3)
-    s.freeFMUstate(saved)
-    s.freeInstance()
-
-
 BAD_VALUES = [
     ("unknown Real value reference 99999", lambda s, f: s.getReal([99999])),
     ("unknown Integer value reference", lambda s, f: s.getInteger([f.vr["p1"]])),
@@ -150,19 +72,6 @@ def test_bad_references_and_values_give_error_and_write_nothing(fmu, needle, cal
     s.freeInstance()
 
 
-def test_zero_length_calls_are_fine(fmu):
-    s = fmu.slave("zero")
-    to_phase(s, "stepComplete")
-    assert s.getReal([]) == []
-    s.setReal([], [])
-    s.setInteger([], [])
-    s.setBoolean([], [])
-    s.setString([], [])
-    assert s.getInteger([]) == []
-    s.doStep(0.0, 1e-3)
-    s.freeInstance()
-
-
 def test_parameter_violations_are_all_reported_at_exit_initialization(fmu):
     log = Log()
     s = fresh(fmu, log)
@@ -178,20 +87,6 @@ def test_parameter_violations_are_all_reported_at_exit_initialization(fmu):
     s.enterInitializationMode()
     s.exitInitializationMode()
     s.freeInstance()
-
-
-def test_reset_and_rerun_reproduce_bit_for_bit(fmu):
-    s = fresh(fmu)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-    a, _ = steps(s, fmu, 1000)
-    s.reset()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-    b, _ = steps(s, fmu, 1000)
-    s.freeInstance()
-    assert np.array_equal(a, b)
 
 
 def _limiting(fmu, scenarios):
@@ -265,31 +160,6 @@ def test_serialised_state_continues_identically_in_another_process(fmu, scenario
     subprocess.run([sys.executable, "-c", code], check=True)
     there = np.load(tmp_path / "rows.npy")
     assert np.array_equal(here, there)
-
-
-def test_corrupted_or_truncated_state_is_refused(fmu, scenarios):
-    log = Log()
-    s = fmu.slave("corrupt", log)
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-    s.doStep(0.0, 1e-3)
-    blob = bytearray(s.serializeFMUstate(s.getFMUstate()))
-    bad = [bytes(blob[: len(blob) // 2]), bytes(blob[:10]), b"", bytes(blob) + b"x"]
-    flipped = bytearray(blob)
-    flipped[len(flipped) // 2] ^= 0xFF
-    bad.append(bytes(flipped))
-    foreign = bytearray(blob)
-    foreign[20] ^= 0x01  # inside the GUID
-    bad.append(bytes(foreign))
-    for b in bad:
-        assert status_of(s.deSerializeFMUstate, b) == ERROR
-    assert any("refused" in m for *_, m in log.messages), log.text()
-    # A refused buffer is an fmi2Error; a good state leads out of it.
-    assert status_of(s.doStep, 1e-3, 1e-3) == ERROR
-    s.setFMUstate(s.deSerializeFMUstate(bytes(blob)))
-    s.doStep(1e-3, 1e-3)
-    s.freeInstance()
 
 
 def test_two_instances_stepped_alternately_equal_separate_runs(fmu, scenarios):
@@ -390,26 +260,6 @@ def test_logging_categories_and_events(fmu, scenarios):
                for *_, m in log.messages), log.text()
     s.doStep(t + 2e-3, 1e-3)
     s.freeInstance()
-
-
-def test_wrong_guid_and_null_name_give_no_instance(fmu):
-    lib = ctypes.CDLL(f"{fmu.dir}/binaries/linux64/ProtectionValve.so")
-    lib.fmi2Instantiate.restype = ctypes.c_void_p
-    log = Log()
-    log.attach("x")
-    args = (ctypes.c_int(1), b"{wrong}", b"file:///tmp", ctypes.byref(log.callbacks), 0, 0)
-    assert lib.fmi2Instantiate(b"x", *args) is None
-    assert any("fmuGUID" in m for *_, m in log.messages)
-    good = (ctypes.c_int(1), fmu.md.guid.encode(), None, ctypes.byref(log.callbacks), 0, 0)
-    assert lib.fmi2Instantiate(None, *good) is None
-    assert lib.fmi2Instantiate(b"  ", *good) is None
-    me = (ctypes.c_int(0), fmu.md.guid.encode(), None, ctypes.byref(log.callbacks), 0, 0)
-    assert lib.fmi2Instantiate(b"me", *me) is None
-    c = lib.fmi2Instantiate(b"ok", *good)  # NULL resource location is fine
-    assert c
-    lib.fmi2FreeInstance.argtypes = [ctypes.c_void_p]
-    lib.fmi2FreeInstance(ctypes.c_void_p(c))
-    lib.fmi2FreeInstance(None)
 
 
 def test_hybrid_state_variables_report_the_34_states(fmu, scenarios):

@@ -6,8 +6,8 @@ use fmi2_shell::logger::{Category, LogCategory};
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, Writer};
 use fmi2_shell::types::fmi2Status;
+use fmi2_shell::Variable;
 use fmi2_shell::{CallError, Experiment, Model, ModelError, Phase};
-use fmi2_shell::{Causality as C, Initial as I, VarType, Variability as V, Variable};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Binding {
@@ -30,7 +30,11 @@ pub struct BadTimeConstant(pub f64);
 
 impl std::fmt::Display for BadTimeConstant {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "1 parameter violation(s): T = {} s must be > 0", self.0)
+        write!(
+            f,
+            "1 parameter violation(s): parameter T = {} s must be >= {T_MIN} s",
+            self.0
+        )
     }
 }
 
@@ -40,6 +44,8 @@ impl ModelError for BadTimeConstant {
     }
 }
 
+/// The shortest time constant taken: shorter ones are a zero we would divide by.
+const T_MIN: f64 = 1e-6;
 const STEP: Category = Category(0);
 const CATEGORIES: [LogCategory; 1] = [LogCategory {
     name: c"logStep",
@@ -68,58 +74,11 @@ impl Model for Lag {
     };
 
     fn variables() -> Vec<Variable<Binding>> {
-        let real = |name, vr, c, v, i, start, unit, text, b| {
-            Variable::new(name, vr, VarType::Real, c, v, i, start, unit, text, b)
-        };
-        let mut t = real(
-            "T",
-            3,
-            C::Parameter,
-            V::Fixed,
-            I::Exact,
-            Some(0.1),
-            "s",
-            "time constant",
-            Binding::T,
-        );
-        t.min = Some(f64::MIN_POSITIVE);
-        let mut y = real(
-            "y",
-            1,
-            C::Output,
-            V::Continuous,
-            I::Exact,
-            Some(0.0),
-            "",
-            "output (state)",
-            Binding::Y,
-        );
-        y.nominal = Some(1.0);
         vec![
-            real(
-                "u",
-                0,
-                C::Input,
-                V::Continuous,
-                I::Unset,
-                Some(0.0),
-                "",
-                "input",
-                Binding::U,
-            ),
-            y,
-            real(
-                "K",
-                2,
-                C::Parameter,
-                V::Fixed,
-                I::Exact,
-                Some(1.0),
-                "",
-                "gain",
-                Binding::K,
-            ),
-            t,
+            Variable::input("u", 0, 0.0, "", "input", Binding::U),
+            Variable::state("y", 1, 0.0, "", "output (state)", Binding::Y).with_nominal(1.0),
+            Variable::parameter("K", 2, 1.0, "", "gain", Binding::K),
+            Variable::parameter("T", 3, 0.1, "s", "time constant", Binding::T).with_min(T_MIN),
         ]
     }
 
@@ -138,7 +97,7 @@ impl Model for Lag {
         _: &mut (),
         _: &mut Log<'_>,
     ) -> Result<(), BadTimeConstant> {
-        if self.t > 0.0 {
+        if self.t >= T_MIN {
             Ok(())
         } else {
             Err(BadTimeConstant(self.t))
@@ -152,15 +111,6 @@ impl Model for Lag {
             Binding::K => self.k,
             Binding::T => self.t,
         }
-    }
-
-    fn integer(&self, b: Binding, _: &mut ()) -> i32 {
-        debug_assert!(false, "{b:?} is not an Integer");
-        0
-    }
-
-    fn admit(&self, _: Binding, value: f64) -> Result<f64, String> {
-        Ok(value)
     }
 
     fn set_real(&mut self, b: Binding, value: f64) {
@@ -194,7 +144,7 @@ impl Model for Lag {
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, String> {
         let [u, y, k, t] = r.fs::<4>("value")?;
         let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
-        if initialised && at.phase != Phase::Error && t <= 0.0 {
+        if initialised && at.phase != Phase::Error && t < T_MIN {
             return Err(BadTimeConstant(t).to_string());
         }
         Ok(Lag { u, y, k, t })
