@@ -6,21 +6,15 @@ mod common;
 use common::master::{vr, Master};
 use protection_valve::fmi::exports::*;
 use protection_valve::fmi::fmustate::{deserialize, serialize};
-use protection_valve::fmi::instance::{logger, Core, Instance};
+use protection_valve::fmi::instance::Core;
 use protection_valve::fmi::types::*;
 use protection_valve::model::state::q;
 use std::time::{Duration, Instant};
 
 /// A running instance's core, as `fmi2GetFMUstate` copies it.
 fn running_core() -> (Core, String) {
-    let mut inst = Instance::new(logger(None, c"t".to_owned()));
-    let ok = inst
-        .setup_experiment(None, 0.0, Some(1.0))
-        .and_then(|_| inst.enter_initialization_mode())
-        .and_then(|_| inst.exit_initialization_mode())
-        .and_then(|_| inst.do_step(0.0, 0.1));
-    assert!(ok.is_ok(), "{ok:?}");
-    (inst.core.clone(), inst.guid().to_string())
+    let (inst, guid) = protection_valve::fmi::stepped_instance(0.1, 1.0);
+    (inst.core.clone(), guid)
 }
 
 #[test]

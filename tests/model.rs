@@ -481,3 +481,42 @@ fn every_parameter_violation_is_reported_by_name() {
     assert_eq!(p.validate().len(), 1);
     assert!(Params::default().validate().is_empty());
 }
+
+/// The outputs that depend directly on an input (`ModelStructure`'s dependencies) are the ones
+/// the model's equations make depend on it: each input perturbed at 500 random states of every
+/// region, with the state held, and the outputs that move compared with the table's
+/// `depends_on`, which `modelDescription.xml` is written from.
+#[test]
+fn declared_direct_feedthrough_is_what_the_equations_give() {
+    use protection_valve::model::outputs::OUTPUTS;
+    use protection_valve::model::state::INPUTS;
+    use protection_valve::model::variables::{table, Causality};
+    use std::collections::BTreeSet;
+    // With a leak, as in the circuit-defect case: the default has none.
+    let mut p = Params::default();
+    p.dS = 2e-3;
+    let mut rng = Rng(0x5eed_f00d);
+    let mut found: BTreeSet<(&str, &str)> = BTreeSet::new();
+    for _ in 0..500 {
+        let (x, inputs) = random_sample(&mut rng, &p);
+        let mode = mode_of(&x, &p);
+        let base = evaluate(&p, &x, &inputs.d, inputs.u, mode);
+        for (k, spec) in INPUTS.iter().enumerate() {
+            let mut moved = inputs;
+            moved.set(k, inputs.get(k).unwrap_or(0.0) + 1e-3 * spec.nominal);
+            let e = evaluate(&p, &x, &moved.d, moved.u, mode);
+            for o in OUTPUTS {
+                let (a, b) = ((o.get)(&base), (o.get)(&e));
+                if (a - b).abs() > 1e-12 * a.abs().max(b.abs()).max(1e-300) {
+                    found.insert((o.name, spec.name));
+                }
+            }
+        }
+    }
+    let declared: BTreeSet<(&str, &str)> = table()
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .flat_map(|v| v.depends_on.iter().map(move |i| (v.name, *i)))
+        .collect();
+    assert_eq!(found, declared);
+}

@@ -13,13 +13,7 @@ use std::sync::OnceLock;
 fn base() -> &'static (Vec<u8>, String) {
     static B: OnceLock<(Vec<u8>, String)> = OnceLock::new();
     B.get_or_init(|| {
-        let mut inst = Instance::new(logger(None, c"fuzz".to_owned()));
-        let _ = inst
-            .setup_experiment(None, 0.0, Some(20.0))
-            .and_then(|_| inst.enter_initialization_mode())
-            .and_then(|_| inst.exit_initialization_mode())
-            .and_then(|_| inst.do_step(0.0, 0.9));
-        let guid = inst.guid().to_string();
+        let (inst, guid) = protection_valve::fmi::stepped_instance(0.9, 20.0);
         (serialize(&inst.core, &guid), guid)
     })
 }

@@ -90,7 +90,32 @@ impl<B> Variable<B> {
     }
 }
 
+/// The kind of a Real row with a start value: causality, variability and initial.
+#[derive(Clone, Copy)]
+enum Kind {
+    Input,
+    Parameter,
+    State,
+}
+
 impl<B> Variable<B> {
+    fn real(
+        kind: Kind,
+        name: &'static str,
+        vr: u32,
+        start: f64,
+        unit: &'static str,
+        text: &str,
+        b: B,
+    ) -> Self {
+        let (c, v, i) = match kind {
+            Kind::Input => (Causality::Input, Variability::Continuous, Initial::Unset),
+            Kind::Parameter => (Causality::Parameter, Variability::Fixed, Initial::Exact),
+            Kind::State => (Causality::Output, Variability::Continuous, Initial::Exact),
+        };
+        Self::new(name, vr, VarType::Real, c, v, i, Some(start), unit, text, b)
+    }
+
     /// A continuous Real input with its start value.
     pub fn input(
         name: &'static str,
@@ -100,19 +125,7 @@ impl<B> Variable<B> {
         text: &str,
         b: B,
     ) -> Self {
-        use self::{Causality as C, Initial as I, Variability as V};
-        Self::new(
-            name,
-            vr,
-            VarType::Real,
-            C::Input,
-            V::Continuous,
-            I::Unset,
-            Some(start),
-            unit,
-            text,
-            b,
-        )
+        Self::real(Kind::Input, name, vr, start, unit, text, b)
     }
 
     /// A Real parameter with its default.
@@ -124,19 +137,7 @@ impl<B> Variable<B> {
         text: &str,
         b: B,
     ) -> Self {
-        use self::{Causality as C, Initial as I, Variability as V};
-        Self::new(
-            name,
-            vr,
-            VarType::Real,
-            C::Parameter,
-            V::Fixed,
-            I::Exact,
-            Some(start),
-            unit,
-            text,
-            b,
-        )
+        Self::real(Kind::Parameter, name, vr, start, unit, text, b)
     }
 
     /// A continuous Real output whose start value is set (a state).
@@ -148,19 +149,7 @@ impl<B> Variable<B> {
         text: &str,
         b: B,
     ) -> Self {
-        use self::{Causality as C, Initial as I, Variability as V};
-        Self::new(
-            name,
-            vr,
-            VarType::Real,
-            C::Output,
-            V::Continuous,
-            I::Exact,
-            Some(start),
-            unit,
-            text,
-            b,
-        )
+        Self::real(Kind::State, name, vr, start, unit, text, b)
     }
 
     pub fn with_min(mut self, min: f64) -> Self {

@@ -35,6 +35,21 @@ pub mod instance {
     }
 }
 
+/// An instance stepped from 0 to `t` with the defaults, stop time `stop`, and its GUID: the
+/// base of the FMU-state tests and the state fuzzer.
+#[doc(hidden)]
+pub fn stepped_instance(t: f64, stop: f64) -> (instance::Instance, String) {
+    let mut inst = instance::Instance::new(instance::logger(None, c"t".to_owned()));
+    let ok = inst
+        .setup_experiment(None, 0.0, Some(stop))
+        .and_then(|_| inst.enter_initialization_mode())
+        .and_then(|_| inst.exit_initialization_mode())
+        .and_then(|_| inst.do_step(0.0, t));
+    debug_assert!(ok.is_ok(), "{ok:?}");
+    let guid = inst.guid().to_string();
+    (inst, guid)
+}
+
 /// Serialised FMU states of the valve.
 pub mod fmustate {
     use super::instance::Core;

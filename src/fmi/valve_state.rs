@@ -304,17 +304,11 @@ fn check_contents(c: &Valve, at: &Restore) -> R<()> {
 #[cfg(test)]
 mod tests {
     use crate::fmi::fmustate::{deserialize, serialize};
-    use crate::fmi::instance::{logger, Core, Instance};
+    use crate::fmi::instance::Core;
 
     fn running_core() -> (Core, String) {
-        let mut inst = Instance::new(logger(None, c"t".to_owned()));
-        let ok = inst
-            .setup_experiment(None, 0.0, Some(1.0))
-            .and_then(|_| inst.enter_initialization_mode())
-            .and_then(|_| inst.exit_initialization_mode())
-            .and_then(|_| inst.do_step(0.0, 0.9));
-        assert!(ok.is_ok(), "{ok:?}");
-        (inst.core.clone(), inst.guid().to_string())
+        let (inst, guid) = crate::fmi::stepped_instance(0.9, 1.0);
+        (inst.core.clone(), guid)
     }
 
     #[test]
