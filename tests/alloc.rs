@@ -1,5 +1,5 @@
 //! A communication point allocates nothing: `fmi2SetReal`, `fmi2DoStep` and `fmi2GetReal` on
-//! the fill-up's 1 ms grid, with logging off, counted by a global allocator that counts. The
+//! the fill-up's 1 ms grid, with logging off, counted by a global allocator that counts on the test's thread. The
 //! solver steps those points take (one every 16 points or so) must not allocate either.
 
 mod common;
@@ -8,17 +8,26 @@ use common::master::{vr, Master};
 use protection_valve::fmi::exports::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
 use protection_valve::fmi::types::fmi2Status;
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 
-static COUNTING: AtomicBool = AtomicBool::new(false);
+thread_local! {
+    // Only the test's own thread counts: the harness's main thread may allocate while it
+    // waits for the result (its channel context), which is none of the FMU's doing.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+fn counting() -> bool {
+    COUNTING.try_with(Cell::get).unwrap_or(false)
+}
 
 // SAFETY: forwards to the system allocator; only counts.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
+        if counting() {
             ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
         }
         // SAFETY: the caller's contract, forwarded.
@@ -29,7 +38,7 @@ unsafe impl GlobalAlloc for Counting {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new: usize) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
+        if counting() {
             ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
         }
         // SAFETY: the caller's contract, forwarded.
@@ -49,7 +58,7 @@ fn a_communication_point_allocates_nothing() {
     let mut out = [0.0; 2];
     let mut statuses = Vec::with_capacity(3 * 3000);
     let steps_before = m.counters()[0];
-    COUNTING.store(true, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
     for k in 0..3000u32 {
         let t = f64::from(k) * 1e-3;
         // SAFETY: arrays of the announced lengths; c is live.
@@ -59,7 +68,7 @@ fn a_communication_point_allocates_nothing() {
             statuses.push(fmi2GetReal(c, get.as_ptr(), 2, out.as_mut_ptr()));
         }
     }
-    COUNTING.store(false, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(false));
     let allocations = ALLOCATIONS.load(Ordering::SeqCst);
     assert!(statuses.iter().all(|s| *s == fmi2Status::OK), "{}", m.log());
     // The run crossed the valve's opening (events) and took solver steps on the way.
