@@ -22,7 +22,10 @@ unsafe extern "C" fn logger_fixed(
     message: fmi2String,
     text: *const c_char,
 ) {
-    let s = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    let s = |p: *const c_char| {
+        // SAFETY: the FMU passes NUL-terminated strings valid during the callback.
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    };
     assert_eq!(s(message), "%s");
     if let Ok(mut l) = LOG.lock() {
         l.push((s(name), status, s(category), s(text)));
@@ -68,6 +71,7 @@ fn instantiate(name: &str) -> fmi2Component {
         componentEnvironment: std::ptr::null_mut(),
     });
     let g = guid();
+    // SAFETY: every pointer is live for the call; the FMU copies what it keeps.
     let c = unsafe {
         fmi2Instantiate(
             cname.as_ptr(),
@@ -88,6 +92,7 @@ fn instantiate(name: &str) -> fmi2Component {
 unsafe fn ready(name: &str) -> fmi2Component {
     let c = instantiate(name);
     assert!(!c.is_null());
+    // SAFETY: c is a live instance.
     unsafe {
         assert_eq!(fmi2SetupExperiment(c, 2, 1e-6, 0.0, 0, 0.0), fmi2Status::OK); // 2 = true
         assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
@@ -98,6 +103,7 @@ unsafe fn ready(name: &str) -> fmi2Component {
 
 /// `call` on a fresh initialised instance returns `expected`; the instance is freed after.
 fn on_fresh(expected: fmi2Status, call: impl FnOnce(fmi2Component) -> fmi2Status) {
+    // SAFETY: the test passes arrays of the announced lengths and live instances; some calls pass NULL or bad arguments on purpose, which the FMU must refuse.
     unsafe {
         let c = ready("nulls");
         assert_eq!(call(c), expected);
@@ -119,6 +125,7 @@ fn null_pointers_and_zero_lengths_are_handled() {
     let null = std::ptr::null_mut::<f64>();
     let vr = [2u32];
     let order = [1];
+    // SAFETY: the test passes arrays of the announced lengths and live instances; some calls pass NULL or bad arguments on purpose, which the FMU must refuse.
     unsafe {
         assert_eq!(fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0), Error);
         assert_eq!(
@@ -200,6 +207,7 @@ fn null_pointers_and_zero_lengths_are_handled() {
 
 #[test]
 fn percent_signs_in_messages_are_not_formats() {
+    // SAFETY: the test passes arrays of the announced lengths and live instances; some calls pass NULL or bad arguments on purpose, which the FMU must refuse.
     unsafe {
         let c = instantiate("pct");
         let cat = CString::new("no%sSuch%n").unwrap_or_default();
@@ -216,6 +224,7 @@ fn percent_signs_in_messages_are_not_formats() {
 
 #[test]
 fn fmu_states_survive_free_order_and_reuse() {
+    // SAFETY: the test passes arrays of the announced lengths and live instances; some calls pass NULL or bad arguments on purpose, which the FMU must refuse.
     unsafe {
         let c = instantiate("states");
         fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
@@ -266,6 +275,7 @@ fn fmu_states_survive_free_order_and_reuse() {
 #[cfg(feature = "panic-injection")]
 #[test]
 fn a_panic_becomes_error_and_poisons_only_its_instance() {
+    // SAFETY: the test passes arrays of the announced lengths and live instances; some calls pass NULL or bad arguments on purpose, which the FMU must refuse.
     unsafe {
         let a = instantiate("victim");
         let b = instantiate("bystander");
@@ -331,6 +341,7 @@ fn random_call_sequences_never_panic() {
     let vars = variables::table();
     let real_vrs: Vec<u32> = vars.iter().map(|v| v.vr).chain([0, 9999]).collect();
     let mut rng = Rng(4242);
+    // SAFETY: the test passes arrays of the announced lengths and live instances; some calls pass NULL or bad arguments on purpose, which the FMU must refuse.
     unsafe {
         let c = instantiate("random");
         let mut state: fmi2FMUstate = std::ptr::null_mut();

@@ -23,7 +23,10 @@ unsafe extern "C" fn logger_fixed(
     _message: fmi2String,
     text: *const c_char,
 ) {
-    let s = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    let s = |p: *const c_char| {
+        // SAFETY: the FMU passes NUL-terminated strings valid during the callback.
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    };
     // SAFETY: env is the `Messages` box of the master that instantiated this instance.
     let messages = unsafe { &*(env as *const Messages) };
     if let Ok(mut m) = messages.lock() {

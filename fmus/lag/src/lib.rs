@@ -1,6 +1,11 @@
 //! `FirstOrderLag`: `T dy/dt = K u - y`, stepped exactly over each held input. The shell's
 //! second model: what any FMU of the workspace must provide, and no more.
-#![deny(clippy::unwrap_used, clippy::panic, clippy::indexing_slicing)]
+#![deny(
+    clippy::unwrap_used,
+    clippy::panic,
+    clippy::indexing_slicing,
+    clippy::undocumented_unsafe_blocks
+)]
 
 use fmi2_shell::logger::{Category, LogCategory};
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
