@@ -124,7 +124,20 @@ impl Call {
         }
     }
 
+    /// Whether the function may be called in `phase` (by [`Call::allowed`]).
+    #[inline]
+    pub fn allows(self, phase: Phase) -> bool {
+        // One bit per phase, from the table below; the compiler folds the table into a
+        // constant per function.
+        let mut mask = 0u8;
+        for p in self.allowed() {
+            mask |= 1 << (*p as u8);
+        }
+        mask & (1 << (phase as u8)) != 0
+    }
+
     /// The phases the function may be called in: the one table of the state machine.
+    #[inline]
     pub fn allowed(self) -> &'static [Phase] {
         match self {
             Call::SetDebugLogging | Call::Reset => ANY,

@@ -94,6 +94,16 @@ impl<E: ModelError> CallError<E> {
     }
 }
 
+/// A failed call's reason, boxed: the `Ok` path of every call then carries a pointer-sized
+/// error slot with no drop glue to run (the reasons are large and rare).
+pub type Fail<E> = Box<CallError<E>>;
+
+impl<E: ModelError> From<E> for Box<CallError<E>> {
+    fn from(e: E) -> Self {
+        Box::new(CallError::Model(e))
+    }
+}
+
 impl<E> From<E> for CallError<E>
 where
     E: ModelError,

@@ -10,7 +10,7 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use crate::call::Call;
-use crate::error::CallError;
+use crate::error::{CallError, Fail};
 use crate::instance::{Instance, Outcome};
 use crate::logger::Logger;
 use crate::model::Model;
@@ -93,7 +93,7 @@ const fn state_tag<M: Model>() -> u64 {
     tag_of(M::INFO.identifier, state::TAG)
 }
 
-type Failure<M> = CallError<<M as Model>::Error>;
+type Failure<M> = Fail<<M as Model>::Error>;
 
 /// The instance behind `c`, or `None` for NULL or a pointer that is not one of ours.
 ///
@@ -158,16 +158,18 @@ where
 /// before anything is read: a count like 2^40 is a bug of the caller, not a request.
 const MAX_ELEMENTS: usize = 1 << 20;
 
-fn check_array<E>(null: bool, n: usize, what: &'static str) -> Result<(), CallError<E>> {
+#[inline]
+fn check_array<E>(null: bool, n: usize, what: &'static str) -> Result<(), Fail<E>> {
     if n > MAX_ELEMENTS {
         return Err(CallError::TooMany {
             what,
             n,
             max: MAX_ELEMENTS,
-        });
+        }
+        .into());
     }
     if null {
-        return Err(CallError::NullArray { what, n });
+        return Err(CallError::NullArray { what, n }.into());
     }
     Ok(())
 }
@@ -176,11 +178,8 @@ fn check_array<E>(null: bool, n: usize, what: &'static str) -> Result<(), CallEr
 ///
 /// # Safety
 /// For `n > 0`, `p` is NULL or points to `n` valid elements.
-unsafe fn slice<'a, T, E>(
-    p: *const T,
-    n: usize,
-    what: &'static str,
-) -> Result<&'a [T], CallError<E>> {
+#[inline]
+unsafe fn slice<'a, T, E>(p: *const T, n: usize, what: &'static str) -> Result<&'a [T], Fail<E>> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -191,11 +190,12 @@ unsafe fn slice<'a, T, E>(
 
 /// # Safety
 /// As for [`slice`], for writing.
+#[inline]
 unsafe fn slice_mut<'a, T, E>(
     p: *mut T,
     n: usize,
     what: &'static str,
-) -> Result<&'a mut [T], CallError<E>> {
+) -> Result<&'a mut [T], Fail<E>> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -220,14 +220,14 @@ unsafe fn string(p: fmi2String) -> Option<std::ffi::CString> {
 ///
 /// # Safety
 /// `p` is NULL or valid for writing one `T`.
-unsafe fn out<'a, T, E>(p: *mut T, what: &'static str) -> Result<&'a mut T, CallError<E>> {
+unsafe fn out<'a, T, E>(p: *mut T, what: &'static str) -> Result<&'a mut T, Fail<E>> {
     // SAFETY: the contract above; NULL becomes None.
-    unsafe { p.as_mut() }.ok_or(CallError::Null(what))
+    unsafe { p.as_mut() }.ok_or_else(|| CallError::Null(what).into())
 }
 
 fn not_supported<M: Model>(inst: &Instance<M>, call: Call, why: &'static str) -> Outcome<M> {
     inst.require(call)?;
-    Err(CallError::Unsupported(why))
+    Err(CallError::Unsupported(why).into())
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -344,7 +344,8 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
                 "unknown log categories {unknown:?} ignored; the FMU has {}",
                 inst.logger.category_names().join(", ")
             ),
-        })
+        }
+        .into())
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, Call::SetDebugLogging, f) }
@@ -381,9 +382,7 @@ pub unsafe fn simple<M: Model>(c: fmi2Component, which: Call) -> fmi2Status {
             which,
             "canRunAsynchronuously=\"false\": fmi2DoStep never returns fmi2Pending",
         ),
-        _ => Err(CallError::Unsupported(
-            "not a function of the instance alone",
-        )),
+        _ => Err(CallError::Unsupported("not a function of the instance alone").into()),
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, which, f) }
@@ -489,14 +488,12 @@ pub unsafe fn set_none<M: Model, T>(
 /// `p` is NULL or a pointer handed out by this FMU's state functions and not yet freed.
 unsafe fn fmu_state<'a, M: Model>(p: fmi2FMUstate) -> Result<&'a mut FmuState<M>, Failure<M>> {
     if p.is_null() {
-        return Err(CallError::Null("FMUstate"));
+        return Err(CallError::Null("FMUstate").into());
     }
     // SAFETY: the contract above; only the leading tag is read before the type is known.
     let tag = unsafe { p.cast::<u64>().read_unaligned() };
     if tag != state_tag::<M>() {
-        return Err(CallError::Argument(
-            "FMUstate was not made by this FMU".into(),
-        ));
+        return Err(CallError::Argument("FMUstate was not made by this FMU".into()).into());
     }
     // SAFETY: the tag says p is an FmuState of this model handed out by this FMU.
     Ok(unsafe { &mut *p.cast::<FmuState<M>>() })
@@ -607,7 +604,8 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
             return Err(CallError::BufferTooSmall {
                 size,
                 needed: bytes.len(),
-            });
+            }
+            .into());
         }
         // SAFETY: serializedState holds size >= bytes.len() bytes (the FMI contract).
         let dest =
@@ -666,7 +664,7 @@ pub unsafe fn derivatives<M: Model>(c: fmi2Component, which: Call, nvr: usize) -
         } else {
             "maxOutputDerivativeOrder=\"0\""
         };
-        Err(CallError::Unsupported(why))
+        Err(CallError::Unsupported(why).into())
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, which, f) }

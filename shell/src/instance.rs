@@ -2,7 +2,7 @@
 //! layer turns C arguments into these calls and the typed errors into a status and a log line.
 
 use crate::call::{Call, Phase};
-use crate::error::{CallError, ModelError};
+use crate::error::{CallError, Fail, ModelError};
 use crate::logger::Logger;
 use crate::model::{Experiment, Log, Model, Pending, StepRequest};
 use crate::types::{fmi2Status, FMI2_LAST_SUCCESSFUL_TIME, FMI2_TERMINATED};
@@ -39,7 +39,7 @@ impl<M: Model> Core<M> {
 }
 
 /// The outcome of a call: a status (OK or a Warning already logged), or why not.
-pub type Outcome<M> = Result<fmi2Status, CallError<<M as Model>::Error>>;
+pub type Outcome<M> = Result<fmi2Status, Fail<<M as Model>::Error>>;
 
 /// An FMU instance.
 pub struct Instance<M: Model> {
@@ -79,18 +79,25 @@ impl<M: Model> Instance<M> {
     }
 
     /// Reject a call in a phase the state machine does not allow it in.
-    pub fn require(&self, call: Call) -> Result<(), CallError<M::Error>> {
-        if self.poisoned {
-            return Err(CallError::Poisoned);
-        }
-        let allowed = call.allowed();
-        if allowed.contains(&self.core.phase) {
+    #[inline]
+    pub fn require(&self, call: Call) -> Result<(), Fail<M::Error>> {
+        if !self.poisoned && call.allows(self.core.phase) {
             Ok(())
         } else {
-            Err(CallError::WrongState {
+            Err(self.refusal(call))
+        }
+    }
+
+    #[cold]
+    fn refusal(&self, call: Call) -> Fail<M::Error> {
+        if self.poisoned {
+            CallError::Poisoned.into()
+        } else {
+            CallError::WrongState {
                 phase: self.core.phase,
-                allowed,
-            })
+                allowed: call.allowed(),
+            }
+            .into()
         }
     }
 
@@ -98,18 +105,22 @@ impl<M: Model> Instance<M> {
     /// simulation cannot be continued with this FMU instance": the instance moves to the error
     /// state, where values can still be read, and only fmi2SetFMUstate, fmi2Reset and
     /// fmi2FreeInstance lead on.
+    #[inline]
     pub fn finish(&mut self, call: Call, r: Outcome<M>) -> fmi2Status {
         match r {
             Ok(s) => s,
-            Err(e) => {
-                let status = e.status();
-                self.logger.status(status, &format!("{}: {e}", call.name()));
-                if status == fmi2Status::Error {
-                    self.core.phase = Phase::Error;
-                }
-                status
-            }
+            Err(e) => self.failed(call, *e),
         }
+    }
+
+    #[cold]
+    fn failed(&mut self, call: Call, e: CallError<M::Error>) -> fmi2Status {
+        let status = e.status();
+        self.logger.status(status, &format!("{}: {e}", call.name()));
+        if status == fmi2Status::Error {
+            self.core.phase = Phase::Error;
+        }
+        status
     }
 
     fn log(&mut self) -> (&mut M, &mut M::Memo, Log<'_>) {
@@ -131,17 +142,15 @@ impl<M: Model> Instance<M> {
     ) -> Outcome<M> {
         self.require(Call::SetupExperiment)?;
         if !start.is_finite() {
-            return Err(CallError::Argument(format!(
-                "startTime = {start} is not finite"
-            )));
+            return Err(CallError::Argument(format!("startTime = {start} is not finite")).into());
         }
         let mut status = fmi2Status::OK;
         let (lo, hi) = M::INFO.tolerance_range;
         let tolerance = match tolerance {
             Some(tol) if !(tol.is_finite() && tol > 0.0 && tol < 1.0) => {
-                return Err(CallError::Argument(format!(
-                    "tolerance = {tol} must lie in (0, 1)"
-                )));
+                return Err(
+                    CallError::Argument(format!("tolerance = {tol} must lie in (0, 1)")).into(),
+                );
             }
             Some(tol) if !(lo..=hi).contains(&tol) => {
                 let taken = tol.clamp(lo, hi);
@@ -160,7 +169,8 @@ impl<M: Model> Instance<M> {
             if !(stop.is_finite() && stop >= start) {
                 return Err(CallError::Argument(format!(
                     "stopTime = {stop} must be finite and >= startTime = {start}"
-                )));
+                ))
+                .into());
             }
         }
         self.core.experiment = Experiment {
@@ -212,11 +222,11 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::OK)
     }
 
-    fn lookup(&self, vr: u32, ty: VarType) -> Result<&Variable<M::Binding>, CallError<M::Error>> {
+    fn lookup(&self, vr: u32, ty: VarType) -> Result<&Variable<M::Binding>, Fail<M::Error>> {
         self.index
             .get(vr, ty)
             .and_then(|i| self.vars.get(i))
-            .ok_or(CallError::UnknownReference { ty, vr })
+            .ok_or_else(|| CallError::UnknownReference { ty, vr }.into())
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome<M> {
@@ -235,7 +245,7 @@ impl<M: Model> Instance<M> {
                 return Err(CallError::Argument(format!(
                     "{} is {} here (the parameters or start values set so far do not give a finite value; fmi2ExitInitializationMode names what is wrong)",
                     v.name, slot
-                )));
+                )).into());
             }
         }
         Ok(fmi2Status::OK)
@@ -256,7 +266,7 @@ impl<M: Model> Instance<M> {
 
     /// Whether `v` may be set now (FMI 2.0.5 table of section 4.2.4; inputs also before
     /// initialisation, as FMPy and the Compliance Checker do).
-    fn settable(&self, v: &Variable<M::Binding>) -> Result<(), CallError<M::Error>> {
+    fn settable(&self, v: &Variable<M::Binding>) -> Result<(), Fail<M::Error>> {
         let phase = self.core.phase;
         let ok = match v.causality {
             Causality::Input => true,
@@ -269,13 +279,14 @@ impl<M: Model> Instance<M> {
         if ok {
             Ok(())
         } else if v.initial == Initial::Calculated {
-            Err(CallError::Calculated { name: v.name })
+            Err(CallError::Calculated { name: v.name }.into())
         } else {
             Err(CallError::NotSettable {
                 name: v.name,
                 causality: v.causality,
                 phase,
-            })
+            }
+            .into())
         }
     }
 
@@ -291,7 +302,8 @@ impl<M: Model> Instance<M> {
                 return Err(CallError::NotFinite {
                     name: v.name,
                     value: *val,
-                });
+                }
+                .into());
             }
         }
         let mut refused = Vec::new();
@@ -308,7 +320,8 @@ impl<M: Model> Instance<M> {
             Err(CallError::Refused {
                 status: fmi2Status::Discard,
                 reason: refused.join("; "),
-            })
+            }
+            .into())
         }
     }
 
@@ -319,8 +332,10 @@ impl<M: Model> Instance<M> {
         match vrs.first() {
             None => Ok(fmi2Status::OK),
             Some(vr) => match self.vars.iter().find(|v| v.vr == *vr) {
-                Some(v) if v.ty == VarType::Integer => Err(CallError::Calculated { name: v.name }),
-                _ => Err(CallError::NoSuchVariables { vr: *vr }),
+                Some(v) if v.ty == VarType::Integer => {
+                    Err(CallError::Calculated { name: v.name }.into())
+                }
+                _ => Err(CallError::NoSuchVariables { vr: *vr }.into()),
             },
         }
     }
@@ -330,17 +345,18 @@ impl<M: Model> Instance<M> {
         self.require(call)?;
         match vrs.first() {
             None => Ok(fmi2Status::OK),
-            Some(vr) => Err(CallError::NoSuchVariables { vr: *vr }),
+            Some(vr) => Err(CallError::NoSuchVariables { vr: *vr }.into()),
         }
     }
 
     /// The communication point `tc + h` after checking it against the FMU's clock.
-    fn target(&self, tc: f64, h: f64) -> Result<StepRequest, CallError<M::Error>> {
+    fn target(&self, tc: f64, h: f64) -> Result<StepRequest, Fail<M::Error>> {
         let c = &self.core;
         if !(h.is_finite() && h > 0.0) {
             return Err(CallError::Argument(format!(
                 "communicationStepSize = {h} must be finite and > 0"
-            )));
+            ))
+            .into());
         }
         // The importer's time may differ from the FMU's clock by the round-off its own grid
         // accumulates (a t = n*h master against the FMU's sum of steps drifts by up to about
@@ -350,21 +366,22 @@ impl<M: Model> Instance<M> {
             return Err(CallError::Argument(format!(
                 "currentCommunicationPoint = {tc} s, but the FMU is at t = {} s (expected within {slack:e} s)",
                 c.time
-            )));
+            )).into());
         }
         let to = c.time + h;
         if !(to.is_finite() && to > c.time) {
             return Err(CallError::Argument(format!(
                 "the step from t = {} s by {h:e} s does not move the clock (t + h = {to}): the step is below the clock's resolution or leaves the range of numbers",
                 c.time
-            )));
+            )).into());
         }
         let stop_time = c.experiment.stop_time;
         if let Some(stop) = stop_time {
             if to > stop + 1e-10 * stop.abs().max(1.0) + 1e-6 * h {
                 return Err(CallError::Argument(format!(
                     "the step to t = {to} s passes stopTime = {stop} s"
-                )));
+                ))
+                .into());
             }
         }
         Ok(StepRequest {
@@ -389,7 +406,7 @@ impl<M: Model> Instance<M> {
                 let c = &mut self.core;
                 c.phase = Phase::StepFailed;
                 c.last_successful_time = c.time;
-                c.terminated = match &e {
+                c.terminated = match &*e {
                     CallError::StepFailed { error, .. } | CallError::Model(error) => {
                         error.terminal()
                     }
@@ -407,7 +424,7 @@ impl<M: Model> Instance<M> {
         kind: i32,
         known: (i32, &str),
         value: T,
-    ) -> Result<T, CallError<M::Error>> {
+    ) -> Result<T, Fail<M::Error>> {
         self.require(call)?;
         if kind == known.0 {
             Ok(value)
@@ -418,11 +435,12 @@ impl<M: Model> Instance<M> {
                     "status kind {kind} is not available; only {} ({})",
                     known.1, known.0
                 ),
-            })
+            }
+            .into())
         }
     }
 
-    pub fn status_real(&self, kind: i32) -> Result<f64, CallError<M::Error>> {
+    pub fn status_real(&self, kind: i32) -> Result<f64, Fail<M::Error>> {
         let known = (FMI2_LAST_SUCCESSFUL_TIME, "fmi2LastSuccessfulTime");
         self.status(
             Call::GetRealStatus,
@@ -432,7 +450,7 @@ impl<M: Model> Instance<M> {
         )
     }
 
-    pub fn status_boolean(&self, kind: i32) -> Result<bool, CallError<M::Error>> {
+    pub fn status_boolean(&self, kind: i32) -> Result<bool, Fail<M::Error>> {
         let known = (FMI2_TERMINATED, "fmi2Terminated");
         self.status(Call::GetBooleanStatus, kind, known, self.core.terminated)
     }
@@ -442,6 +460,7 @@ impl<M: Model> Instance<M> {
         Err(CallError::Refused {
             status: fmi2Status::Discard,
             reason: format!("status kind {kind} is not available (the FMU runs synchronously)"),
-        })
+        }
+        .into())
     }
 }

@@ -122,12 +122,14 @@ impl Logger {
     }
 
     /// Hold messages back until [`Logger::release`]: the caller holds the instance.
+    #[inline]
     pub fn defer(&self) {
         self.deferring.set(true);
     }
 
     /// Stop holding back; the messages held and where to send them, once the instance is let
     /// go.
+    #[inline]
     pub fn release(&self) -> Option<(Target, Vec<Message>)> {
         self.deferring.set(false);
         if self.queued.borrow().is_empty() {
@@ -186,11 +188,13 @@ impl Logger {
             .collect()
     }
 
+    #[inline]
     pub fn enabled(&self, c: Category) -> bool {
         c.0 < self.own.len() && self.enabled.get(c.0).copied().unwrap_or(false)
     }
 
     /// Log a debug message if its category is on.
+    #[inline]
     pub fn debug(&self, c: Category, msg: &str) {
         if self.enabled(c) {
             if let Some(cat) = self.own.get(c.0) {

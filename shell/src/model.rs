@@ -1,6 +1,6 @@
 //! What a model provides to be served as an FMU by the shell.
 
-use crate::error::{CallError, ModelError};
+use crate::error::{Fail, ModelError};
 use crate::logger::{Category, LogCategory, Logger};
 use crate::state::{Reader, Writer};
 use crate::variable::Variable;
@@ -62,6 +62,7 @@ pub struct StepRequest {
 pub struct Pending(Vec<(f64, Category, String)>);
 
 impl Pending {
+    #[inline]
     pub fn roll_back(&mut self, t: f64) {
         self.0.retain(|(te, _, _)| *te <= t);
     }
@@ -69,6 +70,7 @@ impl Pending {
         self.0.clear();
     }
     /// The lines due at `t`, in order; the later ones stay.
+    #[inline]
     fn take_due(&mut self, t: f64) -> Vec<(Category, String)> {
         if self.0.is_empty() {
             return Vec::new();
@@ -88,19 +90,23 @@ pub struct Log<'a> {
 }
 
 impl Log<'_> {
+    #[inline]
     pub fn enabled(&self, c: Category) -> bool {
         self.logger.enabled(c)
     }
+    #[inline]
     pub fn debug(&self, c: Category, msg: &str) {
         self.logger.debug(c, msg);
     }
     /// A line about time `t`, held back until the FMU's clock reaches it.
+    #[inline]
     pub fn at(&mut self, t: f64, c: Category, line: String) {
         if self.logger.enabled(c) {
             self.pending.0.push((t, c, line));
         }
     }
     /// Send the held lines due at `t`: the step to `t` stands.
+    #[inline]
     pub fn send_due(&mut self, t: f64) {
         for (c, line) in self.pending.take_due(t) {
             self.logger.debug(c, &line);
@@ -161,7 +167,7 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
         req: &StepRequest,
         memo: &mut Self::Memo,
         log: &mut Log<'_>,
-    ) -> Result<(), CallError<Self::Error>>;
+    ) -> Result<(), Fail<Self::Error>>;
 
     /// Append the model's part of a serialised FMU state.
     fn write_state(&self, w: &mut Writer);

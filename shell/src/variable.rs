@@ -235,6 +235,7 @@ impl VrIndex {
         ix
     }
 
+    #[inline]
     pub fn get(&self, vr: u32, ty: VarType) -> Option<usize> {
         let table = match ty {
             VarType::Real => &self.real,

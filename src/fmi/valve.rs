@@ -13,7 +13,7 @@ use fmi2_shell::logger::{Category, LogCategory};
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, Writer};
 use fmi2_shell::types::fmi2Status;
-use fmi2_shell::{CallError, Experiment, Model, ModelError};
+use fmi2_shell::{CallError, Experiment, Fail, Model, ModelError};
 use std::fmt;
 
 /// The running simulation: the valve with held inputs and its integrator.
@@ -116,6 +116,14 @@ impl Valve {
             let x = self.start_state();
             (x, Mode::of_state(&x, &self.inputs, &self.params))
         }
+    }
+
+    /// The algebraic outputs at the current state, evaluated once per get call.
+    fn evaluated<'c>(&self, cache: &'c mut Option<Evaluation<f64>>) -> &'c Evaluation<f64> {
+        cache.get_or_insert_with(|| {
+            let (x, mode) = self.current();
+            evaluate(&self.params, &x, &self.inputs.d, self.inputs.u, mode)
+        })
     }
 
     pub fn start_state(&self) -> State {
@@ -266,18 +274,17 @@ impl Model for Valve {
     }
 
     fn real(&self, b: Binding, cache: &mut Self::Cache) -> f64 {
-        let (x, mode) = self.current();
-        let mut eval = || {
-            *cache.get_or_insert_with(|| {
-                evaluate(&self.params, &x, &self.inputs.d, self.inputs.u, mode)
-            })
-        };
         let found = match b {
             Binding::Param(k) => self.params.to_array().get(k).copied(),
             Binding::Input(k) => self.inputs.get(k),
-            Binding::State(k) => x.get(k).copied(),
-            Binding::Output(k) => outputs::OUTPUTS.get(k).map(|o| (o.get)(&eval())),
-            Binding::Local(k) => outputs::LOCALS.get(k).map(|o| (o.get)(&eval())),
+            Binding::State(k) if self.running.is_some() => self.x.get(k).copied(),
+            Binding::State(k) => self.start_state().get(k).copied(),
+            Binding::Output(k) => outputs::OUTPUTS
+                .get(k)
+                .map(|o| (o.get)(self.evaluated(cache))),
+            Binding::Local(k) => outputs::LOCALS
+                .get(k)
+                .map(|o| (o.get)(self.evaluated(cache))),
             Binding::Counter(_) | Binding::Hybrid(_) => None,
         };
         debug_assert!(found.is_some(), "no Real value for {b:?}");
@@ -341,10 +348,10 @@ impl Model for Valve {
         req: &StepRequest,
         memo: &mut Memo,
         log: &mut Log<'_>,
-    ) -> Result<(), CallError<ValveError>> {
+    ) -> Result<(), Fail<ValveError>> {
         let inputs = self.inputs;
         let Some(run) = self.running.as_mut() else {
-            return Err(CallError::Model(ValveError::NotInitialised));
+            return Err(CallError::Model(ValveError::NotInitialised).into());
         };
         let before = run.integrator.state.stats;
         let log_events = log.enabled(EVENTS);
@@ -393,7 +400,8 @@ impl Model for Valve {
                 from: req.from,
                 to: req.to,
                 error: ValveError::Solver(e),
-            }),
+            }
+            .into()),
         }
     }
 

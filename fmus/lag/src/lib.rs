@@ -12,7 +12,7 @@ use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, Writer};
 use fmi2_shell::types::fmi2Status;
 use fmi2_shell::Variable;
-use fmi2_shell::{CallError, Experiment, Model, ModelError, Phase};
+use fmi2_shell::{Experiment, Fail, Model, ModelError, Phase};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Binding {
@@ -132,7 +132,7 @@ impl Model for Lag {
         r: &StepRequest,
         _: &mut (),
         log: &mut Log<'_>,
-    ) -> Result<(), CallError<BadTimeConstant>> {
+    ) -> Result<(), Fail<BadTimeConstant>> {
         let target = self.k * self.u;
         self.y = target + (self.y - target) * (-(r.to - r.from) / self.t).exp();
         log.debug(
