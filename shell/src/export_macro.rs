@@ -94,26 +94,19 @@ macro_rules! export_fmi2 {
         $crate::export_fmi2!(@simple $model, fmi2Reset, Reset);
         $crate::export_fmi2!(@simple $model, fmi2CancelStep, CancelStep);
 
-        $crate::export_fmi2!(@get $model, fmi2GetReal, fmi2Real, fmi2GetReal::<$model>);
-        $crate::export_fmi2!(@get $model, fmi2GetInteger, fmi2Integer, fmi2GetInteger::<$model>);
-        $crate::export_fmi2!(@get_none $model, fmi2GetBoolean, fmi2Boolean, GetBoolean);
-        $crate::export_fmi2!(@get_none $model, fmi2GetString, fmi2String, GetString);
-
-        /// # Safety
-        /// The FMI 2.0 pointer contracts of this function.
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi2SetReal(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *const fmi2Real,
-        ) -> fmi2Status {
-            // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2SetReal::<$model>(c, vr, nvr, value) }
-        }
-        $crate::export_fmi2!(@set_none $model, fmi2SetInteger, fmi2Integer, SetInteger);
-        $crate::export_fmi2!(@set_none $model, fmi2SetBoolean, fmi2Boolean, SetBoolean);
-        $crate::export_fmi2!(@set_none $model, fmi2SetString, fmi2String, SetString);
+        $crate::export_fmi2!(@array fmi2GetReal, *mut fmi2Real, fmi2GetReal::<$model>());
+        $crate::export_fmi2!(@array fmi2GetInteger, *mut fmi2Integer, fmi2GetInteger::<$model>());
+        $crate::export_fmi2!(@array fmi2GetBoolean, *mut fmi2Boolean,
+            get_none::<$model, fmi2Boolean>(__Call::GetBoolean));
+        $crate::export_fmi2!(@array fmi2GetString, *mut fmi2String,
+            get_none::<$model, fmi2String>(__Call::GetString));
+        $crate::export_fmi2!(@array fmi2SetReal, *const fmi2Real, fmi2SetReal::<$model>());
+        $crate::export_fmi2!(@array fmi2SetInteger, *const fmi2Integer,
+            set_none::<$model, fmi2Integer>(__Call::SetInteger));
+        $crate::export_fmi2!(@array fmi2SetBoolean, *const fmi2Boolean,
+            set_none::<$model, fmi2Boolean>(__Call::SetBoolean));
+        $crate::export_fmi2!(@array fmi2SetString, *const fmi2String,
+            set_none::<$model, fmi2String>(__Call::SetString));
 
         /// # Safety
         /// The FMI 2.0 pointer contracts of this function.
@@ -274,7 +267,9 @@ macro_rules! export_fmi2 {
             unsafe { __x::simple::<$model>(c, __Call::$call) }
         }
     };
-    (@get $model:ty, $name:ident, $t:ty, $f:ident :: <$m:ty>) => {
+    // A function of an instance and an array of values: `$f::<..>(args)` names the generic
+    // function and the arguments it takes between `c` and `vr, nvr, value`.
+    (@array $name:ident, $value:ty, $f:ident :: <$($g:ty),+> ($($arg:expr),*)) => {
         /// # Safety
         /// The FMI 2.0 pointer contracts of this function.
         #[no_mangle]
@@ -282,38 +277,10 @@ macro_rules! export_fmi2 {
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             nvr: usize,
-            value: *mut $t,
+            value: $value,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::$f::<$m>(c, vr, nvr, value) }
-        }
-    };
-    (@get_none $model:ty, $name:ident, $t:ty, $call:ident) => {
-        /// # Safety
-        /// The FMI 2.0 pointer contracts of this function.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *mut $t,
-        ) -> fmi2Status {
-            // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::get_none::<$model, $t>(c, __Call::$call, vr, nvr, value) }
-        }
-    };
-    (@set_none $model:ty, $name:ident, $t:ty, $call:ident) => {
-        /// # Safety
-        /// The FMI 2.0 pointer contracts of this function.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *const $t,
-        ) -> fmi2Status {
-            // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::set_none::<$model, $t>(c, __Call::$call, vr, nvr, value) }
+            unsafe { __x::$f::<$($g),+>(c, $($arg,)* vr, nvr, value) }
         }
     };
     (@status_none $model:ty, $name:ident, $t:ty, $call:ident) => {

@@ -74,10 +74,6 @@ impl<M: Model> Instance<M> {
         &self.guid
     }
 
-    pub fn variables(&self) -> &[Variable<M::Binding>] {
-        &self.vars
-    }
-
     /// Reject a call in a phase the state machine does not allow it in.
     #[inline]
     pub fn require(&self, call: Call) -> Result<(), Fail<M::Error>> {

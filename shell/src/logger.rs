@@ -154,10 +154,6 @@ impl Logger {
         self.enabled.clone_from(&self.initial);
     }
 
-    pub fn name(&self) -> &str {
-        self.name.to_str().unwrap_or("?")
-    }
-
     /// `fmi2SetDebugLogging`: `None` for all categories, else the named ones. Unknown names
     /// are ignored and returned, so that the call can answer fmi2Warning naming them.
     pub fn set_debug(&mut self, on: bool, categories: Option<&[String]>) -> Vec<String> {

@@ -90,16 +90,20 @@ impl<B> Variable<B> {
     }
 }
 
-/// The kind of a Real row with a start value: causality, variability and initial.
-#[derive(Clone, Copy)]
-enum Kind {
+/// The kind of a Real row with a start value: its causality, variability and initial.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// a continuous input
     Input,
+    /// a fixed parameter
     Parameter,
+    /// a continuous output whose start value is set (a state)
     State,
 }
 
 impl<B> Variable<B> {
-    fn real(
+    /// A Real row of `kind` with its start value, and no bounds yet.
+    pub fn real(
         kind: Kind,
         name: &'static str,
         vr: u32,
@@ -114,42 +118,6 @@ impl<B> Variable<B> {
             Kind::State => (Causality::Output, Variability::Continuous, Initial::Exact),
         };
         Self::new(name, vr, VarType::Real, c, v, i, Some(start), unit, text, b)
-    }
-
-    /// A continuous Real input with its start value.
-    pub fn input(
-        name: &'static str,
-        vr: u32,
-        start: f64,
-        unit: &'static str,
-        text: &str,
-        b: B,
-    ) -> Self {
-        Self::real(Kind::Input, name, vr, start, unit, text, b)
-    }
-
-    /// A Real parameter with its default.
-    pub fn parameter(
-        name: &'static str,
-        vr: u32,
-        start: f64,
-        unit: &'static str,
-        text: &str,
-        b: B,
-    ) -> Self {
-        Self::real(Kind::Parameter, name, vr, start, unit, text, b)
-    }
-
-    /// A continuous Real output whose start value is set (a state).
-    pub fn state(
-        name: &'static str,
-        vr: u32,
-        start: f64,
-        unit: &'static str,
-        text: &str,
-        b: B,
-    ) -> Self {
-        Self::real(Kind::State, name, vr, start, unit, text, b)
     }
 
     pub fn with_min(mut self, min: f64) -> Self {

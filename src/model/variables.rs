@@ -118,72 +118,59 @@ const STATE_TEXT: [&str; 11] = [
 ];
 /// The whole table, in `ModelVariables` order.
 pub fn table() -> Vec<Variable> {
+    use fmi2_shell::variable::Kind;
     let defaults = Params::default();
     let start_values = start_defaults(&defaults);
     let mut v = Vec::new();
     for (k, spec) in INPUTS.iter().enumerate() {
-        v.push(Variable {
-            name: spec.name,
-            vr: VR_INPUT + k as u32,
-            ty: VarType::Real,
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            initial: Initial::Unset,
-            start: Some(spec.start),
-            min: spec.min,
-            max: spec.max,
-            nominal: Some(spec.nominal),
-            unit: spec.unit,
-            description: spec.description.to_string(),
-            display_unit: None,
-            depends_on: Vec::new(),
-            binding: Binding::Input(k),
-        });
+        let vr = VR_INPUT + k as u32;
+        let mut row = Variable::real(
+            Kind::Input,
+            spec.name,
+            vr,
+            spec.start,
+            spec.unit,
+            spec.description,
+            Binding::Input(k),
+        );
+        (row.min, row.max, row.nominal) = (spec.min, spec.max, Some(spec.nominal));
+        v.push(row);
     }
     let states = q::NAMES
         .iter()
         .zip(start_values)
         .zip(STATE_UNITS.iter().zip(STATE_TEXT.iter()));
     for (k, ((name, start), (unit, text))) in states.enumerate() {
-        let is_mass = matches!(k, q::M1 | q::M2 | q::M3);
-        v.push(Variable {
+        let text = format!("{text} (state)");
+        let mut row = Variable::real(
+            Kind::State,
             name,
-            vr: VR_STATE + k as u32,
-            ty: VarType::Real,
-            causality: Causality::Output,
-            variability: Variability::Continuous,
-            initial: if is_mass {
-                Initial::Calculated
-            } else {
-                Initial::Exact
-            },
-            start: if is_mass { None } else { Some(start) },
-            min: None,
-            max: None,
-            nominal: None,
+            VR_STATE + k as u32,
+            start,
             unit,
-            description: format!("{text} (state)"),
-            display_unit: None,
-            depends_on: Vec::new(),
-            binding: Binding::State(k),
-        });
+            &text,
+            Binding::State(k),
+        );
+        // Masses follow from pressure and temperature: calculated, never set.
+        if matches!(k, q::M1 | q::M2 | q::M3) {
+            (row.initial, row.start) = (Initial::Calculated, None);
+        }
+        v.push(row);
     }
-    let algebraic = |o: &super::outputs::OutputSpec, vr: u32, causality, binding| Variable {
-        name: o.name,
-        vr,
-        ty: VarType::Real,
-        causality,
-        variability: Variability::Continuous,
-        initial: Initial::Calculated,
-        start: None,
-        min: None,
-        max: None,
-        nominal: None,
-        unit: o.unit,
-        display_unit: None,
-        description: o.description.into(),
-        depends_on: Vec::new(),
-        binding,
+    let algebraic = |o: &super::outputs::OutputSpec, vr: u32, causality, binding| {
+        let (ty, var, init) = (VarType::Real, Variability::Continuous, Initial::Calculated);
+        Variable::new(
+            o.name,
+            vr,
+            ty,
+            causality,
+            var,
+            init,
+            None,
+            o.unit,
+            o.description,
+            binding,
+        )
     };
     for (k, o) in OUTPUTS.iter().enumerate() {
         v.push(algebraic(
@@ -202,41 +189,34 @@ pub fn table() -> Vec<Variable> {
         ));
     }
     for (k, spec) in PARAMETERS.iter().enumerate() {
-        v.push(Variable {
-            name: spec.name,
-            vr: VR_PARAM + k as u32,
-            ty: VarType::Real,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Initial::Exact,
-            start: Some(spec.default),
-            min: spec.rule.bounds().0,
-            max: spec.rule.bounds().1,
-            nominal: None,
-            unit: spec.unit,
-            description: spec.description.into(),
-            display_unit: None,
-            depends_on: Vec::new(),
-            binding: Binding::Param(k),
-        });
+        let vr = VR_PARAM + k as u32;
+        let mut row = Variable::real(
+            Kind::Parameter,
+            spec.name,
+            vr,
+            spec.default,
+            spec.unit,
+            spec.description,
+            Binding::Param(k),
+        );
+        (row.min, row.max) = spec.rule.bounds();
+        v.push(row);
     }
     // Integers the FMU computes: solver counters and hybrid-state indices.
-    let integer = |name, vr, description, binding| Variable {
-        name,
-        vr,
-        ty: VarType::Integer,
-        causality: Causality::Local,
-        variability: Variability::Discrete,
-        initial: Initial::Calculated,
-        start: None,
-        min: None,
-        max: None,
-        nominal: None,
-        unit: "",
-        display_unit: None,
-        description,
-        depends_on: Vec::new(),
-        binding,
+    let integer = |name, vr, description: String, binding| {
+        let (c, var, init) = (Causality::Local, Variability::Discrete, Initial::Calculated);
+        Variable::new(
+            name,
+            vr,
+            VarType::Integer,
+            c,
+            var,
+            init,
+            None,
+            "",
+            description,
+            binding,
+        )
     };
     for (k, c) in Counter::ALL.into_iter().enumerate() {
         v.push(integer(

@@ -11,7 +11,7 @@ use fmi2_shell::logger::{Category, LogCategory};
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, Writer};
 use fmi2_shell::types::fmi2Status;
-use fmi2_shell::Variable;
+use fmi2_shell::variable::{Kind::*, Variable};
 use fmi2_shell::{Experiment, Fail, Model, ModelError, Phase};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -80,10 +80,11 @@ impl Model for Lag {
 
     fn variables() -> Vec<Variable<Binding>> {
         vec![
-            Variable::input("u", 0, 0.0, "", "input", Binding::U),
-            Variable::state("y", 1, 0.0, "", "output (state)", Binding::Y).with_nominal(1.0),
-            Variable::parameter("K", 2, 1.0, "", "gain", Binding::K),
-            Variable::parameter("T", 3, 0.1, "s", "time constant", Binding::T).with_min(T_MIN),
+            Variable::real(Input, "u", 0, 0.0, "", "input", Binding::U),
+            Variable::real(State, "y", 1, 0.0, "", "output (state)", Binding::Y).with_nominal(1.0),
+            Variable::real(Parameter, "K", 2, 1.0, "", "gain", Binding::K),
+            Variable::real(Parameter, "T", 3, 0.1, "s", "time constant", Binding::T)
+                .with_min(T_MIN),
         ]
     }
 
