@@ -243,6 +243,35 @@ pub fn with_consistent_masses(mut x: State, p: &Params, t0: [f64; 3]) -> State {
     x
 }
 
+/// The default start value of a state that is set rather than calculated (all but the
+/// masses), by name: the paper's fill-up case (58) with the magnet valve released. The one
+/// place these are written: the variable table's start values, a fresh FMU instance and the
+/// scenario files' defaults come from here.
+pub fn default_start(name: &str, p: &Params) -> Option<f64> {
+    Some(match name {
+        "p1" => 7.1e5,
+        "p2" | "p3" => 1e5,
+        "xPV" | "vPV" | "vMV" | "I" => 0.0,
+        "xMV" => p.xMVmax,
+        _ => return None,
+    })
+}
+
+/// The start state with the values `given` names and the defaults for the rest, masses from
+/// the parameters' start temperatures.
+pub fn start_with(p: &Params, given: impl Fn(&str) -> Option<f64>) -> State {
+    let v = |name: &str| {
+        given(name)
+            .or_else(|| default_start(name, p))
+            .unwrap_or(0.0)
+    };
+    start_state(
+        p,
+        [v("p1"), v("p2"), v("p3")],
+        [v("xPV"), v("vPV"), v("xMV"), v("vMV"), v("I")],
+    )
+}
+
 /// The state the parameters' start temperatures and the given pressures and mechanics imply.
 pub fn start_state(p: &Params, pressures: [f64; 3], mech: [f64; 5]) -> State {
     let mut x = [0.0; NQ];

@@ -254,7 +254,7 @@ pub fn table() -> Vec<Variable> {
 
 /// Default start state of the FMU: the paper's fill-up case (58), masses from temperature.
 pub fn start_defaults(p: &Params) -> [f64; 11] {
-    super::state::start_state(p, [7.1e5, 1e5, 1e5], [0.0, 0.0, 7e-4, 0.0, 0.0])
+    super::state::start_with(p, |_| None)
 }
 
 /// The GUID: a hash of the table's text (the shell's rule).

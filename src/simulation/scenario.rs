@@ -3,7 +3,7 @@
 //! and the main job.
 
 use crate::model::params::Params;
-use crate::model::state::{start_state, Inputs, State, INPUTS};
+use crate::model::state::{start_with, Inputs, State, INPUTS};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
@@ -161,18 +161,7 @@ impl Scenario {
     }
 
     pub fn start_state(&self, p: &Params) -> State {
-        let g = |k: &str, default: f64| self.start.get(k).copied().unwrap_or(default);
-        start_state(
-            p,
-            [g("p1", 7.1e5), g("p2", 1e5), g("p3", 1e5)],
-            [
-                g("xPV", 0.0),
-                g("vPV", 0.0),
-                g("xMV", p.xMVmax),
-                g("vMV", 0.0),
-                g("I", 0.0),
-            ],
-        )
+        start_with(p, |k| self.start.get(k).copied())
     }
 
     /// Inputs in force at `t` (held until the next switch).
