@@ -60,7 +60,10 @@ pub fn input_jacobians(
     for ((row, du), fi) in dfdd.iter_mut().zip(dfdu.iter_mut()).zip(f.iter()) {
         let (dpart, upart) = fi.d.split_at(ND);
         row.copy_from_slice(dpart);
-        *du = upart.first().copied().unwrap_or(0.0);
+        // `Dual<{ND + 1}>`: exactly one derivative follows the disturbances'.
+        if let [d_u] = upart {
+            *du = *d_u;
+        }
     }
     (dfdd, dfdu)
 }

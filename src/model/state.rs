@@ -81,8 +81,10 @@ impl Inputs {
 
     pub fn values(&self) -> [f64; NI] {
         let mut a = [0.0; NI];
-        for (k, slot) in a.iter_mut().enumerate() {
-            *slot = self.get(k).unwrap_or(f64::NAN);
+        let (d, u) = a.split_at_mut(ND);
+        d.copy_from_slice(&self.d);
+        if let [slot] = u {
+            *slot = self.u;
         }
         a
     }

@@ -375,9 +375,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         st.stats.jacobians += 1;
         let y0 = SVector::<f64, N>::from_column_slice(&st.x);
         let f0v = SVector::<f64, N>::from_column_slice(&f0);
-        let jm = SMatrix::<f64, N, N>::from_fn(|i, j| {
-            jac.get(i).and_then(|r| r.get(j)).copied().unwrap_or(0.0)
-        });
+        let jm = SMatrix::<f64, N, N>::from_row_iterator(jac.iter().flatten().copied());
         let atol = sys.atol(cfg.rtol);
         let h_min = cfg.h_min_rel * t.abs().max(1.0);
         let span = limit - t;
@@ -697,7 +695,9 @@ where
                     continue;
                 }
                 let (root, _) = illinois(
-                    |s| sys.indicators(&at(s)).get(k).copied().unwrap_or(0.0),
+                    // k counts the M indicators, so `get` always finds one; NaN would end
+                    // the search loudly rather than locate a wrong root.
+                    |s| sys.indicators(&at(s)).get(k).copied().unwrap_or(f64::NAN),
                     s_prev,
                     s,
                     tol,
