@@ -63,7 +63,7 @@ fn forged_states_with_a_valid_checksum_are_refused_with_the_reason() {
         let r = deserialize(&serialize(&forged, &guid), &guid);
         match r {
             Ok(_) => panic!("a forged {what} was accepted"),
-            Err(e) => assert!(e.contains(needle), "{what}: {e}"),
+            Err(e) => assert!(e.to_string().contains(needle), "{what}: {e}"),
         }
     }
 }

@@ -73,7 +73,7 @@ pub enum CallError<E> {
         needed: usize,
     },
     /// a serialised state that is not one this FMU could have made
-    StateRefused(String),
+    StateRefused(crate::state::StateError),
     /// a step that did not reach the communication point
     StepFailed {
         from: f64,

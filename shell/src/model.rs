@@ -2,7 +2,7 @@
 
 use crate::error::{Fail, ModelError};
 use crate::logger::{Category, LogCategory, Logger};
-use crate::state::{Reader, Writer};
+use crate::state::{Reader, StateError, Writer};
 use crate::variable::Variable;
 use std::fmt::Debug;
 
@@ -175,5 +175,5 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     /// Read what `write_state` wrote, for an instance with the shell's fields `at`. The
     /// contents must be checked as strictly as the API checks them: a state the API could not
     /// have made is refused with the reason.
-    fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, String>;
+    fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError>;
 }

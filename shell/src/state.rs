@@ -43,15 +43,90 @@ pub struct Reader<'a> {
     pos: usize,
 }
 
-pub type R<T> = Result<T, String>;
+/// Why a serialised state was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StateError {
+    Truncated {
+        at: usize,
+        needed: usize,
+    },
+    NotFinite {
+        what: &'static str,
+        value: f64,
+    },
+    /// a code or count that no field of that kind takes
+    OutOfRange {
+        what: &'static str,
+        value: u64,
+    },
+    BadFlag {
+        what: &'static str,
+        value: u8,
+    },
+    BadMagic,
+    Version {
+        found: u32,
+        expected: u32,
+    },
+    ForeignFmu {
+        found: String,
+        expected: String,
+    },
+    TrailingBytes(usize),
+    Checksum,
+    LongPayload,
+    /// well-formed, but not a state the API could have made: the reason
+    Contents(String),
+}
+
+impl std::fmt::Display for StateError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StateError::Truncated { at, needed } => {
+                write!(f, "truncated at byte {at} (needed {needed} more)")
+            }
+            StateError::NotFinite { what, value } => write!(f, "{what} = {value} is not finite"),
+            StateError::OutOfRange { what, value } => write!(f, "{what} {value} out of range"),
+            StateError::BadFlag { what, value } => {
+                write!(f, "{what} flag is {value}, expected 0 or 1")
+            }
+            StateError::BadMagic => f.write_str("not a serialised state of this FMU (bad magic)"),
+            StateError::Version { found, expected } => write!(
+                f,
+                "serialised state has format version {found}, this FMU reads version {expected}"
+            ),
+            StateError::ForeignFmu { found, expected } => write!(
+                f,
+                "serialised state belongs to FMU {found}, this is {expected}"
+            ),
+            StateError::TrailingBytes(n) => {
+                write!(f, "{n} trailing bytes after the serialised state")
+            }
+            StateError::Checksum => {
+                f.write_str("checksum mismatch: the serialised state is corrupted")
+            }
+            StateError::LongPayload => f.write_str("payload longer than its fields"),
+            StateError::Contents(why) => f.write_str(why),
+        }
+    }
+}
+
+impl From<String> for StateError {
+    fn from(why: String) -> Self {
+        StateError::Contents(why)
+    }
+}
+
+pub type R<T> = Result<T, StateError>;
 
 impl<'a> Reader<'a> {
     fn take(&mut self, n: usize) -> R<&'a [u8]> {
-        let end = self.pos.checked_add(n).ok_or("length overflow")?;
-        let s = self
-            .buf
-            .get(self.pos..end)
-            .ok_or_else(|| format!("truncated at byte {} (needed {n} more)", self.pos))?;
+        let truncated = StateError::Truncated {
+            at: self.pos,
+            needed: n,
+        };
+        let end = self.pos.checked_add(n).ok_or(truncated.clone())?;
+        let s = self.buf.get(self.pos..end).ok_or(truncated)?;
         self.pos = end;
         Ok(s)
     }
@@ -64,15 +139,15 @@ impl<'a> Reader<'a> {
     pub fn f(&mut self) -> R<f64> {
         Ok(f64::from_le_bytes(self.arr()?))
     }
-    pub fn finite(&mut self, what: &str) -> R<f64> {
+    pub fn finite(&mut self, what: &'static str) -> R<f64> {
         let x = self.f()?;
         if x.is_finite() {
             Ok(x)
         } else {
-            Err(format!("{what} = {x} is not finite"))
+            Err(StateError::NotFinite { what, value: x })
         }
     }
-    pub fn fs<const K: usize>(&mut self, what: &str) -> R<[f64; K]> {
+    pub fn fs<const K: usize>(&mut self, what: &'static str) -> R<[f64; K]> {
         let mut a = [0.0; K];
         for x in a.iter_mut() {
             *x = self.finite(what)?;
@@ -82,19 +157,31 @@ impl<'a> Reader<'a> {
     pub fn u(&mut self) -> R<u64> {
         Ok(u64::from_le_bytes(self.arr()?))
     }
-    pub fn u32(&mut self, what: &str) -> R<u32> {
-        u32::try_from(self.u()?).map_err(|_| format!("{what} out of range"))
+    pub fn u32(&mut self, what: &'static str) -> R<u32> {
+        let v = self.u()?;
+        u32::try_from(v).map_err(|_| StateError::OutOfRange { what, value: v })
     }
     pub fn b(&mut self) -> R<u8> {
         let [b] = self.arr::<1>()?;
         Ok(b)
     }
-    pub fn flag(&mut self, what: &str) -> R<bool> {
+    pub fn flag(&mut self, what: &'static str) -> R<bool> {
         match self.b()? {
             0 => Ok(false),
             1 => Ok(true),
-            v => Err(format!("{what} flag is {v}, expected 0 or 1")),
+            v => Err(StateError::BadFlag { what, value: v }),
         }
+    }
+    /// A one-byte code: the entry of `table` it stands for.
+    pub fn code<T: Copy>(&mut self, what: &'static str, table: &[T]) -> R<T> {
+        let c = self.b()?;
+        table
+            .get(usize::from(c))
+            .copied()
+            .ok_or(StateError::OutOfRange {
+                what,
+                value: u64::from(c),
+            })
     }
 }
 
@@ -121,27 +208,25 @@ fn write_payload<M: Model>(c: &Core<M>, w: &mut Writer) {
 }
 
 fn read_payload<M: Model>(r: &mut Reader<'_>) -> R<Core<M>> {
-    let code = r.b()?;
-    let phase = Phase::from_code(code).ok_or_else(|| format!("phase code {code} out of range"))?;
+    let phase = r.code("phase code", &Phase::ALL)?;
     let tolerance = r.finite("tolerance")?;
     let (lo, hi) = M::INFO.tolerance_range;
     if !(lo..=hi).contains(&tolerance) {
-        return Err(format!(
-            "tolerance {tolerance:e} lies outside [{lo:e}, {hi:e}]"
-        ));
+        return Err(format!("tolerance {tolerance:e} lies outside [{lo:e}, {hi:e}]").into());
     }
     let start_time = r.finite("start time")?;
     let has_stop = r.flag("stop time")?;
     let stop = r.finite("stop time")?;
     if has_stop && stop < start_time {
-        return Err(format!("stop time {stop} before start time {start_time}"));
+        return Err(format!("stop time {stop} before start time {start_time}").into());
     }
     let time = r.finite("time")?;
     let last_successful_time = r.finite("last successful time")?;
     if !(time >= start_time && last_successful_time <= time) {
         return Err(format!(
             "clock t = {time} s and last successful t = {last_successful_time} s are inconsistent with start t = {start_time} s"
-        ));
+        )
+        .into());
     }
     let terminated = r.flag("terminated")?;
     let experiment = Experiment {
@@ -206,34 +291,36 @@ pub fn reseal(buf: &mut [u8]) {
 pub fn deserialize<M: Model>(buf: &[u8], guid: &str) -> R<Core<M>> {
     let mut r = Reader { buf, pos: 0 };
     if r.take(8)? != M::INFO.state_magic {
-        return Err("not a serialised state of this FMU (bad magic)".into());
+        return Err(StateError::BadMagic);
     }
     let version = u32::from_le_bytes(r.arr()?);
     let expected = M::INFO.state_version;
     if version != expected {
-        return Err(format!(
-            "serialised state has format version {version}, this FMU reads version {expected}"
-        ));
+        return Err(StateError::Version {
+            found: version,
+            expected,
+        });
     }
     let glen = u32::from_le_bytes(r.arr()?) as usize;
     let g = r.take(glen)?;
     if g != guid.as_bytes() {
-        return Err(format!(
-            "serialised state belongs to FMU {}, this is {guid}",
-            String::from_utf8_lossy(g)
-        ));
+        return Err(StateError::ForeignFmu {
+            found: String::from_utf8_lossy(g).into_owned(),
+            expected: guid.to_string(),
+        });
     }
-    let len = usize::try_from(r.u()?).map_err(|_| "payload length out of range".to_string())?;
+    let n = r.u()?;
+    let len = usize::try_from(n).map_err(|_| StateError::OutOfRange {
+        what: "payload length",
+        value: n,
+    })?;
     let payload = r.take(len)?;
     let sum = u64::from_le_bytes(r.arr()?);
     if r.pos != buf.len() {
-        return Err(format!(
-            "{} trailing bytes after the serialised state",
-            buf.len() - r.pos
-        ));
+        return Err(StateError::TrailingBytes(buf.len() - r.pos));
     }
     if fnv1a(payload) != sum {
-        return Err("checksum mismatch: the serialised state is corrupted".into());
+        return Err(StateError::Checksum);
     }
     let mut pr = Reader {
         buf: payload,
@@ -241,7 +328,7 @@ pub fn deserialize<M: Model>(buf: &[u8], guid: &str) -> R<Core<M>> {
     };
     let core = read_payload(&mut pr)?;
     if pr.pos != payload.len() {
-        return Err("payload longer than its fields".into());
+        return Err(StateError::LongPayload);
     }
     Ok(core)
 }

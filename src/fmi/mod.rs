@@ -59,7 +59,9 @@ pub mod fmustate {
         fmi2_shell::state::serialize(core, guid)
     }
 
-    pub fn deserialize(buf: &[u8], guid: &str) -> Result<Core, String> {
+    pub use fmi2_shell::state::StateError;
+
+    pub fn deserialize(buf: &[u8], guid: &str) -> Result<Core, StateError> {
         fmi2_shell::state::deserialize(buf, guid)
     }
 }

@@ -11,7 +11,7 @@ use crate::simulation::ValveSystem;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
 use fmi2_shell::logger::{Category, LogCategory};
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
-use fmi2_shell::state::{Reader, Writer};
+use fmi2_shell::state::{Reader, StateError, Writer};
 use fmi2_shell::types::fmi2Status;
 use fmi2_shell::{CallError, Experiment, Fail, Model, ModelError};
 use std::fmt;
@@ -409,7 +409,7 @@ impl Model for Valve {
         super::valve_state::write(self, w);
     }
 
-    fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, String> {
+    fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
         super::valve_state::read(r, at)
     }
 }

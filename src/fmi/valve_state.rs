@@ -9,7 +9,7 @@ use crate::model::state::{check_inputs, check_state, Inputs, NQ};
 use crate::simulation::ValveSystem;
 use crate::solver::integrator::{Controller, MODE_MEMORY};
 use crate::solver::{Config, Integrator, IntegratorState, Method, Segment, Stats, StepControl};
-use fmi2_shell::state::{Reader, Writer, R};
+use fmi2_shell::state::{Reader, StateError, Writer, R};
 use fmi2_shell::{Phase, Restore};
 
 fn write_mode(w: &mut Writer, m: Mode) {
@@ -18,22 +18,20 @@ fn write_mode(w: &mut Writer, m: Mode) {
 }
 
 fn read_mode(r: &mut Reader<'_>) -> R<Mode> {
-    let pv = r.b()?;
-    let mv = r.b()?;
-    let pv = [PvRegion::Seated, PvRegion::Open, PvRegion::AtStop]
-        .get(usize::from(pv))
-        .copied()
-        .ok_or_else(|| format!("piston region code {pv} out of range"))?;
-    let mv = [
-        MvRegion::PulledIn,
-        MvRegion::ExhaustOpening,
-        MvRegion::BothOpen,
-        MvRegion::InletClosing,
-        MvRegion::Released,
-    ]
-    .get(usize::from(mv))
-    .copied()
-    .ok_or_else(|| format!("magnet valve region code {mv} out of range"))?;
+    let pv = r.code(
+        "piston region code",
+        &[PvRegion::Seated, PvRegion::Open, PvRegion::AtStop],
+    )?;
+    let mv = r.code(
+        "magnet valve region code",
+        &[
+            MvRegion::PulledIn,
+            MvRegion::ExhaustOpening,
+            MvRegion::BothOpen,
+            MvRegion::InletClosing,
+            MvRegion::Released,
+        ],
+    )?;
     Ok(Mode { pv, mv })
 }
 
@@ -138,9 +136,7 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
         u: r.finite("held U")?,
     };
     let changing = r.flag("inputs changing")?;
-    let code = r.b()?;
-    let method =
-        Method::from_code(code).ok_or_else(|| format!("solver method code {code} out of range"))?;
+    let method = r.code("solver method code", &Method::ALL)?;
     let [rtol, h_max, h_min_rel, chatter_dt_rel] = [
         r.finite("rtol")?,
         r.f()?,
@@ -148,13 +144,11 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
         r.finite("chatter_dt_rel")?,
     ];
     if !(rtol > 0.0 && rtol < 1.0) || h_max.is_nan() || h_max <= 0.0 {
-        return Err("solver settings out of range".into());
+        return Err(StateError::Contents("solver settings out of range".into()));
     }
     let max_steps_per_call = r.u()?;
     let max_chatter_events = r.u32("chatter limit")?;
-    let code = r.b()?;
-    let step_control = StepControl::from_code(code)
-        .ok_or_else(|| format!("step control code {code} out of range"))?;
+    let step_control = r.code("step control code", &StepControl::ALL)?;
     let mode_memory = r.flag("mode memory")?;
     let config = Config {
         method,
@@ -205,7 +199,7 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
     let before_count = r.u32("chatter count")?;
     let before_t = r.f()?;
     if last_event_t.is_nan() || before_t.is_nan() {
-        return Err("last event time is NaN".into());
+        return Err(StateError::Contents("last event time is NaN".into()));
     }
     let mut mode_steps = [None; MODE_MEMORY];
     for slot in mode_steps.iter_mut() {
@@ -239,7 +233,7 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
 /// A state is taken only if the API itself could have made it: a forged buffer with a valid
 /// checksum is refused with the reason, as `fmi2SetReal`, `fmi2SetupExperiment` and
 /// `fmi2ExitInitializationMode` would refuse its values.
-fn check_contents(c: &Valve, at: &Restore) -> R<()> {
+fn check_contents(c: &Valve, at: &Restore) -> Result<(), String> {
     check_inputs(&c.inputs).map_err(|e| e.0)?;
     let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
     if c.running.is_some() != initialised && at.phase != Phase::Error {

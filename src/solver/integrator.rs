@@ -19,11 +19,10 @@ impl Method {
             Method::Rodas5P => &rodas::RODAS5P,
         }
     }
+    /// In the order of their codes.
+    pub const ALL: [Method; 2] = [Method::Rodas4, Method::Rodas5P];
     pub fn code(self) -> u8 {
         self as u8
-    }
-    pub fn from_code(c: u8) -> Option<Self> {
-        [Method::Rodas4, Method::Rodas5P].get(c as usize).copied()
     }
 }
 
@@ -38,13 +37,10 @@ pub enum StepControl {
 }
 
 impl StepControl {
+    /// In the order of their codes.
+    pub const ALL: [StepControl; 2] = [StepControl::Predictive, StepControl::H211b];
     pub fn code(self) -> u8 {
         self as u8
-    }
-    pub fn from_code(c: u8) -> Option<Self> {
-        [StepControl::Predictive, StepControl::H211b]
-            .get(c as usize)
-            .copied()
     }
 }
 

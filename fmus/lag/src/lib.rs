@@ -9,7 +9,7 @@
 
 use fmi2_shell::logger::{Category, LogCategory};
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
-use fmi2_shell::state::{Reader, Writer};
+use fmi2_shell::state::{Reader, StateError, Writer};
 use fmi2_shell::types::fmi2Status;
 use fmi2_shell::variable::{Kind::*, Variable};
 use fmi2_shell::{Experiment, Fail, Model, ModelError, Phase};
@@ -147,11 +147,11 @@ impl Model for Lag {
         w.fs(&[self.u, self.y, self.k, self.t]);
     }
 
-    fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, String> {
+    fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
         let [u, y, k, t] = r.fs::<4>("value")?;
         let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
         if initialised && at.phase != Phase::Error && t < T_MIN {
-            return Err(BadTimeConstant(t).to_string());
+            return Err(StateError::Contents(BadTimeConstant(t).to_string()));
         }
         Ok(Lag { u, y, k, t })
     }
