@@ -371,7 +371,10 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         st.stats.jacobians += 1;
         let y0 = SVector::<f64, N>::from_column_slice(&st.x);
         let f0v = SVector::<f64, N>::from_column_slice(&f0);
-        let jm = SMatrix::<f64, N, N>::from_row_iterator(jac.iter().flatten().copied());
+        // from_fn hands out i, j < N, the array's sizes: the indexing cannot fail (and a row
+        // iterator costs several times as much here, at every step).
+        #[allow(clippy::indexing_slicing)]
+        let jm = SMatrix::<f64, N, N>::from_fn(|i, j| jac[i][j]);
         let atol = sys.atol(cfg.rtol);
         let h_min = cfg.h_min_rel * t.abs().max(1.0);
         let span = limit - t;
