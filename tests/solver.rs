@@ -158,7 +158,7 @@ fn save_and_restore_replays_bit_for_bit() {
     let sys = ValveSystem::new(p, scn.inputs_at(0.0));
     let mode = sys.mode_of(&x0);
     let mut cosim = CoSimulation::new(sys, Config::default(), 0.0, x0, mode);
-    let step = |cosim: &mut CoSimulation<ValveSystem, 11, 6>, from: f64, to: f64| {
+    let step = |cosim: &mut CoSimulation<ValveSystem, 11, 6, 4>, from: f64, to: f64| {
         let mut out = Vec::new();
         let mut t = from;
         while t < to - 1e-12 {
@@ -226,15 +226,22 @@ fn rosenbrock_tableaus_have_their_orders() {
         (&rodas::RODAS4, 3.7, 4.6, 2.7),
         (&rodas::RODAS5P, 4.6, 5.7, 3.6),
     ] {
-        let f = |y: &SVector<f64, 1>| SVector::<f64, 1>::new(-y[0] * y[0]);
+        // y' = -y^2 (y = 1/(1+t)) with the quadrature z' = y (z = ln(1+t)).
+        let f = |y: &SVector<f64, 1>| (SVector::<f64, 1>::new(-y[0] * y[0]), *y);
         let ok = |_: &SVector<f64, 1>| true;
         let solve = |h: f64| {
             let mut y = SVector::<f64, 1>::new(1.0);
+            let mut z = 0.0;
             let mut t = 0.0;
             let mut mid_err: f64 = 0.0;
             while t < 2.0 - 1e-12 {
                 let jac = SMatrix::<f64, 1, 1>::new(-2.0 * y[0]);
-                let r = match rodas::step(tab, f, ok, &y, &f(&y), &jac, h) {
+                let grad = SMatrix::<f64, 1, 1>::new(1.0);
+                let quad = rodas::Quadratures {
+                    g0: &y,
+                    grad: &grad,
+                };
+                let r = match rodas::step(tab, f, ok, &y, &f(&y).0, &jac, quad, h) {
                     Ok(r) => r,
                     Err(e) => panic!("{e:?}"),
                 };
@@ -243,20 +250,25 @@ fn rosenbrock_tableaus_have_their_orders() {
                     mid_err = mid_err.max((mid[0] - 1.0 / (1.0 + t + s * h)).abs());
                 }
                 y = r.y1;
+                z += r.dz[0];
                 t += h;
             }
-            ((y[0] - 1.0 / 3.0).abs(), mid_err)
+            ((y[0] - 1.0 / 3.0).abs(), mid_err, (z - 3f64.ln()).abs())
         };
-        let (e1, d1) = solve(0.1);
-        let (e2, d2) = solve(0.05);
-        let (e3, d3) = solve(0.025);
+        let (e1, d1, q1) = solve(0.1);
+        let (e2, d2, q2) = solve(0.05);
+        let (e3, d3, q3) = solve(0.025);
         let order = |a: f64, b: f64| (a / b).log2();
         println!(
-            "{}: global errors {e1:e} {e2:e} {e3:e}; dense {d1:e} {d2:e} {d3:e}",
+            "{}: global errors {e1:e} {e2:e} {e3:e}; dense {d1:e} {d2:e} {d3:e}; quadrature {q1:e} {q2:e} {q3:e}",
             tab.name
         );
         for o in [order(e1, e2), order(e2, e3)] {
             assert!((lo..hi).contains(&o), "{}: observed order {o}", tab.name);
+        }
+        // The quadrature is a component of the augmented system: the method's order.
+        for o in [order(q1, q2), order(q2, q3)] {
+            assert!((lo..hi).contains(&o), "{}: quadrature order {o}", tab.name);
         }
         for o in [order(d1, d2), order(d2, d3)] {
             assert!(o > dense_min, "{}: dense output order {o}", tab.name);

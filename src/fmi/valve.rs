@@ -7,6 +7,7 @@ use crate::model::state::{check_inputs, check_state, q, Inputs, InvalidState, St
 use crate::model::surfaces::{N_LOCATED, SURFACES};
 use crate::model::variables::{self, Binding, Variable};
 use crate::model::{evaluate, outputs, Evaluation};
+use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
 use fmi2_shell::logger::{Category, LogCategory};
@@ -17,7 +18,7 @@ use fmi2_shell::{CallError, Experiment, Fail, Model, ModelError};
 use std::fmt;
 
 /// The running simulation: the valve with held inputs and its integrator.
-pub type Running = CoSimulation<ValveSystem, NQ, N_LOCATED>;
+pub type Running = CoSimulation<ValveSystem, NQ, N_LOCATED, NZ>;
 
 /// The valve's debug categories (INTERFACE.md); the shell adds the status ones.
 pub const LOG_CATEGORIES: [LogCategory; 2] = [
@@ -51,6 +52,8 @@ pub struct Valve {
     pub inputs: Inputs,
     /// state and mode at the FMU's clock
     pub x: State,
+    /// mass through each [`Port`] from the start to the FMU's clock
+    pub ports: [f64; NZ],
     pub mode: Mode,
     pub running: Option<Running>,
 }
@@ -213,7 +216,7 @@ impl Model for Valve {
         },
         tolerance_range: TOLERANCE_RANGE,
         state_magic: *b"PVFMUst\0",
-        state_version: 4,
+        state_version: 5,
     };
 
     fn variables() -> Vec<Variable> {
@@ -228,6 +231,7 @@ impl Model for Valve {
             mode: Mode::of_state(&start, &inputs, &params),
             params,
             x: start,
+            ports: [0.0; NZ],
             start,
             inputs,
             running: None,
@@ -251,6 +255,7 @@ impl Model for Valve {
         let system = ValveSystem::new(self.params.clone(), self.inputs);
         let mode = system.mode_of(&x0);
         self.x = x0;
+        self.ports = [0.0; NZ];
         self.mode = mode;
         self.running = Some(Running::new(
             system,
@@ -279,6 +284,7 @@ impl Model for Valve {
             Binding::Input(k) => self.inputs.get(k),
             Binding::State(k) if self.running.is_some() => self.x.get(k).copied(),
             Binding::State(k) => self.start_state().get(k).copied(),
+            Binding::Port(p) => self.ports.get(p as usize).copied(),
             Binding::Output(k) => outputs::OUTPUTS
                 .get(k)
                 .map(|o| (o.get)(self.evaluated(cache))),
@@ -390,6 +396,7 @@ impl Model for Valve {
         match res {
             Ok((x, mode, _)) => {
                 self.x = x;
+                self.ports = run.integrator.quadratures_at(req.to);
                 self.mode = mode;
                 if log_events {
                     self.log_tracked_changes(memo, req.from, req.to, log);

@@ -6,6 +6,7 @@ use super::valve::{solver_config, Running, Valve};
 use crate::model::mode::{Mode, MvRegion, PvRegion};
 use crate::model::params::{Params, NP};
 use crate::model::state::{check_inputs, check_state, Inputs, NQ};
+use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
 use crate::solver::integrator::{Controller, MODE_MEMORY};
 use crate::solver::{Config, Integrator, IntegratorState, Method, Segment, Stats, StepControl};
@@ -41,6 +42,7 @@ pub fn write(c: &Valve, w: &mut Writer) {
     w.fs(&c.inputs.d);
     w.f(c.inputs.u);
     w.fs(&c.x);
+    w.fs(&c.ports);
     write_mode(w, c.mode);
     w.b(u8::from(c.running.is_some()));
     if let Some(r) = &c.running {
@@ -62,6 +64,7 @@ fn write_running(r: &Running, w: &mut Writer) {
     let s = &r.integrator.state;
     w.f(s.t);
     w.fs(&s.x);
+    w.fs(&s.z);
     write_mode(w, s.mode);
     w.f(s.h);
     w.fs(&[s.controller.h_old, s.controller.err_old]);
@@ -73,6 +76,11 @@ fn write_running(r: &Running, w: &mut Writer) {
         w.fs(&g.y0);
         w.fs(&g.y1);
         for d in &g.dense {
+            w.fs(d);
+        }
+        w.fs(&g.z0);
+        w.fs(&g.z1);
+        for d in &g.dense_z {
             w.fs(d);
         }
         write_mode(w, g.mode);
@@ -112,6 +120,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         u: r.finite("U")?,
     };
     let x: [f64; NQ] = r.fs("state")?;
+    let ports: [f64; NZ] = r.fs("mass through a port")?;
     let mode = read_mode(r)?;
     let running = if r.flag("running")? {
         Some(read_running(r, &params)?)
@@ -123,6 +132,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         start,
         inputs,
         x,
+        ports,
         mode,
         running,
     };
@@ -163,6 +173,7 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
     };
     let t = r.finite("solver time")?;
     let sx: [f64; NQ] = r.fs("solver state")?;
+    let sz: [f64; NZ] = r.fs("solver quadrature")?;
     let smode = read_mode(r)?;
     let h = r.finite("step size")?;
     let [h_old, err_old] = r.fs::<2>("controller")?;
@@ -181,6 +192,13 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
             y0: r.fs("segment")?,
             y1: r.fs("segment")?,
             dense: [r.fs("segment")?, r.fs("segment")?, r.fs("segment")?],
+            z0: r.fs("segment quadrature")?,
+            z1: r.fs("segment quadrature")?,
+            dense_z: [
+                r.fs("segment quadrature")?,
+                r.fs("segment quadrature")?,
+                r.fs("segment quadrature")?,
+            ],
             mode: read_mode(r)?,
         })
     } else {
@@ -215,6 +233,7 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
             state: IntegratorState {
                 t,
                 x: sx,
+                z: sz,
                 mode: smode,
                 h,
                 controller,

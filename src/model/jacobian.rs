@@ -40,6 +40,28 @@ pub fn rhs_and_jacobian_with(
     (f.map(|fi| fi.v), f.map(|fi| fi.d))
 }
 
+/// [`rhs_and_jacobian_with`] with the port flows that leave the valve through the magnet
+/// valve's exhaust and the leak, and their gradients `d sigma/dq`: the quadratures of the
+/// solver's mass accounting.
+#[allow(clippy::type_complexity)]
+pub fn rhs_jacobian_and_vents(
+    p: &Params,
+    gas: &Gas,
+    x: &[f64; NQ],
+    dist: &[f64; ND],
+    u: f64,
+    mode: Mode,
+) -> ([f64; NQ], StateJacobian, [(f64, [f64; NQ]); 2]) {
+    let mut xd = [Dual::<NQ>::cst(0.0); NQ];
+    for (j, (slot, v)) in xd.iter_mut().zip(x.iter()).enumerate() {
+        *slot = Dual::var(*v, j);
+    }
+    let dd = dist.map(Dual::<NQ>::cst);
+    let e = evaluate_with(p, gas, &xd, &dd, Dual::cst(u), mode);
+    let vents = [e.sigma_mv_exh, e.sigma_leak].map(|s| (s.v, s.d));
+    (e.dq.map(|fi| fi.v), e.dq.map(|fi| fi.d), vents)
+}
+
 /// `df/dd` (11 x 6) and `df/dU` (11).
 pub fn input_jacobians(
     p: &Params,

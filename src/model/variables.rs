@@ -6,6 +6,7 @@
 use super::outputs::{LOCALS, OUTPUTS};
 use super::params::{Params, PARAMETERS};
 use super::state::{q, INPUTS};
+use crate::simulation::valve::Port;
 
 pub use fmi2_shell::variable::{Causality, Initial, VarType, Variability};
 
@@ -27,6 +28,8 @@ pub enum Binding {
     Local(usize),
     /// a solver counter
     Counter(Counter),
+    /// the mass through a port since the start
+    Port(crate::simulation::valve::Port),
     /// active state of hybrid item k (`mode::HYBRID_ITEMS`)
     Hybrid(usize),
 }
@@ -96,6 +99,7 @@ pub const VR_STATE: u32 = 1;
 pub const VR_INPUT: u32 = 20;
 pub const VR_OUTPUT: u32 = 40;
 pub const VR_LOCAL: u32 = 60;
+pub const VR_PORT: u32 = 90;
 pub const VR_PARAM: u32 = 100;
 pub const VR_COUNTER: u32 = 200;
 pub const VR_HYBRID: u32 = 220;
@@ -186,6 +190,30 @@ pub fn table() -> Vec<Variable> {
             VR_LOCAL + k as u32,
             Causality::Local,
             Binding::Local(k),
+        ));
+    }
+    for (k, port) in Port::ALL.into_iter().enumerate() {
+        let (name, text) = match port {
+            Port::Supply => ("mSupply", "mass into the input chamber through the supply port (sigmaC) since the start"),
+            Port::Circuit => ("mCircuit", "mass out of the output chamber into the brake circuit (sigmaS) since the start"),
+            Port::Exhaust => ("mExhaust", "mass out of the control chamber through the magnet valve's exhaust (sigmaMVexh) since the start"),
+            Port::Leak => ("mLeak", "mass out of the output chamber through the leak (sigmaLeak) since the start"),
+        };
+        let text =
+            format!("{text}: the chamber masses change by mSupply - mCircuit - mExhaust - mLeak");
+        let (ty, var, init) = (VarType::Real, Variability::Continuous, Initial::Calculated);
+        let (vr, b) = (VR_PORT + k as u32, Binding::Port(port));
+        v.push(Variable::new(
+            name,
+            vr,
+            ty,
+            Causality::Output,
+            var,
+            init,
+            None,
+            "kg",
+            text,
+            b,
         ));
     }
     for (k, spec) in PARAMETERS.iter().enumerate() {

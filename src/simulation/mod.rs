@@ -181,7 +181,12 @@ fn row(sys: &ValveSystem, t: f64, x: &State, mode: Mode) -> Vec<f64> {
 }
 
 /// Crossings of `x[k]` through `level` within a segment, located on its dense output.
-fn level_crossings<Mo>(seg: &Segment<NQ, Mo>, k: usize, level: f64, out: &mut Vec<Crossing>) {
+fn level_crossings<Mo, const Z: usize>(
+    seg: &Segment<NQ, Mo, Z>,
+    k: usize,
+    level: f64,
+    out: &mut Vec<Crossing>,
+) {
     let g = |t: f64| seg.at(t).get(k).copied().unwrap_or(0.0) - level;
     let n = 8;
     let dt = (seg.t_end - seg.t0) / n as f64;

@@ -1,13 +1,34 @@
 //! The valve model as a [`System`] for the solver: inputs held, mode from located crossings.
 
-use crate::model::equations::rhs_with;
+use crate::model::equations::evaluate_with;
 use crate::model::jacobian;
 use crate::model::mode::Mode;
 use crate::model::orifice::Gas;
 use crate::model::params::Params;
-use crate::model::state::{check_state, is_valid, q, Inputs, State, INPUTS, NQ};
+use crate::model::state::{check_state, d, is_valid, q, Inputs, State, INPUTS, NQ};
 use crate::model::surfaces::{self, N_LOCATED, SURFACES};
 use crate::solver::{Driven, System};
+
+/// The ports the valve accounts its mass through: the solver integrates the flow through each
+/// since the start, as a quadrature.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Port {
+    /// `sigmaC`, into the input chamber
+    Supply,
+    /// `sigmaS`, out of the output chamber into the brake circuit
+    Circuit,
+    /// `sigmaMVexh`, out of the control chamber through the magnet valve's exhaust
+    Exhaust,
+    /// `sigmaLeak`, out of the output chamber through the leak
+    Leak,
+}
+
+impl Port {
+    pub const ALL: [Port; 4] = [Port::Supply, Port::Circuit, Port::Exhaust, Port::Leak];
+}
+
+/// The solver's quadratures: the mass through each [`Port`], in that order.
+pub const NZ: usize = Port::ALL.len();
 
 /// The model with its parameters and the inputs held over the current interval.
 #[derive(Clone, Debug, PartialEq)]
@@ -68,18 +89,11 @@ impl ValveSystem {
     }
 }
 
-impl System<NQ, N_LOCATED> for ValveSystem {
+impl System<NQ, N_LOCATED, NZ> for ValveSystem {
     type Mode = Mode;
 
     fn rhs(&self, x: &State, mode: Mode) -> State {
-        rhs_with(
-            &self.params,
-            &self.gas,
-            x,
-            &self.inputs.d,
-            self.inputs.u,
-            mode,
-        )
+        self.rhs_and_quadratures(x, mode).0
     }
 
     fn rhs_and_jacobian(&self, x: &State, mode: Mode) -> (State, [[f64; NQ]; NQ]) {
@@ -91,6 +105,32 @@ impl System<NQ, N_LOCATED> for ValveSystem {
             self.inputs.u,
             mode,
         )
+    }
+
+    fn rhs_and_quadratures(&self, x: &State, mode: Mode) -> (State, [f64; NZ]) {
+        let i = &self.inputs;
+        let e = evaluate_with(&self.params, &self.gas, x, &i.d, i.u, mode);
+        let flows = [
+            i.d[d::SIGMA_C],
+            i.d[d::SIGMA_S],
+            e.sigma_mv_exh,
+            e.sigma_leak,
+        ];
+        (e.dq, flows)
+    }
+
+    fn rhs_jacobian_and_quadratures(
+        &self,
+        x: &State,
+        mode: Mode,
+    ) -> (State, [[f64; NQ]; NQ], [f64; NZ], [[f64; NQ]; NZ]) {
+        let i = &self.inputs;
+        let (f, j, vents) =
+            jacobian::rhs_jacobian_and_vents(&self.params, &self.gas, x, &i.d, i.u, mode);
+        let [(exh, d_exh), (leak, d_leak)] = vents;
+        // Supply and circuit flows are inputs, held: their gradients are zero.
+        let flows = [i.d[d::SIGMA_C], i.d[d::SIGMA_S], exh, leak];
+        (f, j, flows, [[0.0; NQ], [0.0; NQ], d_exh, d_leak])
     }
 
     fn indicators(&self, x: &State) -> [f64; N_LOCATED] {
@@ -134,7 +174,7 @@ impl System<NQ, N_LOCATED> for ValveSystem {
     }
 }
 
-impl Driven<NQ, N_LOCATED> for ValveSystem {
+impl Driven<NQ, N_LOCATED, NZ> for ValveSystem {
     type Inputs = Inputs;
 
     fn inputs(&self) -> &Inputs {

@@ -8,7 +8,7 @@ use super::integrator::{Integrator, Observed, SolverError, Stats};
 use super::{Config, System};
 
 /// A [`System`] driven by inputs that a master sets between steps.
-pub trait Driven<const N: usize, const M: usize>: System<N, M> {
+pub trait Driven<const N: usize, const M: usize, const Q: usize = 0>: System<N, M, Q> {
     type Inputs: Copy + PartialEq + std::fmt::Debug;
 
     /// The inputs held over the current step.
@@ -23,12 +23,12 @@ pub trait Driven<const N: usize, const M: usize>: System<N, M> {
 
 /// A system with held inputs and its integrator: plain data, cloned for FMU states.
 #[derive(Clone, Debug, PartialEq)]
-pub struct CoSimulation<S, const N: usize, const M: usize>
+pub struct CoSimulation<S, const N: usize, const M: usize, const Q: usize = 0>
 where
-    S: Driven<N, M>,
+    S: Driven<N, M, Q>,
 {
     pub system: S,
-    pub integrator: Integrator<N, S::Mode>,
+    pub integrator: Integrator<N, S::Mode, Q>,
     /// the inputs changed at the previous communication point too
     pub changing: bool,
 }
@@ -42,9 +42,9 @@ pub struct StepReport {
     pub retried: bool,
 }
 
-impl<S, const N: usize, const M: usize> CoSimulation<S, N, M>
+impl<S, const N: usize, const M: usize, const Q: usize> CoSimulation<S, N, M, Q>
 where
-    S: Driven<N, M>,
+    S: Driven<N, M, Q>,
 {
     pub fn new(system: S, config: Config, t0: f64, x0: [f64; N], mode: S::Mode) -> Self {
         CoSimulation {
@@ -69,7 +69,7 @@ where
         mut observe: O,
     ) -> Result<([f64; N], S::Mode, StepReport), SolverError>
     where
-        O: FnMut(Observed<'_, N, S::Mode>),
+        O: FnMut(Observed<'_, N, S::Mode, Q>),
     {
         let mut report = StepReport::default();
         if self.system.inputs() != inputs {
@@ -126,9 +126,9 @@ where
 
     /// Back to `saved`, keeping the work counters of what was done since (less its events,
     /// which never happened).
-    fn roll_back<O>(&mut self, saved: &super::IntegratorState<N, S::Mode>, observe: &mut O)
+    fn roll_back<O>(&mut self, saved: &super::IntegratorState<N, S::Mode, Q>, observe: &mut O)
     where
-        O: FnMut(Observed<'_, N, S::Mode>),
+        O: FnMut(Observed<'_, N, S::Mode, Q>),
     {
         let work = self.integrator.state.stats;
         self.integrator.state = saved.clone();

@@ -155,7 +155,7 @@ impl std::fmt::Display for SolverError {
 /// One accepted step's dense output, valid on `[t0, t_end]` (`t_end < t0 + h` when an event
 /// cut the step short).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Segment<const N: usize, Mo> {
+pub struct Segment<const N: usize, Mo, const Q: usize = 0> {
     pub t0: f64,
     pub h: f64,
     pub t_end: f64,
@@ -163,25 +163,43 @@ pub struct Segment<const N: usize, Mo> {
     pub y1: [f64; N],
     /// dense-output rows (see `rodas::dense`)
     pub dense: [[f64; N]; 3],
+    /// the quadratures at the start and end of the step, and their dense-output rows
+    pub z0: [f64; Q],
+    pub z1: [f64; Q],
+    pub dense_z: [[f64; Q]; 3],
     /// the mode the step was taken in
     pub mode: Mo,
 }
 
-impl<const N: usize, Mo> Segment<N, Mo> {
+impl<const N: usize, Mo, const Q: usize> Segment<N, Mo, Q> {
+    fn s(&self, t: f64) -> f64 {
+        ((t - self.t0) / self.h).clamp(0.0, 1.0)
+    }
+
     /// The state at `t` (clamped to the segment).
     pub fn at(&self, t: f64) -> [f64; N] {
-        let s = ((t - self.t0) / self.h).clamp(0.0, 1.0);
         let v = |a: &[f64; N]| SVector::<f64, N>::from_column_slice(a);
         let d = [v(&self.dense[0]), v(&self.dense[1]), v(&self.dense[2])];
-        rodas::dense(&v(&self.y0), &v(&self.y1), &d, s).into()
+        rodas::dense(&v(&self.y0), &v(&self.y1), &d, self.s(t)).into()
+    }
+
+    /// The quadratures at `t` (clamped to the segment).
+    pub fn z_at(&self, t: f64) -> [f64; Q] {
+        let v = |a: &[f64; Q]| SVector::<f64, Q>::from_column_slice(a);
+        let d = [
+            v(&self.dense_z[0]),
+            v(&self.dense_z[1]),
+            v(&self.dense_z[2]),
+        ];
+        rodas::dense(&v(&self.z0), &v(&self.z1), &d, self.s(t)).into()
     }
 }
 
 /// What [`Integrator::advance`] and [`super::CoSimulation::step`] report to their observer.
 #[derive(Debug)]
-pub enum Observed<'a, const N: usize, Mo> {
+pub enum Observed<'a, const N: usize, Mo, const Q: usize = 0> {
     /// an accepted step's dense output
-    Segment(&'a Segment<N, Mo>),
+    Segment(&'a Segment<N, Mo, Q>),
     /// a located event
     Event(Event<Mo>),
     /// the solver moved back to this time: what was observed after it never happened
@@ -222,15 +240,17 @@ impl Default for Controller {
 /// Everything the integrator carries between calls: plain data, so it can be saved, restored
 /// and moved between processes.
 #[derive(Clone, Debug, PartialEq)]
-pub struct IntegratorState<const N: usize, Mo> {
+pub struct IntegratorState<const N: usize, Mo, const Q: usize = 0> {
     pub t: f64,
     pub x: [f64; N],
+    /// the quadratures at `t`
+    pub z: [f64; Q],
     pub mode: Mo,
     /// next step size to try
     pub h: f64,
     pub controller: Controller,
     /// the last accepted step, for answering points the solver stepped past
-    pub segment: Option<Segment<N, Mo>>,
+    pub segment: Option<Segment<N, Mo, Q>>,
     pub stats: Stats,
     /// events in a row closer together than the chattering interval
     pub chatter_count: u32,
@@ -242,11 +262,13 @@ pub struct IntegratorState<const N: usize, Mo> {
     pub mode_steps: [Option<(Mo, f64)>; MODE_MEMORY],
 }
 
-impl<const N: usize, Mo: Copy> IntegratorState<N, Mo> {
+impl<const N: usize, Mo: Copy, const Q: usize> IntegratorState<N, Mo, Q> {
+    /// At `t` in state `x` and `mode`, the quadratures at zero.
     pub fn new(t: f64, x: [f64; N], mode: Mo) -> Self {
         IntegratorState {
             t,
             x,
+            z: [0.0; Q],
             mode,
             h: 0.0,
             controller: Controller::default(),
@@ -262,9 +284,9 @@ impl<const N: usize, Mo: Copy> IntegratorState<N, Mo> {
 
 /// The integrator: settings plus state.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Integrator<const N: usize, Mo> {
+pub struct Integrator<const N: usize, Mo, const Q: usize = 0> {
     pub config: Config,
-    pub state: IntegratorState<N, Mo>,
+    pub state: IntegratorState<N, Mo, Q>,
 }
 
 const SAFE: f64 = 0.9;
@@ -273,7 +295,7 @@ const H211B_B: f64 = 4.0;
 const FAC_SHRINK: f64 = 5.0;
 const FAC_GROW: f64 = 1.0 / 6.0;
 
-impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
+impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Integrator<N, Mo, Q> {
     pub fn new(config: Config, t0: f64, x0: [f64; N], mode: Mo) -> Self {
         Integrator {
             config,
@@ -290,6 +312,15 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         }
     }
 
+    /// The quadratures at `t`, in the last accepted segment or at the current time.
+    pub fn quadratures_at(&self, t: f64) -> [f64; Q] {
+        let s = &self.state;
+        match &s.segment {
+            Some(seg) if t < s.t && t >= seg.t0 && t < seg.t_end => seg.z_at(t),
+            _ => s.z,
+        }
+    }
+
     /// Move back to `t` inside the last step (the solver stepped past a point where an input
     /// now changes): the state there comes from the dense output and the next step is fresh.
     ///
@@ -298,6 +329,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
     pub fn restart_at(&mut self, t: f64) {
         if t < self.state.t {
             let (x, mode) = self.state_at(t);
+            self.state.z = self.quadratures_at(t);
             self.state.x = x;
             self.state.mode = mode;
             self.state.t = t;
@@ -323,8 +355,8 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         mut observe: O,
     ) -> Result<[f64; N], SolverError>
     where
-        S: System<N, M, Mode = Mo>,
-        O: FnMut(Observed<'_, N, Mo>),
+        S: System<N, M, Q, Mode = Mo>,
+        O: FnMut(Observed<'_, N, Mo, Q>),
     {
         let limit = limit.max(target);
         let mut attempts: u64 = 0;
@@ -358,7 +390,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         attempts: &mut u64,
     ) -> Result<Option<Event<Mo>>, SolverError>
     where
-        S: System<N, M, Mode = Mo>,
+        S: System<N, M, Q, Mode = Mo>,
     {
         let st = &mut self.state;
         let cfg = self.config;
@@ -366,7 +398,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         sys.check(&st.x)
             .map_err(|reason| SolverError::InvalidState { t, reason })?;
         let mode = st.mode;
-        let (f0, jac) = sys.rhs_and_jacobian(&st.x, mode);
+        let (f0, jac, g0, grad) = sys.rhs_jacobian_and_quadratures(&st.x, mode);
         st.stats.rhs += 1;
         st.stats.jacobians += 1;
         let y0 = SVector::<f64, N>::from_column_slice(&st.x);
@@ -375,6 +407,9 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
         // iterator costs several times as much here, at every step).
         #[allow(clippy::indexing_slicing)]
         let jm = SMatrix::<f64, N, N>::from_fn(|i, j| jac[i][j]);
+        let g0 = SVector::<f64, Q>::from_column_slice(&g0);
+        #[allow(clippy::indexing_slicing)]
+        let grad = SMatrix::<f64, Q, N>::from_fn(|i, j| grad[i][j]);
         let atol = sys.atol(cfg.rtol);
         let h_min = cfg.h_min_rel * t.abs().max(1.0);
         let span = limit - t;
@@ -416,7 +451,8 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 cfg.method.tableau(),
                 |y: &SVector<f64, N>| {
                     let a: [f64; N] = (*y).into();
-                    SVector::<f64, N>::from_column_slice(&sys.rhs(&a, mode))
+                    let (f, g) = sys.rhs_and_quadratures(&a, mode);
+                    (SVector::from(f), SVector::from(g))
                 },
                 |y: &SVector<f64, N>| {
                     let a: [f64; N] = (*y).into();
@@ -425,6 +461,10 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 &y0,
                 &f0v,
                 &jm,
+                rodas::Quadratures {
+                    g0: &g0,
+                    grad: &grad,
+                },
                 h,
             );
             st.stats.lu += 1;
@@ -508,6 +548,13 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 r_into(&res.dense[1]),
                 r_into(&res.dense[2]),
             ],
+            z0: st.z,
+            z1: r_into(&(SVector::from(st.z) + res.dz)),
+            dense_z: [
+                r_into(&res.dense_z[0]),
+                r_into(&res.dense_z[1]),
+                r_into(&res.dense_z[2]),
+            ],
             mode,
         };
         let t_next = if h_acc == span { limit } else { t + h_acc };
@@ -515,12 +562,14 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
             None => {
                 st.t = t_next;
                 st.x = seg.y1;
+                st.z = seg.z1;
                 st.segment = Some(seg);
                 Ok(None)
             }
             Some((s_e, k)) => {
                 let t_e = t + s_e * h_acc;
                 let x_e = if s_e >= 1.0 { seg.y1 } else { seg.at(t_e) };
+                let z_e = if s_e >= 1.0 { seg.z1 } else { seg.z_at(t_e) };
                 let mut new_mode = st.mode;
                 let g = sys.indicators(&x_e);
                 let upward = !sys.mode_side(mode, k);
@@ -554,6 +603,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug> Integrator<N, Mo> {
                 seg.t_end = t_e;
                 st.t = if s_e >= 1.0 { t_next } else { t_e };
                 st.x = x_e;
+                st.z = z_e;
                 st.mode = new_mode;
                 st.segment = Some(seg);
                 // A fresh start after the event: the dynamics on the other side differ, and a
@@ -615,7 +665,7 @@ enum Failure<const N: usize> {
 }
 
 impl<const N: usize> Failure<N> {
-    fn message<S: System<N, M>, const M: usize>(self, sys: &S) -> String {
+    fn message<S: System<N, M, Q>, const M: usize, const Q: usize>(self, sys: &S) -> String {
         match self {
             Failure::ErrorTest(err) => format!("error test failed with norm {err:.3e}"),
             Failure::Singular => "singular iteration matrix".into(),
@@ -668,12 +718,12 @@ fn initial_step<const N: usize>(x: &[f64; N], f: &[f64; N], atol: &[f64; N], rto
 const PROBES: [f64; 4] = [0.25, 0.5, 0.75, 1.0];
 
 /// The earliest located crossing within the segment: `(s, surface)` with `s` in (0, 1].
-fn find_event<S, const N: usize, const M: usize>(
+fn find_event<S, const N: usize, const M: usize, const Q: usize>(
     sys: &S,
-    seg: &Segment<N, S::Mode>,
+    seg: &Segment<N, S::Mode, Q>,
 ) -> Option<(f64, usize)>
 where
-    S: System<N, M>,
+    S: System<N, M, Q>,
 {
     let wrong = |g: f64, k: usize| g != 0.0 && (g > 0.0) != sys.mode_side(seg.mode, k);
     let at = |s: f64| {

@@ -18,11 +18,19 @@ pub use integrator::{
 
 use std::fmt::Debug;
 
-/// What the integrator needs of a hybrid ODE `x' = f(x, mode)` with `M` located surfaces.
+/// What the integrator needs of a hybrid ODE `x' = f(x, mode)` with `M` located surfaces and
+/// `Q` quadratures `z' = g(x, mode)`.
 ///
 /// Inputs are held by the implementor, constant over a call of the integrator: the system is
 /// autonomous within a step.
-pub trait System<const N: usize, const M: usize> {
+///
+/// Quadratures are integrals of functions of the state on which nothing depends (a mass
+/// through a port). The solver carries them along with the same stages, as the components of
+/// an augmented ODE whose Jacobian has zero columns for them: a linear relation between `x`
+/// and `z` that the ODE keeps (a mass balance) then holds to round-off. They take no part in
+/// the error norm, the step size or the linear algebra of `x`, which is stepped exactly as
+/// without them.
+pub trait System<const N: usize, const M: usize, const Q: usize = 0> {
     /// The discrete part of the state, fixed within a step.
     type Mode: Copy + PartialEq + Debug;
 
@@ -31,6 +39,22 @@ pub trait System<const N: usize, const M: usize> {
 
     /// `f(x, mode)` and its Jacobian `J[i][j] = df_i/dx_j`.
     fn rhs_and_jacobian(&self, x: &[f64; N], mode: Self::Mode) -> ([f64; N], [[f64; N]; N]);
+
+    /// `f(x, mode)` and the quadratures' integrands `g(x, mode)`, in one evaluation.
+    fn rhs_and_quadratures(&self, x: &[f64; N], mode: Self::Mode) -> ([f64; N], [f64; Q]) {
+        (self.rhs(x, mode), [0.0; Q])
+    }
+
+    /// [`System::rhs_and_jacobian`] with `g` and its gradients `dg_k/dx_j`.
+    #[allow(clippy::type_complexity)]
+    fn rhs_jacobian_and_quadratures(
+        &self,
+        x: &[f64; N],
+        mode: Self::Mode,
+    ) -> ([f64; N], [[f64; N]; N], [f64; Q], [[f64; N]; Q]) {
+        let (f, j) = self.rhs_and_jacobian(x, mode);
+        (f, j, [0.0; Q], [[0.0; N]; Q])
+    }
 
     /// The located event indicators (continuous in `x`; linear ones are cheapest).
     fn indicators(&self, x: &[f64; N]) -> [f64; M];

@@ -224,12 +224,15 @@ pub const RODAS5P: Tableau = Tableau {
 };
 
 /// What one attempted step produces.
-pub struct StepResult<const N: usize> {
+pub struct StepResult<const N: usize, const Q: usize = 0> {
     pub y1: SVector<f64, N>,
     /// difference between the solution and the embedded one of lower order
     pub err: SVector<f64, N>,
     /// dense-output rows `d1, d2, d3`
     pub dense: [SVector<f64, N>; 3],
+    /// the quadratures' increments over the step, and their dense-output rows
+    pub dz: SVector<f64, Q>,
+    pub dense_z: [SVector<f64, Q>; 3],
 }
 
 /// Why a step attempt failed (the caller shrinks the step and tries again).
@@ -244,71 +247,96 @@ pub enum StepFailure<const N: usize> {
     NonFiniteDerivative,
 }
 
-/// Attempt one step of size `h` from `y0` with `f0 = f(y0)` and Jacobian `jac`.
-pub fn step<const N: usize, F, C>(
+/// The quadratures of a step: their integrands and gradients at the step's start.
+pub struct Quadratures<'a, const N: usize, const Q: usize> {
+    pub g0: &'a SVector<f64, Q>,
+    pub grad: &'a SMatrix<f64, Q, N>,
+}
+
+/// Attempt one step of size `h` from `y0` with `f0 = f(y0)` and Jacobian `jac`; `f` gives
+/// the quadratures' integrands beside `f`, and `quad` their values and gradients at `y0`.
+///
+/// A quadrature is a component of the augmented system with a zero Jacobian column, so its
+/// stage is explicit once the state's is known: `kz_i = gamma*h*(bz_i + G*k_i)`.
+#[allow(clippy::too_many_arguments)]
+pub fn step<const N: usize, const Q: usize, F, C>(
     tab: &Tableau,
     f: F,
     check: C,
     y0: &SVector<f64, N>,
     f0: &SVector<f64, N>,
     jac: &SMatrix<f64, N, N>,
+    quad: Quadratures<'_, N, Q>,
     h: f64,
-) -> Result<StepResult<N>, StepFailure<N>>
+) -> Result<StepResult<N, Q>, StepFailure<N>>
 where
-    F: Fn(&SVector<f64, N>) -> SVector<f64, N>,
+    F: Fn(&SVector<f64, N>) -> (SVector<f64, N>, SVector<f64, Q>),
     C: Fn(&SVector<f64, N>) -> bool,
 {
     let w = SMatrix::<f64, N, N>::identity() * (1.0 / (tab.gamma * h)) - jac;
     let lu = Lu::new(w).ok_or(StepFailure::Singular)?;
     let hi = 1.0 / h;
     let mut k = [SVector::<f64, N>::zeros(); MAX_STAGES];
+    let mut kz = [SVector::<f64, Q>::zeros(); MAX_STAGES];
     let mut y_stage = *y0;
+    // the quadratures' stage values, relative to their start
+    let mut z_stage = SVector::<f64, Q>::zeros();
+    let gh = tab.gamma * h;
     for i in 0..tab.stages.min(MAX_STAGES) {
-        let mut b = if i == 0 {
-            *f0
+        let (mut b, mut bz) = if i == 0 {
+            (*f0, *quad.g0)
         } else {
-            y_stage = if i >= tab.tail_from {
-                y_stage + k[i - 1]
+            (y_stage, z_stage) = if i >= tab.tail_from {
+                (y_stage + k[i - 1], z_stage + kz[i - 1])
             } else {
                 let mut y = *y0;
-                for (kj, aij) in k.iter().zip(tab.a[i].iter()).take(i) {
+                let mut z = SVector::<f64, Q>::zeros();
+                for ((kj, kzj), aij) in k.iter().zip(kz.iter()).zip(tab.a[i].iter()).take(i) {
                     y += kj * *aij;
+                    z += kzj * *aij;
                 }
-                y
+                (y, z)
             };
             if !check(&y_stage) {
                 return Err(StepFailure::Invalid(y_stage));
             }
-            let fy = f(&y_stage);
+            let (fy, gy) = f(&y_stage);
             if !fy.iter().all(|v| v.is_finite()) {
                 return Err(StepFailure::NonFiniteDerivative);
             }
-            fy
+            (fy, gy)
         };
-        for (kj, cij) in k.iter().zip(tab.c[i].iter()).take(i) {
+        for ((kj, kzj), cij) in k.iter().zip(kz.iter()).zip(tab.c[i].iter()).take(i) {
             b += kj * (*cij * hi);
+            bz += kzj * (*cij * hi);
         }
         let ki = lu.solve(&b);
         if !ki.iter().all(|v| v.is_finite()) {
             return Err(StepFailure::Singular);
         }
+        kz[i] = (bz + quad.grad * ki) * gh;
         k[i] = ki;
     }
     let last = k[tab.stages - 1];
     let y1 = y_stage + last;
+    let dz = z_stage + kz[tab.stages - 1];
     if !check(&y1) {
         return Err(StepFailure::Invalid(y1));
     }
     let mut dense = [SVector::<f64, N>::zeros(); 3];
-    for (d, hr) in dense.iter_mut().zip(tab.h.iter()) {
-        for (kj, hj) in k.iter().zip(hr.iter()).take(tab.stages) {
+    let mut dense_z = [SVector::<f64, Q>::zeros(); 3];
+    for ((d, dz), hr) in dense.iter_mut().zip(dense_z.iter_mut()).zip(tab.h.iter()) {
+        for ((kj, kzj), hj) in k.iter().zip(kz.iter()).zip(hr.iter()).take(tab.stages) {
             *d += kj * *hj;
+            *dz += kzj * *hj;
         }
     }
     Ok(StepResult {
         y1,
         err: last,
         dense,
+        dz,
+        dense_z,
     })
 }
 

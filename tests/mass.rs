@@ -1,0 +1,89 @@
+//! The valve accounts for its mass: the chamber masses change by what the port outputs say
+//! went through the ports (`mSupply - mCircuit - mExhaust - mLeak`), to round-off, whatever
+//! the scenario, the inputs, the restarts and the events on the way. A model that lost or
+//! made mass (or a quadrature integrated apart from the state) would be off by the solver's
+//! tolerance, 1e-6, not by round-off.
+
+mod common;
+
+use common::coupled::{scenario, CIRCUIT_K};
+use common::master::{vr, Master};
+use protection_valve::fmi::types::fmi2Status;
+use protection_valve::model::state::INPUTS;
+use protection_valve::simulation::Grid;
+
+/// The largest imbalance over the run, relative to the mass at the start plus all supplied,
+/// and the masses supplied, drawn by the circuit, exhausted and leaked at the end.
+fn imbalance(name: &str, circuit: bool, noisy_u: bool) -> (f64, [f64; 4]) {
+    let scn = scenario(name);
+    let input_vrs: Vec<u32> = INPUTS.iter().map(|s| vr(s.name)).collect();
+    let mut start: Vec<(u32, f64)> = scn
+        .parameters
+        .iter()
+        .chain(scn.start.iter())
+        .map(|(k, v)| (vr(k), *v))
+        .collect();
+    start.extend(input_vrs.iter().copied().zip(scn.inputs_at(0.0).values()));
+    let mut m = Master::start(name, 1e-6, scn.stop_time, &start);
+    let chambers = [vr("m1"), vr("m2"), vr("m3")];
+    let ports = [vr("mSupply"), vr("mCircuit"), vr("mExhaust"), vr("mLeak")];
+    let total = |m: &Master| m.get(&chambers).iter().sum::<f64>();
+    let m0 = total(&m);
+    let p2 = vr("p2");
+    let mut worst: f64 = 0.0;
+    let mut through = [0.0; 4];
+    let mut wobble = 1.0;
+    let points = Grid::Multiply(1e-3).points(scn.stop_time, &scn.switch_times());
+    for pair in points.windows(2) {
+        let (t, next) = (pair[0], pair[1]);
+        let mut u = scn.inputs_at(t).values();
+        if circuit {
+            u[2] = (CIRCUIT_K * (m.get(&[p2])[0] - 6e5)).max(0.0);
+        }
+        if noisy_u {
+            wobble = -wobble;
+            u[6] += 0.05 * wobble;
+        }
+        let set: Vec<(u32, f64)> = input_vrs.iter().copied().zip(u).collect();
+        assert_eq!(m.set(&set), fmi2Status::OK, "{}", m.log());
+        assert_eq!(m.step(next - t), fmi2Status::OK, "{}", m.log());
+        let q = m.get(&ports);
+        through.copy_from_slice(&q);
+        let balance = (total(&m) - m0) - (q[0] - q[1] - q[2] - q[3]);
+        worst = worst.max(balance.abs() / (m0 + q[0].abs()));
+    }
+    (worst, through)
+}
+
+#[test]
+fn chamber_masses_change_by_what_went_through_the_ports() {
+    for (name, circuit, noisy_u) in [
+        ("fill-up", false, false),
+        ("fill-up", true, false),
+        ("circuit-defect", false, true),
+        ("pressure-limiting", true, true),
+    ] {
+        let (worst, [supply, drawn, exhausted, leaked]) = imbalance(name, circuit, noisy_u);
+        println!(
+            "{name} (circuit {circuit}, noisy U {noisy_u}): imbalance {worst:.1e}; supplied {supply:.3e} kg, drawn {drawn:.3e}, exhausted {exhausted:.3e}, leaked {leaked:.3e}"
+        );
+        // Round-off of the stiff linear solves (a residual of eps times the iteration matrix
+        // per stage) is what remains: a few 1e-11 over the runs here.
+        assert!(worst < 1e-9, "{name}: mass imbalance {worst:e}");
+        if name == "fill-up" {
+            assert!(supply > 0.0, "{name}: nothing supplied");
+        }
+        if circuit {
+            assert!(drawn > 0.0, "{name}: the circuit drew nothing");
+        }
+        if name == "circuit-defect" {
+            assert!(leaked > 0.0, "{name}: nothing leaked");
+        }
+        if name == "pressure-limiting" {
+            assert!(
+                exhausted > 0.0,
+                "{name}: the magnet valve exhausted nothing"
+            );
+        }
+    }
+}
