@@ -1,3 +1,4 @@
 pub mod callgrind;
 pub mod coupled;
 pub mod master;
+pub mod soak;
