@@ -475,3 +475,34 @@ fn random_call_sequences_never_panic() {
         .unwrap_or(true);
     assert!(!caught, "a panic was caught inside the FMU");
 }
+
+/// A state belongs to the instance that handed it out: another instance refuses to free it,
+/// and the states an importer forgets go with their instance (valgrind and AddressSanitizer
+/// runs of this test see no leak).
+#[test]
+fn fmu_states_belong_to_their_instance_and_go_with_it() {
+    // SAFETY: live instances and state pointers they handed out; one foreign free on purpose.
+    unsafe {
+        let a = instantiate("owner");
+        let b = instantiate("other");
+        initialise(a);
+        initialise(b);
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(a, &mut s), fmi2Status::OK);
+        assert_eq!(fmi2FreeFMUstate(b, &mut s), fmi2Status::Error);
+        assert!(logged("handed out by another instance"));
+        assert!(!s.is_null());
+        // Another instance of the same FMU may still restore it.
+        assert_eq!(fmi2Reset(b), fmi2Status::OK);
+        assert_eq!(fmi2SetFMUstate(b, s), fmi2Status::OK);
+        assert_eq!(fmi2FreeFMUstate(a, &mut s), fmi2Status::OK);
+        assert!(s.is_null());
+        // Forgotten ones: freed with the instance.
+        let mut kept = [std::ptr::null_mut::<c_void>(); 3];
+        for k in kept.iter_mut() {
+            assert_eq!(fmi2GetFMUstate(a, k), fmi2Status::OK);
+        }
+        fmi2FreeInstance(a);
+        fmi2FreeInstance(b);
+    }
+}

@@ -308,9 +308,27 @@ pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
             // SAFETY: the tag says c came from Box::into_raw in fmi2Instantiate.
             let mut b = unsafe { Box::from_raw(c.cast::<Component<M>>()) };
             b.tag = 0;
+            // The states the importer did not free go with the instance.
+            for addr in std::mem::take(&mut b.inst.owned_states) {
+                // SAFETY: each address in the list came from Box::into_raw in `store` and was
+                // not freed since (fmi2FreeFMUstate takes it off the list).
+                unsafe { free_state::<M>(addr) };
+            }
             drop(b);
         }));
     }
+}
+
+/// Free a state this FMU allocated.
+///
+/// # Safety
+/// `addr` came from `Box::into_raw` of an `FmuState<M>` in `store` and is freed only once.
+unsafe fn free_state<M: Model>(addr: usize) {
+    let p = addr as *mut FmuState<M>;
+    // SAFETY: the contract above.
+    let mut b = unsafe { Box::from_raw(p) };
+    b.tag = 0;
+    drop(b);
 }
 
 pub unsafe fn fmi2SetDebugLogging<M: Model>(
@@ -499,17 +517,23 @@ unsafe fn fmu_state<'a, M: Model>(p: fmi2FMUstate) -> Result<&'a mut FmuState<M>
     Ok(unsafe { &mut *p.cast::<FmuState<M>>() })
 }
 
-/// Store `core` in the importer's slot: a new state if it is NULL, else overwrite the one there.
+/// Store `core` in the importer's slot: a new state of `inst` if it is NULL, else overwrite
+/// the one there.
 ///
 /// # Safety
 /// `slot` is valid; `*slot` is NULL or a state of this FMU.
-unsafe fn store<M: Model>(slot: &mut fmi2FMUstate, core: crate::instance::Core<M>) -> Outcome<M> {
+unsafe fn store<M: Model>(
+    inst: &mut Instance<M>,
+    slot: &mut fmi2FMUstate,
+    core: crate::instance::Core<M>,
+) -> Outcome<M> {
     if slot.is_null() {
-        *slot = Box::into_raw(Box::new(FmuState {
+        let p = Box::into_raw(Box::new(FmuState {
             tag: state_tag::<M>(),
             core,
-        }))
-        .cast();
+        }));
+        inst.owned_states.push(p as usize);
+        *slot = p.cast();
     } else {
         // SAFETY: *slot is a state of this FMU by the contract.
         unsafe { fmu_state::<M>(*slot) }?.core = core;
@@ -525,8 +549,9 @@ pub unsafe fn fmi2GetFMUstate<M: Model>(
         inst.require(Call::GetFMUstate)?;
         // SAFETY: FMUstate is NULL or valid for one pointer (the FMI contract).
         let slot = unsafe { out(FMUstate, "the FMUstate pointer") }?;
+        let core = inst.core.clone();
         // SAFETY: *slot is NULL or a state this FMU handed out (the FMI contract).
-        unsafe { store(slot, inst.core.clone()) }
+        unsafe { store(inst, slot, core) }
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, Call::GetFMUstate, f) }
@@ -561,9 +586,18 @@ pub unsafe fn fmi2FreeFMUstate<M: Model>(
             return Ok(fmi2Status::OK);
         }
         // SAFETY: *slot is a state this FMU handed out (the FMI contract); checked by its tag.
-        unsafe { fmu_state::<M>(*slot) }?.tag = 0;
-        // SAFETY: the tag said *slot came from Box::into_raw in `store`.
-        drop(unsafe { Box::from_raw(slot.cast::<FmuState<M>>()) });
+        unsafe { fmu_state::<M>(*slot) }?;
+        let at = inst.owned_states.iter().position(|a| *a == *slot as usize);
+        let Some(at) = at else {
+            return Err(CallError::Argument(
+                "FMUstate was handed out by another instance: free it with that one".into(),
+            )
+            .into());
+        };
+        inst.owned_states.swap_remove(at);
+        // SAFETY: the instance's own list says *slot came from Box::into_raw in `store` and
+        // was not freed since.
+        unsafe { free_state::<M>(*slot as usize) };
         *slot = std::ptr::null_mut();
         Ok(fmi2Status::OK)
     };
@@ -631,7 +665,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
         let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }?;
         let core = state::deserialize::<M>(bytes, inst.guid()).map_err(CallError::StateRefused)?;
         // SAFETY: *slot is NULL or a state this FMU handed out (the FMI contract).
-        unsafe { store(slot, core) }
+        unsafe { store(inst, slot, core) }
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, Call::DeSerializeFMUstate, f) }

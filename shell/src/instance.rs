@@ -49,6 +49,9 @@ pub struct Instance<M: Model> {
     pub poisoned: bool,
     pending: Pending,
     memo: M::Memo,
+    /// the FMU states this instance handed out and the importer has not freed, by address:
+    /// `fmi2FreeInstance` frees them ("frees all the allocated memory")
+    pub(crate) owned_states: Vec<usize>,
     vars: Vec<Variable<M::Binding>>,
     index: VrIndex,
     guid: String,
@@ -64,6 +67,7 @@ impl<M: Model> Instance<M> {
             poisoned: false,
             pending: Pending::default(),
             memo: M::Memo::default(),
+            owned_states: Vec::new(),
             index: VrIndex::new(&vars),
             vars,
             guid,

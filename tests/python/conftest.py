@@ -10,7 +10,10 @@ sys.path.insert(0, str(ROOT / "python"))
 from pvfmu.runner import Fmu  # noqa: E402
 from pvfmu.scenario import Scenario  # noqa: E402
 
-FMU_PATH = Path(os.environ.get("PV_FMU", ROOT / "target" / "fmu" / "ProtectionValve.fmu"))
+# The FMUs under test: the build's, or another folder of them (PV_FMU_DIR: the
+# AddressSanitizer builds of ./run asan).
+FMU_DIR = Path(os.environ.get("PV_FMU_DIR", ROOT / "target" / "fmu"))
+FMU_PATH = Path(os.environ.get("PV_FMU", FMU_DIR / "ProtectionValve.fmu"))
 
 
 @pytest.fixture(scope="session")

@@ -144,6 +144,7 @@ for _ in range(150):
     t += 1e-3
     rows.append(s.getReal(vrs))
 np.save({out!r}, np.array(rows))
+s.freeInstance()
 """
 
 

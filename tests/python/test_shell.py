@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
-from conftest import ROOT
+from conftest import FMU_DIR
 from pvfmu.runner import Fmu, Log
 
 from calls import DISCARD, ERROR, WARNING, status_of  # noqa: F401
@@ -28,7 +28,7 @@ FMUS = {
 
 @pytest.fixture(scope="module", params=list(FMUS))
 def any_fmu(request):
-    path = ROOT / "target" / "fmu" / f"{request.param}.fmu"
+    path = FMU_DIR / f"{request.param}.fmu"
     if not path.exists():
         pytest.fail(f"{path} does not exist: build it with ./run build")
     f = Fmu(path)
