@@ -11,4 +11,5 @@
 pub mod fmi;
 pub mod model;
 pub mod simulation;
-pub mod solver;
+/// The stiff hybrid integrator, a crate of its own so that every FMU of the workspace can use it.
+pub use hybrid_solver as solver;

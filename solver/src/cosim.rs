@@ -143,7 +143,7 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solver::SolverError;
+    use crate::SolverError;
 
     /// `x' = u`, one located surface at `x = 1 + 1e-6`; with a chattering limit of 0 every
     /// event fails, so the look-ahead past `t = 1` fails where the step to 1 cannot.
