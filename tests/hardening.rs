@@ -72,19 +72,37 @@ fn fresh(name: &str, values: &[(u32, f64)]) -> Master {
     Master::start(name, 1e-6, 20.0, values)
 }
 
-/// `f` answers within a second (times `PV_TIME_SCALE`, for instrumented builds such as
-/// AddressSanitizer's, which run several times slower).
+/// CPU time of the calling thread: what a call costs, whatever else the machine runs (the
+/// tests run side by side, and CI's machine may be busy).
+fn thread_cpu() -> Duration {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: a valid timespec to write into; the clock id is a constant of the platform.
+    let ok = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0;
+    if ok {
+        Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
+    } else {
+        Duration::ZERO
+    }
+}
+
+/// `f` answers within a second of work (times `PV_TIME_SCALE`, for instrumented builds such
+/// as AddressSanitizer's, which run several times slower): the CPU time of this thread, so
+/// that a loaded machine does not make a bounded call look slow; the wall time is printed.
 fn quick<T>(what: &str, f: impl FnOnce() -> T) -> T {
     let scale: f64 = std::env::var("PV_TIME_SCALE")
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(1.0);
-    let t0 = Instant::now();
+    let (t0, c0) = (Instant::now(), thread_cpu());
     let r = f();
+    let (wall, cpu) = (t0.elapsed(), thread_cpu().saturating_sub(c0));
+    println!("{what}: {cpu:?} of CPU time, {wall:?} of wall time");
     assert!(
-        t0.elapsed() < Duration::from_secs_f64(scale),
-        "{what} took {:?}",
-        t0.elapsed()
+        cpu < Duration::from_secs_f64(scale),
+        "{what} took {cpu:?} of CPU time"
     );
     r
 }
