@@ -186,3 +186,31 @@ fn collect(
     }
     Ok(())
 }
+
+/// The `main` of a `package-*` program: package model `M` from crate library `lib` for the
+/// platforms named (`binaries::PLATFORMS`' folder names), with its committed model
+/// description, its part of the documentation page, and a longer text in Markdown.
+pub fn main<M: fmi2_shell::Model>(
+    lib: &str,
+    platforms: &[&str],
+    model_description: &str,
+    about: &str,
+    model_text: Option<&str>,
+) {
+    let product = Product {
+        info: &M::INFO,
+        vars: M::variables(),
+        lib,
+        platforms: binaries::PLATFORMS
+            .iter()
+            .filter(|p| platforms.contains(&p.dir))
+            .collect(),
+        model_description,
+        about,
+        model_text,
+    };
+    if let Err(e) = run(&product) {
+        eprintln!("packaging {}: {e}", M::INFO.identifier);
+        std::process::exit(1);
+    }
+}

@@ -169,3 +169,48 @@ impl<E: fmt::Display> fmt::Display for CallError<E> {
         }
     }
 }
+
+/// Parameters or start values that break the model's rules, every one named: the error of
+/// `fmi2ExitInitializationMode` for models with no errors of their own beyond these.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Violations(pub Vec<String>);
+
+impl Violations {
+    /// `Ok` when no rule is broken.
+    pub fn check(broken: Vec<String>) -> Result<(), Violations> {
+        if broken.is_empty() {
+            Ok(())
+        } else {
+            Err(Violations(broken))
+        }
+    }
+}
+
+impl fmt::Display for Violations {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} parameter violation(s): {}",
+            self.0.len(),
+            self.0.join("; ")
+        )
+    }
+}
+
+impl ModelError for Violations {
+    fn status(&self) -> fmi2Status {
+        fmi2Status::Error
+    }
+}
+
+/// The rule `value >= min` for parameter `name`, as a violation message when broken.
+pub fn at_least(name: &str, value: f64, min: f64, unit: &str) -> Option<String> {
+    // NaN breaks the rule too.
+    if value >= min {
+        None
+    } else {
+        Some(format!(
+            "parameter {name} = {value} {unit} must be >= {min} {unit}"
+        ))
+    }
+}

@@ -22,7 +22,7 @@ pub mod types;
 pub mod variable;
 
 pub use call::{Call, Phase};
-pub use error::{CallError, Fail, ModelError};
+pub use error::{at_least, CallError, Fail, ModelError, Violations};
 pub use instance::{Core, Instance, Outcome};
 pub use model::{DefaultExperiment, Experiment, Info, Log, Model, Restore, StepRequest};
 pub use variable::{Causality, Initial, VarType, Variability, Variable};

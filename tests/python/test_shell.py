@@ -17,12 +17,15 @@ from calls import DISCARD, ERROR, WARNING, status_of  # noqa: F401
 
 # What each FMU offers the generic tests: an input with a value that moves it, an output, a
 # parameter with another legal value, an output whose start value is settable, the outputs
-# compared between runs.
+# compared between runs. Every FMU of the workspace is here.
 FMUS = {
     "ProtectionValve": dict(input="U", drive={}, output="p1", param="kappa", param_value=1.3,
                             start="p1", start_value=8e5, readings=("p1", "p2", "xPV", "xMV", "T2")),
     "FirstOrderLag": dict(input="u", drive={"u": 1.0}, output="y", param="K", param_value=2.0,
                           start="y", start_value=0.5, readings=("y",)),
+    # no output whose start is set: a second parameter stands in for it
+    "PressureLimiter": dict(input="pMeasured", drive={"pMeasured": 9e5}, output="U", param="target",
+                            param_value=8e5, start="band", start_value=0.2e5, readings=("U",)),
 }
 
 

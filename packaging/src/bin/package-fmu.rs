@@ -2,9 +2,6 @@
 //! every platform of `binaries::PLATFORMS`, each checked before it is packed (usage in
 //! `packaging::package`).
 
-use fmi2_shell::Model;
-use packaging::binaries::PLATFORMS;
-use packaging::package::{run, Product};
 use protection_valve::fmi::valve::Valve;
 
 /// The valve's part of the documentation page.
@@ -15,17 +12,11 @@ const ABOUT: &str = r#"<h2>What the model is</h2>
 "#;
 
 fn main() {
-    let product = Product {
-        info: &Valve::INFO,
-        vars: Valve::variables(),
-        lib: "protection_valve",
-        platforms: PLATFORMS.iter().collect(),
-        model_description: "modelDescription/modelDescription.xml",
-        about: ABOUT,
-        model_text: Some("docs/model.md"),
-    };
-    if let Err(e) = run(&product) {
-        eprintln!("package-fmu: {e}");
-        std::process::exit(1);
-    }
+    packaging::package::main::<Valve>(
+        "protection_valve",
+        &["linux64", "win64", "aarch64-linux"],
+        "modelDescription/modelDescription.xml",
+        ABOUT,
+        Some("docs/model.md"),
+    );
 }

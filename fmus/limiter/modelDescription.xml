@@ -1,0 +1,60 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="PressureLimiter" guid="{a4f44a5d-0557-f02a-8446-6dd52f76237b}" description="Electronic pressure limiter: a sampled on/off controller of the magnet valve voltage holding the circuit pressure within target +- band" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="PressureLimiter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="mbar" factor="0.01"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logSamples" description="each sample that switches U, with the pressure it read"/>
+    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-6" stepSize="1e-2"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="pMeasured" valueReference="0" description="measured circuit pressure (the brake circuit reservoir), read at sample instants" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="0.0" nominal="100000.0" start="600000.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="U" valueReference="1" description="magnet valve voltage: UOn (the valve shuts) or 0 (it lets air through), set at sample instants" causality="output" variability="discrete" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="samplePeriod" valueReference="2" description="sample period of the controller" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="target" valueReference="3" description="target circuit pressure" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" start="850000.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="band" valueReference="4" description="half-width of the hysteresis band around the target" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0.0" start="10000.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="UOn" valueReference="5" description="voltage that energises the magnet valve" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="0.0" start="24.0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="2" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="2"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,288 @@
+//! `PressureLimiter`: the electronic pressure limiter of a truck air-brake circuit (the paper's
+//! control aim C1), a discrete on/off controller of the protection valve's magnet valve. At
+//! each sample instant `t0 + k*samplePeriod` (k >= 1; `U` is 0 until the first) it reads the measured circuit pressure and sets
+//! `U = UOn` (the valve shuts) above `target + band`, `U = 0` (the valve lets air through)
+//! below `target - band`, and keeps `U` in between. `U` changes at sample instants only,
+//! whatever the communication step; between them it is held.
+#![deny(
+    clippy::unwrap_used,
+    clippy::panic,
+    clippy::indexing_slicing,
+    clippy::undocumented_unsafe_blocks
+)]
+
+use fmi2_shell::logger::{Category, LogCategory};
+use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi2_shell::state::{Reader, StateError, Writer};
+use fmi2_shell::variable::{Kind::*, Variable};
+use fmi2_shell::{at_least, Causality, Initial, VarType, Variability};
+use fmi2_shell::{Experiment, Fail, Model, Phase, Violations};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Binding {
+    Measured,
+    U,
+    SamplePeriod,
+    Target,
+    Band,
+    UOn,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Limiter {
+    pub measured: f64,
+    pub u: f64,
+    pub sample_period: f64,
+    pub target: f64,
+    pub band: f64,
+    pub u_on: f64,
+    /// the start, and the number of samples taken since (the first one period after it)
+    pub t0: f64,
+    pub samples: u64,
+}
+
+const SAMPLES: Category = Category(0);
+const CATEGORIES: [LogCategory; 1] = [LogCategory {
+    name: c"logSamples",
+    description: "each sample that switches U, with the pressure it read",
+}];
+
+impl Limiter {
+    /// The decision of one sample on the pressure it reads.
+    fn sample(&mut self) {
+        if self.measured > self.target + self.band {
+            self.u = self.u_on;
+        } else if self.measured < self.target - self.band {
+            self.u = 0.0;
+        }
+        self.samples += 1;
+    }
+
+    fn broken(&self) -> Vec<String> {
+        [
+            at_least("samplePeriod", self.sample_period, 1e-6, "s"),
+            at_least("target", self.target, 0.0, "Pa"),
+            at_least("band", self.band, 0.0, "Pa"),
+            at_least("UOn", self.u_on, 0.0, "V"),
+        ]
+        .into_iter()
+        .flatten()
+        .collect()
+    }
+}
+
+impl Model for Limiter {
+    type Binding = Binding;
+    type Cache = ();
+    type Memo = ();
+    type Error = Violations;
+
+    const INFO: Info = Info {
+        identifier: "PressureLimiter",
+        description: "Electronic pressure limiter: a sampled on/off controller of the magnet valve voltage holding the circuit pressure within target +- band",
+        log_categories: &CATEGORIES,
+        default_experiment: DefaultExperiment {
+            start: 0.0,
+            stop: 150.0,
+            tolerance: 1e-6,
+            step: 1e-2,
+        },
+        tolerance_range: (1e-12, 1e-2),
+        state_magic: *b"PLIMst\0\0",
+        state_version: 1,
+    };
+
+    fn variables() -> Vec<Variable<Binding>> {
+        let u_text = "magnet valve voltage: UOn (the valve shuts) or 0 (it lets air through), set at sample instants";
+        let (c, v, i) = (
+            Causality::Output,
+            Variability::Discrete,
+            Initial::Calculated,
+        );
+        let mut u = Variable::new(
+            "U",
+            1,
+            VarType::Real,
+            c,
+            v,
+            i,
+            None,
+            "V",
+            u_text,
+            Binding::U,
+        );
+        u.depends_on = Vec::new();
+        let text =
+            "measured circuit pressure (the brake circuit reservoir), read at sample instants";
+        let mut p = Variable::real(Input, "pMeasured", 0, 6e5, "Pa", text, Binding::Measured);
+        (p.min, p.nominal, p.display_unit) = (Some(0.0), Some(1e5), Some("bar"));
+        let bar = |mut v: Variable<Binding>| {
+            v.display_unit = Some("bar");
+            v.with_min(0.0)
+        };
+        vec![
+            p,
+            u,
+            Variable::real(
+                Parameter,
+                "samplePeriod",
+                2,
+                0.01,
+                "s",
+                "sample period of the controller",
+                Binding::SamplePeriod,
+            )
+            .with_min(1e-6),
+            bar(Variable::real(
+                Parameter,
+                "target",
+                3,
+                8.5e5,
+                "Pa",
+                "target circuit pressure",
+                Binding::Target,
+            )),
+            bar(Variable::real(
+                Parameter,
+                "band",
+                4,
+                0.1e5,
+                "Pa",
+                "half-width of the hysteresis band around the target",
+                Binding::Band,
+            )),
+            Variable::real(
+                Parameter,
+                "UOn",
+                5,
+                24.0,
+                "V",
+                "voltage that energises the magnet valve",
+                Binding::UOn,
+            )
+            .with_min(0.0),
+        ]
+    }
+
+    fn new() -> Self {
+        Limiter {
+            measured: 6e5,
+            u: 0.0,
+            sample_period: 0.01,
+            target: 8.5e5,
+            band: 0.1e5,
+            u_on: 24.0,
+            t0: 0.0,
+            samples: 0,
+        }
+    }
+
+    fn initialize(
+        &mut self,
+        exp: &Experiment,
+        _: &mut (),
+        _: &mut Log<'_>,
+    ) -> Result<(), Violations> {
+        Violations::check(self.broken())?;
+        (self.t0, self.samples, self.u) = (exp.start_time, 0, 0.0);
+        Ok(())
+    }
+
+    fn real(&self, b: Binding, _: &mut ()) -> f64 {
+        match b {
+            Binding::Measured => self.measured,
+            Binding::U => self.u,
+            Binding::SamplePeriod => self.sample_period,
+            Binding::Target => self.target,
+            Binding::Band => self.band,
+            Binding::UOn => self.u_on,
+        }
+    }
+
+    fn set_real(&mut self, b: Binding, value: f64) {
+        match b {
+            Binding::Measured => self.measured = value,
+            Binding::U => {}
+            Binding::SamplePeriod => self.sample_period = value,
+            Binding::Target => self.target = value,
+            Binding::Band => self.band = value,
+            Binding::UOn => self.u_on = value,
+        }
+    }
+
+    fn step(
+        &mut self,
+        r: &StepRequest,
+        _: &mut (),
+        log: &mut Log<'_>,
+    ) -> Result<(), Fail<Violations>> {
+        // The samples due by the end of the step, by count (no drift over long runs). With the
+        // input held they all decide alike: the first decides, the rest are counted, so a step
+        // of any length costs the same.
+        let slack = 1e-9 * r.to.abs().max(1.0);
+        let due = ((r.to + slack - self.t0) / self.sample_period).floor();
+        let due = if due.is_finite() && due > 0.0 {
+            due as u64
+        } else {
+            0
+        };
+        if due > self.samples {
+            let before = self.u;
+            self.sample();
+            if self.u != before {
+                let t = self.t0 + self.samples as f64 * self.sample_period;
+                log.debug(
+                    SAMPLES,
+                    &format!("t = {t} s: p = {} Pa: U = {} V", self.measured, self.u),
+                );
+            }
+            self.samples = due;
+        }
+        Ok(())
+    }
+
+    fn write_state(&self, w: &mut Writer) {
+        w.fs(&[
+            self.measured,
+            self.u,
+            self.sample_period,
+            self.target,
+            self.band,
+            self.u_on,
+            self.t0,
+        ]);
+        w.u(self.samples);
+    }
+
+    fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
+        let [measured, u, sample_period, target, band, u_on, t0] = r.fs::<7>("value")?;
+        let samples = r.u()?;
+        let l = Limiter {
+            measured,
+            u,
+            sample_period,
+            target,
+            band,
+            u_on,
+            t0,
+            samples,
+        };
+        let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
+        if initialised && at.phase != Phase::Error {
+            if let Some(why) = l.broken().first() {
+                return Err(StateError::Contents(why.clone()));
+            }
+            if !(u == 0.0 || u == u_on) || t0 != at.experiment.start_time {
+                return Err(StateError::Contents(
+                    "U or the sample clock inconsistent".into(),
+                ));
+            }
+        }
+        Ok(l)
+    }
+}
+
+/// The C functions of the binary.
+pub mod exports {
+    fmi2_shell::export_fmi2!(super::Limiter);
+}
