@@ -39,6 +39,17 @@ pub const UNITS: &[UnitDef] = &[
     },
     u("kg", 1, 0, 0, 0, 0),
     u("s", 0, 0, 1, 0, 0),
+    UnitDef {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        a: 0,
+        k: 0,
+        rad: 1,
+        // revolutions per minute: 60 / (2*pi)
+        display: &[("rpm", 9.549_296_585_513_72)],
+    },
     u("kg/s", 1, 0, -1, 0, 0),
     u("K", 0, 0, 0, 0, 1),
     UnitDef {

@@ -26,6 +26,8 @@ FMUS = {
     # no output whose start is set: a second parameter stands in for it
     "PressureLimiter": dict(input="pMeasured", drive={"pMeasured": 9e5}, output="U", param="target",
                             param_value=8e5, start="band", start_value=0.2e5, readings=("U",)),
+    "Compressor": dict(input="pDelivery", drive={}, output="mDelivered", param="fillFactor",
+                       param_value=0.8, start="pCutIn", start_value=10e5, readings=("mDelivered",)),
 }
 
 

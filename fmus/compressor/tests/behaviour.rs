@@ -1,0 +1,67 @@
+//! The compressor's delivery, temperature and governor, against the relations of
+//! docs/compressor.md worked by hand.
+
+use air_compressor::Compressor;
+use fmi2_shell::logger::Logger;
+use fmi2_shell::{Instance, Model};
+
+fn instance() -> Instance<Compressor> {
+    let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
+    let mut i = Instance::<Compressor>::new(logger);
+    let ok = i
+        .setup_experiment(None, 0.0, None)
+        .and_then(|_| i.enter_initialization_mode())
+        .and_then(|_| i.exit_initialization_mode());
+    assert!(ok.is_ok());
+    i
+}
+
+fn get(i: &mut Instance<Compressor>, vr: u32) -> f64 {
+    let mut v = [0.0];
+    assert!(i.get_real(&[vr], &mut v).is_ok());
+    v[0]
+}
+
+#[test]
+fn delivery_at_1500_rpm_and_8_bar_is_about_the_papers_10_g_per_s() {
+    let mut i = instance();
+    assert!(i.set_real(&[0], &[8e5]).is_ok());
+    // By hand: eta_v = 1 - 0.05*(8^(1/1.3) - 1) = 0.8027; rho = 1e5/(287*293) = 1.1892 kg/m3;
+    // 0.85 * 0.8027 * 360e-6 m3 * 25 1/s * 1.1892 = 7.30 g/s.
+    let sigma = get(&mut i, 2);
+    assert!((sigma - 7.302e-3).abs() < 1e-5, "sigmaC = {sigma}");
+    // T_d = 293 * 8^(0.3/1.3) = 473.5 K; 30 % of the rise kept: 347.1 K.
+    let t = get(&mut i, 3);
+    assert!((t - 347.1).abs() < 0.1, "TC = {t}");
+    // The delivered mass is the held flow times the step.
+    assert!(i.do_step(0.0, 2.0).is_ok());
+    assert!((get(&mut i, 5) - 2.0 * sigma).abs() < 1e-15);
+}
+
+#[test]
+fn the_governor_unloads_at_cut_out_and_loads_at_cut_in() {
+    let mut i = instance();
+    let mut unloaded = |i: &mut Instance<Compressor>, p: f64, t: f64| {
+        assert!(i.set_real(&[0], &[p]).is_ok());
+        assert!(i.do_step(t, 0.01).is_ok());
+        let mut u = [0];
+        assert!(i.get_integer(&[4], &mut u).is_ok());
+        u[0]
+    };
+    let sequence = [
+        (10e5, 0),
+        (12.4e5, 0),
+        (12.5e5, 1),
+        (11.5e5, 1),
+        (11.1e5, 1),
+        (11.0e5, 0),
+        (12.0e5, 0),
+    ];
+    for (k, (p, expected)) in sequence.into_iter().enumerate() {
+        assert_eq!(unloaded(&mut i, p, k as f64 * 0.01), expected, "at {p} Pa");
+    }
+    // Unloaded, nothing is delivered.
+    assert!(i.set_real(&[0], &[13e5]).is_ok());
+    assert!(i.do_step(0.07, 0.01).is_ok());
+    assert_eq!(get(&mut i, 2), 0.0);
+}
