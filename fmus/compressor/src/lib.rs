@@ -135,7 +135,8 @@ impl Compressor {
             .filter_map(|((name, unit, _, min, _), v)| at_least(name, v, *min, unit))
             .collect();
         for (k, max) in [(1, 0.5), (2, 1.4), (3, 1.0), (6, 1.0)] {
-            if !(self.p(k) <= max) {
+            // NaN is caught by the lower bounds above.
+            if self.p(k) > max {
                 out.push(format!(
                     "parameter {} = {} must be <= {max}",
                     PARAMS.get(k).map_or("?", |p| p.0),
@@ -143,7 +144,7 @@ impl Compressor {
                 ));
             }
         }
-        if !(self.p(8) < self.p(7)) {
+        if self.p(8) >= self.p(7) {
             out.push(format!(
                 "parameter pCutIn = {} Pa must be below pCutOut = {} Pa",
                 self.p(8),
