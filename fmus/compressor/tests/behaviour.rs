@@ -3,7 +3,7 @@
 
 use air_compressor::Compressor;
 use fmi2_shell::logger::Logger;
-use fmi2_shell::{Instance, Model};
+use fmi2_shell::Instance;
 
 fn instance() -> Instance<Compressor> {
     let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
@@ -41,7 +41,7 @@ fn delivery_at_1500_rpm_and_8_bar_is_about_the_papers_10_g_per_s() {
 #[test]
 fn the_governor_unloads_at_cut_out_and_loads_at_cut_in() {
     let mut i = instance();
-    let mut unloaded = |i: &mut Instance<Compressor>, p: f64, t: f64| {
+    let unloaded = |i: &mut Instance<Compressor>, p: f64, t: f64| {
         assert!(i.set_real(&[0], &[p]).is_ok());
         assert!(i.do_step(t, 0.01).is_ok());
         let mut u = [0];
