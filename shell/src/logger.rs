@@ -60,6 +60,8 @@ pub struct Logger {
     /// an importer may call back into the instance from its logger
     deferring: Cell<bool>,
     queued: RefCell<Vec<Message>>,
+    /// `queued` holds a message: checked at the end of every call, where a borrow costs more
+    any_queued: Cell<bool>,
 }
 
 /// A message waiting for the importer's logger.
@@ -118,6 +120,7 @@ impl Logger {
             initial: vec![false; n],
             deferring: Cell::new(false),
             queued: RefCell::new(Vec::new()),
+            any_queued: Cell::new(false),
         }
     }
 
@@ -132,7 +135,7 @@ impl Logger {
     #[inline]
     pub fn release(&self) -> Option<(Target, Vec<Message>)> {
         self.deferring.set(false);
-        if self.queued.borrow().is_empty() {
+        if !self.any_queued.replace(false) {
             return None;
         }
         Some((
@@ -225,6 +228,7 @@ impl Logger {
         };
         if self.deferring.get() {
             self.queued.borrow_mut().push(m);
+            self.any_queued.set(true);
         } else {
             let t = Target {
                 callback: self.callback,

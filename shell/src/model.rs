@@ -108,6 +108,10 @@ impl Log<'_> {
     /// Send the held lines due at `t`: the step to `t` stands.
     #[inline]
     pub fn send_due(&mut self, t: f64) {
+        // Nearly always nothing is held: no call, no iterator.
+        if self.pending.0.is_empty() {
+            return;
+        }
         for (c, line) in self.pending.take_due(t) {
             self.logger.debug(c, &line);
         }

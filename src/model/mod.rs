@@ -9,13 +9,14 @@
 //! | exact Jacobian | [`jacobian`] (dual numbers from [`scalar`]) |
 //! | the variable table of INTERFACE.md | [`variables`] |
 
+/// Compressible orifice flow and dual numbers: shared with the other FMUs of the workspace.
+pub use pneumatics::{orifice, scalar};
+
 pub mod equations;
 pub mod jacobian;
 pub mod mode;
-pub mod orifice;
 pub mod outputs;
 pub mod params;
-pub mod scalar;
 pub mod state;
 pub mod surfaces;
 pub mod variables;

@@ -1,7 +1,7 @@
 //! Compressible orifice flow (MODEL.md "Orifice flow", paper 2.7.2, 2.7.4 and (62)), with the
 //! laminar blend near `dp = 0` that keeps the Jacobian finite.
 
-use super::scalar::Scalar;
+use crate::scalar::Scalar;
 
 /// Gas constants the orifice needs.
 #[derive(Clone, Copy, Debug, PartialEq)]
