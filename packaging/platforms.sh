@@ -59,7 +59,7 @@ build_platforms() {
   # The native target's flags go here, not in .cargo/config.toml, where they would also
   # apply to the native build.
   CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUSTFLAGS='-C strip=symbols -C link-arg=-Wl,-rpath,$ORIGIN' \
-    cargo zigbuild --release --lib -p protection_valve -p first_order_lag -p pressure_limiter -p air_compressor \
+    cargo zigbuild --release --lib -p protection_valve -p first_order_lag -p pressure_limiter -p air_compressor -p brake_circuit \
       --target x86_64-unknown-linux-gnu.2.17
   cargo zigbuild --release --lib -p protection_valve --target aarch64-unknown-linux-gnu.2.17
   cargo build --release --lib -p protection_valve --target x86_64-pc-windows-gnu

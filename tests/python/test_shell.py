@@ -28,6 +28,9 @@ FMUS = {
                             param_value=8e5, start="band", start_value=0.2e5, readings=("U",)),
     "Compressor": dict(input="pDelivery", drive={}, output="mDelivered", param="fillFactor",
                        param_value=0.8, start="pCutIn", start_value=10e5, readings=("mDelivered",)),
+    "BrakeCircuit": dict(input="p2", drive={"p2": 9e5}, output="pReservoir", param="VBrake",
+                         param_value=0.002, start="pReservoirStart", start_value=7e5,
+                         readings=("pReservoir", "pBrake", "mTaken")),
 }
 
 

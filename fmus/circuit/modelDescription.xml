@@ -1,0 +1,136 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{544e75c8-a286-0394-b945-5da06493d9a5}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="BrakeCircuit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="mbar" factor="0.01"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+      <DisplayUnit name="um" factor="1000000.0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-6" stepSize="1e-2"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="p2" valueReference="0" description="pressure at the valve&apos;s output port (its p2)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="0.0" nominal="100000.0" start="600000.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="T2" valueReference="1" description="temperature of the air the valve delivers (its T2)" causality="input" variability="continuous">
+      <Real unit="K" min="1.0" max="10000.0" nominal="293.0" start="293.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="brakeDemand" valueReference="2" description="brake valve position: 1 applies (reservoir to brake chamber), 0 releases (brake chamber to environment)" causality="input" variability="continuous">
+      <Real min="0.0" max="1.0" nominal="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="sigmaS" valueReference="3" description="flow from the valve&apos;s output chamber into the circuit (&lt; 0: back-flow)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/s"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="TS" valueReference="4" description="temperature of back-flow from the circuit into the valve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="pReservoir" valueReference="5" description="reservoir pressure, where the limiter&apos;s sensor sits" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="pBrake" valueReference="6" description="brake chamber pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="mTaken" valueReference="7" description="mass taken from the valve since the start (the integral of sigmaS)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="mVented" valueReference="8" description="mass vented by the brake valve and leaked since the start: the circuit&apos;s air changes by mTaken - mVented" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="VReservoir" valueReference="10" description="circuit reservoir volume" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0.0001" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="VBrake" valueReference="11" description="brake chamber volume" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="1e-5" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="dPipe" valueReference="12" description="diameter of the pipe orifice between the valve&apos;s output port and the reservoir" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0001" start="0.008"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="dBrakeValve" valueReference="13" description="diameter of the brake valve&apos;s ports (apply and vent)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0001" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="dLeak" valueReference="14" description="diameter of a leak from the reservoir to the environment (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="alpha" valueReference="15" description="contraction coefficient of every orifice" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.01" start="0.8"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="TCircuit" valueReference="16" description="temperature of the air in the circuit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="100.0" start="293.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="pEnv" valueReference="17" description="environment pressure" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="1000.0" start="100000.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="dpLam" valueReference="18" description="pressure difference below which orifice flow blends to laminar" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="1.0" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="pReservoirStart" valueReference="19" description="reservoir pressure at the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="10000.0" start="600000.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="pBrakeStart" valueReference="20" description="brake chamber pressure at the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="10000.0" start="100000.0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
