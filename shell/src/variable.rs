@@ -120,6 +120,16 @@ impl<B> Variable<B> {
         Self::new(name, vr, VarType::Real, c, v, i, Some(start), unit, text, b)
     }
 
+    /// A continuous Real output the model calculates.
+    pub fn output(name: &'static str, vr: u32, unit: &'static str, text: &str, b: B) -> Self {
+        let (c, v, i) = (
+            Causality::Output,
+            Variability::Continuous,
+            Initial::Calculated,
+        );
+        Self::new(name, vr, VarType::Real, c, v, i, None, unit, text, b)
+    }
+
     pub fn with_min(mut self, min: f64) -> Self {
         self.min = Some(min);
         self
@@ -129,6 +139,47 @@ impl<B> Variable<B> {
         self.nominal = Some(nominal);
         self
     }
+}
+
+/// A model's parameters as a table: name, unit, default, lower bound, meaning.
+pub type ParamSpec = (&'static str, &'static str, f64, f64, &'static str);
+
+/// The rows of parameters `table`, with value references from `vr0` on and bindings by
+/// position; pressures show in bar.
+pub fn parameter_rows<B>(
+    table: &[ParamSpec],
+    vr0: u32,
+    bind: impl Fn(usize) -> B,
+) -> Vec<Variable<B>> {
+    table
+        .iter()
+        .enumerate()
+        .map(|(k, (name, unit, start, min, text))| {
+            let mut row = Variable::real(
+                Kind::Parameter,
+                name,
+                vr0 + k as u32,
+                *start,
+                unit,
+                text,
+                bind(k),
+            );
+            row.min = Some(*min);
+            if *unit == "Pa" {
+                row.display_unit = Some("bar");
+            }
+            row
+        })
+        .collect()
+}
+
+/// Every parameter of `table` below its lower bound, as a violation message.
+pub fn below_bounds(table: &[ParamSpec], values: &[f64]) -> Vec<String> {
+    table
+        .iter()
+        .zip(values)
+        .filter_map(|((name, unit, _, min, _), v)| crate::error::at_least(name, *v, *min, unit))
+        .collect()
 }
 
 /// The table as canonical text, one line per variable: what the GUID hashes.

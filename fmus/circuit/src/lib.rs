@@ -17,15 +17,14 @@
 
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, StateError, Writer};
-use fmi2_shell::variable::{Kind::*, Variable};
-use fmi2_shell::{at_least, Causality as C, Initial as I, VarType, Variability as V};
+use fmi2_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
 use fmi2_shell::{CallError, Experiment, Fail, Model, ModelError, Phase};
 use hybrid_solver::{Config, Integrator, SolverError, System};
 use pneumatics::orifice::{orifice, Gas, Side};
 use pneumatics::scalar::{Dual, Scalar};
 
 /// Parameter names, units, defaults, lower bounds and meanings, in value-reference order.
-const PARAMS: [(&str, &str, f64, f64, &str); 11] = [
+const PARAMS: [ParamSpec; 11] = [
     ("VReservoir", "m3", 0.02, 1e-4, "circuit reservoir volume"),
     ("VBrake", "m3", 0.001, 1e-5, "brake chamber volume"),
     (
@@ -263,11 +262,7 @@ impl Circuit {
     }
 
     fn broken(&self) -> Vec<String> {
-        PARAMS
-            .iter()
-            .zip(self.system.params)
-            .filter_map(|((name, unit, _, min, _), v)| at_least(name, v, *min, unit))
-            .collect()
+        below_bounds(&PARAMS, &self.system.params)
     }
 }
 
@@ -288,20 +283,7 @@ impl Model for Circuit {
     };
 
     fn variables() -> Vec<Variable<Binding>> {
-        let out = |name, vr, unit, text, b| {
-            Variable::new(
-                name,
-                vr,
-                VarType::Real,
-                C::Output,
-                V::Continuous,
-                I::Calculated,
-                None,
-                unit,
-                text,
-                b,
-            )
-        };
+        let out = Variable::output;
         let bar = |mut v: Variable<Binding>| {
             v.display_unit = Some("bar");
             v
@@ -347,22 +329,7 @@ impl Model for Circuit {
             out("mTaken", 7, "kg", "mass taken from the valve since the start (the integral of sigmaS)", Binding::Taken),
             out("mVented", 8, "kg", "mass vented by the brake valve and leaked since the start: the circuit's air changes by mTaken - mVented", Binding::Vented),
         ];
-        for (k, (name, unit, start, min, text)) in PARAMS.into_iter().enumerate() {
-            let mut row = Variable::real(
-                Parameter,
-                name,
-                10 + k as u32,
-                start,
-                unit,
-                text,
-                Binding::Param(k),
-            )
-            .with_min(min);
-            if unit == "Pa" {
-                row.display_unit = Some("bar");
-            }
-            v.push(row);
-        }
+        v.extend(parameter_rows(&PARAMS, 10, Binding::Param));
         v
     }
 

@@ -14,8 +14,8 @@
 
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, StateError, Writer};
-use fmi2_shell::variable::{Kind::*, Variable};
-use fmi2_shell::{at_least, Causality as C, Initial as I, VarType, Variability as V};
+use fmi2_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
+use fmi2_shell::{Causality as C, Initial as I, VarType, Variability as V};
 use fmi2_shell::{Experiment, Fail, Model, Phase, Violations};
 
 /// Gas constant of air, J/(kg K).
@@ -34,7 +34,7 @@ pub enum Binding {
 }
 
 /// Parameter names, units, defaults, lower bounds and meanings, in value-reference order.
-const PARAMS: [(&str, &str, f64, f64, &str); 9] = [
+const PARAMS: [ParamSpec; 9] = [
     (
         "sweptVolume",
         "m3",
@@ -129,11 +129,7 @@ impl Compressor {
     }
 
     fn broken(&self) -> Vec<String> {
-        let mut out: Vec<String> = PARAMS
-            .iter()
-            .zip(self.params)
-            .filter_map(|((name, unit, _, min, _), v)| at_least(name, v, *min, unit))
-            .collect();
+        let mut out = below_bounds(&PARAMS, &self.params);
         for (k, max) in [(1, 0.5), (2, 1.4), (3, 1.0), (6, 1.0)] {
             // NaN is caught by the lower bounds above.
             if self.p(k) > max {
@@ -172,20 +168,7 @@ impl Model for Compressor {
     };
 
     fn variables() -> Vec<Variable<Binding>> {
-        let out = |name, vr, unit, text, b| {
-            Variable::new(
-                name,
-                vr,
-                VarType::Real,
-                C::Output,
-                V::Continuous,
-                I::Calculated,
-                None,
-                unit,
-                text,
-                b,
-            )
-        };
+        let out = Variable::output;
         let mut p = Variable::real(
             Input,
             "pDelivery",
@@ -243,22 +226,7 @@ impl Model for Compressor {
             "mass delivered since the start",
             Binding::Delivered,
         ));
-        for (k, (name, unit, start, min, text)) in PARAMS.into_iter().enumerate() {
-            let mut row = Variable::real(
-                Parameter,
-                name,
-                10 + k as u32,
-                start,
-                unit,
-                text,
-                Binding::Param(k),
-            )
-            .with_min(min);
-            if unit == "Pa" {
-                row.display_unit = Some("bar");
-            }
-            v.push(row);
-        }
+        v.extend(parameter_rows(&PARAMS, 10, Binding::Param));
         v
     }
 
