@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{544e75c8-a286-0394-b945-5da06493d9a5}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{f96b9cd5-989a-cf99-2473-ecbb0ca03bf4}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BrakeCircuit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -23,6 +23,9 @@
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000.0"/>
       <DisplayUnit name="um" factor="1000000.0"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -71,48 +74,64 @@
       <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 10 -->
+    <ScalarVariable name="sigmaSStep" valueReference="9" description="mean of sigmaS over the last communication step (mTaken&apos;s increment over the step): the flow to hand the valve in an explicit coupling, which then gives over the next step what the circuit took over this one, so that no air is lost between them" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/s"/>
+    </ScalarVariable>
+    <!-- index 11 -->
     <ScalarVariable name="VReservoir" valueReference="10" description="circuit reservoir volume" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="0.0001" start="0.02"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 12 -->
     <ScalarVariable name="VBrake" valueReference="11" description="brake chamber volume" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-5" start="0.001"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 13 -->
     <ScalarVariable name="dPipe" valueReference="12" description="diameter of the pipe orifice between the valve&apos;s output port and the reservoir" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0001" start="0.008"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 14 -->
     <ScalarVariable name="dBrakeValve" valueReference="13" description="diameter of the brake valve&apos;s ports (apply and vent)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0001" start="0.005"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 15 -->
     <ScalarVariable name="dLeak" valueReference="14" description="diameter of a leak from the reservoir to the environment (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 16 -->
     <ScalarVariable name="alpha" valueReference="15" description="contraction coefficient of every orifice" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" start="0.8"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 17 -->
     <ScalarVariable name="TCircuit" valueReference="16" description="temperature of the air in the circuit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" min="100.0" start="293.0"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 18 -->
     <ScalarVariable name="pEnv" valueReference="17" description="environment pressure" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="1000.0" start="100000.0"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 19 -->
     <ScalarVariable name="dpLam" valueReference="18" description="pressure difference below which orifice flow blends to laminar" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="1.0" start="200.0"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 20 -->
     <ScalarVariable name="pReservoirStart" valueReference="19" description="reservoir pressure at the start" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="10000.0" start="600000.0"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 21 -->
     <ScalarVariable name="pBrakeStart" valueReference="20" description="brake chamber pressure at the start" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="10000.0" start="100000.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="brakePeriod" valueReference="21" description="period of scheduled brake applications (0 = none: brakeDemand alone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="brakeDuration" valueReference="22" description="length of each scheduled brake application" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="brakeFirst" valueReference="23" description="time of the first scheduled brake application" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="5.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -123,6 +142,7 @@
       <Unknown index="7" dependencies=""/>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -131,6 +151,7 @@
       <Unknown index="7"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
+      <Unknown index="10"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

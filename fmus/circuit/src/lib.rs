@@ -24,7 +24,7 @@ use pneumatics::orifice::{orifice, Gas, Side};
 use pneumatics::scalar::{Dual, Scalar};
 
 /// Parameter names, units, defaults, lower bounds and meanings, in value-reference order.
-const PARAMS: [ParamSpec; 11] = [
+const PARAMS: [ParamSpec; 14] = [
     ("VReservoir", "m3", 0.02, 1e-4, "circuit reservoir volume"),
     ("VBrake", "m3", 0.001, 1e-5, "brake chamber volume"),
     (
@@ -84,6 +84,27 @@ const PARAMS: [ParamSpec; 11] = [
         1e4,
         "brake chamber pressure at the start",
     ),
+    (
+        "brakePeriod",
+        "s",
+        0.0,
+        0.0,
+        "period of scheduled brake applications (0 = none: brakeDemand alone)",
+    ),
+    (
+        "brakeDuration",
+        "s",
+        1.0,
+        0.0,
+        "length of each scheduled brake application",
+    ),
+    (
+        "brakeFirst",
+        "s",
+        5.0,
+        0.0,
+        "time of the first scheduled brake application",
+    ),
 ];
 const KAPPA: f64 = 1.4;
 const R_AIR: f64 = 287.0;
@@ -99,6 +120,7 @@ pub enum Binding {
     PBrake,
     Taken,
     Vented,
+    SigmaSStep,
     Param(usize),
 }
 
@@ -106,7 +128,7 @@ pub enum Binding {
 /// held over a step; quadratures: mass taken from the valve, mass vented and leaked.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CircuitSystem {
-    pub params: [f64; 11],
+    pub params: [f64; 14],
     pub p2: f64,
     pub t2: f64,
     pub demand: f64,
@@ -119,6 +141,13 @@ impl CircuitSystem {
 
     fn area(&self, k: usize) -> f64 {
         std::f64::consts::PI / 4.0 * self.p(k) * self.p(k)
+    }
+
+    /// Whether a scheduled brake application is on at `t` (from `brakeFirst`, every
+    /// `brakePeriod`, for `brakeDuration`).
+    pub fn scheduled(&self, t: f64) -> bool {
+        let (period, duration, first) = (self.p(11), self.p(12), self.p(13));
+        period > 0.0 && t >= first && (t - first) % period < duration
     }
 
     /// `dm/dt` and the quadratures' integrands `[sigmaS, vented + leaked]`, over any scalar.
@@ -227,6 +256,8 @@ pub struct Circuit {
     pub m: [f64; 2],
     pub z: [f64; 2],
     pub tolerance: f64,
+    /// the mean of `sigmaS` over the last step (0 before the first)
+    pub sigma_s_step: f64,
 }
 
 #[derive(Debug)]
@@ -328,6 +359,7 @@ impl Model for Circuit {
             bar(out("pBrake", 6, "Pa", "brake chamber pressure", Binding::PBrake)),
             out("mTaken", 7, "kg", "mass taken from the valve since the start (the integral of sigmaS)", Binding::Taken),
             out("mVented", 8, "kg", "mass vented by the brake valve and leaked since the start: the circuit's air changes by mTaken - mVented", Binding::Vented),
+            out("sigmaSStep", 9, "kg/s", "mean of sigmaS over the last communication step (mTaken's increment over the step): the flow to hand the valve in an explicit coupling, which then gives over the next step what the circuit took over this one, so that no air is lost between them", Binding::SigmaSStep),
         ];
         v.extend(parameter_rows(&PARAMS, 10, Binding::Param));
         v
@@ -341,6 +373,7 @@ impl Model for Circuit {
             demand: 0.0,
         };
         let mut c = Circuit {
+            sigma_s_step: 0.0,
             system,
             m: [0.0; 2],
             z: [0.0; 2],
@@ -361,6 +394,7 @@ impl Model for Circuit {
             return Err(CircuitError::Parameters(broken));
         }
         (self.m, self.z, self.tolerance) = (self.start_masses(), [0.0; 2], exp.tolerance);
+        self.sigma_s_step = 0.0;
         Ok(())
     }
 
@@ -376,6 +410,7 @@ impl Model for Circuit {
             Binding::PReservoir => pr,
             Binding::PBrake => pb,
             Binding::Taken => self.z[0],
+            Binding::SigmaSStep => self.sigma_s_step,
             Binding::Vented => self.z[1],
             Binding::Param(k) => s.p(k),
         }
@@ -411,15 +446,22 @@ impl Model for Circuit {
         };
         let mut integ = Integrator::<2, (), 2>::new(config, r.from, self.m, ());
         integ.state.z = self.z;
+        // The schedule, like the inputs, is taken at the communication point and held.
+        let mut held = self.system.clone();
+        if held.scheduled(r.from) {
+            held.demand = 1.0;
+        }
         let m = integ
-            .advance(&self.system, r.to, r.to, |_| ())
+            .advance(&held, r.to, r.to, |_| ())
             .map_err(|e| CallError::StepFailed {
                 from: r.from,
                 to: r.to,
                 error: CircuitError::Solver(e),
             })?;
         self.m = m;
-        self.z = integ.quadratures_at(r.to);
+        let z = integ.quadratures_at(r.to);
+        self.sigma_s_step = (z[0] - self.z[0]) / (r.to - r.from);
+        self.z = z;
         Ok(())
     }
 
@@ -429,13 +471,16 @@ impl Model for Circuit {
         w.fs(&[s.p2, s.t2, s.demand, self.tolerance]);
         w.fs(&self.m);
         w.fs(&self.z);
+        w.f(self.sigma_s_step);
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let params = r.fs::<11>("parameter")?;
+        let params = r.fs::<14>("parameter")?;
         let [p2, t2, demand, tolerance] = r.fs::<4>("input")?;
         let (m, z) = (r.fs::<2>("mass")?, r.fs::<2>("quadrature")?);
+        let sigma_s_step = r.finite("mean flow")?;
         let c = Circuit {
+            sigma_s_step,
             system: CircuitSystem {
                 params,
                 p2,
