@@ -284,6 +284,7 @@ impl Model for Valve {
             Binding::Input(k) => self.inputs.get(k),
             Binding::State(k) if self.running.is_some() => self.x.get(k).copied(),
             Binding::State(k) => self.start_state().get(k).copied(),
+            Binding::Start(k) => self.start.get(k).copied(),
             Binding::Port(p) => self.ports.get(p as usize).copied(),
             Binding::Output(k) => outputs::OUTPUTS
                 .get(k)
@@ -340,7 +341,7 @@ impl Model for Valve {
                 return;
             }
             Binding::Param(k) => self.params.slots_mut().into_iter().nth(k),
-            Binding::State(k) => self.start.get_mut(k),
+            Binding::State(k) | Binding::Start(k) => self.start.get_mut(k),
             _ => None,
         };
         debug_assert!(slot.is_some(), "{b:?} is not settable");

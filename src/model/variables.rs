@@ -30,6 +30,9 @@ pub enum Binding {
     Counter(Counter),
     /// the mass through a port since the start
     Port(crate::simulation::valve::Port),
+    /// the start value of state `q[k]`, as a parameter (the same value as the state's own
+    /// start, for importers that set start values of parameters only)
+    Start(usize),
     /// active state of hybrid item k (`mode::HYBRID_ITEMS`)
     Hybrid(usize),
 }
@@ -100,6 +103,7 @@ pub const VR_INPUT: u32 = 20;
 pub const VR_OUTPUT: u32 = 40;
 pub const VR_LOCAL: u32 = 60;
 pub const VR_PORT: u32 = 90;
+pub const VR_START: u32 = 94;
 pub const VR_PARAM: u32 = 100;
 pub const VR_COUNTER: u32 = 200;
 pub const VR_HYBRID: u32 = 220;
@@ -215,6 +219,15 @@ pub fn table() -> Vec<Variable> {
             text,
             b,
         ));
+    }
+    let starts = [(q::P1, "p1Start"), (q::P2, "p2Start"), (q::P3, "p3Start")];
+    for (n, (k, name)) in starts.into_iter().enumerate() {
+        let state = q::NAMES.get(k).copied().unwrap_or("?");
+        let text = format!("start value of {state}, as a parameter: the same value as {state}'s own start (set either); for importers that set start values of parameters and inputs only, such as libcosim from an SSP");
+        let start = start_values.get(k).copied().unwrap_or(f64::NAN);
+        let mut row = Variable::real(Kind::Parameter, name, VR_START + n as u32, start, "Pa", &text, Binding::Start(k));
+        (row.min, row.display_unit) = (Some(0.0), Some("bar"));
+        v.push(row);
     }
     for (k, spec) in PARAMETERS.iter().enumerate() {
         let vr = VR_PARAM + k as u32;

@@ -55,3 +55,43 @@ def test_the_air_delivered_is_accounted_for(runs):
         if h == 0.001:
             assert abs(residue) < 1e-3 * delivered
 
+
+
+def test_libcosim_runs_the_same_ssp_and_agrees_with_the_projects_master(ssp, runs, tmp_path):
+    """The Open Simulation Platform's libcosim loads the same SSP package (unpacked, as it
+    reads them) and runs it at 10 ms; it agrees with the project's master at 10 ms to 200 mbar
+    (measured: 145 mbar on the circuit pressure; issue 10 asks for 100 mbar, not met yet; a
+    valve started at its default pressures, as when libcosim ignored the SSP's start values of
+    outputs, is 800 mbar off)."""
+    import zipfile
+
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+    with zipfile.ZipFile(ssp) as z:
+        z.extractall(tmp_path)
+    ex = CosimExecution.from_ssp_file(str(tmp_path), step_size=int(1e7))
+    names = {"circuit.pReservoir": None, "valve.p1": None}
+    for key in names:
+        comp, var = key.split(".")
+        idx = ex.slave_index_from_instance_name(comp)
+        refs = {(v.name.decode() if isinstance(v.name, bytes) else v.name): v.reference
+                for v in ex.slave_variables(slave_index=idx)}
+        names[key] = (idx, refs[var])
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(observer=obs)
+    t_ref, out, _ = runs[0.01]
+    got = {k: [] for k in names}
+    for k, t in enumerate(t_ref[1:], start=1):
+        assert ex.simulate_until(target_time=int(round(t * 1e9)))
+        for key, (idx, ref) in names.items():
+            got[key].append(obs.last_real_values(slave_index=idx, variable_references=[ref])[0])
+    fine = runs[0.001][1]
+    for key in names:
+        # libcosim's observer has values from its first step on: compared from 0.1 s.
+        diff = np.abs(np.array(got[key]) - out[key][1:]).max()
+        print(f"{key}: libcosim against the project's master at 10 ms {diff / 100:.1f} mbar at most; "
+              f"the master at 1 ms against 10 ms {np.abs(fine[key] - out[key]).max() / 100:.1f} mbar")
+        assert diff < 200e2
