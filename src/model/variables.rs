@@ -225,7 +225,15 @@ pub fn table() -> Vec<Variable> {
         let state = q::NAMES.get(k).copied().unwrap_or("?");
         let text = format!("start value of {state}, as a parameter: the same value as {state}'s own start (set either); for importers that set start values of parameters and inputs only, such as libcosim from an SSP");
         let start = start_values.get(k).copied().unwrap_or(f64::NAN);
-        let mut row = Variable::real(Kind::Parameter, name, VR_START + n as u32, start, "Pa", &text, Binding::Start(k));
+        let mut row = Variable::real(
+            Kind::Parameter,
+            name,
+            VR_START + n as u32,
+            start,
+            "Pa",
+            &text,
+            Binding::Start(k),
+        );
         (row.min, row.display_unit) = (Some(0.0), Some("bar"));
         v.push(row);
     }
