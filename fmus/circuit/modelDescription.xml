@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{f96b9cd5-989a-cf99-2473-ecbb0ca03bf4}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{83ee9527-0856-b1e1-7adf-f8143fbace03}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BrakeCircuit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -74,7 +74,7 @@
       <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="sigmaSStep" valueReference="9" description="mean of sigmaS over the last communication step (mTaken&apos;s increment over the step): the flow to hand the valve in an explicit coupling, which then gives over the next step what the circuit took over this one, so that no air is lost between them" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigmaSStep" valueReference="9" description="the flow to hand the valve for the next communication step in an explicit coupling: what the circuit expects to take from the valve over it, plus the air it took and has not yet been given (with VPort = 0: the mean of sigmaS over the last step)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/s"/>
     </ScalarVariable>
     <!-- index 11 -->
@@ -132,6 +132,10 @@
     <!-- index 24 -->
     <ScalarVariable name="brakeFirst" valueReference="23" description="time of the first scheduled brake application" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="VPort" valueReference="24" description="volume of the chamber that feeds the port (the valve&apos;s output chamber, its V2): over each communication step the circuit draws the pipe&apos;s flow from a chamber of this volume, as the valve&apos;s chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0.0" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PressureLimiter" guid="{a4f44a5d-0557-f02a-8446-6dd52f76237b}" description="Electronic pressure limiter: a sampled on/off controller of the magnet valve voltage holding the circuit pressure within target +- band" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PressureLimiter" guid="{a53b715a-4bb4-a0fe-fa53-07bf3ab45ed3}" description="Electronic pressure limiter: a sampled on/off controller of the magnet valve voltage holding the circuit pressure within target +- band" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PressureLimiter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -29,7 +29,7 @@
       <Real unit="Pa" displayUnit="bar" min="0.0" nominal="100000.0" start="600000.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="U" valueReference="1" description="magnet valve voltage: UOn (the valve shuts) or 0 (it lets air through), set at sample instants" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="U" valueReference="1" description="magnet valve voltage: UOn (the valve shuts) or 0 (it lets air through), applied at sample instants, each the decision of the instant one period before" causality="output" variability="discrete" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 3 -->

@@ -4,7 +4,8 @@ FMUs in `resources/`), run by a small co-simulation master over fmpy.
 The master is Jacobi-type: at each communication point it reads every connected output,
 then sets every connected input, then steps every FMU from t to t + h (in the order of the
 `.ssd`'s elements; the order does not matter, since all inputs are set before any step).
-Parameter bindings of the `.ssd` are start values, set in initialisation mode.
+Parameter bindings of the `.ssd` are start values, set in initialisation mode. Times are
+k * h, never sums of steps, so that sample instants land on communication points exactly.
 """
 
 import shutil
@@ -96,7 +97,7 @@ def simulate(ssp, step, stop=None, record=(), every=0.1):
         for s in slaves.values():
             s.exitInitializationMode()
         links = [(slaves[a], fmus[a].vr[av], slaves[b], fmus[b].vr[bv]) for a, av, b, bv in sys_.connections]
-        rec = [(k, slaves[k.split(".")[0]], fmus[k.split(".")[0]].vr[k.split(".", 1)[1]]) for k in record]
+        rec = [_recorder(k, fmus, slaves) for k in record]
         n = int(round(stop / step))
         keep = max(1, int(round(every / step)))
         times, rows = [], []
@@ -104,7 +105,7 @@ def simulate(ssp, step, stop=None, record=(), every=0.1):
         for k in range(n + 1):
             if k % keep == 0:
                 times.append(t)
-                rows.append([s.getReal([vr])[0] for _, s, vr in rec])
+                rows.append([get() for _, get in rec])
             if k == n:
                 break
             values = [(b, bvr, a.getReal([avr])[0]) for a, avr, b, bvr in links]
@@ -114,18 +115,32 @@ def simulate(ssp, step, stop=None, record=(), every=0.1):
                 s.doStep(currentCommunicationPoint=t, communicationStepSize=step)
             t = (k + 1) * step
         data = np.array(rows)
-        out = {key: data[:, i] for i, (key, _, _) in enumerate(rec)}
+        out = {key: data[:, i] for i, (key, _) in enumerate(rec)}
         final = {name: {v.name: s.getReal([v.valueReference])[0]
                         for v in fmus[name].md.modelVariables if v.type == "Real"}
                  for name, s in slaves.items()}
         return np.array(times), out, final
     finally:
         for s in slaves.values():
-            s.terminate()
+            try:
+                s.terminate()
+            except Exception:
+                pass  # an instance that failed to initialise: freed all the same
             s.freeInstance()
         for f in fmus.values():
             f.close()
         sys_.close()
+
+
+def _recorder(key, fmus, slaves):
+    """`(key, read)` for "component.variable": read() gives its value as a float."""
+    comp, var = key.split(".", 1)
+    v, s = fmus[comp].vars[var], slaves[comp]
+    if v.type == "Real":
+        return key, lambda: s.getReal([v.valueReference])[0]
+    if v.type == "Boolean":
+        return key, lambda: float(s.getBoolean([v.valueReference])[0])
+    return key, lambda: float(s.getInteger([v.valueReference])[0])
 
 
 R_AIR = 287.0

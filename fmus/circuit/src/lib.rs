@@ -24,7 +24,7 @@ use pneumatics::orifice::{orifice, Gas, Side};
 use pneumatics::scalar::{Dual, Scalar};
 
 /// Parameter names, units, defaults, lower bounds and meanings, in value-reference order.
-const PARAMS: [ParamSpec; 14] = [
+const PARAMS: [ParamSpec; 15] = [
     ("VReservoir", "m3", 0.02, 1e-4, "circuit reservoir volume"),
     ("VBrake", "m3", 0.001, 1e-5, "brake chamber volume"),
     (
@@ -105,6 +105,13 @@ const PARAMS: [ParamSpec; 14] = [
         0.0,
         "time of the first scheduled brake application",
     ),
+    (
+        "VPort",
+        "m3",
+        0.001,
+        0.0,
+        "volume of the chamber that feeds the port (the valve's output chamber, its V2): over each communication step the circuit draws the pipe's flow from a chamber of this volume, as the valve's chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step)",
+    ),
 ];
 const KAPPA: f64 = 1.4;
 const R_AIR: f64 = 287.0;
@@ -128,10 +135,13 @@ pub enum Binding {
 /// held over a step; quadratures: mass taken from the valve, mass vented and leaked.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CircuitSystem {
-    pub params: [f64; 14],
+    pub params: [f64; 15],
     pub p2: f64,
     pub t2: f64,
     pub demand: f64,
+    /// the valve's own rate of change of the port pressure (from its inflow), estimated
+    /// from the last step: Pa/s
+    pub port_inflow: f64,
 }
 
 impl CircuitSystem {
@@ -150,8 +160,9 @@ impl CircuitSystem {
         period > 0.0 && t >= first && (t - first) % period < duration
     }
 
-    /// `dm/dt` and the quadratures' integrands `[sigmaS, vented + leaked]`, over any scalar.
-    pub fn flows<S: Scalar>(&self, m: &[S; 2]) -> ([S; 2], [S; 2]) {
+    /// The derivatives of `[reservoir mass, brake chamber mass, port pressure]` and the
+    /// quadratures' integrands `[sigmaS, vented + leaked]`, over any scalar.
+    pub fn flows<S: Scalar>(&self, x: &[S; 3]) -> ([S; 3], [S; 2]) {
         let g = Gas::new(KAPPA, R_AIR);
         let (t, alpha, lam) = (self.p(6), self.p(5), self.p(8));
         let side = |mass: S, v: f64| {
@@ -162,27 +173,59 @@ impl CircuitSystem {
                 t: S::cst(t),
             }
         };
-        let [mr, mb] = *m;
+        let [mr, mb, pp] = *x;
         let (res, brake) = (side(mr, self.p(0)), side(mb, self.p(1)));
-        let cst = |p: f64, tk: f64| Side {
-            p: S::cst(p),
-            rho: S::cst(p / (R_AIR * tk)),
-            t: S::cst(tk),
+        let port = Side {
+            p: pp,
+            rho: pp / (R_AIR * self.t2),
+            t: S::cst(self.t2),
         };
-        let (valve, env) = (cst(self.p2, self.t2), cst(self.p(7), t));
+        let env = Side {
+            p: S::cst(self.p(7)),
+            rho: S::cst(self.p(7) / (R_AIR * t)),
+            t: S::cst(t),
+        };
         let flow = |area: f64, a: &Side<S>, b: &Side<S>| {
             let area = (area > 0.0).then_some(S::cst(area));
             orifice(&g, alpha, area, a, b, lam).flow
         };
         let demand = self.demand.clamp(0.0, 1.0);
-        let sigma_s = flow(self.area(2), &valve, &res);
+        let sigma_s = flow(self.area(2), &port, &res);
         let apply = flow(self.area(3) * demand, &res, &brake);
         let vent = flow(self.area(3) * (1.0 - demand), &brake, &env);
         let leak = flow(self.area(4), &res, &env);
         (
-            [sigma_s - apply - leak, apply - vent],
+            [
+                sigma_s - apply - leak,
+                apply - vent,
+                self.port_derivative(sigma_s),
+            ],
             [sigma_s, vent + leak],
         )
+    }
+
+    /// `dp/dt` of the chamber behind the port while the pipe draws `sigma_s` from it: that of
+    /// an adiabatic volume `VPort`, like the valve's output chamber, gaining back-flow at the
+    /// circuit's temperature. Zero for `VPort = 0`, a port held at its pressure.
+    fn port_rate<S: Scalar>(&self, sigma_s: S) -> S {
+        let v = self.p(14);
+        if v <= 0.0 {
+            return S::cst(0.0);
+        }
+        let t_in = if sigma_s.v() >= 0.0 {
+            self.t2
+        } else {
+            self.p(6)
+        };
+        -(sigma_s * (KAPPA * R_AIR * t_in / v))
+    }
+
+    /// The port's `dp/dt`: the pipe's draw and the valve's inflow.
+    fn port_derivative<S: Scalar>(&self, sigma_s: S) -> S {
+        if self.p(14) <= 0.0 {
+            return S::cst(0.0);
+        }
+        self.port_rate(sigma_s) + self.port_inflow
     }
 
     fn pressures(&self, m: &[f64; 2]) -> [f64; 2] {
@@ -194,29 +237,29 @@ impl CircuitSystem {
     }
 }
 
-impl System<2, 0, 2> for CircuitSystem {
+impl System<3, 0, 2> for CircuitSystem {
     type Mode = ();
 
-    fn rhs(&self, x: &[f64; 2], _: ()) -> [f64; 2] {
+    fn rhs(&self, x: &[f64; 3], _: ()) -> [f64; 3] {
         self.flows(x).0
     }
 
-    fn rhs_and_jacobian(&self, x: &[f64; 2], _: ()) -> ([f64; 2], [[f64; 2]; 2]) {
+    fn rhs_and_jacobian(&self, x: &[f64; 3], _: ()) -> ([f64; 3], [[f64; 3]; 3]) {
         let (f, j, _, _) = self.rhs_jacobian_and_quadratures(x, ());
         (f, j)
     }
 
-    fn rhs_and_quadratures(&self, x: &[f64; 2], _: ()) -> ([f64; 2], [f64; 2]) {
+    fn rhs_and_quadratures(&self, x: &[f64; 3], _: ()) -> ([f64; 3], [f64; 2]) {
         self.flows(x)
     }
 
     fn rhs_jacobian_and_quadratures(
         &self,
-        x: &[f64; 2],
+        x: &[f64; 3],
         _: (),
-    ) -> ([f64; 2], [[f64; 2]; 2], [f64; 2], [[f64; 2]; 2]) {
-        let [a, b] = *x;
-        let (f, q) = self.flows(&[Dual::<2>::var(a, 0), Dual::var(b, 1)]);
+    ) -> ([f64; 3], [[f64; 3]; 3], [f64; 2], [[f64; 3]; 2]) {
+        let [a, b, c] = *x;
+        let (f, q) = self.flows(&[Dual::<3>::var(a, 0), Dual::var(b, 1), Dual::var(c, 2)]);
         (
             f.map(|d| d.v),
             f.map(|d| d.d),
@@ -225,7 +268,7 @@ impl System<2, 0, 2> for CircuitSystem {
         )
     }
 
-    fn indicators(&self, _: &[f64; 2]) -> [f64; 0] {
+    fn indicators(&self, _: &[f64; 3]) -> [f64; 0] {
         []
     }
 
@@ -235,17 +278,21 @@ impl System<2, 0, 2> for CircuitSystem {
 
     fn mode_after(&self, _: (), _: usize, _: bool) {}
 
-    fn check(&self, x: &[f64; 2]) -> Result<(), String> {
-        if x.iter().all(|m| m.is_finite() && *m > 0.0) {
+    fn check(&self, x: &[f64; 3]) -> Result<(), String> {
+        let [mr, mb, pp] = *x;
+        if [mr, mb].iter().all(|m| m.is_finite() && *m > 0.0) && pp.is_finite() && pp > 0.0 {
             Ok(())
         } else {
-            Err(format!("masses {x:?} kg: a volume emptied"))
+            Err(format!(
+                "masses {mr:e}, {mb:e} kg, port at {pp:e} Pa: a volume emptied"
+            ))
         }
     }
 
-    fn atol(&self, rtol: f64) -> [f64; 2] {
+    fn atol(&self, rtol: f64) -> [f64; 3] {
         // Each volume's air at 1 bar: pressures to rtol bar.
-        [0, 1].map(|k| rtol * 1e5 * self.p(k) / (R_AIR * self.p(6)))
+        let [mr, mb] = [0, 1].map(|k| rtol * 1e5 * self.p(k) / (R_AIR * self.p(6)));
+        [mr, mb, rtol * 1e5]
     }
 }
 
@@ -258,6 +305,12 @@ pub struct Circuit {
     pub tolerance: f64,
     /// the mean of `sigmaS` over the last step (0 before the first)
     pub sigma_s_step: f64,
+    /// of the last two steps, the latest first: the port pressure at the start, the length,
+    /// and the `sigmaSStep` the valve was handed at the start (none before the first steps)
+    pub last: [Option<[f64; 3]>; 2],
+    /// the air handed to the valve through `sigmaSStep` so far, the steps it is handed for
+    /// included: kg
+    pub handed: f64,
 }
 
 #[derive(Debug)]
@@ -297,6 +350,65 @@ impl Circuit {
     }
 }
 
+impl Circuit {
+    /// The valve's own `dp/dt` of the port over the last two steps: the change of `p2` over
+    /// them less the drain of the flows the valve was handed for them. Over two steps, since
+    /// where the valve's inflow answers its pressure at once (the protection valve wide
+    /// open) a one-step estimate alternates with the flow it is fed back into. Zero before
+    /// the first step.
+    fn port_inflow(&self) -> f64 {
+        let s = &self.system;
+        let steps = self.last.iter().flatten();
+        let Some([oldest, ..]) = steps.clone().last() else {
+            return 0.0;
+        };
+        let dt: f64 = steps.clone().map(|[_, h, _]| h).sum();
+        let drained: f64 = steps.map(|[_, h, handed]| s.port_rate(*handed) * h).sum();
+        if dt > 0.0 {
+            (s.p2 - oldest - drained) / dt
+        } else {
+            0.0
+        }
+    }
+
+    /// Integrate `system` from `m`, `z` at `from` to `to`: the masses, the port pressure
+    /// and the quadratures at `to`.
+    fn integrate(
+        &self,
+        system: &CircuitSystem,
+        [mr, mb]: [f64; 2],
+        port: f64,
+        z: [f64; 2],
+        from: f64,
+        to: f64,
+    ) -> Result<([f64; 2], f64, [f64; 2]), Fail<CircuitError>> {
+        let config = Config {
+            rtol: self.tolerance,
+            ..Config::default()
+        };
+        let mut integ = Integrator::<3, (), 2>::new(config, from, [mr, mb, port], ());
+        integ.state.z = z;
+        let [mr, mb, port] =
+            integ
+                .advance(system, to, to, |_| ())
+                .map_err(|e| CallError::StepFailed {
+                    from,
+                    to,
+                    error: CircuitError::Solver(e),
+                })?;
+        Ok(([mr, mb], port, integ.quadratures_at(to)))
+    }
+
+    /// The system as it runs from `t`: the inputs held, the brake schedule taken at `t`.
+    fn held_at(&self, t: f64) -> CircuitSystem {
+        let mut held = self.system.clone();
+        if held.scheduled(t) {
+            held.demand = 1.0;
+        }
+        held
+    }
+}
+
 impl Model for Circuit {
     type Binding = Binding;
     type Cache = ();
@@ -310,7 +422,7 @@ impl Model for Circuit {
         default_experiment: DefaultExperiment { start: 0.0, stop: 150.0, tolerance: 1e-6, step: 1e-2 },
         tolerance_range: (1e-12, 1e-2),
         state_magic: *b"BRKCst\0\0",
-        state_version: 1,
+        state_version: 2,
     };
 
     fn variables() -> Vec<Variable<Binding>> {
@@ -359,7 +471,7 @@ impl Model for Circuit {
             bar(out("pBrake", 6, "Pa", "brake chamber pressure", Binding::PBrake)),
             out("mTaken", 7, "kg", "mass taken from the valve since the start (the integral of sigmaS)", Binding::Taken),
             out("mVented", 8, "kg", "mass vented by the brake valve and leaked since the start: the circuit's air changes by mTaken - mVented", Binding::Vented),
-            out("sigmaSStep", 9, "kg/s", "mean of sigmaS over the last communication step (mTaken's increment over the step): the flow to hand the valve in an explicit coupling, which then gives over the next step what the circuit took over this one, so that no air is lost between them", Binding::SigmaSStep),
+            out("sigmaSStep", 9, "kg/s", "the flow to hand the valve for the next communication step in an explicit coupling: what the circuit expects to take from the valve over it, plus the air it took and has not yet been given (with VPort = 0: the mean of sigmaS over the last step)", Binding::SigmaSStep),
         ];
         v.extend(parameter_rows(&PARAMS, 10, Binding::Param));
         v
@@ -371,9 +483,12 @@ impl Model for Circuit {
             p2: 6e5,
             t2: 293.0,
             demand: 0.0,
+            port_inflow: 0.0,
         };
         let mut c = Circuit {
             sigma_s_step: 0.0,
+            last: [None; 2],
+            handed: 0.0,
             system,
             m: [0.0; 2],
             z: [0.0; 2],
@@ -394,7 +509,7 @@ impl Model for Circuit {
             return Err(CircuitError::Parameters(broken));
         }
         (self.m, self.z, self.tolerance) = (self.start_masses(), [0.0; 2], exp.tolerance);
-        self.sigma_s_step = 0.0;
+        (self.sigma_s_step, self.last, self.handed) = (0.0, [None; 2], 0.0);
         Ok(())
     }
 
@@ -405,7 +520,10 @@ impl Model for Circuit {
             Binding::P2 => s.p2,
             Binding::T2 => s.t2,
             Binding::Demand => s.demand,
-            Binding::SigmaS => s.flows(&self.m).1[0],
+            Binding::SigmaS => {
+                let [mr, mb] = self.m;
+                s.flows(&[mr, mb, s.p2]).1[0]
+            }
             Binding::TS => s.p(6),
             Binding::PReservoir => pr,
             Binding::PBrake => pb,
@@ -434,34 +552,48 @@ impl Model for Circuit {
 
     /// A fresh integrator at every point: the circuit's state is its masses alone, so an FMU
     /// state is too, and a restored one continues exactly as the original.
+    ///
+    /// With `VPort > 0` the circuit resolves the pipe's stiff coupling to the valve's output
+    /// chamber itself. It draws on a chamber of volume `VPort` that starts each step at the
+    /// pressure the valve's chamber would have if it had already given all the air the
+    /// circuit took (`p2` less the air in transit, taken by the circuit but not yet handed to
+    /// the valve), and that gains the valve's own inflow as estimated from the last two
+    /// steps. It then hands the valve, for the next step, what it expects to take over it
+    /// (the same draw integrated a step ahead) plus the air in transit: a Jacobi-type importer
+    /// (every output read before any input is set) hands the valve `sigmaSStep` for the step
+    /// during which the circuit takes it, and the air in transit stays one step's error of
+    /// that expectation. With `VPort = 0` the port is a pressure source held over the step
+    /// and `sigmaSStep` is the mean flow over the step just taken.
     fn step(
         &mut self,
         r: &StepRequest,
         _: &mut (),
         _: &mut Log<'_>,
     ) -> Result<(), Fail<CircuitError>> {
-        let config = Config {
-            rtol: self.tolerance,
-            ..Config::default()
-        };
-        let mut integ = Integrator::<2, (), 2>::new(config, r.from, self.m, ());
-        integ.state.z = self.z;
-        // The schedule, like the inputs, is taken at the communication point and held.
-        let mut held = self.system.clone();
-        if held.scheduled(r.from) {
-            held.demand = 1.0;
+        let h = r.to - r.from;
+        let p2 = self.system.p2;
+        if self.system.p(14) <= 0.0 {
+            let held = self.held_at(r.from);
+            let (m, _, z) = self.integrate(&held, self.m, p2, self.z, r.from, r.to)?;
+            self.sigma_s_step = (z[0] - self.z[0]) / h;
+            self.handed = z[0];
+            (self.m, self.z, self.last) = (m, z, [None; 2]);
+            return Ok(());
         }
-        let m = integ
-            .advance(&held, r.to, r.to, |_| ())
-            .map_err(|e| CallError::StepFailed {
-                from: r.from,
-                to: r.to,
-                error: CircuitError::Solver(e),
-            })?;
-        self.m = m;
-        let z = integ.quadratures_at(r.to);
-        self.sigma_s_step = (z[0] - self.z[0]) / (r.to - r.from);
-        self.z = z;
+        let inflow = self.port_inflow();
+        let mut now = self.held_at(r.from);
+        now.port_inflow = inflow;
+        let transit = self.z[0] - self.handed;
+        let port = (p2 + now.port_rate(transit)).max(0.01 * p2);
+        let (m, port, z) = self.integrate(&now, self.m, port, self.z, r.from, r.to)?;
+        let mut ahead = self.held_at(r.to);
+        ahead.port_inflow = inflow;
+        let (_, _, za) = self.integrate(&ahead, m, port.max(0.01 * p2), z, r.to, r.to + h)?;
+        // The valve gives over this step what it was handed at its start.
+        let handed = self.handed + self.sigma_s_step * h;
+        self.last = [Some([p2, h, self.sigma_s_step]), self.last[0]];
+        self.sigma_s_step = (za[0] - handed) / h;
+        (self.m, self.z, self.handed) = (m, z, handed);
         Ok(())
     }
 
@@ -472,20 +604,35 @@ impl Model for Circuit {
         w.fs(&self.m);
         w.fs(&self.z);
         w.f(self.sigma_s_step);
+        w.f(self.handed);
+        for last in &self.last {
+            w.b(u8::from(last.is_some()));
+            w.fs(&last.unwrap_or([0.0; 3]));
+        }
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let params = r.fs::<14>("parameter")?;
+        let params = r.fs::<15>("parameter")?;
         let [p2, t2, demand, tolerance] = r.fs::<4>("input")?;
         let (m, z) = (r.fs::<2>("mass")?, r.fs::<2>("quadrature")?);
         let sigma_s_step = r.finite("mean flow")?;
+        let handed = r.finite("air handed")?;
+        let mut last = [None; 2];
+        for slot in &mut last {
+            let has = r.flag("last step")?;
+            let values = r.fs::<3>("last step")?;
+            *slot = has.then_some(values);
+        }
         let c = Circuit {
             sigma_s_step,
+            last,
+            handed,
             system: CircuitSystem {
                 params,
                 p2,
                 t2,
                 demand,
+                port_inflow: 0.0,
             },
             m,
             z,
@@ -496,7 +643,10 @@ impl Model for Circuit {
             if let Some(why) = c.broken().first() {
                 return Err(StateError::Contents(why.clone()));
             }
-            c.system.check(&m).map_err(StateError::Contents)?;
+            let [mr, mb] = m;
+            c.system
+                .check(&[mr, mb, c.system.p2.max(f64::MIN_POSITIVE)])
+                .map_err(StateError::Contents)?;
             if tolerance != at.experiment.tolerance {
                 return Err(StateError::Contents(
                     "the solver tolerance is not the experiment's".into(),

@@ -45,7 +45,7 @@ fn the_reservoir_fills_the_brake_chamber_follows_and_the_mass_balance_holds() {
     assert!(pr > 8.9e5 && pr <= 9e5 + 1.0, "pReservoir = {pr}");
     assert!((pb - 1e5).abs() < 1.0, "pBrake = {pb}");
     assert!(
-        taken > 0.02 && vented.abs() < 1e-9 && sigma >= 0.0,
+        taken > 0.02 && vented.abs() < 1e-9 && sigma > -1e-9,
         "{taken} {vented} {sigma}"
     );
     // Brakes applied: the 1 L chamber reaches the reservoir's pressure within half a second.
@@ -63,4 +63,59 @@ fn the_reservoir_fills_the_brake_chamber_follows_and_the_mass_balance_holds() {
     let now = (pr4 * 0.02 + pb4 * 0.001) / (287.0 * 293.0);
     let imbalance = ((now - m0) - (taken3 - vented3)).abs() / m0;
     assert!(imbalance < 1e-10, "mass imbalance {imbalance:e}");
+}
+
+/// A stand-in for the valve's output chamber: 1 L of air at 293 K that only gives what it is
+/// handed, coupled to the circuit Jacobi-style every `h` (outputs read, then inputs set,
+/// then both stepped). Returns the chamber pressure and `sigmaSStep` at each point, and the
+/// air the chamber gave against the circuit's `mTaken`.
+fn coupled(v_port: f64, h: f64, secs: f64) -> (Vec<(f64, f64)>, f64, f64) {
+    const V: f64 = 0.001;
+    const C: f64 = 1.4 * 287.0 * 293.0 / V; // Pa per kg of an adiabatic 1 L chamber
+    let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
+    let mut i = Instance::<Circuit>::new(logger);
+    assert!(i.setup_experiment(None, 0.0, None).is_ok());
+    assert!(i.enter_initialization_mode().is_ok());
+    // VPort; the valve's chamber at 9 bar against the reservoir at 6 bar.
+    assert!(i.set_real(&[24, P2], &[v_port, 9e5]).is_ok());
+    assert!(i.exit_initialization_mode().is_ok());
+    let (mut p, mut given, mut trace) = (9e5, 0.0, Vec::new());
+    for k in 0..(secs / h).round() as u32 {
+        let mut sigma = [0.0];
+        assert!(i.get_real(&[9], &mut sigma).is_ok());
+        assert!(i.set_real(&[P2], &[p]).is_ok());
+        trace.push((p, sigma[0]));
+        assert!(i.do_step(f64::from(k) * h, h).is_ok());
+        p -= C * sigma[0] * h;
+        given += sigma[0] * h;
+    }
+    let mut taken = [0.0];
+    assert!(i.get_real(&[7], &mut taken).is_ok());
+    (trace, given, taken[0])
+}
+
+#[test]
+fn at_10_ms_the_coupling_to_the_valves_chamber_settles_without_ringing() {
+    let (trace, given, taken) = coupled(0.001, 0.01, 2.0);
+    // The chamber empties into the reservoir: its pressure falls and never rises again, the
+    // flow it is handed never turns negative, and it ends within 100 Pa of where the two
+    // settle together (the chamber's fall per kg against the isothermal reservoir's rise).
+    for w in trace.windows(2) {
+        let ([a, b], [s, _]) = ([w[0].0, w[1].0], [w[0].1, w[1].1]);
+        assert!(b <= a + 1.0 && s >= -1e-6, "{:?}", w);
+    }
+    let (c, r) = (1.4 * 287.0 * 293.0 / 0.001, 287.0 * 293.0 / 0.02);
+    let settled = 6e5 + r * 3e5 / (c + r);
+    let end = trace.last().map(|x| x.0).unwrap_or(0.0);
+    assert!(
+        (end - settled).abs() < 100.0,
+        "chamber at {end} Pa, settled at {settled}"
+    );
+    // What it gave and what the circuit took differ by the last step's expectation only.
+    assert!((given - taken).abs() < 1e-3 * taken, "{given} {taken}");
+    // Held at the port instead (VPort = 0), the same coupling rings: the flow handed to the
+    // chamber changes sign from point to point.
+    let (held, ..) = coupled(0.0, 0.01, 2.0);
+    let flips = held.windows(2).filter(|w| w[0].1 * w[1].1 < 0.0).count();
+    assert!(flips > 50, "{flips} sign changes of sigmaSStep");
 }

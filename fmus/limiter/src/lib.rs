@@ -1,9 +1,15 @@
 //! `PressureLimiter`: the electronic pressure limiter of a truck air-brake circuit (the paper's
 //! control aim C1), a discrete on/off controller of the protection valve's magnet valve. At
-//! each sample instant `t0 + k*samplePeriod` (k >= 1; `U` is 0 until the first) it reads the measured circuit pressure and sets
-//! `U = UOn` (the valve shuts) above `target + band`, `U = 0` (the valve lets air through)
-//! below `target - band`, and keeps `U` in between. `U` changes at sample instants only,
-//! whatever the communication step; between them it is held.
+//! each sample instant `t0 + k*samplePeriod` (k >= 0) it reads the measured circuit pressure
+//! and decides `UOn` (the valve shuts) above `target + band`, 0 (the valve lets air
+//! through) below `target - band`, and its last decision in between. It applies each decision
+//! at the next sample instant, one period later, the logical execution time of a periodic
+//! task in a brake ECU; `U` is 0 until the first. So its timing is the same at any
+//! communication step that divides the period: an importer stepping to the sample instants
+//! hands it the pressure of the instant (the input set at the start of the step that begins
+//! there) and reads the decision exactly one period later (the output at the end of the step
+//! that ends there), where a controller applying its decision at once would act on a pressure
+//! one communication step old, and so behave differently at every step.
 #![deny(
     clippy::unwrap_used,
     clippy::panic,
@@ -36,9 +42,14 @@ pub struct Limiter {
     pub target: f64,
     pub band: f64,
     pub u_on: f64,
-    /// the start, and the number of samples taken since (the first one period after it)
+    /// the start, and the number of sample instants since it at which the pressure was read
+    /// (the first at the start) and at which a decision was applied (the first one period
+    /// after it)
     pub t0: f64,
     pub samples: u64,
+    pub applied: u64,
+    /// the decision of the latest sample, to be applied at the next sample instant
+    pub pending: f64,
 }
 
 const SAMPLES: Category = Category(0);
@@ -48,14 +59,27 @@ const CATEGORIES: [LogCategory; 1] = [LogCategory {
 }];
 
 impl Limiter {
-    /// The decision of one sample on the pressure it reads.
-    fn sample(&mut self) {
+    /// The decision of a sample on the pressure it reads, after the decision `last`.
+    fn decide(&self, last: f64) -> f64 {
         if self.measured > self.target + self.band {
-            self.u = self.u_on;
+            self.u_on
         } else if self.measured < self.target - self.band {
-            self.u = 0.0;
+            0.0
+        } else {
+            last
         }
-        self.samples += 1;
+    }
+
+    /// The number of sample instants before `t` (`strictly`) or at or before it.
+    fn instants(&self, t: f64, strictly: bool) -> u64 {
+        let slack = 1e-9 * t.abs().max(1.0);
+        let edge = if strictly { t - slack } else { t + slack };
+        let n = ((edge - self.t0) / self.sample_period).floor() + 1.0;
+        if n.is_finite() && n > 0.0 {
+            n as u64
+        } else {
+            0
+        }
     }
 
     fn broken(&self) -> Vec<String> {
@@ -89,11 +113,11 @@ impl Model for Limiter {
         },
         tolerance_range: (1e-12, 1e-2),
         state_magic: *b"PLIMst\0\0",
-        state_version: 1,
+        state_version: 2,
     };
 
     fn variables() -> Vec<Variable<Binding>> {
-        let u_text = "magnet valve voltage: UOn (the valve shuts) or 0 (it lets air through), set at sample instants";
+        let u_text = "magnet valve voltage: UOn (the valve shuts) or 0 (it lets air through), applied at sample instants, each the decision of the instant one period before";
         let (c, v, i) = (
             Causality::Output,
             Variability::Discrete,
@@ -174,6 +198,8 @@ impl Model for Limiter {
             u_on: 24.0,
             t0: 0.0,
             samples: 0,
+            applied: 0,
+            pending: 0.0,
         }
     }
 
@@ -184,7 +210,8 @@ impl Model for Limiter {
         _: &mut Log<'_>,
     ) -> Result<(), Violations> {
         Violations::check(self.broken())?;
-        (self.t0, self.samples, self.u) = (exp.start_time, 0, 0.0);
+        (self.t0, self.samples, self.applied) = (exp.start_time, 0, 0);
+        (self.u, self.pending) = (0.0, 0.0);
         Ok(())
     }
 
@@ -216,27 +243,40 @@ impl Model for Limiter {
         _: &mut (),
         log: &mut Log<'_>,
     ) -> Result<(), Fail<Violations>> {
-        // The samples due by the end of the step, by count (no drift over long runs). With the
-        // input held they all decide alike: the first decides, the rest are counted, so a step
-        // of any length costs the same.
-        let slack = 1e-9 * r.to.abs().max(1.0);
-        let due = ((r.to + slack - self.t0) / self.sample_period).floor();
-        let due = if due.is_finite() && due > 0.0 {
-            due as u64
-        } else {
-            0
-        };
-        if due > self.samples {
-            let before = self.u;
-            self.sample();
-            if self.u != before {
-                let t = self.t0 + self.samples as f64 * self.sample_period;
+        // Sample instants in [from, to) read the input, which is held over the step: the
+        // pressure of the instant when the step begins there. Instants in (from, to] apply
+        // the decision of the instant before. With the input held, every read in a step
+        // decides alike (a decision on the same pressure is idempotent), so a step of any
+        // length costs the same; counting instants from t0 keeps the clock from drifting.
+        let read = self.instants(r.to, true);
+        // Decisions applied: one for each instant after the first, at or before `to`.
+        let apply = self.instants(r.to, false).saturating_sub(1);
+        let before = self.pending;
+        let first_read = self.samples;
+        if read > self.samples {
+            self.pending = self.decide(before);
+            self.samples = read;
+        }
+        if apply > self.applied {
+            // The decision applied at the last instant is that of the instant before it: read
+            // in this step, or else the latest read before it.
+            let last = apply - 1;
+            let u = if last >= first_read {
+                self.pending
+            } else {
+                before
+            };
+            if u != self.u {
+                let t = self.t0 + apply as f64 * self.sample_period;
                 log.debug(
                     SAMPLES,
-                    &format!("t = {t} s: p = {} Pa: U = {} V", self.measured, self.u),
+                    &format!(
+                        "t = {t} s: U = {u} V, decided one period earlier on p = {} Pa",
+                        self.measured
+                    ),
                 );
             }
-            self.samples = due;
+            (self.u, self.applied) = (u, apply);
         }
         Ok(())
     }
@@ -250,13 +290,15 @@ impl Model for Limiter {
             self.band,
             self.u_on,
             self.t0,
+            self.pending,
         ]);
         w.u(self.samples);
+        w.u(self.applied);
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let [measured, u, sample_period, target, band, u_on, t0] = r.fs::<7>("value")?;
-        let samples = r.u()?;
+        let [measured, u, sample_period, target, band, u_on, t0, pending] = r.fs::<8>("value")?;
+        let (samples, applied) = (r.u()?, r.u()?);
         let l = Limiter {
             measured,
             u,
@@ -266,13 +308,19 @@ impl Model for Limiter {
             u_on,
             t0,
             samples,
+            applied,
+            pending,
         };
         let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
         if initialised && at.phase != Phase::Error {
             if let Some(why) = l.broken().first() {
                 return Err(StateError::Contents(why.clone()));
             }
-            if !(u == 0.0 || u == u_on) || t0 != at.experiment.start_time {
+            let decided = |x: f64| x == 0.0 || x == u_on;
+            if !(decided(u) && decided(pending))
+                || t0 != at.experiment.start_time
+                || applied > samples
+            {
                 return Err(StateError::Contents(
                     "U or the sample clock inconsistent".into(),
                 ));

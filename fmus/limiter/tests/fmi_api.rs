@@ -6,7 +6,7 @@ mod fmu {
     pub use pressure_limiter::exports;
     pub use pressure_limiter::Limiter as Model;
 
-    /// `U`, which a measured pressure above the band switches on at the first sample.
+    /// `U`, which a measured pressure above the band switches on one sample period on.
     pub const OUTPUT: u32 = 1;
     pub const DRIVE: &[(u32, f64)] = &[(0, 9e5)];
 }
