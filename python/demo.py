@@ -1,6 +1,8 @@
 """The main job: the paper's three experiments (section 4) through the FMU with fmpy
 (co-simulation, 1 ms communication step, default tolerance), with a CSV and a figure each and a
-summary table. `--write-reference` also rewrites the reference results under extra/."""
+summary table; then the coupled air-brake supply (`coupled`: the SSP system of
+systems/pressure-limiting run by the project's master at 10 ms), with its CSV and figure.
+`--write-reference` also rewrites the reference results under extra/."""
 
 import argparse
 import sys
@@ -14,8 +16,17 @@ sys.path.insert(0, str(ROOT / "python"))
 from pvfmu.experiment import COUNTERS, crossings, simulate  # noqa: E402
 from pvfmu.reference import write_reference  # noqa: E402
 from pvfmu.scenario import NAMES, Scenario  # noqa: E402
+from pvfmu import system  # noqa: E402
 
 FMU = ROOT / "target" / "fmu" / "ProtectionValve.fmu"
+SSP = ROOT / "target" / "ssp" / "PressureLimiting.ssp"
+COUPLED = "coupled"
+# The coupled run's columns: (CSV name, component.variable).
+COUPLED_COLUMNS = [("p1", "valve.p1"), ("p2", "valve.p2"), ("pReservoir", "circuit.pReservoir"),
+                   ("pBrake", "circuit.pBrake"), ("xPV", "valve.xPV"), ("xMV", "valve.xMV"),
+                   ("U", "limiter.U"), ("unloaded", "compressor.unloaded"),
+                   ("sigmaC", "compressor.sigmaC"), ("mDelivered", "compressor.mDelivered"),
+                   ("sigmaS", "valve.sigmaS")]
 RESULTS = ROOT / "results"
 CSV_COLUMNS = ["time", "p1", "p2", "p3", "xPV", "xMV", "I", "U", "T1", "T2", "T3", "sigmaPV"]
 
@@ -70,6 +81,85 @@ def plot(path, scn, res):
     plt.close(fig)
 
 
+def coupled(out, step=0.01):
+    """The coupled system at communication step `step`: CSV, figure and a line of figures."""
+    import time
+
+    t0 = time.perf_counter()
+    t, res, _ = system.simulate(SSP, step, record=[v for _, v in COUPLED_COLUMNS], every=step)
+    wall = time.perf_counter() - t0
+    cols = {name: res[v] for name, v in COUPLED_COLUMNS}
+    with open(out / f"{COUPLED}.csv", "w") as f:
+        f.write(",".join(["time"] + list(cols)) + "\n")
+        for i, ti in enumerate(t):
+            f.write(",".join([f"{ti:.9g}"] + [f"{c[i]:.9g}" for c in cols.values()]) + "\n")
+    plot_coupled(out / f"{COUPLED}.png", t, cols, step)
+    p = cols["pReservoir"]
+    first = int(np.argmax(p >= 8.5e5))
+    loads = t[1:][np.diff(cols["unloaded"]) != 0]
+    return {
+        "target first reached": f"{t[first]:.2f} s",
+        "circuit after that": f"{p[first:].min() / 1e5:.3f} .. {p[first:].max() / 1e5:.3f} bar",
+        "the valve's p2 after that": f"{cols['p2'][first:].min() / 1e5:.3f} .. {cols['p2'][first:].max() / 1e5:.3f} bar",
+        "p1 at most": f"{cols['p1'].max() / 1e5:.3f} bar",
+        "governor unloads / loads at": ", ".join(f"{x:.2f}" for x in loads) + " s",
+        "delivered": f"{cols['mDelivered'][-1]:.4f} kg",
+        "wall": f"{wall:.2f} s for {len(t) - 1} points",
+    }
+
+
+def plot_coupled(path, t, c, step):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    matplotlib.rcParams["svg.hashsalt"] = "pv"
+    fig, ax = plt.subplots(3, 2, figsize=(12, 10))
+    zoom = (t >= 54.9) & (t <= 56.2)
+    for a, sel, title in [(ax[0, 0], slice(None), "the whole run"),
+                          (ax[0, 1], zoom, "one brake application (55 s)")]:
+        for k, lab in [("p1", "p1 valve input chamber"), ("p2", "p2 valve output chamber"),
+                       ("pReservoir", "circuit reservoir (sensor)"), ("pBrake", "brake chamber")]:
+            a.plot(t[sel], c[k][sel] / 1e5, label=lab, lw=0.9)
+        for y in (8.0, 9.0):
+            a.axhline(y, color="k", ls=":", lw=0.8)
+        a.axhline(8.5, color="k", ls="--", lw=0.8, label="target, +- 500 mbar")
+        a.set_ylabel("pressure [bar]")
+        a.set_title(title, fontsize=10)
+        a.legend(loc="lower right", fontsize=7)
+    for a, sel in [(ax[1, 0], slice(None)), (ax[1, 1], zoom)]:
+        a.plot(t[sel], c["xPV"][sel] * 1e3, label="xPV piston stroke")
+        a.plot(t[sel], c["xMV"][sel] * 1e3, label="xMV magnet valve air gap")
+        a.set_ylabel("stroke [mm]")
+        b = a.twinx()
+        b.plot(t[sel], c["U"][sel], color="C7", lw=0.8, ls="--", label="U limiter output")
+        b.set_ylabel("voltage [V]")
+        lines = a.get_lines() + b.get_lines()
+        a.legend(lines, [ln.get_label() for ln in lines], loc="upper right", fontsize=7)
+    a = ax[2, 0]
+    a.plot(t, c["sigmaC"] * 1e3, label="sigmaC compressor delivery")
+    a.set_ylabel("flow [g/s]")
+    a.set_xlabel("time [s]")
+    b = a.twinx()
+    b.plot(t, c["unloaded"], color="C3", lw=0.9, label="unloaded (governor)")
+    b.set_ylabel("governor state")
+    lines = a.get_lines() + b.get_lines()
+    a.legend(lines, [ln.get_label() for ln in lines], loc="center left", fontsize=7)
+    a = ax[2, 1]
+    a.plot(t, c["mDelivered"], label="air delivered by the compressor")
+    a.set_ylabel("mass [kg]")
+    a.set_xlabel("time [s]")
+    a.legend(loc="upper left", fontsize=7)
+    for a in ax.flat:
+        a.grid(True, alpha=0.3)
+    fig.suptitle(f"Compressor -> protection valve -> brake circuit, pressure limiter at 100 Hz: "
+                 f"SSP system, the project's master, {step * 1e3:g} ms communication step")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90, metadata={"Software": None})
+    plt.close(fig)
+
+
 def summarise(scn, res, wall):
     t = res["time"]
     cs = crossings(t, res["xPV"], 1e-5)
@@ -98,7 +188,8 @@ def summarise(scn, res, wall):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("experiments", nargs="*", default=NAMES, help="scenario names (default: all three)")
+    ap.add_argument("experiments", nargs="*", default=NAMES + [COUPLED],
+                    help=f"scenario names and {COUPLED!r} (default: all three and {COUPLED!r})")
     ap.add_argument("--write-reference", action="store_true", help="rewrite the FMI cross-check files under extra/")
     ap.add_argument("--results", default=str(RESULTS), help="output folder (default results/)")
     args = ap.parse_args(argv)
@@ -107,7 +198,7 @@ def main(argv=None):
     out = Path(args.results)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
-    for name in args.experiments:
+    for name in [n for n in args.experiments if n != COUPLED]:
         scn = Scenario.load(name)
         print(f"== {scn.title}: {scn.stop_time} s")
 
@@ -123,12 +214,21 @@ def main(argv=None):
             d = write_reference(FMU, scn)
             print(f"   wrote {d.relative_to(ROOT)}")
         rows.append(summarise(scn, res, wall))
-    print("\nSummary (valve open/shut = xPV crossing 10 um, read on the 1 ms grid)")
-    keys = ["experiment", "opens", "shuts", "final", "wall", "solver"]
-    widths = {k: max(len(k), *(len(r[k]) for r in rows)) for k in keys}
-    print("  ".join(k.ljust(widths[k]) for k in keys))
-    for r in rows:
-        print("  ".join(r[k].ljust(widths[k]) for k in keys))
+    if rows:
+        print("\nSummary (valve open/shut = xPV crossing 10 um, read on the 1 ms grid)")
+        keys = ["experiment", "opens", "shuts", "final", "wall", "solver"]
+        widths = {k: max(len(k), *(len(r[k]) for r in rows)) for k in keys}
+        print("  ".join(k.ljust(widths[k]) for k in keys))
+        for r in rows:
+            print("  ".join(r[k].ljust(widths[k]) for k in keys))
+    if COUPLED in args.experiments:
+        if not SSP.exists():
+            sys.exit(f"{SSP} is missing: run ./run build")
+        print(f"\n== the coupled air-brake supply ({SSP.relative_to(ROOT)}), 150 s at 10 ms")
+        figures = coupled(out)
+        print(f"   wrote {out / COUPLED}.csv and .png")
+        for k, v in figures.items():
+            print(f"   {k}: {v}")
     return 0
 
 

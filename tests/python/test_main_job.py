@@ -102,3 +102,17 @@ def test_command_line_run_with_overrides_and_input_csv(tmp_path):
     a = np.genfromtxt(out, delimiter=",", names=True)
     assert a["p1"][0] == 9e5 and len(a) == 101
     assert a["I"][40] == 0.0 and a["I"][-1] > 0.1  # the voltage step at 50 ms drives the coil
+
+
+def test_demo_runs_the_coupled_system_reproducibly(tmp_path):
+    cmd = [sys.executable, str(ROOT / "python" / "demo.py"), "coupled", "--results", str(tmp_path)]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    assert "governor unloads / loads at" in out and "target first reached" in out
+    csv, png = (tmp_path / "coupled.csv").read_bytes(), (tmp_path / "coupled.png").read_bytes()
+    assert png.startswith(b"\x89PNG") and len(png) > 10_000
+    rows = csv.splitlines()
+    assert rows[0].decode().startswith("time,p1,p2,pReservoir,pBrake,xPV,xMV,U,unloaded")
+    assert len(rows) == 15_002  # every 10 ms point of the 150 s, and the header
+    subprocess.run(cmd, capture_output=True, text=True, check=True)
+    assert (tmp_path / "coupled.csv").read_bytes() == csv
+    assert (tmp_path / "coupled.png").read_bytes() == png

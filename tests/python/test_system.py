@@ -120,3 +120,16 @@ def test_the_three_runs_agree_within_100_mbar(runs, libcosim):
         for what, diff in pairs.items():
             print(f"{key}: {what}: {diff.max() / 100:.1f} mbar at most, median {np.median(diff) / 100:.1f}")
             assert diff.max() < 100e2, f"{key}: {what}: {diff.max() / 100:.1f} mbar"
+
+
+def test_fmpy_ssp_cannot_run_the_system_and_why(ssp):
+    """fmpy's own SSP simulation (`fmpy.ssp.simulation.simulate_ssp`, fmpy 0.3) sets every
+    connector to 0.0 before the first step and applies none of the `.ssd`'s parameter
+    bindings (only a parameter set passed in). So the valve is handed a compressor air
+    temperature of 0 K, which it rightly refuses (fmi2Discard: below its minimum of 1 K). When
+    this test fails, fmpy has changed: run the system through it and compare."""
+    from fmpy.fmi1 import FMICallException
+    from fmpy.ssp.simulation import simulate_ssp
+
+    with pytest.raises(FMICallException, match="fmi2SetReal failed with status 2"):
+        simulate_ssp(str(ssp), stop_time=0.1, step_size=0.01)
