@@ -55,20 +55,26 @@ test_tools() {
 
 # The release library of every platform, where package-fmu looks for it.
 build_platforms() {
-  echo "== building linux64 (glibc 2.17; with the test FMU), aarch64-linux (glibc 2.17) and win64 binaries"
+  echo "== building linux64 (glibc 2.17; with the test FMU), aarch64-linux (glibc 2.17) and win64 binaries of every FMU"
   # The native target's flags go here, not in .cargo/config.toml, where they would also
   # apply to the native build.
   CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUSTFLAGS='-C strip=symbols -C link-arg=-Wl,-rpath,$ORIGIN' \
     cargo zigbuild --release --lib -p protection_valve -p first_order_lag -p pressure_limiter -p air_compressor -p brake_circuit \
       --target x86_64-unknown-linux-gnu.2.17
-  cargo zigbuild --release --lib -p protection_valve --target aarch64-unknown-linux-gnu.2.17
-  cargo build --release --lib -p protection_valve --target x86_64-pc-windows-gnu
+  cargo zigbuild --release --lib -p protection_valve -p pressure_limiter -p air_compressor -p brake_circuit \
+    --target aarch64-unknown-linux-gnu.2.17
+  cargo build --release --lib -p protection_valve -p pressure_limiter -p air_compressor -p brake_circuit \
+    --target x86_64-pc-windows-gnu
 }
 
 # The Rust C-boundary tests on the other platforms: under Wine and under qemu-aarch64.
 test_platforms() {
   echo "== the C-boundary tests under Wine (win64)"
   cargo test --release --target x86_64-pc-windows-gnu --test fmi_api --test coupling
+  cargo test --release --target x86_64-pc-windows-gnu -p pressure_limiter -p air_compressor -p brake_circuit \
+    --test fmi_api --test behaviour
   echo "== the C-boundary tests under qemu-aarch64 (aarch64-linux)"
   cargo-zigbuild test --release --target aarch64-unknown-linux-gnu.2.17 --test fmi_api --test coupling
+  cargo-zigbuild test --release --target aarch64-unknown-linux-gnu.2.17 -p pressure_limiter -p air_compressor \
+    -p brake_circuit --test fmi_api --test behaviour
 }

@@ -49,6 +49,9 @@ pub fn index_html<B>(
         ("Parameters", Causality::Parameter),
         ("Local variables", Causality::Local),
     ] {
+        if !vars.iter().any(|v| v.causality == pred) {
+            continue;
+        }
         h.push_str(&format!("<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>value reference</th><th>start</th><th>range</th><th>unit</th><th>description</th></tr>\n"));
         for v in vars.iter().filter(|v| v.causality == pred) {
             let bound = |b: Option<f64>, open: &str| {

@@ -123,3 +123,65 @@ def test_win64_binary_under_wine_stays_within_the_stated_bound(work, native, nam
     # Located events are the same; step counts may differ by a few.
     assert counters[2] == ref_counters[2]
     assert abs(counters[0] - ref_counters[0]) <= 0.01 * ref_counters[0]
+
+
+# The companion FMUs' binaries, each driven through a short run that exercises its switching:
+# the governor unloading and loading again, scheduled brake applications, the limiter's
+# hysteresis. (FMU name, {input or parameter: value} set in initialisation mode,
+# [(time, variable, value)] switched later, recorded outputs, stop time.)
+COMPANIONS = {
+    "Compressor": ({"speed": 157.0796, "pDelivery": 8e5},
+                   [(0.5, "pDelivery", 12.6e5), (1.0, "pDelivery", 10.9e5)],
+                   ["sigmaC", "TC", "mDelivered"], 1.5),
+    "BrakeCircuit": ({"p2": 9e5, "brakePeriod": 1.0, "brakeDuration": 0.3, "brakeFirst": 0.2},
+                     [(1.0, "p2", 8.5e5)], ["pReservoir", "pBrake", "sigmaSStep", "mTaken"], 2.0),
+    "PressureLimiter": ({"pMeasured": 8e5},
+                        [(0.05, "pMeasured", 9e5), (0.2, "pMeasured", 8.5e5), (0.3, "pMeasured", 8.2e5)],
+                        ["U"], 0.5),
+}
+
+
+@pytest.fixture(scope="session")
+def companions(work):
+    """Each companion FMU's binaries and its experiment file, in a folder of its own."""
+    from fmpy import read_model_description
+
+    from conftest import FMU_DIR
+
+    d, _ = work
+    out = {}
+    for name, (start, switches, recorded, stop) in COMPANIONS.items():
+        path = FMU_DIR / f"{name}.fmu"
+        md = read_model_description(str(path))
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        with zipfile.ZipFile(path) as z:
+            for member in z.namelist():
+                if member.startswith("binaries/"):
+                    z.extract(member, d / name)
+        shutil.copy(d / name / "binaries" / "win64" / f"{name}.dll", d / f"{name}.dll")
+        lines = [f"guid {md.guid}", "tolerance 1e-6", f"stop {stop!r}", "step 0.01"]
+        lines += [f"set {vr[k]} {v!r}" for k, v in start.items()]
+        lines += [f"at {t!r} {vr[k]} {v!r}" for t, k, v in switches]
+        lines += [f"out {vr[k]}" for k in recorded]
+        (d / f"{name}.txt").write_text("\n".join(lines) + "\n")
+        out[name] = d / name / "binaries"
+    return out
+
+
+@pytest.mark.parametrize("name", list(COMPANIONS))
+def test_companion_binaries_agree_on_every_platform(work, companions, name):
+    """linux64 natively, aarch64-linux under qemu (the same bits) and win64 under Wine (within
+    1e-9 of each signal's range: msvcrt's pow may differ in the last bit)."""
+    linux, _, text = run(work, "native", companions[name] / "linux64" / f"{name}.so", name)
+    assert len(linux) == round(COMPANIONS[name][3] / 0.01) + 1
+    recorded = COMPANIONS[name][2]
+    # The run switches: every recorded signal moves.
+    assert all(np.ptp(linux[:, j]) > 0 for j in range(1, len(recorded) + 1)), linux[[0, -1]]
+    _, _, arm = run(work, "aarch64-linux", companions[name] / "aarch64-linux" / f"{name}.so", name)
+    assert arm == text
+    win, _, _ = run(work, "win64", f"{name}.dll", name)
+    assert win.shape == linux.shape
+    for j, k in enumerate(recorded, start=1):
+        dev = np.max(np.abs(win[:, j] - linux[:, j])) / np.ptp(linux[:, j])
+        print(f"{name}: win64 {k} differs from linux by {dev:.1e} of its range")
+        assert dev <= 1e-9, f"{name}: {k} differs by {dev:.2e} of its range"

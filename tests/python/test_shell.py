@@ -338,3 +338,23 @@ def test_random_call_sequences_never_crash_and_every_failure_says_why(any_fmu):
 
 def test_fmpy_validates_the_fmu(any_fmu):
     assert validate_fmu(any_fmu.path) == []
+
+
+def test_the_fmu_carries_its_own_documentation_page(any_fmu):
+    """documentation/index.html: what the model is, the platforms it ships for, and every
+    variable with its value reference, unit and description."""
+    import html
+    import zipfile
+
+    with zipfile.ZipFile(any_fmu.path) as z:
+        page = html.unescape(z.read("documentation/index.html").decode())
+        binaries = {n.split("/")[1] for n in z.namelist() if n.startswith("binaries/") and n.count("/") == 2}
+    assert "What the model is" in page and any_fmu.md.modelName in page
+    for platform in binaries:
+        assert f"binaries/{platform}" in page
+    for v in any_fmu.md.modelVariables:
+        assert f"<code>{v.name}</code></td><td>{v.valueReference}</td>" in page, v.name
+        assert v.description and v.description in page, v.name
+    # The valve and its companions ship for every platform; the shell's test FMU for Linux.
+    expected = {"linux64"} if any_fmu.md.modelName == "FirstOrderLag" else {"linux64", "win64", "aarch64-linux"}
+    assert binaries == expected

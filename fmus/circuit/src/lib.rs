@@ -7,7 +7,8 @@
 //! temperature (their walls' heat exchange is fast against a brake application). It is stiff
 //! (the brake chamber fills in milliseconds, the reservoir in tens of seconds) and integrates
 //! with the workspace's Rosenbrock solver and exact Jacobians; the masses taken from the valve
-//! and vented are its quadratures, so that its mass balance holds to round-off.
+//! and vented are its quadratures, so that its mass balance holds to round-off. How it couples
+//! to the valve's output chamber without ringing at a 10 ms step: [`Circuit::step`].
 #![deny(
     clippy::unwrap_used,
     clippy::panic,

@@ -1,5 +1,5 @@
 //! `package-compressor`: writes `target/fmu/Compressor.fmu`, the lumped reciprocating compressor
-//! with governor, for the build machine's platform (usage in `packaging::package`).
+//! with governor, for Linux x86-64, Windows x86-64 and Linux aarch64 (usage in `packaging::package`).
 
 use air_compressor::Compressor;
 
@@ -8,7 +8,7 @@ const ABOUT: &str = "<h2>What the model is</h2>\n<p>A lumped single-cylinder rec
 fn main() {
     packaging::package::main::<Compressor>(
         "air_compressor",
-        &["linux64"],
+        &["linux64", "win64", "aarch64-linux"],
         "fmus/compressor/modelDescription.xml",
         ABOUT,
         Some("docs/compressor.md"),
