@@ -120,6 +120,10 @@ def test_the_three_runs_agree_within_100_mbar(runs, libcosim):
         for what, diff in pairs.items():
             print(f"{key}: {what}: {diff.max() / 100:.1f} mbar at most, median {np.median(diff) / 100:.1f}")
             assert diff.max() < 100e2, f"{key}: {what}: {diff.max() / 100:.1f} mbar"
+        # libcosim's fixed-step algorithm is Jacobi-type too: the same numbers to round-off.
+        same = pairs["libcosim against the master at 10 ms"].max()
+        print(f"{key}: libcosim against the master at 10 ms: {same:.1e} Pa at most")
+        assert same < 1.0
 
 
 def test_fmpy_ssp_cannot_run_the_system_and_why(ssp):

@@ -155,10 +155,13 @@ impl CircuitSystem {
     }
 
     /// Whether a scheduled brake application is on at `t` (from `brakeFirst`, every
-    /// `brakePeriod`, for `brakeDuration`).
+    /// `brakePeriod`, for `brakeDuration`). A time within 1e-9 of its size before a switch
+    /// counts as the switch: an importer counting time in nanoseconds (libcosim) hands over
+    /// 5 s as 4.999999999999 s.
     pub fn scheduled(&self, t: f64) -> bool {
         let (period, duration, first) = (self.p(11), self.p(12), self.p(13));
-        period > 0.0 && t >= first && (t - first) % period < duration
+        let since = t - first + 1e-9 * t.abs().max(1.0);
+        period > 0.0 && since >= 0.0 && since % period < duration
     }
 
     /// The derivatives of `[reservoir mass, brake chamber mass, port pressure]` and the
