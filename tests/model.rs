@@ -12,87 +12,8 @@ use protection_valve::model::{
 };
 use std::f64::consts::PI;
 
-/// SplitMix64: a deterministic generator so every run tests the same states.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn uniform(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
-
-fn mode_of(x: &[f64; NQ], p: &Params) -> Mode {
-    Mode {
-        pv: PvRegion::of(x[q::XPV], p),
-        mv: MvRegion::of(x[q::XMV], p),
-    }
-}
-
-/// A random state covering every hybrid state: pressures on both sides of each other and of
-/// the choke ratios, strokes in every region, temperatures 200..450 K.
-fn random_sample(rng: &mut Rng, p: &Params) -> ([f64; NQ], Inputs) {
-    let mut x = [0.0; NQ];
-    let pick = |rng: &mut Rng| rng.uniform(1.0e5, 2.0e6) * if rng.next() < 0.3 { 0.5 } else { 1.0 };
-    x[q::P1] = pick(rng).max(0.6e5);
-    x[q::P2] = pick(rng).max(0.6e5);
-    x[q::P3] = pick(rng).max(0.6e5);
-    let vols = [p.V1, p.V2, p.V3];
-    for k in 0..3 {
-        let t = rng.uniform(200.0, 450.0);
-        x[2 * k] = x[2 * k + 1] * vols[k] / (p.R * t);
-    }
-    x[q::XPV] = match (rng.next() * 3.0) as u32 {
-        0 => rng.uniform(-1e-6, 0.0),
-        1 => rng.uniform(0.0, p.xPVmax),
-        _ => rng.uniform(p.xPVmax, p.xPVmax + 1e-6),
-    };
-    x[q::VPV] = rng.uniform(-0.5, 0.5);
-    x[q::XMV] = match (rng.next() * 5.0) as u32 {
-        0 => rng.uniform(-1e-5, 0.0),
-        1 => rng.uniform(0.0, p.dMVexh / 4.0),
-        2 => rng.uniform(p.dMVexh / 4.0, p.xMVmax - p.dMVin / 4.0),
-        3 => rng.uniform(p.xMVmax - p.dMVin / 4.0, p.xMVmax),
-        _ => rng.uniform(p.xMVmax, p.xMVmax + 1e-5),
-    };
-    x[q::VMV] = rng.uniform(-1.0, 1.0);
-    x[q::I] = rng.uniform(0.0, 1.0);
-    let inputs = Inputs {
-        d: [
-            rng.uniform(0.0, 0.02),
-            rng.uniform(250.0, 350.0),
-            rng.uniform(-0.01, 0.01),
-            rng.uniform(250.0, 350.0),
-            rng.uniform(250.0, 320.0),
-            rng.uniform(0.8e5, 1.2e5),
-        ],
-        u: rng.uniform(0.0, 24.0),
-    };
-    (x, inputs)
-}
-
-/// True when the sample sits near a tracked surface (flow reversal, blend edge, choking),
-/// where a central difference straddles a kink.
-fn near_tracked_surface(x: &[f64; NQ], i: &Inputs, p: &Params) -> bool {
-    let rc = Gas::new(p.kappa, p.R).rc;
-    let penv = i.d[d::PENV];
-    let pairs = [
-        (x[q::P1], x[q::P2]),
-        (x[q::P1], x[q::P3]),
-        (x[q::P3], penv),
-        (x[q::P2], penv),
-    ];
-    pairs.iter().any(|&(a, b)| {
-        let dp = (a - b).abs();
-        let (hi, lo) = if a > b { (a, b) } else { (b, a) };
-        dp < 2.0 * p.dpLam || (dp - p.dpLam).abs() < 1.0 || ((lo / hi) - rc).abs() < 1e-4
-    }) || i.d[d::SIGMA_S].abs() < 1e-6
-}
+mod common;
+use common::sample::{mode_of, near_tracked_surface, random_sample, Rng};
 
 /// Scales to make the Jacobian dimensionless: masses and pressures by their value, strokes by
 /// their range, speeds by 1 m/s, current by 1 A.
@@ -482,12 +403,13 @@ fn every_parameter_violation_is_reported_by_name() {
     assert!(Params::default().validate().is_empty());
 }
 
-/// The outputs that depend directly on an input (`ModelStructure`'s dependencies) are the ones
-/// the model's equations make depend on it: each input perturbed at 500 random states of every
-/// region, with the state held, and the outputs that move compared with the table's
-/// `depends_on`, which `modelDescription.xml` is written from.
+/// `ModelStructure`'s dependencies of the outputs and the state derivatives are the knowns
+/// the model's equations make them depend on: each state and each input perturbed at 500
+/// random states of every region, the quantities that move compared with the table's
+/// `depends_on`, which `modelDescription.xml` is written from (and which the table derives
+/// from dual numbers: two ways to the same answer).
 #[test]
-fn declared_direct_feedthrough_is_what_the_equations_give() {
+fn declared_dependencies_are_what_the_equations_give() {
     use protection_valve::model::outputs::OUTPUTS;
     use protection_valve::model::state::INPUTS;
     use protection_valve::model::variables::{table, Causality};
@@ -496,27 +418,49 @@ fn declared_direct_feedthrough_is_what_the_equations_give() {
     let mut p = Params::default();
     p.dS = 2e-3;
     let mut rng = Rng(0x5eed_f00d);
-    let mut found: BTreeSet<(&str, &str)> = BTreeSet::new();
+    let mut found: BTreeSet<(String, &str)> = BTreeSet::new();
+    let der = |k: usize| format!("der({})", q::NAMES[k]);
     for _ in 0..500 {
         let (x, inputs) = random_sample(&mut rng, &p);
         let mode = mode_of(&x, &p);
         let base = evaluate(&p, &x, &inputs.d, inputs.u, mode);
+        let mut record = |e: &protection_valve::model::Evaluation<f64>, known: &'static str| {
+            let moved = |a: f64, b: f64| (a - b).abs() > 1e-12 * a.abs().max(b.abs()).max(1e-300);
+            for o in OUTPUTS {
+                if moved((o.get)(&base), (o.get)(e)) {
+                    found.insert((o.name.to_string(), known));
+                }
+            }
+            for k in 0..NQ {
+                if moved(base.dq[k], e.dq[k]) {
+                    found.insert((der(k), known));
+                }
+            }
+        };
         for (k, spec) in INPUTS.iter().enumerate() {
             let mut moved = inputs;
             moved.set(k, inputs.get(k).unwrap_or(0.0) + 1e-3 * spec.nominal);
-            let e = evaluate(&p, &x, &moved.d, moved.u, mode);
-            for o in OUTPUTS {
-                let (a, b) = ((o.get)(&base), (o.get)(&e));
-                if (a - b).abs() > 1e-12 * a.abs().max(b.abs()).max(1e-300) {
-                    found.insert((o.name, spec.name));
-                }
-            }
+            record(&evaluate(&p, &x, &moved.d, moved.u, mode), spec.name);
+        }
+        for k in 0..NQ {
+            let mut y = x;
+            y[k] += 1e-6 * x[k].abs().max(1e-6);
+            record(&evaluate(&p, &y, &inputs.d, inputs.u, mode), q::NAMES[k]);
         }
     }
-    let declared: BTreeSet<(&str, &str)> = table()
+    // The states are outputs too, each depending on itself alone.
+    for name in q::NAMES {
+        found.insert((name.to_string(), name));
+    }
+    let declared: BTreeSet<(String, &str)> = table()
         .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .flat_map(|v| v.depends_on.iter().map(move |i| (v.name, *i)))
+        .filter(|v| v.causality == Causality::Output || v.derivative_of.is_some())
+        .flat_map(|v| v.depends_on.iter().map(move |i| (v.name.to_string(), *i)))
         .collect();
-    assert_eq!(found, declared);
+    let missing: Vec<_> = found.difference(&declared).collect();
+    let extra: Vec<_> = declared.difference(&found).collect();
+    assert!(
+        missing.is_empty() && extra.is_empty(),
+        "not declared: {missing:?}; declared, not found: {extra:?}"
+    );
 }

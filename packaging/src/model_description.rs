@@ -9,29 +9,37 @@ use quick_xml::Writer;
 
 /// `<ModelStructure>` as 1-based variable indices.
 pub struct Structure {
-    /// every output, in variable order, with the inputs it depends on directly
+    /// every output, in variable order, with the knowns it depends on directly
     pub outputs: Vec<(usize, Vec<usize>)>,
-    /// outputs computed at initialisation
+    /// every state derivative, in variable order, with the knowns it depends on directly
+    pub derivatives: Vec<(usize, Vec<usize>)>,
+    /// outputs and state derivatives computed at initialisation
     pub initial_unknowns: Vec<usize>,
 }
 
 pub fn structure<B>(vars: &[Variable<B>]) -> Structure {
     let index = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
-    let mut outputs = Vec::new();
-    let mut initial_unknowns = Vec::new();
+    let (mut outputs, mut derivatives, mut initial_unknowns) = (Vec::new(), Vec::new(), Vec::new());
     for (i, v) in vars.iter().enumerate() {
-        if v.causality != Causality::Output {
+        let output = v.causality == Causality::Output;
+        if !output && v.derivative_of.is_none() {
             continue;
         }
         let mut deps: Vec<usize> = v.depends_on.iter().filter_map(|d| index(d)).collect();
         deps.sort_unstable();
-        outputs.push((i + 1, deps));
+        if output {
+            outputs.push((i + 1, deps.clone()));
+        }
+        if v.derivative_of.is_some() {
+            derivatives.push((i + 1, deps));
+        }
         if v.initial == Initial::Calculated {
             initial_unknowns.push(i + 1);
         }
     }
     Structure {
         outputs,
+        derivatives,
         initial_unknowns,
     }
 }
@@ -88,8 +96,13 @@ fn s(x: &str) -> String {
     x.to_string()
 }
 
-/// The XML text for the given table and GUID.
-pub fn generate<B>(info: &Info, vars: &[Variable<B>], guid: &str) -> Result<String, String> {
+/// The XML text for the given table and GUID; `directional`: `providesDirectionalDerivative`.
+pub fn generate<B>(
+    info: &Info,
+    vars: &[Variable<B>],
+    guid: &str,
+    directional: bool,
+) -> Result<String, String> {
     let mut x = Xml(Writer::new_with_indent(Vec::new(), b' ', 2));
     x.0.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
         .map_err(|e| e.to_string())?;
@@ -127,7 +140,10 @@ pub fn generate<B>(info: &Info, vars: &[Variable<B>], guid: &str) -> Result<Stri
             ("canNotUseMemoryManagementFunctions", s("true")),
             ("canGetAndSetFMUstate", s("true")),
             ("canSerializeFMUstate", s("true")),
-            ("providesDirectionalDerivative", s("false")),
+            (
+                "providesDirectionalDerivative",
+                s(if directional { "true" } else { "false" }),
+            ),
         ],
     )?;
 
@@ -232,6 +248,13 @@ pub fn generate<B>(info: &Info, vars: &[Variable<B>], guid: &str) -> Result<Stri
                 if let Some(st) = v.start {
                     ta.push(("start", real(st)));
                 }
+                if let Some(state) = v.derivative_of {
+                    let i = vars
+                        .iter()
+                        .position(|w| w.name == state)
+                        .ok_or_else(|| format!("{}: no state {state:?}", v.name))?;
+                    ta.push(("derivative", (i + 1).to_string()));
+                }
                 x.empty("Real", &ta)?;
             }
             VarType::Integer => {
@@ -247,9 +270,12 @@ pub fn generate<B>(info: &Info, vars: &[Variable<B>], guid: &str) -> Result<Stri
 
     let st = structure(vars);
     x.open("ModelStructure", &[])?;
-    if !st.outputs.is_empty() {
-        x.open("Outputs", &[])?;
-        for (index, deps) in &st.outputs {
+    for (list, unknowns) in [("Outputs", &st.outputs), ("Derivatives", &st.derivatives)] {
+        if unknowns.is_empty() {
+            continue;
+        }
+        x.open(list, &[])?;
+        for (index, deps) in unknowns {
             let mut attrs = vec![
                 ("index", index.to_string()),
                 (
@@ -271,7 +297,7 @@ pub fn generate<B>(info: &Info, vars: &[Variable<B>], guid: &str) -> Result<Stri
             }
             x.empty("Unknown", &attrs)?;
         }
-        x.close("Outputs")?;
+        x.close(list)?;
     }
     // The schema wants at least one Unknown in a list that is there.
     if !st.initial_unknowns.is_empty() {

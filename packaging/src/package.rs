@@ -24,6 +24,8 @@ pub struct Product<'a, B> {
     pub about: &'a str,
     /// a longer description in Markdown, relative to the workspace root
     pub model_text: Option<&'a str>,
+    /// `providesDirectionalDerivative`
+    pub directional: bool,
 }
 
 /// Package `product` as the command line asks; the error says what is wrong.
@@ -67,7 +69,7 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
         ));
     }
     let guid = fmi2_shell::variable::guid(vars);
-    let md = model_description::generate(product.info, vars, &guid)?;
+    let md = model_description::generate(product.info, vars, &guid, product.directional)?;
     let committed = root.join(product.model_description);
     if write_md {
         std::fs::write(&committed, &md).map_err(|e| format!("{}: {e}", committed.display()))?;
@@ -208,6 +210,7 @@ pub fn main<M: fmi2_shell::Model>(
         model_description,
         about,
         model_text,
+        directional: M::DIRECTIONAL_DERIVATIVES,
     };
     if let Err(e) = run(&product) {
         eprintln!("packaging {}: {e}", M::INFO.identifier);

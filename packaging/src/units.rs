@@ -63,6 +63,10 @@ pub const UNITS: &[UnitDef] = &[
         display: &[("mm", 1e3), ("um", 1e6)],
     },
     u("m/s", 0, 1, -1, 0, 0),
+    // the state derivatives' units
+    u("Pa/s", 1, -1, -3, 0, 0),
+    u("m/s2", 0, 1, -2, 0, 0),
+    u("A/s", 0, 0, -1, 1, 0),
     u("m2", 0, 2, 0, 0, 0),
     u("m3", 0, 3, 0, 0, 0),
     u("A", 0, 0, 0, 1, 0),

@@ -23,8 +23,12 @@ fn combination_ok(c: Causality, v: Variability, i: Initial) -> bool {
     }
 }
 
-/// `B-name` of the structured naming convention, without array subscripts or quotes.
+/// `name` of the structured naming convention without array subscripts or quotes: a
+/// dotted `B-name`, or `der(` one `)` for a state derivative.
 fn structured_name_ok(name: &str) -> bool {
+    if let Some(inner) = name.strip_prefix("der(").and_then(|n| n.strip_suffix(')')) {
+        return structured_name_ok(inner);
+    }
     name.split('.').all(|part| {
         let mut chars = part.chars();
         matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
@@ -127,11 +131,31 @@ pub fn validate<B>(vars: &[Variable<B>]) -> Vec<String> {
                 "Outputs/Unknown {name}: dependencies not ascending"
             ));
         }
-        for d in deps {
-            match vars.get(d.wrapping_sub(1)) {
-                Some(k) if k.causality == Causality::Input => {}
+    }
+    // The knowns of an output or a state derivative: inputs and continuous states (the
+    // variables a state derivative names).
+    let state = |k: &Variable<B>| vars.iter().any(|w| w.derivative_of == Some(k.name));
+    for (list, unknowns) in [("Outputs", &st.outputs), ("Derivatives", &st.derivatives)] {
+        for (index, deps) in unknowns {
+            let name = vars.get(index - 1).map_or("?", |v| v.name);
+            for d in deps {
+                match vars.get(d.wrapping_sub(1)) {
+                    Some(k) if k.causality == Causality::Input || state(k) => {}
+                    _ => problems.push(format!(
+                        "{list}/Unknown {name}: dependency {d} is neither an input nor a continuous state"
+                    )),
+                }
+            }
+        }
+    }
+    for (i, v) in vars.iter().enumerate() {
+        if let Some(s) = v.derivative_of {
+            match vars.iter().find(|w| w.name == s) {
+                Some(w) if w.ty == VarType::Real && w.variability == Variability::Continuous => {}
                 _ => problems.push(format!(
-                    "Outputs/Unknown {name}: dependency {d} is not an input (the knowns of an output in co-simulation)"
+                    "variable \"{}\" (index {}): derivative of {s:?}, which is not a continuous Real",
+                    v.name,
+                    i + 1
                 )),
             }
         }
@@ -139,12 +163,15 @@ pub fn validate<B>(vars: &[Variable<B>]) -> Vec<String> {
     let expected: Vec<usize> = vars
         .iter()
         .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output && v.initial == Initial::Calculated)
+        .filter(|(_, v)| {
+            (v.causality == Causality::Output || v.derivative_of.is_some())
+                && v.initial == Initial::Calculated
+        })
         .map(|(i, _)| i + 1)
         .collect();
     if st.initial_unknowns != expected {
         problems.push(format!(
-            "ModelStructure/InitialUnknowns lists {:?}, expected the calculated outputs {expected:?}",
+            "ModelStructure/InitialUnknowns lists {:?}, expected the calculated outputs and state derivatives {expected:?}",
             st.initial_unknowns
         ));
     }
@@ -188,6 +215,7 @@ mod tests {
             display_unit: None,
             description: String::new(),
             depends_on: Vec::new(),
+            derivative_of: None,
             binding: Binding::Counter(Counter::Steps),
         });
         // An input whose start lies outside its declared bounds.

@@ -10,7 +10,12 @@ use std::path::Path;
 #[test]
 fn committed_model_description_matches_the_table() {
     let vars = variables::table();
-    let generated = model_description::generate(&Valve::INFO, &vars, &variables::guid(&vars));
+    let generated = model_description::generate(
+        &Valve::INFO,
+        &vars,
+        &variables::guid(&vars),
+        Valve::DIRECTIONAL_DERIVATIVES,
+    );
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
     let committed = std::fs::read_to_string(&path).unwrap_or_default();

@@ -183,11 +183,18 @@ fn null_pointers_and_zero_lengths_are_handled() {
         });
         on_fresh(Error, |c| fmi2SetDebugLogging(c, 1, 3, std::ptr::null()));
         on_fresh(Error, |c| fmi2CancelStep(c));
-        on_fresh(Error, |c| {
+        // Directional derivatives: along a known the FMU has, or refused with the reason.
+        let directional = <fmu::Model as fmi2_shell::Model>::DIRECTIONAL_DERIVATIVES;
+        on_fresh(if directional { fmi2Status::OK } else { Error }, |c| {
+            // The output moves with itself: the valve's is a state, a known of its own.
             let mut v = 0.0;
-            fmi2GetDirectionalDerivative(c, vr.as_ptr(), 1, vr.as_ptr(), 1, &v, &mut v)
+            fmi2GetDirectionalDerivative(c, vr.as_ptr(), 1, vr.as_ptr(), 1, &1.0, &mut v)
         });
-        assert!(logged("providesDirectionalDerivative"));
+        assert!(directional || logged("providesDirectionalDerivative"));
+        on_fresh(Error, |c| {
+            let none = std::ptr::null();
+            fmi2GetDirectionalDerivative(c, none, 1, none, 1, std::ptr::null(), null)
+        });
         on_fresh(Error, |c| {
             fmi2SetRealInputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &1.0)
         });

@@ -186,7 +186,8 @@ macro_rules! export_fmi2 {
         }
 
         /// # Safety
-        /// `c` is NULL or an instance of this FMU; the arrays are not read.
+        /// `c` is NULL or an instance of this FMU; the arrays are NULL or hold `nUnknown`,
+        /// `nKnown`, `nKnown` and `nUnknown` elements.
         #[no_mangle]
         #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -198,9 +199,18 @@ macro_rules! export_fmi2 {
             dvKnown: *const fmi2Real,
             dvUnknown: *mut fmi2Real,
         ) -> fmi2Status {
-            let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2GetDirectionalDerivative::<$model>(c) }
+            unsafe {
+                __x::fmi2GetDirectionalDerivative::<$model>(
+                    c,
+                    vUnknown_ref,
+                    nUnknown,
+                    vKnown_ref,
+                    nKnown,
+                    dvKnown,
+                    dvUnknown,
+                )
+            }
         }
 
         /// # Safety

@@ -671,13 +671,35 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     unsafe { call(c, Call::DeSerializeFMUstate, f) }
 }
 
-pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
+    c: fmi2Component,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
     let f = |inst: &mut Instance<M>| {
-        not_supported(
-            inst,
-            Call::GetDirectionalDerivative,
-            "providesDirectionalDerivative=\"false\"",
-        )
+        if !M::DIRECTIONAL_DERIVATIVES {
+            return not_supported(
+                inst,
+                Call::GetDirectionalDerivative,
+                "providesDirectionalDerivative=\"false\"",
+            );
+        }
+        inst.require(Call::GetDirectionalDerivative)?;
+        // SAFETY: the arrays are NULL or hold nUnknown, nKnown, nKnown and nUnknown elements
+        // (the FMI contract).
+        let (unknowns, knowns, seed, out) = unsafe {
+            (
+                slice(vUnknown_ref, nUnknown, "vUnknown_ref")?,
+                slice(vKnown_ref, nKnown, "vKnown_ref")?,
+                slice(dvKnown, nKnown, "dvKnown")?,
+                slice_mut(dvUnknown, nUnknown, "dvUnknown")?,
+            )
+        };
+        inst.get_directional_derivative(unknowns, knowns, seed, out)
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, Call::GetDirectionalDerivative, f) }

@@ -251,6 +251,66 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::OK)
     }
 
+    /// `fmi2GetDirectionalDerivative`: unknowns must be outputs or state derivatives, knowns
+    /// inputs or continuous states (the states the derivatives name), as `ModelStructure`
+    /// lists them; everything is checked before anything is written.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Outcome<M> {
+        self.require(Call::GetDirectionalDerivative)?;
+        if !M::DIRECTIONAL_DERIVATIVES {
+            return Err(CallError::Unsupported("providesDirectionalDerivative=\"false\"").into());
+        }
+        let is_state = |name: &str| self.vars.iter().any(|v| v.derivative_of == Some(name));
+        let mut u = Vec::with_capacity(unknowns.len());
+        for vr in unknowns {
+            let v = self.lookup(*vr, VarType::Real)?;
+            if v.causality != Causality::Output && v.derivative_of.is_none() {
+                return Err(CallError::Argument(format!(
+                    "vUnknown_ref {vr} ({}) is neither an output nor a state derivative: expected one of ModelStructure's Outputs or Derivatives",
+                    v.name
+                ))
+                .into());
+            }
+            u.push(v.binding);
+        }
+        let mut k = Vec::with_capacity(knowns.len());
+        for (vr, s) in knowns.iter().zip(seed) {
+            let v = self.lookup(*vr, VarType::Real)?;
+            if v.causality != Causality::Input && !is_state(v.name) {
+                return Err(CallError::Argument(format!(
+                    "vKnown_ref {vr} ({}) is neither an input nor a continuous state: expected a known of ModelStructure",
+                    v.name
+                ))
+                .into());
+            }
+            if !s.is_finite() {
+                return Err(CallError::Argument(format!(
+                    "dvKnown for {} is {s}: expected a finite seed",
+                    v.name
+                ))
+                .into());
+            }
+            k.push(v.binding);
+        }
+        self.core.model.directional_derivative(&u, &k, seed, out);
+        if let Some((vr, x)) = unknowns
+            .iter()
+            .zip(out.iter())
+            .find(|(_, x)| !x.is_finite())
+        {
+            return Err(CallError::Argument(format!(
+                "the derivative of value reference {vr} is {x} here (the parameters or start values set so far do not give a finite value)"
+            ))
+            .into());
+        }
+        Ok(fmi2Status::OK)
+    }
+
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome<M> {
         self.require(Call::GetInteger)?;
         for vr in vrs {

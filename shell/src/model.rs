@@ -180,4 +180,22 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     /// contents must be checked as strictly as the API checks them: a state the API could not
     /// have made is refused with the reason.
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError>;
+
+    /// `providesDirectionalDerivative`: whether [`Model::directional_derivative`] is given.
+    const DIRECTIONAL_DERIVATIVES: bool = false;
+
+    /// `fmi2GetDirectionalDerivative` at the current point: `out[i] = sum_j d unknowns[i] /
+    /// d knowns[j] * seed[j]`, exact. The shell has checked that every unknown is an output or
+    /// a state derivative and every known an input or a continuous state, and that the seed
+    /// is finite. Called only when [`Model::DIRECTIONAL_DERIVATIVES`] is true.
+    fn directional_derivative(
+        &self,
+        unknowns: &[Self::Binding],
+        knowns: &[Self::Binding],
+        seed: &[f64],
+        out: &mut [f64],
+    ) {
+        let _ = (unknowns, knowns, seed);
+        out.fill(f64::NAN);
+    }
 }

@@ -50,8 +50,11 @@ pub struct Variable<B> {
     /// the unit tools show the value in (a `DisplayUnit` of `unit`)
     pub display_unit: Option<&'static str>,
     pub description: String,
-    /// outputs: the inputs the value depends on directly (without integration), by name
+    /// outputs and state derivatives: the knowns (inputs and continuous states) the value
+    /// depends on directly (without integration), by name: `ModelStructure`'s dependencies
     pub depends_on: Vec<&'static str>,
+    /// a state derivative: the name of its continuous state (`derivative=` in the XML)
+    pub derivative_of: Option<&'static str>,
     pub binding: B,
 }
 
@@ -85,6 +88,7 @@ impl<B> Variable<B> {
             display_unit: None,
             description: description.into(),
             depends_on: Vec::new(),
+            derivative_of: None,
             binding,
         }
     }
@@ -187,7 +191,7 @@ pub fn canonical_text<B>(vars: &[Variable<B>]) -> String {
     let mut s = String::new();
     for v in vars {
         s.push_str(&format!(
-            "{}|{}|{:?}|{:?}|{:?}|{:?}|{}|{}|{}|{}|{}|{}\n",
+            "{}|{}|{:?}|{:?}|{:?}|{:?}|{}|{}|{}|{}|{}|{}{}\n",
             v.vr,
             v.name,
             v.ty,
@@ -199,7 +203,10 @@ pub fn canonical_text<B>(vars: &[Variable<B>]) -> String {
             num(v.max),
             num(v.nominal),
             v.unit,
-            v.description
+            v.description,
+            // Only rows that have it: the others hash as before.
+            v.derivative_of
+                .map_or_else(String::new, |s| format!("|derivative of {s}"))
         ));
     }
     s

@@ -3,10 +3,12 @@
 
 use crate::model::mode::{HybridReport, Mode, HYBRID_ITEMS, LOCATED_ITEMS};
 use crate::model::params::{Params, Violation};
-use crate::model::state::{check_inputs, check_state, q, Inputs, InvalidState, State, INPUTS, NQ};
+use crate::model::state::{
+    check_inputs, check_state, q, Inputs, InvalidState, State, INPUTS, NI, NQ,
+};
 use crate::model::surfaces::{N_LOCATED, SURFACES};
 use crate::model::variables::{self, Binding, Variable};
-use crate::model::{evaluate, outputs, Evaluation};
+use crate::model::{evaluate, linear, outputs, Evaluation};
 use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
@@ -292,6 +294,7 @@ impl Model for Valve {
             Binding::Local(k) => outputs::LOCALS
                 .get(k)
                 .map(|o| (o.get)(self.evaluated(cache))),
+            Binding::Derivative(k) => self.evaluated(cache).dq.get(k).copied(),
             Binding::Counter(_) | Binding::Hybrid(_) => None,
         };
         debug_assert!(found.is_some(), "no Real value for {b:?}");
@@ -415,6 +418,45 @@ impl Model for Valve {
 
     fn write_state(&self, w: &mut Writer) {
         super::valve_state::write(self, w);
+    }
+
+    const DIRECTIONAL_DERIVATIVES: bool = true;
+
+    /// Exact, by one dual-number evaluation along the seed at the current state, inputs and
+    /// located mode (the mode the solver holds at the communication point).
+    fn directional_derivative(
+        &self,
+        unknowns: &[Binding],
+        knowns: &[Binding],
+        seed: &[f64],
+        out: &mut [f64],
+    ) {
+        let (x, mode) = self.current();
+        let (mut dx, mut du) = ([0.0; NQ], [0.0; NI]);
+        for (b, s) in knowns.iter().zip(seed) {
+            let slot = match *b {
+                Binding::State(k) => dx.get_mut(k),
+                Binding::Input(k) => du.get_mut(k),
+                _ => None,
+            };
+            debug_assert!(slot.is_some(), "{b:?} is not a known");
+            if let Some(slot) = slot {
+                *slot += s;
+            }
+        }
+        let e = linear::directional(&self.params, &x, &self.inputs, mode, &dx, &du);
+        for (b, o) in unknowns.iter().zip(out.iter_mut()) {
+            let value = match *b {
+                Binding::State(k) => dx.get(k).copied(),
+                Binding::Derivative(k) => e.dq.get(k).copied(),
+                Binding::Output(k) => outputs::OUTPUTS.get(k).map(|o| (o.get)(&e)),
+                // A running integral does not move with the point it is at.
+                Binding::Port(_) => Some(0.0),
+                _ => None,
+            };
+            debug_assert!(value.is_some(), "{b:?} is not an unknown");
+            *o = value.unwrap_or(f64::NAN);
+        }
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {

@@ -52,6 +52,40 @@ pub struct Evaluation<S> {
     pub dq: [S; NQ],
 }
 
+impl<S: Copy> Evaluation<S> {
+    /// The same quantities through `f`: for an evaluation over dual numbers, their values
+    /// or one direction's derivatives, which every output's getter then reads as it reads
+    /// the values.
+    pub fn map<T>(&self, mut f: impl FnMut(S) -> T) -> Evaluation<T> {
+        // Fields are visited in the order written here, which `linear::union` relies on.
+        Evaluation {
+            t: self.t.map(&mut f),
+            sigma_pv: f(self.sigma_pv),
+            sigma_mv_in: f(self.sigma_mv_in),
+            sigma_mv_exh: f(self.sigma_mv_exh),
+            sigma_leak: f(self.sigma_leak),
+            regime_pv: self.regime_pv,
+            regime_mv_in: self.regime_mv_in,
+            regime_mv_exh: self.regime_mv_exh,
+            s_pv: f(self.s_pv),
+            phi: f(self.phi),
+            db: f(self.db),
+            f_pv1: f(self.f_pv1),
+            f_pv2: f(self.f_pv2),
+            f_pv_lim: f(self.f_pv_lim),
+            f_mv_lim: f(self.f_mv_lim),
+            f_mag: f(self.f_mag),
+            a_pv: f(self.a_pv),
+            a_mv_in: f(self.a_mv_in),
+            a_mv_exh: f(self.a_mv_exh),
+            a_leak: f(self.a_leak),
+            r_sum: f(self.r_sum),
+            inductance: f(self.inductance),
+            dq: self.dq.map(&mut f),
+        }
+    }
+}
+
 /// Enthalpy flow of a signed mass flow, carried at the upstream temperature:
 /// `H(sigma; Ta, Tb) = cp*sigma*Ta` for forward flow, `cp*sigma*Tb` for back-flow.
 #[inline]

@@ -7,6 +7,7 @@
 //! | Orifice flow | [`orifice`] |
 //! | Hybrid items and their switching surfaces | [`mode`], [`surfaces`] |
 //! | exact Jacobian | [`jacobian`] (dual numbers from [`scalar`]) |
+//! | directional derivatives, `ModelStructure` dependencies | [`linear`] |
 //! | the variable table of INTERFACE.md | [`variables`] |
 
 /// Compressible orifice flow and dual numbers: shared with the other FMUs of the workspace.
@@ -14,6 +15,7 @@ pub use pneumatics::{orifice, scalar};
 
 pub mod equations;
 pub mod jacobian;
+pub mod linear;
 pub mod mode;
 pub mod outputs;
 pub mod params;

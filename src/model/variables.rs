@@ -3,6 +3,7 @@
 //! shell serves values from it and `modelDescription.xml` is generated from it; the GUID is a
 //! hash of its text.
 
+use super::linear;
 use super::outputs::{LOCALS, OUTPUTS};
 use super::params::{Params, PARAMETERS};
 use super::state::{q, INPUTS};
@@ -35,6 +36,8 @@ pub enum Binding {
     Start(usize),
     /// active state of hybrid item k (`mode::HYBRID_ITEMS`)
     Hybrid(usize),
+    /// `dq[k]/dt`, the derivative of state `q[k]`
+    Derivative(usize),
 }
 
 /// The solver counters the FMU reports.
@@ -89,17 +92,36 @@ impl Counter {
     }
 }
 
-/// The outputs that depend directly on inputs (through the environment): the exhaust and
-/// the leak see `penv` and `Tenv` without integration. Derived from the model's own
-/// derivatives over the inputs by a test, and written into `ModelStructure` from here.
-pub const DIRECT_FEEDTHROUGH: [(&str, &[&str]); 2] = [
-    ("sigmaMVexh", &["Tenv", "penv"]),
-    ("sigmaLeak", &["Tenv", "penv"]),
-];
+/// The knowns (`state::q::NAMES`, then `state::INPUTS`) a quantity depends on directly,
+/// from the model's own derivatives ([`linear::pattern`]): what `ModelStructure` lists.
+fn knowns(deps: &[bool; linear::NK]) -> Vec<&'static str> {
+    let names = q::NAMES
+        .iter()
+        .copied()
+        .chain(INPUTS.iter().map(|i| i.name));
+    deps.iter()
+        .zip(names)
+        .filter(|(d, _)| **d)
+        .map(|(_, n)| n)
+        .collect()
+}
+
+/// The dependency pattern of output `get`: a getter reads one field, so it reads the
+/// pattern's field too.
+fn output_knowns(get: fn(&super::Evaluation<f64>) -> f64) -> Vec<&'static str> {
+    let pattern = linear::pattern();
+    let mut deps = [false; linear::NK];
+    for (k, slot) in deps.iter_mut().enumerate() {
+        let along = pattern.map(|p| if p.get(k) == Some(&true) { 1.0 } else { 0.0 });
+        *slot = get(&along) != 0.0;
+    }
+    knowns(&deps)
+}
 
 /// Value-reference bases of the groups (Real and Integer references do not overlap either).
 pub const VR_STATE: u32 = 1;
 pub const VR_INPUT: u32 = 20;
+pub const VR_DERIVATIVE: u32 = 27;
 pub const VR_OUTPUT: u32 = 40;
 pub const VR_LOCAL: u32 = 60;
 pub const VR_PORT: u32 = 90;
@@ -110,6 +132,13 @@ pub const VR_HYBRID: u32 = 220;
 
 const STATE_UNITS: [&str; 11] = [
     "kg", "Pa", "kg", "Pa", "kg", "Pa", "m", "m/s", "m", "m/s", "A",
+];
+const DERIVATIVE_UNITS: [&str; 11] = [
+    "kg/s", "Pa/s", "kg/s", "Pa/s", "kg/s", "Pa/s", "m/s", "m/s2", "m/s", "m/s2", "A/s",
+];
+const DERIVATIVE_NAMES: [&str; 11] = [
+    "der(m1)", "der(p1)", "der(m2)", "der(p2)", "der(m3)", "der(p3)", "der(xPV)", "der(vPV)",
+    "der(xMV)", "der(vMV)", "der(I)",
 ];
 const STATE_TEXT: [&str; 11] = [
     "gas mass in the input chamber; at the start p1*V1/(R*T1_0)",
@@ -163,6 +192,27 @@ pub fn table() -> Vec<Variable> {
         if matches!(k, q::M1 | q::M2 | q::M3) {
             (row.initial, row.start) = (Initial::Calculated, None);
         }
+        // An output that is a state depends on itself.
+        row.depends_on = vec![name];
+        v.push(row);
+    }
+    let pattern = linear::pattern();
+    for (k, (name, unit)) in DERIVATIVE_NAMES.iter().zip(DERIVATIVE_UNITS).enumerate() {
+        let state = q::NAMES.get(k).copied().unwrap_or("?");
+        let mut row = Variable::new(
+            name,
+            VR_DERIVATIVE + k as u32,
+            VarType::Real,
+            Causality::Local,
+            Variability::Continuous,
+            Initial::Calculated,
+            None,
+            unit,
+            format!("time derivative of {state} (the model's right-hand side at the current point and hybrid mode)"),
+            Binding::Derivative(k),
+        );
+        row.derivative_of = Some(state);
+        row.depends_on = pattern.dq.get(k).map(knowns).unwrap_or_default();
         v.push(row);
     }
     let algebraic = |o: &super::outputs::OutputSpec, vr: u32, causality, binding| {
@@ -181,12 +231,14 @@ pub fn table() -> Vec<Variable> {
         )
     };
     for (k, o) in OUTPUTS.iter().enumerate() {
-        v.push(algebraic(
+        let mut row = algebraic(
             o,
             VR_OUTPUT + k as u32,
             Causality::Output,
             Binding::Output(k),
-        ));
+        );
+        row.depends_on = output_knowns(o.get);
+        v.push(row);
     }
     for (k, o) in LOCALS.iter().enumerate() {
         v.push(algebraic(
@@ -293,9 +345,6 @@ pub fn table() -> Vec<Variable> {
     for row in v.iter_mut() {
         if row.unit == "Pa" {
             row.display_unit = Some("bar");
-        }
-        if let Some((_, inputs)) = DIRECT_FEEDTHROUGH.iter().find(|(n, _)| *n == row.name) {
-            row.depends_on = inputs.to_vec();
         }
     }
     v

@@ -1,4 +1,5 @@
 pub mod callgrind;
 pub mod coupled;
 pub mod master;
+pub mod sample;
 pub mod soak;

@@ -41,7 +41,7 @@ def test_every_variable_has_a_description_and_reals_have_units(fmu_path):
     assert flags.canGetAndSetFMUstate and flags.canSerializeFMUstate
     assert flags.canHandleVariableCommunicationStepSize
     assert flags.canNotUseMemoryManagementFunctions
-    assert not flags.canInterpolateInputs and not flags.providesDirectionalDerivative
+    assert not flags.canInterpolateInputs and flags.providesDirectionalDerivative
     assert md.defaultExperiment.stopTime == "20" and md.defaultExperiment.stepSize == "1e-3"
     cats = [c.name for c in md.logCategories]
     assert cats == ["logEvents", "logSolver", "logStatusWarning", "logStatusDiscard",

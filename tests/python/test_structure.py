@@ -1,5 +1,6 @@
 """ModelStructure tells the truth: an input changed between steps changes at once exactly the
-outputs that declare a dependency on it."""
+outputs that declare a dependency on it. (The other knowns of the outputs, the continuous
+states, are checked against the model's own derivatives in tests/model.rs.)"""
 
 import pytest
 
@@ -14,7 +15,8 @@ def declared(fmu):
     out = {k: set() for k in INPUT_DELTAS}
     for u in fmu.md.outputs:
         for d in u.dependencies:
-            out[d.name].add(u.variable.name)
+            if d.causality == "input":
+                out[d.name].add(u.variable.name)
     assert set(names[:7]) == set(INPUT_DELTAS)
     return out
 
