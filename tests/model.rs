@@ -436,6 +436,13 @@ fn declared_dependencies_are_what_the_equations_give() {
                     found.insert((der(k), known));
                 }
             }
+            // The vents' flows are the derivatives of the masses through them.
+            if moved(base.sigma_mv_exh, e.sigma_mv_exh) {
+                found.insert(("der(mExhaust)".into(), known));
+            }
+            if moved(base.sigma_leak, e.sigma_leak) {
+                found.insert(("der(mLeak)".into(), known));
+            }
         };
         for (k, spec) in INPUTS.iter().enumerate() {
             let mut moved = inputs;
@@ -448,10 +455,16 @@ fn declared_dependencies_are_what_the_equations_give() {
             record(&evaluate(&p, &y, &inputs.d, inputs.u, mode), q::NAMES[k]);
         }
     }
-    // The states are outputs too, each depending on itself alone.
-    for name in q::NAMES {
+    // The states are outputs too, each depending on itself alone; so are the masses through
+    // the ports, whose supply and circuit flows are the inputs themselves.
+    for name in q::NAMES
+        .into_iter()
+        .chain(["mSupply", "mCircuit", "mExhaust", "mLeak"])
+    {
         found.insert((name.to_string(), name));
     }
+    found.insert(("der(mSupply)".into(), "sigmaC"));
+    found.insert(("der(mCircuit)".into(), "sigmaS"));
     let declared: BTreeSet<(String, &str)> = table()
         .iter()
         .filter(|v| v.causality == Causality::Output || v.derivative_of.is_some())

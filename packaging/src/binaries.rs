@@ -1,5 +1,5 @@
 //! The platforms the FMU ships for, and the checks every built binary must pass before it goes
-//! into the archive: it exports exactly the 34 `fmi2*` functions, imports only what every
+//! into the archive: it exports exactly the 44 `fmi2*` functions, imports only what every
 //! system of its platform has (the glibc floor and no compiler runtime on Linux, only system
 //! DLLs on Windows), is stripped, and on Linux finds its neighbours through `RUNPATH=$ORIGIN`.
 //! Each problem is returned with the binary it concerns. The tables are read with binutils
@@ -147,7 +147,7 @@ fn exports_problems(exported: &BTreeSet<String>) -> Vec<String> {
     let missing: Vec<&String> = wanted.difference(exported).collect();
     if !extra.is_empty() {
         problems.push(format!(
-            "exports {} symbols beyond the 34 fmi2 functions, for example {:?}",
+            "exports {} symbols beyond the 44 fmi2 functions, for example {:?}",
             extra.len(),
             extra.iter().take(5).collect::<Vec<_>>()
         ));

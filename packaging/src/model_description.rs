@@ -2,7 +2,7 @@
 
 use crate::units;
 use fmi2_shell::logger::all_categories;
-use fmi2_shell::model::Info;
+use fmi2_shell::model::{Exchange, Info};
 use fmi2_shell::variable::{Causality, Initial, VarType, Variability, Variable};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -96,12 +96,14 @@ fn s(x: &str) -> String {
     x.to_string()
 }
 
-/// The XML text for the given table and GUID; `directional`: `providesDirectionalDerivative`.
+/// The XML text for the given table and GUID; `directional`: `providesDirectionalDerivative`;
+/// `exchange`: the model-exchange sizes of a model that offers it.
 pub fn generate<B>(
     info: &Info,
     vars: &[Variable<B>],
     guid: &str,
     directional: bool,
+    exchange: Option<Exchange>,
 ) -> Result<String, String> {
     let mut x = Xml(Writer::new_with_indent(Vec::new(), b' ', 2));
     x.0.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
@@ -124,9 +126,28 @@ pub fn generate<B>(
                 )),
             ),
             ("variableNamingConvention", s("structured")),
-            ("numberOfEventIndicators", s("0")),
+            (
+                "numberOfEventIndicators",
+                exchange.map_or(0, |e| e.indicators).to_string(),
+            ),
         ],
     )?;
+    let flag = |b: bool| s(if b { "true" } else { "false" });
+    if exchange.is_some() {
+        x.empty(
+            "ModelExchange",
+            &[
+                ("modelIdentifier", s(info.identifier)),
+                ("needsExecutionTool", s("false")),
+                ("completedIntegratorStepNotNeeded", s("false")),
+                ("canBeInstantiatedOnlyOncePerProcess", s("false")),
+                ("canNotUseMemoryManagementFunctions", s("true")),
+                ("canGetAndSetFMUstate", s("true")),
+                ("canSerializeFMUstate", s("true")),
+                ("providesDirectionalDerivative", flag(directional)),
+            ],
+        )?;
+    }
     x.empty(
         "CoSimulation",
         &[
@@ -140,10 +161,7 @@ pub fn generate<B>(
             ("canNotUseMemoryManagementFunctions", s("true")),
             ("canGetAndSetFMUstate", s("true")),
             ("canSerializeFMUstate", s("true")),
-            (
-                "providesDirectionalDerivative",
-                s(if directional { "true" } else { "false" }),
-            ),
+            ("providesDirectionalDerivative", flag(directional)),
         ],
     )?;
 

@@ -26,6 +26,8 @@ pub struct Product<'a, B> {
     pub model_text: Option<&'a str>,
     /// `providesDirectionalDerivative`
     pub directional: bool,
+    /// model exchange's sizes, if the model offers it
+    pub exchange: Option<fmi2_shell::Exchange>,
 }
 
 /// Package `product` as the command line asks; the error says what is wrong.
@@ -69,7 +71,13 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
         ));
     }
     let guid = fmi2_shell::variable::guid(vars);
-    let md = model_description::generate(product.info, vars, &guid, product.directional)?;
+    let md = model_description::generate(
+        product.info,
+        vars,
+        &guid,
+        product.directional,
+        product.exchange,
+    )?;
     let committed = root.join(product.model_description);
     if write_md {
         std::fs::write(&committed, &md).map_err(|e| format!("{}: {e}", committed.display()))?;
@@ -211,6 +219,7 @@ pub fn main<M: fmi2_shell::Model>(
         about,
         model_text,
         directional: M::DIRECTIONAL_DERIVATIVES,
+        exchange: M::MODEL_EXCHANGE,
     };
     if let Err(e) = run(&product) {
         eprintln!("packaging {}: {e}", M::INFO.identifier);

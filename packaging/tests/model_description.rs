@@ -15,6 +15,7 @@ fn committed_model_description_matches_the_table() {
         &vars,
         &variables::guid(&vars),
         Valve::DIRECTIONAL_DERIVATIVES,
+        Valve::MODEL_EXCHANGE,
     );
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");

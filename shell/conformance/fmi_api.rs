@@ -513,3 +513,142 @@ fn fmu_states_belong_to_their_instance_and_go_with_it() {
         fmi2FreeInstance(b);
     }
 }
+
+#[test]
+fn model_exchange_is_offered_exactly_when_the_model_has_it() {
+    let exchange = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE.is_some();
+    let (cname, g) = (c"me".to_owned(), guid());
+    let cb = fmi2CallbackFunctions {
+        logger: logger(),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    // SAFETY: every pointer is live for the call.
+    let c = unsafe { fmi2Instantiate(cname.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    assert_eq!(!c.is_null(), exchange);
+    if c.is_null() {
+        assert!(logged("supports only fmi2CoSimulation"));
+        // The model-exchange functions refuse a co-simulation instance, with the reason.
+        // SAFETY: the arrays hold what the calls are told.
+        unsafe {
+            let c = ready("cs");
+            let mut x = [0.0; 4];
+            assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), 4), fmi2Status::Error);
+            fmi2FreeInstance(c);
+        }
+        assert!(logged("fmi2GetContinuousStates"));
+        return;
+    }
+    // SAFETY: c is a live model-exchange instance.
+    unsafe {
+        initialise(c);
+        // Model exchange's state machine: event mode after initialisation, no fmi2DoStep.
+        assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), fmi2Status::Error);
+        fmi2Reset(c);
+        initialise(c);
+        let mut info = fmi2EventInfo::default();
+        assert_eq!(fmi2NewDiscreteStates(c, &mut info), fmi2Status::OK);
+        assert_eq!(fmi2EnterContinuousTimeMode(c), fmi2Status::OK);
+        assert_eq!(fmi2SetTime(c, 1e-3), fmi2Status::OK);
+        assert_eq!(fmi2EnterEventMode(c), fmi2Status::OK);
+        assert_eq!(fmi2Terminate(c), fmi2Status::OK);
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn random_model_exchange_sequences_never_panic() {
+    let Some(sizes) = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE else {
+        return;
+    };
+    let (cname, g) = (c"random-me".to_owned(), guid());
+    let cb = fmi2CallbackFunctions {
+        logger: logger(),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let vars = fmu::Model::variables();
+    let vrs: Vec<u32> = vars.iter().map(|v| v.vr).chain([9999]).collect();
+    let mut rng = Rng(777);
+    let (n, ni) = (sizes.states, sizes.indicators);
+    // SAFETY: arrays of the announced lengths (or of the wrong length on purpose, but never
+    // shorter than the length given) and a live instance.
+    unsafe {
+        let c = fmi2Instantiate(cname.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        assert!(!c.is_null());
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        let mut x = vec![0.0; n + 4];
+        let (mut derivatives_ok, mut time) = (0, 0.0);
+        for _ in 0..20000 {
+            let len = if rng.below(10) == 0 { rng.below(n as u64 + 4) as usize } else { n };
+            let status = match rng.below(14) {
+                0 => {
+                    time = 0.0;
+                    fmi2Reset(c);
+                    initialise(c);
+                    fmi2Status::OK
+                }
+                1 => fmi2EnterEventMode(c),
+                2 => {
+                    let mut info = fmi2EventInfo::default();
+                    fmi2NewDiscreteStates(c, &mut info)
+                }
+                3 => fmi2EnterContinuousTimeMode(c),
+                4 => {
+                    time += if rng.below(6) == 0 { rng.real() } else { 1e-4 };
+                    fmi2SetTime(c, time)
+                }
+                5 => fmi2GetContinuousStates(c, x.as_mut_ptr(), len),
+                6 => {
+                    // The states read back, nudged, sometimes garbage.
+                    let k = rng.below(n as u64) as usize;
+                    if let Some(v) = x.get_mut(k) {
+                        *v = if rng.below(4) == 0 { rng.real() } else { *v * 1.0001 };
+                    }
+                    fmi2SetContinuousStates(c, x.as_ptr(), len)
+                }
+                7 | 8 => {
+                    let mut dx = vec![0.0; n + 4];
+                    let s = fmi2GetDerivatives(c, dx.as_mut_ptr(), len);
+                    if s == fmi2Status::OK {
+                        derivatives_ok += 1;
+                    }
+                    s
+                }
+                9 => {
+                    let mut z = vec![0.0; ni + 4];
+                    fmi2GetEventIndicators(c, z.as_mut_ptr(), if len == n { ni } else { len })
+                }
+                10 => {
+                    let (mut a, mut b) = (0, 0);
+                    fmi2CompletedIntegratorStep(c, 1, &mut a, &mut b)
+                }
+                11 => {
+                    let vr = [vrs[rng.below(vrs.len() as u64) as usize]];
+                    fmi2SetReal(c, vr.as_ptr(), 1, [rng.real()].as_ptr())
+                }
+                12 => fmi2GetFMUstate(c, &mut state),
+                _ => {
+                    if state.is_null() {
+                        fmi2Status::OK
+                    } else {
+                        fmi2SetFMUstate(c, state)
+                    }
+                }
+            };
+            assert!(status <= fmi2Status::Error, "{status:?}");
+        }
+        fmi2FreeFMUstate(c, &mut state);
+        fmi2FreeInstance(c);
+        assert!(derivatives_ok > 100, "only {derivatives_ok} derivative evaluations");
+    }
+    let caught = LOG
+        .lock()
+        .map(|l| l.iter().any(|m| m.0 == "random-me" && m.3.contains("internal error")))
+        .unwrap_or(true);
+    assert!(!caught, "a panic was caught inside the FMU");
+}

@@ -1,26 +1,43 @@
-//! The co-simulation state machine (FMI 2.0.5, section 4.2.4): the phases of an instance and,
-//! in one table, the phases each function is allowed in.
+//! The state machines of co-simulation (FMI 2.0.5, section 4.2.4) and model exchange
+//! (section 3.2.3): the phases of an instance and, in one table, the phases each function is
+//! allowed in. The two share their first and last phases; an instance lives in the phases of
+//! the interface it was instantiated for.
 
-/// The states of the co-simulation state machine.
+/// The states of both state machines (codes as in serialised FMU states).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Phase {
     Instantiated = 0,
     InitializationMode = 1,
+    /// co-simulation
     StepComplete = 2,
     StepFailed = 3,
     Terminated = 4,
     Error = 5,
+    /// model exchange
+    EventMode = 6,
+    ContinuousTimeMode = 7,
 }
 
 impl Phase {
-    pub const ALL: [Phase; 6] = [
+    pub const ALL: [Phase; 8] = [
         Phase::Instantiated,
         Phase::InitializationMode,
         Phase::StepComplete,
         Phase::StepFailed,
         Phase::Terminated,
         Phase::Error,
+        Phase::EventMode,
+        Phase::ContinuousTimeMode,
     ];
+
+    /// Whether an instance of model exchange (`me`) or co-simulation can be in this phase.
+    pub fn of_interface(self, me: bool) -> bool {
+        match self {
+            Phase::StepComplete | Phase::StepFailed => !me,
+            Phase::EventMode | Phase::ContinuousTimeMode => me,
+            _ => true,
+        }
+    }
 
     pub fn from_code(c: u8) -> Option<Self> {
         Self::ALL.get(usize::from(c)).copied()
@@ -34,6 +51,8 @@ impl Phase {
             Phase::StepFailed => "stepFailed",
             Phase::Terminated => "terminated",
             Phase::Error => "error",
+            Phase::EventMode => "eventMode",
+            Phase::ContinuousTimeMode => "continuousTimeMode",
         }
     }
 }
@@ -71,20 +90,41 @@ pub enum Call {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    SetTime,
+    SetContinuousStates,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 use Phase::*;
 
 const ANY: &[Phase] = &Phase::ALL;
 const SETUP: &[Phase] = &[Instantiated];
-const SET: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
+const SET: &[Phase] = &[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    EventMode,
+    ContinuousTimeMode,
+];
 const GET: &[Phase] = &[
     InitializationMode,
     StepComplete,
     StepFailed,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
 ];
+/// model exchange: where the continuous states, derivatives and indicators can be read
+const ME_GET: &[Phase] = &[EventMode, ContinuousTimeMode, Terminated, Error];
+const ME_TIME: &[Phase] = &[EventMode, ContinuousTimeMode];
 const STATUS: &[Phase] = &[StepComplete, StepFailed, Terminated];
 
 impl Call {
@@ -121,6 +161,16 @@ impl Call {
             Call::GetIntegerStatus => "fmi2GetIntegerStatus",
             Call::GetBooleanStatus => "fmi2GetBooleanStatus",
             Call::GetStringStatus => "fmi2GetStringStatus",
+            Call::SetTime => "fmi2SetTime",
+            Call::SetContinuousStates => "fmi2SetContinuousStates",
+            Call::EnterEventMode => "fmi2EnterEventMode",
+            Call::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Call::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Call::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Call::GetDerivatives => "fmi2GetDerivatives",
+            Call::GetEventIndicators => "fmi2GetEventIndicators",
+            Call::GetContinuousStates => "fmi2GetContinuousStates",
+            Call::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
         }
     }
 
@@ -143,7 +193,7 @@ impl Call {
             Call::SetDebugLogging | Call::Reset => ANY,
             Call::SetupExperiment | Call::EnterInitializationMode => SETUP,
             Call::ExitInitializationMode => &[InitializationMode],
-            Call::Terminate => &[StepComplete, StepFailed],
+            Call::Terminate => &[StepComplete, StepFailed, EventMode, ContinuousTimeMode],
             Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => GET,
             Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => SET,
             Call::GetFMUstate
@@ -162,6 +212,19 @@ impl Call {
             | Call::GetIntegerStatus
             | Call::GetBooleanStatus
             | Call::GetStringStatus => STATUS,
+            Call::SetTime | Call::EnterEventMode => ME_TIME,
+            Call::SetContinuousStates | Call::CompletedIntegratorStep => &[ContinuousTimeMode],
+            Call::NewDiscreteStates | Call::EnterContinuousTimeMode => &[EventMode],
+            Call::GetDerivatives | Call::GetEventIndicators | Call::GetContinuousStates => ME_GET,
+            // (FMI 2.0.3 allows the nominals before initialisation is done too)
+            Call::GetNominalsOfContinuousStates => &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ],
         }
     }
 }

@@ -1,8 +1,10 @@
 //! [`export_fmi2!`]: the `extern "C"` symbols of one FMU's binary, each a call of the shell's
 //! generic function for the model.
 
-/// Export the 34 functions of the FMI 2.0 co-simulation API for `$model` from the crate this
-/// is invoked in (a `cdylib`). Invoke it once per FMU, in a module of its own.
+/// Export the 44 functions of the FMI 2.0 API (common, co-simulation and model exchange) for
+/// `$model` from the crate this is invoked in (a `cdylib`). Invoke it once per FMU, in a
+/// module of its own; a model without [`crate::Model::MODEL_EXCHANGE`] refuses the model
+/// exchange functions with the reason.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
@@ -261,6 +263,75 @@ macro_rules! export_fmi2 {
             }
         }
 
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2SetTime::<$model>(c, time) }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU; `x` is NULL or holds `nx` values.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetContinuousStates(
+            c: fmi2Component,
+            x: *const fmi2Real,
+            nx: usize,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2SetContinuousStates::<$model>(c, x, nx) }
+        }
+
+        $crate::export_fmi2!(@exchange_array $model, fmi2GetContinuousStates, GetContinuousStates);
+        $crate::export_fmi2!(@exchange_array $model, fmi2GetNominalsOfContinuousStates, GetNominalsOfContinuousStates);
+        $crate::export_fmi2!(@exchange_array $model, fmi2GetDerivatives, GetDerivatives);
+        $crate::export_fmi2!(@exchange_array $model, fmi2GetEventIndicators, GetEventIndicators);
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::exchange_mode::<$model>(c, __Call::EnterEventMode) }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::exchange_mode::<$model>(c, __Call::EnterContinuousTimeMode) }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU; `info` is NULL or valid for one struct.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2NewDiscreteStates(
+            c: fmi2Component,
+            info: *mut fmi2EventInfo,
+        ) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2NewDiscreteStates::<$model>(c, info) }
+        }
+
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU; the pointers are NULL or valid for one
+        /// `fmi2Boolean` each.
+        #[no_mangle]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+            c: fmi2Component,
+            noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+            enterEventMode: *mut fmi2Boolean,
+            terminateSimulation: *mut fmi2Boolean,
+        ) -> fmi2Status {
+            // the FMU keeps no history either way
+            let _ = noSetFMUStatePriorToCurrentPoint;
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::fmi2CompletedIntegratorStep::<$model>(c, enterEventMode, terminateSimulation) }
+        }
+
         $crate::export_fmi2!(@status_none $model, fmi2GetStatus, fmi2Status, GetStatus);
         $crate::export_fmi2!(@status $model, fmi2GetRealStatus, fmi2Real);
         $crate::export_fmi2!(@status_none $model, fmi2GetIntegerStatus, fmi2Integer, GetIntegerStatus);
@@ -268,6 +339,15 @@ macro_rules! export_fmi2 {
         $crate::export_fmi2!(@status_none $model, fmi2GetStringStatus, fmi2String, GetStringStatus);
     };
 
+    (@exchange_array $model:ty, $name:ident, $call:ident) => {
+        /// # Safety
+        /// `c` is NULL or an instance of this FMU; the array is NULL or holds `n` values.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, out: *mut fmi2Real, n: usize) -> fmi2Status {
+            // SAFETY: the caller keeps this function's contract, which is the generic one's.
+            unsafe { __x::exchange_array::<$model>(c, __Call::$call, out, n) }
+        }
+    };
     (@simple $model:ty, $name:ident, $call:ident) => {
         /// # Safety
         /// `c` is NULL or an instance of this FMU.

@@ -1,4 +1,4 @@
-//! The 34 functions of the FMI 2.0 co-simulation API, written once for every model: each
+//! The 44 functions of the FMI 2.0 API (co-simulation and model exchange), written once for every model: each
 //! `fmi2X` here is generic over the model, and [`export_fmi2!`](crate::export_fmi2) makes the
 //! `extern "C"` symbols of one FMU's binary from them.
 //!
@@ -19,10 +19,10 @@ use crate::types::*;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// The functions an FMU's binary exports, and nothing else: the 34 of the FMI 2.0
-/// co-simulation API (`fmi2FunctionTypes.h`, common and co-simulation parts). Packaging checks
+/// The functions an FMU's binary exports, and nothing else: the 44 of the FMI 2.0 API
+/// (`fmi2FunctionTypes.h`: common, co-simulation and model-exchange parts). Packaging checks
 /// every platform's binary against this list.
-pub const EXPORTS: [&str; 34] = [
+pub const EXPORTS: [&str; 44] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2Instantiate",
@@ -57,6 +57,16 @@ pub const EXPORTS: [&str; 34] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 ];
 
 /// With the `panic-injection` feature, setting this value reference panics inside the FMU.
@@ -272,12 +282,22 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         if callbacks.is_none() {
             return fail("the callback functions are NULL".into());
         }
-        if fmuType != FMI2_COSIMULATION {
-            return fail(format!(
-                "fmuType = {fmuType}, but this FMU supports only fmi2CoSimulation ({FMI2_COSIMULATION})"
-            ));
-        }
+        let exchange = match fmuType {
+            FMI2_COSIMULATION => false,
+            FMI2_MODEL_EXCHANGE if M::MODEL_EXCHANGE.is_some() => true,
+            _ if M::MODEL_EXCHANGE.is_some() => {
+                return fail(format!(
+                    "fmuType = {fmuType}, expected fmi2ModelExchange ({FMI2_MODEL_EXCHANGE}) or fmi2CoSimulation ({FMI2_COSIMULATION})"
+                ))
+            }
+            _ => {
+                return fail(format!(
+                    "fmuType = {fmuType}, but this FMU supports only fmi2CoSimulation ({FMI2_COSIMULATION})"
+                ))
+            }
+        };
         let mut inst = Instance::<M>::new(Logger::new(cb, env, name, categories));
+        inst.exchange = exchange;
         // SAFETY: fmuGUID is NULL or a string valid during the call.
         let guid = unsafe { string(fmuGUID) }
             .map(|g| g.to_string_lossy().into_owned())
@@ -562,7 +582,7 @@ pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate
         inst.require(Call::SetFMUstate)?;
         // SAFETY: FMUstate is NULL or a state this FMU handed out (the FMI contract).
         let core = unsafe { fmu_state::<M>(FMUstate) }?.core.clone();
-        inst.set_core(core);
+        inst.set_core(core)?;
         Ok(fmi2Status::OK)
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
@@ -703,6 +723,113 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, Call::GetDirectionalDerivative, f) }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model exchange
+
+pub unsafe fn fmi2SetTime<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    let f = |inst: &mut Instance<M>| inst.set_time(time);
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::SetTime, f) }
+}
+
+pub unsafe fn fmi2SetContinuousStates<M: Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let f = |inst: &mut Instance<M>| {
+        inst.require(Call::SetContinuousStates)?;
+        // SAFETY: x is NULL or holds nx values (the FMI contract).
+        let x = unsafe { slice(x, nx, "x") }?;
+        inst.set_continuous_states(x)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::SetContinuousStates, f) }
+}
+
+/// `fmi2GetContinuousStates`, `fmi2GetNominalsOfContinuousStates`, `fmi2GetDerivatives`,
+/// `fmi2GetEventIndicators`: an array of `n` values written by the model.
+pub unsafe fn exchange_array<M: Model>(
+    c: fmi2Component,
+    which: Call,
+    out: *mut fmi2Real,
+    n: usize,
+) -> fmi2Status {
+    let f = |inst: &mut Instance<M>| {
+        inst.require(which)?;
+        // SAFETY: out is NULL or holds n values (the FMI contract).
+        let out = unsafe { slice_mut(out, n, "the array") }?;
+        match which {
+            Call::GetContinuousStates => inst.get_continuous_states(out),
+            Call::GetNominalsOfContinuousStates => inst.get_nominals(out),
+            Call::GetDerivatives => inst.get_derivatives(out, false),
+            _ => inst.get_derivatives(out, true),
+        }
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, which, f) }
+}
+
+/// `fmi2EnterEventMode`, `fmi2EnterContinuousTimeMode`.
+pub unsafe fn exchange_mode<M: Model>(c: fmi2Component, which: Call) -> fmi2Status {
+    let f = |inst: &mut Instance<M>| {
+        if which == Call::EnterEventMode {
+            inst.enter_event_mode()
+        } else {
+            inst.enter_continuous_time_mode()
+        }
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, which, f) }
+}
+
+pub unsafe fn fmi2NewDiscreteStates<M: Model>(
+    c: fmi2Component,
+    info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    let f = |inst: &mut Instance<M>| {
+        inst.require(Call::NewDiscreteStates)?;
+        // SAFETY: info is NULL or valid for one fmi2EventInfo (the FMI contract).
+        let info = unsafe { out(info, "fmi2EventInfo") }?;
+        let u = inst.new_discrete_states()?;
+        let b = |x: bool| if x { FMI2_TRUE } else { FMI2_FALSE };
+        *info = fmi2EventInfo {
+            newDiscreteStatesNeeded: FMI2_FALSE,
+            terminateSimulation: b(u.terminate),
+            nominalsOfContinuousStatesChanged: b(u.nominals_changed),
+            valuesOfContinuousStatesChanged: b(u.states_changed),
+            nextEventTimeDefined: b(u.next_event_time.is_some()),
+            nextEventTime: u.next_event_time.unwrap_or(0.0),
+        };
+        Ok(fmi2Status::OK)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::NewDiscreteStates, f) }
+}
+
+pub unsafe fn fmi2CompletedIntegratorStep<M: Model>(
+    c: fmi2Component,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    let f = |inst: &mut Instance<M>| {
+        inst.require(Call::CompletedIntegratorStep)?;
+        // SAFETY: both are NULL or valid for one fmi2Boolean (the FMI contract).
+        let (event, stop) = unsafe {
+            (
+                out(enterEventMode, "enterEventMode")?,
+                out(terminateSimulation, "terminateSimulation")?,
+            )
+        };
+        let e = inst.completed_integrator_step()?;
+        *event = if e { FMI2_TRUE } else { FMI2_FALSE };
+        *stop = FMI2_FALSE;
+        Ok(fmi2Status::OK)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::CompletedIntegratorStep, f) }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -4,7 +4,7 @@
 use crate::call::{Call, Phase};
 use crate::error::{CallError, Fail, ModelError};
 use crate::logger::Logger;
-use crate::model::{Experiment, Log, Model, Pending, StepRequest};
+use crate::model::{EventUpdate, Experiment, Log, Model, Pending, StepRequest};
 use crate::types::{fmi2Status, FMI2_LAST_SUCCESSFUL_TIME, FMI2_TERMINATED};
 use crate::variable::{self, Causality, Initial, VarType, Variable, VrIndex};
 
@@ -55,6 +55,8 @@ pub struct Instance<M: Model> {
     vars: Vec<Variable<M::Binding>>,
     index: VrIndex,
     guid: String,
+    /// instantiated for model exchange (`fmi2ModelExchange`), not co-simulation
+    pub exchange: bool,
 }
 
 impl<M: Model> Instance<M> {
@@ -71,6 +73,7 @@ impl<M: Model> Instance<M> {
             index: VrIndex::new(&vars),
             vars,
             guid,
+            exchange: false,
         }
     }
 
@@ -191,12 +194,147 @@ impl<M: Model> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> Outcome<M> {
         self.require(Call::ExitInitializationMode)?;
         let exp = self.core.experiment;
+        let exchange = self.exchange;
         let (model, memo, mut log) = self.log();
-        model.initialize(&exp, memo, &mut log)?;
+        if exchange {
+            model.initialize_exchange(&exp, memo, &mut log)?;
+        } else {
+            model.initialize(&exp, memo, &mut log)?;
+        }
         self.core.time = exp.start_time;
         self.core.last_successful_time = exp.start_time;
-        self.core.phase = Phase::StepComplete;
+        self.core.phase = if exchange {
+            Phase::EventMode
+        } else {
+            Phase::StepComplete
+        };
         Ok(fmi2Status::OK)
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Model exchange
+
+    /// The sizes, after checking the call's phase and that `n` is the size `what` has.
+    fn exchange_call(&self, call: Call, n: usize, indicators: bool) -> Result<(), Fail<M::Error>> {
+        self.require(call)?;
+        let sizes = M::MODEL_EXCHANGE.ok_or(CallError::Unsupported(
+            "this FMU has no <ModelExchange>: instantiate it for co-simulation",
+        ))?;
+        let (expected, what) = if indicators {
+            (sizes.indicators, "event indicators")
+        } else {
+            (sizes.states, "continuous states")
+        };
+        if n != expected {
+            return Err(CallError::Argument(format!(
+                "the array has {n} elements, expected {expected} ({what} of the model description)"
+            ))
+            .into());
+        }
+        Ok(())
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Outcome<M> {
+        self.require(Call::SetTime)?;
+        if !t.is_finite() {
+            return Err(CallError::Argument(format!("time = {t} is not finite")).into());
+        }
+        self.core.time = t;
+        self.core.model.exchange_set_time(t);
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome<M> {
+        self.exchange_call(Call::SetContinuousStates, x.len(), false)?;
+        if let Some((k, v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(CallError::Argument(format!(
+                "x[{k}] = {v} is not finite: the states are left as they were"
+            ))
+            .into());
+        }
+        self.core.model.exchange_set_states(x);
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Outcome<M> {
+        self.exchange_call(Call::GetContinuousStates, out.len(), false)?;
+        self.core.model.exchange_states(out);
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Outcome<M> {
+        self.exchange_call(Call::GetNominalsOfContinuousStates, out.len(), false)?;
+        self.core.model.exchange_nominals(out);
+        Ok(fmi2Status::OK)
+    }
+
+    /// `fmi2GetDerivatives` and `fmi2GetEventIndicators`: a point the model cannot evaluate is
+    /// refused with `fmi2Discard` and the reason, as a step the integrator should retake.
+    pub fn get_derivatives(&mut self, out: &mut [f64], indicators: bool) -> Outcome<M> {
+        let call = if indicators {
+            Call::GetEventIndicators
+        } else {
+            Call::GetDerivatives
+        };
+        self.exchange_call(call, out.len(), indicators)?;
+        let m = &self.core.model;
+        let r = if indicators {
+            m.exchange_indicators(out)
+        } else {
+            m.exchange_derivatives(out)
+        };
+        match r {
+            Ok(()) if out.iter().all(|v| v.is_finite()) => Ok(fmi2Status::OK),
+            Ok(()) => Err(CallError::Refused {
+                status: fmi2Status::Discard,
+                reason: format!("not finite at t = {} s here: {out:?}", self.core.time),
+            }
+            .into()),
+            Err(reason) => Err(CallError::Refused {
+                status: fmi2Status::Discard,
+                reason: format!("at t = {} s: {reason}", self.core.time),
+            }
+            .into()),
+        }
+    }
+
+    pub fn enter_event_mode(&mut self) -> Outcome<M> {
+        self.exchange_call(
+            Call::EnterEventMode,
+            M::MODEL_EXCHANGE.map_or(0, |e| e.states),
+            false,
+        )?;
+        self.core.phase = Phase::EventMode;
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Outcome<M> {
+        let n = M::MODEL_EXCHANGE.map_or(0, |e| e.states);
+        self.exchange_call(Call::EnterContinuousTimeMode, n, false)?;
+        self.core.phase = Phase::ContinuousTimeMode;
+        Ok(fmi2Status::OK)
+    }
+
+    pub fn new_discrete_states(&mut self) -> Result<EventUpdate, Fail<M::Error>> {
+        let n = M::MODEL_EXCHANGE.map_or(0, |e| e.states);
+        self.exchange_call(Call::NewDiscreteStates, n, false)?;
+        let t = self.core.time;
+        let (model, memo, mut log) = self.log();
+        let u = model.exchange_event(t, memo, &mut log);
+        if u.terminate {
+            self.core.terminated = true;
+        }
+        Ok(u)
+    }
+
+    pub fn completed_integrator_step(&mut self) -> Result<bool, Fail<M::Error>> {
+        let n = M::MODEL_EXCHANGE.map_or(0, |e| e.states);
+        self.exchange_call(Call::CompletedIntegratorStep, n, false)?;
+        let t = self.core.time;
+        let (model, memo, mut log) = self.log();
+        let event = model.exchange_completed_step(t, memo, &mut log);
+        self.core.last_successful_time = t;
+        Ok(event)
     }
 
     pub fn terminate(&mut self) -> Outcome<M> {
@@ -205,11 +343,26 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::OK)
     }
 
-    /// `fmi2SetFMUstate`: the saved core, with no log lines pending from the abandoned run.
-    pub fn set_core(&mut self, core: Core<M>) {
+    /// `fmi2SetFMUstate`: the saved core, with no log lines pending from the abandoned run. A
+    /// state of the other interface (a co-simulation step for a model-exchange instance, or
+    /// the reverse) is refused.
+    pub fn set_core(&mut self, core: Core<M>) -> Result<(), Fail<M::Error>> {
+        if !core.phase.of_interface(self.exchange) {
+            return Err(CallError::Argument(format!(
+                "the FMU state is in phase {}, which a {} instance does not have",
+                core.phase.name(),
+                if self.exchange {
+                    "model-exchange"
+                } else {
+                    "co-simulation"
+                }
+            ))
+            .into());
+        }
         self.core = core;
         self.pending.clear();
         self.memo = M::Memo::default();
+        Ok(())
     }
 
     pub fn reset(&mut self) -> Outcome<M> {

@@ -1,6 +1,6 @@
 //! An FMI 2.0 co-simulation shell for any model: the C types, the state machine with one table
 //! of allowed phases per function, typed errors turned into a status and a log line at the C
-//! boundary, logging by category, FMU states, and the 34 exported functions written once.
+//! boundary, logging by category, FMU states, and the 44 exported functions written once.
 //! A model implements [`model::Model`]; its `cdylib` crate invokes [`export_fmi2!`].
 #![deny(
     clippy::unwrap_used,
@@ -24,5 +24,7 @@ pub mod variable;
 pub use call::{Call, Phase};
 pub use error::{at_least, CallError, Fail, ModelError, Violations};
 pub use instance::{Core, Instance, Outcome};
-pub use model::{DefaultExperiment, Experiment, Info, Log, Model, Restore, StepRequest};
+pub use model::{
+    DefaultExperiment, EventUpdate, Exchange, Experiment, Info, Log, Model, Restore, StepRequest,
+};
 pub use variable::{Causality, Initial, VarType, Variability, Variable};

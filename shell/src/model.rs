@@ -56,6 +56,23 @@ pub struct StepRequest {
     pub stop: f64,
 }
 
+/// Model exchange: how many continuous states and event indicators the model has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Exchange {
+    pub states: usize,
+    pub indicators: usize,
+}
+
+/// What `fmi2NewDiscreteStates` reports of an event.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventUpdate {
+    /// the continuous states were re-initialised: the importer reads them again
+    pub states_changed: bool,
+    pub nominals_changed: bool,
+    pub terminate: bool,
+    pub next_event_time: Option<f64>,
+}
+
 /// Log lines of events inside steps: a line is sent when the FMU's clock reaches its time,
 /// and dropped if the model rolls back before it (then the event never happened).
 #[derive(Debug, Default)]
@@ -180,6 +197,73 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     /// contents must be checked as strictly as the API checks them: a state the API could not
     /// have made is refused with the reason.
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError>;
+
+    /// Model exchange: the sizes, or `None` for a co-simulation-only model (whose model
+    /// exchange functions the shell then refuses). With it, every `exchange_*` method below
+    /// must be given.
+    const MODEL_EXCHANGE: Option<Exchange> = None;
+
+    /// `fmi2ExitInitializationMode` of a model-exchange instance: as [`Model::initialize`],
+    /// for a state the importer integrates.
+    fn initialize_exchange(
+        &mut self,
+        exp: &Experiment,
+        memo: &mut Self::Memo,
+        log: &mut Log<'_>,
+    ) -> Result<(), Self::Error> {
+        self.initialize(exp, memo, log)
+    }
+
+    /// The continuous states, in `ModelStructure/Derivatives` order.
+    fn exchange_states(&self, out: &mut [f64]) {
+        out.fill(f64::NAN);
+    }
+
+    /// Take finite continuous states from the importer's integrator.
+    fn exchange_set_states(&mut self, x: &[f64]) {
+        let _ = x;
+    }
+
+    /// `fmi2SetTime`.
+    fn exchange_set_time(&mut self, t: f64) {
+        let _ = t;
+    }
+
+    /// The state derivatives at the current point and hybrid mode, or why the model cannot
+    /// give them there (a state no physical valve has: the importer's integrator should step
+    /// back).
+    fn exchange_derivatives(&self, out: &mut [f64]) -> Result<(), String> {
+        out.fill(f64::NAN);
+        Err("no model exchange".into())
+    }
+
+    /// The event indicators at the current point: their sign changes where the hybrid mode
+    /// changes.
+    fn exchange_indicators(&self, out: &mut [f64]) -> Result<(), String> {
+        out.fill(f64::NAN);
+        Err("no model exchange".into())
+    }
+
+    fn exchange_nominals(&self, out: &mut [f64]) {
+        out.fill(1.0);
+    }
+
+    /// `fmi2NewDiscreteStates`: update the hybrid mode at an event at time `t`.
+    fn exchange_event(&mut self, t: f64, memo: &mut Self::Memo, log: &mut Log<'_>) -> EventUpdate {
+        let _ = (t, memo, log);
+        EventUpdate::default()
+    }
+
+    /// `fmi2CompletedIntegratorStep` at time `t`: whether an event must be handled now.
+    fn exchange_completed_step(
+        &mut self,
+        t: f64,
+        memo: &mut Self::Memo,
+        log: &mut Log<'_>,
+    ) -> bool {
+        let _ = (t, memo, log);
+        false
+    }
 
     /// `providesDirectionalDerivative`: whether [`Model::directional_derivative`] is given.
     const DIRECTIONAL_DERIVATIVES: bool = false;

@@ -33,6 +33,20 @@ pub enum fmi2Status {
 /// `fmi2Type`: `fmi2ModelExchange = 0`, `fmi2CoSimulation = 1` (received as int and checked).
 pub type fmi2Type = c_int;
 pub const FMI2_COSIMULATION: fmi2Type = 1;
+pub const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
+
+/// `fmi2EventInfo`, filled by `fmi2NewDiscreteStates`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+#[allow(non_snake_case)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}
 
 /// `fmi2StatusKind`, received as int and checked.
 pub type fmi2StatusKind = c_int;

@@ -4,9 +4,11 @@
 use crate::model::mode::{HybridReport, Mode, HYBRID_ITEMS, LOCATED_ITEMS};
 use crate::model::params::{Params, Violation};
 use crate::model::state::{
-    check_inputs, check_state, q, Inputs, InvalidState, State, INPUTS, NI, NQ,
+    check_inputs, check_state, d, q, Inputs, InvalidState, State, INPUTS, ND, NI, NQ,
 };
-use crate::model::surfaces::{N_LOCATED, SURFACES};
+use crate::model::surfaces::{
+    located_indicators, mode_after_crossing, mode_side, N_LOCATED, SURFACES,
+};
 use crate::model::variables::{self, Binding, Variable};
 use crate::model::{evaluate, linear, outputs, Evaluation};
 use crate::simulation::valve::NZ;
@@ -16,7 +18,7 @@ use fmi2_shell::logger::{Category, LogCategory};
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, StateError, Writer};
 use fmi2_shell::types::fmi2Status;
-use fmi2_shell::{CallError, Experiment, Fail, Model, ModelError};
+use fmi2_shell::{CallError, EventUpdate, Exchange, Experiment, Fail, Model, ModelError};
 use std::fmt;
 
 /// The running simulation: the valve with held inputs and its integrator.
@@ -58,6 +60,8 @@ pub struct Valve {
     pub ports: [f64; NZ],
     pub mode: Mode,
     pub running: Option<Running>,
+    /// initialised for model exchange: the importer integrates `x` and `ports`
+    pub exchange: bool,
 }
 
 /// Why the valve refused or could not do what was asked.
@@ -115,7 +119,7 @@ impl Valve {
     /// The state values are served from: the start state (masses from temperatures) before
     /// initialisation is done, the state at the communication point afterwards.
     fn current(&self) -> (State, Mode) {
-        if self.running.is_some() {
+        if self.running.is_some() || self.exchange {
             (self.x, self.mode)
         } else {
             let x = self.start_state();
@@ -173,6 +177,42 @@ impl Valve {
     }
 }
 
+/// The flows through the [`Port`]s: the derivatives of the masses through them.
+fn port_flows(e: &Evaluation<f64>, inputs: &Inputs) -> [f64; NZ] {
+    [
+        inputs.d[d::SIGMA_C],
+        inputs.d[d::SIGMA_S],
+        e.sigma_mv_exh,
+        e.sigma_leak,
+    ]
+}
+
+/// The mode of the state `x` reached at an event from `mode`: each located surface the state
+/// has reached (to within 1e-10 of the stroke's range, where an importer's root finder leaves
+/// it) and is moving across is crossed; the others keep their side.
+fn mode_at_event(x: &State, mode: Mode, p: &Params) -> Mode {
+    let z = located_indicators(x, p);
+    let mut m = mode;
+    for (k, zk) in z.iter().enumerate() {
+        let (range, speed) = if k < 2 {
+            (p.xPVmax, x[q::VPV])
+        } else {
+            (p.xMVmax, x[q::VMV])
+        };
+        let eps = 1e-10 * range;
+        let upper = mode_side(m, k);
+        let crossed = if upper {
+            *zk < -eps || (zk.abs() <= eps && speed < 0.0)
+        } else {
+            *zk > eps || (zk.abs() <= eps && speed > 0.0)
+        };
+        if crossed {
+            m = mode_after_crossing(m, k, !upper);
+        }
+    }
+    m
+}
+
 /// The `logEvents` line of a located event.
 fn event_line(e: &Event<Mode>) -> String {
     let name = SURFACES.get(e.surface).map_or("?", |s| s.name);
@@ -190,6 +230,8 @@ fn event_line(e: &Event<Mode>) -> String {
 #[derive(Default)]
 pub struct Memo {
     last_report: Option<HybridReport>,
+    /// model exchange: the time of the last completed integrator step
+    last_step: Option<f64>,
 }
 
 /// What the solver was asked to do with this experiment: only the tolerance is the user's.
@@ -237,6 +279,7 @@ impl Model for Valve {
             start,
             inputs,
             running: None,
+            exchange: false,
         }
     }
 
@@ -259,6 +302,7 @@ impl Model for Valve {
         self.x = x0;
         self.ports = [0.0; NZ];
         self.mode = mode;
+        self.exchange = false;
         self.running = Some(Running::new(
             system,
             solver_config(exp),
@@ -284,7 +328,7 @@ impl Model for Valve {
         let found = match b {
             Binding::Param(k) => self.params.to_array().get(k).copied(),
             Binding::Input(k) => self.inputs.get(k),
-            Binding::State(k) if self.running.is_some() => self.x.get(k).copied(),
+            Binding::State(k) if self.running.is_some() || self.exchange => self.x.get(k).copied(),
             Binding::State(k) => self.start_state().get(k).copied(),
             Binding::Start(k) => self.start.get(k).copied(),
             Binding::Port(p) => self.ports.get(p as usize).copied(),
@@ -294,7 +338,12 @@ impl Model for Valve {
             Binding::Local(k) => outputs::LOCALS
                 .get(k)
                 .map(|o| (o.get)(self.evaluated(cache))),
-            Binding::Derivative(k) => self.evaluated(cache).dq.get(k).copied(),
+            Binding::Derivative(k) => {
+                let e = self.evaluated(cache);
+                e.dq.get(k)
+                    .copied()
+                    .or_else(|| port_flows(e, &self.inputs).get(k - NQ).copied())
+            }
             Binding::Counter(_) | Binding::Hybrid(_) => None,
         };
         debug_assert!(found.is_some(), "no Real value for {b:?}");
@@ -420,6 +469,106 @@ impl Model for Valve {
         super::valve_state::write(self, w);
     }
 
+    const MODEL_EXCHANGE: Option<Exchange> = Some(Exchange {
+        states: NQ + NZ,
+        indicators: N_LOCATED,
+    });
+
+    fn initialize_exchange(
+        &mut self,
+        exp: &Experiment,
+        memo: &mut Memo,
+        log: &mut Log<'_>,
+    ) -> Result<(), ValveError> {
+        self.initialize(exp, memo, log)?;
+        // The importer integrates: no solver of the FMU's own.
+        (self.running, self.exchange) = (None, true);
+        Ok(())
+    }
+
+    fn exchange_states(&self, out: &mut [f64]) {
+        for (o, v) in out.iter_mut().zip(self.x.iter().chain(self.ports.iter())) {
+            *o = *v;
+        }
+    }
+
+    fn exchange_set_states(&mut self, x: &[f64]) {
+        let (q, z) = x.split_at(NQ.min(x.len()));
+        for (slot, v) in self.x.iter_mut().zip(q) {
+            *slot = *v;
+        }
+        for (slot, v) in self.ports.iter_mut().zip(z) {
+            *slot = *v;
+        }
+    }
+
+    fn exchange_derivatives(&self, out: &mut [f64]) -> Result<(), String> {
+        check_state(&self.x, &self.params).map_err(|e| e.0)?;
+        let e = evaluate(
+            &self.params,
+            &self.x,
+            &self.inputs.d,
+            self.inputs.u,
+            self.mode,
+        );
+        let flows = port_flows(&e, &self.inputs);
+        for (o, v) in out.iter_mut().zip(e.dq.iter().chain(flows.iter())) {
+            *o = *v;
+        }
+        Ok(())
+    }
+
+    /// One per located switching surface (`x - x_k` of a stroke): where the right-hand side
+    /// changes its formula. The tracked items (flow direction, choking) are smooth enough to
+    /// be evaluated from the state and need no event.
+    fn exchange_indicators(&self, out: &mut [f64]) -> Result<(), String> {
+        for (o, v) in out
+            .iter_mut()
+            .zip(located_indicators(&self.x, &self.params))
+        {
+            *o = v;
+        }
+        Ok(())
+    }
+
+    /// The solver's own scales: chamber air at 1 bar, 1 bar, strokes to the limiter contacts,
+    /// 1 A; 1 g for the masses through the ports.
+    fn exchange_nominals(&self, out: &mut [f64]) {
+        let sys = ValveSystem::new(self.params.clone(), self.inputs);
+        let ports = [1e-3; NZ];
+        for (o, v) in out.iter_mut().zip(sys.scales().iter().chain(ports.iter())) {
+            *o = *v;
+        }
+    }
+
+    fn exchange_event(&mut self, t: f64, memo: &mut Memo, log: &mut Log<'_>) -> EventUpdate {
+        let mode = mode_at_event(&self.x, self.mode, &self.params);
+        if mode != self.mode {
+            log.debug(
+                EVENTS,
+                &format!(
+                    "t = {t:.9} s: event: {} -> {}",
+                    self.mode.describe(),
+                    mode.describe()
+                ),
+            );
+            self.mode = mode;
+        }
+        self.log_tracked_changes(memo, t, t, log);
+        EventUpdate::default()
+    }
+
+    /// The tracked hybrid items are logged as they change; a located surface the state has
+    /// passed without the importer's root finder noticing asks for an event.
+    fn exchange_completed_step(&mut self, t: f64, memo: &mut Memo, log: &mut Log<'_>) -> bool {
+        if log.enabled(EVENTS) {
+            let from = memo.last_step.unwrap_or(t);
+            self.log_tracked_changes(memo, from, t, log);
+        }
+        memo.last_step = Some(t);
+        mode_at_event(&self.x, self.mode, &self.params) != self.mode
+    }
+
     const DIRECTIONAL_DERIVATIVES: bool = true;
 
     /// Exact, by one dual-number evaluation along the seed at the current state, inputs and
@@ -432,11 +581,12 @@ impl Model for Valve {
         out: &mut [f64],
     ) {
         let (x, mode) = self.current();
-        let (mut dx, mut du) = ([0.0; NQ], [0.0; NI]);
+        let (mut dx, mut du, mut dz) = ([0.0; NQ], [0.0; NI], [0.0; NZ]);
         for (b, s) in knowns.iter().zip(seed) {
             let slot = match *b {
                 Binding::State(k) => dx.get_mut(k),
                 Binding::Input(k) => du.get_mut(k),
+                Binding::Port(p) => dz.get_mut(p as usize),
                 _ => None,
             };
             debug_assert!(slot.is_some(), "{b:?} is not a known");
@@ -446,12 +596,21 @@ impl Model for Valve {
         }
         let e = linear::directional(&self.params, &x, &self.inputs, mode, &dx, &du);
         for (b, o) in unknowns.iter().zip(out.iter_mut()) {
+            // The ports' flows along the seed: the inputs' seeds and the derivatives of the
+            // vents.
+            let seeded = Inputs {
+                d: [du[0], du[1], du[2], du[3], du[4], du[5]],
+                u: du[ND],
+            };
             let value = match *b {
                 Binding::State(k) => dx.get(k).copied(),
-                Binding::Derivative(k) => e.dq.get(k).copied(),
+                Binding::Port(p) => dz.get(p as usize).copied(),
+                Binding::Derivative(k) => {
+                    e.dq.get(k)
+                        .copied()
+                        .or_else(|| port_flows(&e, &seeded).get(k - NQ).copied())
+                }
                 Binding::Output(k) => outputs::OUTPUTS.get(k).map(|o| (o.get)(&e)),
-                // A running integral does not move with the point it is at.
-                Binding::Port(_) => Some(0.0),
                 _ => None,
             };
             debug_assert!(value.is_some(), "{b:?} is not an unknown");

@@ -48,6 +48,7 @@ pub fn write(c: &Valve, w: &mut Writer) {
     if let Some(r) = &c.running {
         write_running(r, w);
     }
+    w.b(u8::from(c.exchange));
 }
 
 fn write_running(r: &Running, w: &mut Writer) {
@@ -127,6 +128,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
     } else {
         None
     };
+    let exchange = r.flag("model exchange")?;
     let valve = Valve {
         params,
         start,
@@ -135,6 +137,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         ports,
         mode,
         running,
+        exchange,
     };
     check_contents(&valve, at)?;
     Ok(valve)
@@ -255,12 +258,33 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
 fn check_contents(c: &Valve, at: &Restore) -> Result<(), String> {
     check_inputs(&c.inputs).map_err(|e| e.0)?;
     let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
-    if c.running.is_some() != initialised && at.phase != Phase::Error {
+    let me = matches!(at.phase, Phase::EventMode | Phase::ContinuousTimeMode);
+    if c.exchange && c.running.is_some() {
+        return Err("a model-exchange state with a co-simulation solver".into());
+    }
+    if (c.running.is_some() || c.exchange) != initialised && at.phase != Phase::Error {
         return Err(format!(
-            "phase {:?} does not go with {} solver",
+            "phase {:?} does not go with {}",
             at.phase,
-            if c.running.is_some() { "a" } else { "no" }
+            if c.running.is_some() || c.exchange {
+                "an initialised valve"
+            } else {
+                "a valve not initialised"
+            }
         ));
+    }
+    if me && !c.exchange {
+        return Err(format!(
+            "phase {:?} is model exchange's, the state is not",
+            at.phase
+        ));
+    }
+    if c.exchange && at.phase != Phase::Error {
+        let violations = c.params.validate();
+        if let Some(v) = violations.first() {
+            return Err(format!("{} parameter violation(s): {v}", violations.len()));
+        }
+        return Ok(());
     }
     let Some(r) = &c.running else {
         return Ok(());

@@ -106,9 +106,12 @@ fn knowns(deps: &[bool; linear::NK]) -> Vec<&'static str> {
         .collect()
 }
 
+/// A quantity read off an evaluation.
+type Getter = fn(&super::Evaluation<f64>) -> f64;
+
 /// The dependency pattern of output `get`: a getter reads one field, so it reads the
 /// pattern's field too.
-fn output_knowns(get: fn(&super::Evaluation<f64>) -> f64) -> Vec<&'static str> {
+fn output_knowns(get: Getter) -> Vec<&'static str> {
     let pattern = linear::pattern();
     let mut deps = [false; linear::NK];
     for (k, slot) in deps.iter_mut().enumerate() {
@@ -124,6 +127,7 @@ pub const VR_INPUT: u32 = 20;
 pub const VR_DERIVATIVE: u32 = 27;
 pub const VR_OUTPUT: u32 = 40;
 pub const VR_LOCAL: u32 = 60;
+pub const VR_PORT_DERIVATIVE: u32 = 86;
 pub const VR_PORT: u32 = 90;
 pub const VR_START: u32 = 94;
 pub const VR_PARAM: u32 = 100;
@@ -259,7 +263,7 @@ pub fn table() -> Vec<Variable> {
             format!("{text}: the chamber masses change by mSupply - mCircuit - mExhaust - mLeak");
         let (ty, var, init) = (VarType::Real, Variability::Continuous, Initial::Calculated);
         let (vr, b) = (VR_PORT + k as u32, Binding::Port(port));
-        v.push(Variable::new(
+        let mut row = Variable::new(
             name,
             vr,
             ty,
@@ -270,7 +274,43 @@ pub fn table() -> Vec<Variable> {
             "kg",
             text,
             b,
-        ));
+        );
+        // A state of its own (model exchange integrates it), starting at 0.
+        row.depends_on = vec![name];
+        v.push(row);
+    }
+    let port_flow: [(&str, Getter); 4] = [
+        ("sigmaC", |_| 0.0),
+        ("sigmaS", |_| 0.0),
+        ("sigmaMVexh", |e| e.sigma_mv_exh),
+        ("sigmaLeak", |e| e.sigma_leak),
+    ];
+    for (k, (port, (flow, get))) in Port::ALL.into_iter().zip(port_flow).enumerate() {
+        let (name, state) = match port {
+            Port::Supply => ("der(mSupply)", "mSupply"),
+            Port::Circuit => ("der(mCircuit)", "mCircuit"),
+            Port::Exhaust => ("der(mExhaust)", "mExhaust"),
+            Port::Leak => ("der(mLeak)", "mLeak"),
+        };
+        let mut row = Variable::new(
+            name,
+            VR_PORT_DERIVATIVE + k as u32,
+            VarType::Real,
+            Causality::Local,
+            Variability::Continuous,
+            Initial::Calculated,
+            None,
+            "kg/s",
+            format!("time derivative of {state}: the flow {flow}"),
+            Binding::Derivative(super::state::NQ + k),
+        );
+        row.derivative_of = Some(state);
+        // The supply and circuit flows are the inputs themselves.
+        row.depends_on = match port {
+            Port::Supply | Port::Circuit => vec![flow],
+            _ => output_knowns(get),
+        };
+        v.push(row);
     }
     let starts = [(q::P1, "p1Start"), (q::P2, "p2Start"), (q::P3, "p3Start")];
     for (n, (k, name)) in starts.into_iter().enumerate() {

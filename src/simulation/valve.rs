@@ -83,6 +83,11 @@ impl ValveSystem {
         }
     }
 
+    /// The physical scale of each state (what its absolute tolerance is `rtol` times).
+    pub fn scales(&self) -> &State {
+        &self.scale
+    }
+
     /// The mode a state implies with the current inputs.
     pub fn mode_of(&self, x: &State) -> Mode {
         Mode::of_state(x, &self.inputs, &self.params)

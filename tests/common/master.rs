@@ -75,6 +75,21 @@ impl Master {
     /// Instantiate, set up (`tolerance`, start 0, `stop`), set `values` in initialisation
     /// mode, and initialise.
     pub fn start(name: &str, tolerance: f64, stop: f64, values: &[(u32, f64)]) -> Master {
+        Self::start_as(FMI2_COSIMULATION, name, tolerance, stop, values)
+    }
+
+    /// As [`Master::start`], for model exchange: the instance ends in event mode.
+    pub fn exchange(name: &str, values: &[(u32, f64)]) -> Master {
+        Self::start_as(0, name, 1e-6, f64::INFINITY, values)
+    }
+
+    fn start_as(
+        fmu_type: i32,
+        name: &str,
+        tolerance: f64,
+        stop: f64,
+        values: &[(u32, f64)],
+    ) -> Master {
         let messages: Box<Messages> = Box::default();
         let env = (&*messages as *const Messages).cast_mut().cast();
         // SAFETY: see logger_fixed.
@@ -92,7 +107,7 @@ impl Master {
         let c = unsafe {
             fmi2Instantiate(
                 cname.as_ptr(),
-                FMI2_COSIMULATION,
+                fmu_type,
                 guid.as_ptr(),
                 std::ptr::null(),
                 &cb,
@@ -109,7 +124,7 @@ impl Master {
         // SAFETY: c is a live instance.
         unsafe {
             assert_eq!(
-                fmi2SetupExperiment(c, 1, tolerance, 0.0, 1, stop),
+                fmi2SetupExperiment(c, 1, tolerance, 0.0, i32::from(stop.is_finite()), stop),
                 fmi2Status::OK
             );
             assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);

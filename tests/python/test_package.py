@@ -52,7 +52,7 @@ def test_only_fmi2_symbols_and_only_system_libraries(fmu, tmp_path):
     so = f"{fmu.dir}/binaries/linux64/ProtectionValve.so"
     syms = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True)
     names = [line.split()[-1] for line in syms.stdout.splitlines() if line.strip()]
-    assert len(names) == 34, names
+    assert len(names) == 44, names
     assert all(n.startswith("fmi2") for n in names), names
     libs = subprocess.run(["ldd", so], capture_output=True, text=True, check=True).stdout
     found = set(re.findall(r"^\s*(\S+)", libs, re.M))

@@ -246,8 +246,15 @@ def test_wrong_guid_and_null_name_give_no_instance(any_fmu):
     good = (ctypes.c_int(1), f.md.guid.encode(), None, ctypes.byref(log.callbacks), 0, 0)
     assert lib.fmi2Instantiate(None, *good) is None
     assert lib.fmi2Instantiate(b"  ", *good) is None
+    # fmi2ModelExchange: an instance exactly when the model description offers it.
     me = (ctypes.c_int(0), f.md.guid.encode(), None, ctypes.byref(log.callbacks), 0, 0)
-    assert lib.fmi2Instantiate(b"me", *me) is None
+    c = lib.fmi2Instantiate(b"me", *me)
+    assert (c is not None) == (f.md.modelExchange is not None)
+    lib.fmi2FreeInstance.argtypes = [ctypes.c_void_p]
+    if c:
+        lib.fmi2FreeInstance(ctypes.c_void_p(c))
+    other = (ctypes.c_int(2), f.md.guid.encode(), None, ctypes.byref(log.callbacks), 0, 0)
+    assert lib.fmi2Instantiate(b"other", *other) is None
     c = lib.fmi2Instantiate(b"ok", *good)
     assert c
     lib.fmi2FreeInstance.argtypes = [ctypes.c_void_p]

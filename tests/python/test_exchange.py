@@ -1,0 +1,66 @@
+"""The valve as Model Exchange under fmpy's CVode, against its Co-Simulation: the first 0.1 s
+of pressure limiting and the first 0.5 s of the circuit defect agree within a small multiple
+of the tolerance, and converge as it is tightened. A general-purpose BDF crawls through the
+stroke limiters' ringing (11-19 kHz, damping 0.01-0.035): the runs are kept short, and their
+CVode steps and wall times are printed beside co-simulation's."""
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+
+from pvfmu import exchange
+from pvfmu.experiment import simulate
+
+SIGNALS = {"p1": 1e5, "p2": 1e5, "p3": 1e5, "xPV": 2.5e-3, "xMV": 7e-4, "I": 1.0}
+RUNS = [("pressure-limiting", 0.1, 1e-6), ("pressure-limiting", 0.1, 1e-8), ("circuit-defect", 0.5, 1e-6)]
+# Measured: 330 rtol in the piston stroke, 120 rtol in p2 (pressure limiting at 1e-6).
+MULTIPLE = 500
+
+
+@pytest.fixture(scope="module")
+def reference(fmu_path, scenarios):
+    """Co-simulation at rtol 1e-9 on the same 0.1 ms grid: the runs' common reference."""
+    out = {}
+    for name, stop in {(n, s) for n, s, _ in RUNS}:
+        res, wall = simulate(fmu_path, scenarios[name], output_interval=1e-4, stop_time=stop,
+                             rtol=1e-9, outputs=list(SIGNALS))
+        out[name] = res
+    return out
+
+
+def deviations(me, cs):
+    """Per signal: the largest difference on the reference's grid, over the larger of the
+    signal's range and its nominal size (ME's result repeats the times of its events)."""
+    idx = np.searchsorted(me["time"], cs["time"] + 1e-12, side="right") - 1
+    assert np.allclose(me["time"][idx], cs["time"], atol=1e-9)
+    return {k: np.abs(me[k][idx] - cs[k]).max() / max(np.ptp(cs[k]), nom) for k, nom in SIGNALS.items()}
+
+
+@pytest.mark.parametrize("name,stop,rtol", RUNS)
+def test_model_exchange_agrees_with_co_simulation(fmu_path, scenarios, reference, name, stop, rtol):
+    scn = scenarios[name]
+    me, wall, stats = exchange.simulate(fmu_path, scn, stop, rtol=rtol, outputs=list(SIGNALS))
+    cs, cs_wall = simulate(fmu_path, scn, output_interval=1e-4, stop_time=stop, rtol=rtol,
+                           outputs=list(SIGNALS))
+    dev = deviations(me, reference[name])
+    print(f"{name}, {stop} s, rtol {rtol:g}: Model Exchange (CVode) {stats['NumSteps']} steps, "
+          f"{stats['NumRhsEvals']} right-hand sides, {wall:.2f} s; Co-Simulation "
+          f"{int(cs['solverSteps'][-1])} steps, {int(cs['solverRhs'][-1])} right-hand sides, "
+          f"{cs_wall:.2f} s; deviation from the reference in rtol: "
+          + ", ".join(f"{k} {v / rtol:.0f}" for k, v in dev.items()))
+    for k, v in dev.items():
+        assert v <= MULTIPLE * rtol, f"{k}: {v:.2e} = {v / rtol:.0f} rtol"
+    # The importer's solver does the integrating, with every step its own.
+    assert stats["NumSteps"] > 1000
+
+
+def test_both_interfaces_are_declared_and_validate(fmu_path):
+    md = read_model_description(str(fmu_path))
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.modelExchange.providesDirectionalDerivative and md.numberOfEventIndicators == 6
+    # The paper's eleven states in its order, then the masses through the ports.
+    states = [d.variable.derivative.name for d in md.derivatives]
+    assert states == ["m1", "p1", "m2", "p2", "m3", "p3", "xPV", "vPV", "xMV", "vMV", "I",
+                      "mSupply", "mCircuit", "mExhaust", "mLeak"]
+    assert validate_fmu(str(fmu_path)) == []
