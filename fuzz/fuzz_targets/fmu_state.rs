@@ -34,7 +34,10 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let mut inst = Instance::new(logger(None, c"fuzz".to_owned()));
-    inst.set_core(core);
+    // A state of model exchange's phases is refused by a co-simulation instance.
+    if inst.set_core(core).is_err() {
+        return;
+    }
     let t = inst.core.time;
     let _ = inst.do_step(t, 1e-2);
     let vars = variables::table();

@@ -64,14 +64,14 @@ class Linearisation:
         lines.append("---|---|---|---|---")
         for k, lam in enumerate(sorted(self.eigenvalues, key=lambda z: (z.real, z.imag))):
             mag = abs(lam)
-            zeta = -lam.real / mag if mag > 0 else float("nan")
-            tau = -1.0 / lam.real if lam.real < 0 else float("inf")
-            lines.append(f"{k + 1} | {lam.real:.6g} | {lam.imag:.6g} | {zeta:.4f} | {tau:.3e}")
+            zeta = f"{-lam.real / mag:.4f}" if mag > 0 else "-"
+            tau = f"{-1.0 / lam.real:.3e}" if lam.real < 0 else "-"
+            lines.append(f"{k + 1} | {lam.real:.6g} | {lam.imag:.6g} | {zeta} | {tau}")
         lines.append("")
         lines.append(f"stiffness ratio (fastest over slowest decay): {self.stiffness_ratio():.3e}")
         rest = np.delete(self.B, STATES.index("I"))
         rel = abs(self.B[STATES.index("I")] - self.b_formula) / abs(self.b_formula)
-        lines.append(f"B: current row {self.B[STATES.index('I')]:.12g} 1/(H) against (43) "
+        lines.append(f"B: current row {self.B[STATES.index('I')]:.12g} 1/H against (43) "
                      f"R_sum(xMV)/N^2 = {self.b_formula:.12g} (relative difference {rel:.1e}); "
                      f"largest other row {np.abs(rest).max():.1e}")
         return "\n".join(lines) + "\n"
