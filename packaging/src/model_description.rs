@@ -133,37 +133,37 @@ pub fn generate<B>(
         ],
     )?;
     let flag = |b: bool| s(if b { "true" } else { "false" });
-    if exchange.is_some() {
-        x.empty(
-            "ModelExchange",
-            &[
-                ("modelIdentifier", s(info.identifier)),
-                ("needsExecutionTool", s("false")),
-                ("completedIntegratorStepNotNeeded", s("false")),
-                ("canBeInstantiatedOnlyOncePerProcess", s("false")),
-                ("canNotUseMemoryManagementFunctions", s("true")),
-                ("canGetAndSetFMUstate", s("true")),
-                ("canSerializeFMUstate", s("true")),
-                ("providesDirectionalDerivative", flag(directional)),
-            ],
-        )?;
-    }
-    x.empty(
-        "CoSimulation",
-        &[
+    // What the two interfaces say alike, around what each says of its own.
+    let tail = [
+        ("canBeInstantiatedOnlyOncePerProcess", s("false")),
+        ("canNotUseMemoryManagementFunctions", s("true")),
+        ("canGetAndSetFMUstate", s("true")),
+        ("canSerializeFMUstate", s("true")),
+        ("providesDirectionalDerivative", flag(directional)),
+    ];
+    let exchange_own = [("completedIntegratorStepNotNeeded", s("false"))];
+    let cosimulation_own = [
+        ("canHandleVariableCommunicationStepSize", s("true")),
+        ("canInterpolateInputs", s("false")),
+        ("maxOutputDerivativeOrder", s("0")),
+        ("canRunAsynchronuously", s("false")),
+    ];
+    let interfaces = [
+        ("ModelExchange", exchange.is_some(), &exchange_own[..]),
+        ("CoSimulation", true, &cosimulation_own[..]),
+    ];
+    for (element, offered, own) in interfaces {
+        if !offered {
+            continue;
+        }
+        let mut attrs = vec![
             ("modelIdentifier", s(info.identifier)),
             ("needsExecutionTool", s("false")),
-            ("canHandleVariableCommunicationStepSize", s("true")),
-            ("canInterpolateInputs", s("false")),
-            ("maxOutputDerivativeOrder", s("0")),
-            ("canRunAsynchronuously", s("false")),
-            ("canBeInstantiatedOnlyOncePerProcess", s("false")),
-            ("canNotUseMemoryManagementFunctions", s("true")),
-            ("canGetAndSetFMUstate", s("true")),
-            ("canSerializeFMUstate", s("true")),
-            ("providesDirectionalDerivative", flag(directional)),
-        ],
-    )?;
+        ];
+        attrs.extend(own.iter().cloned());
+        attrs.extend(tail.iter().cloned());
+        x.empty(element, &attrs)?;
+    }
 
     // Units: every one the table uses, in table order of first use.
     let mut used: Vec<&str> = Vec::new();

@@ -82,17 +82,22 @@ unsafe fn output(c: fmi2Component) -> f64 {
     v
 }
 
-/// Instantiate with a name and callback struct that are freed right after the call, as the
-/// FMU Compliance Checker does.
-fn instantiate(name: &str) -> fmi2Component {
-    let cname = CString::new(name).unwrap_or_default();
-    let cb = Box::new(fmi2CallbackFunctions {
+/// The test logger and no memory callbacks.
+fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
         logger: logger(),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
         componentEnvironment: std::ptr::null_mut(),
-    });
+    }
+}
+
+/// Instantiate with a name and callback struct that are freed right after the call, as the
+/// FMU Compliance Checker does.
+fn instantiate(name: &str) -> fmi2Component {
+    let cname = CString::new(name).unwrap_or_default();
+    let cb = Box::new(callbacks());
     let g = guid();
     // SAFETY: every pointer is live for the call; the FMU copies what it keeps.
     let c = unsafe {
@@ -517,14 +522,7 @@ fn fmu_states_belong_to_their_instance_and_go_with_it() {
 #[test]
 fn model_exchange_is_offered_exactly_when_the_model_has_it() {
     let exchange = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE.is_some();
-    let (cname, g) = (c"me".to_owned(), guid());
-    let cb = fmi2CallbackFunctions {
-        logger: logger(),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let (cname, g, cb) = (c"me".to_owned(), guid(), callbacks());
     // SAFETY: every pointer is live for the call.
     let c = unsafe { fmi2Instantiate(cname.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
     assert_eq!(!c.is_null(), exchange);
@@ -563,14 +561,7 @@ fn random_model_exchange_sequences_never_panic() {
     let Some(sizes) = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE else {
         return;
     };
-    let (cname, g) = (c"random-me".to_owned(), guid());
-    let cb = fmi2CallbackFunctions {
-        logger: logger(),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let (cname, g, cb) = (c"random-me".to_owned(), guid(), callbacks());
     let vars = fmu::Model::variables();
     let vrs: Vec<u32> = vars.iter().map(|v| v.vr).chain([9999]).collect();
     let mut rng = Rng(777);
