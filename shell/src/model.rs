@@ -47,6 +47,22 @@ pub struct Restore {
     pub time: f64,
 }
 
+impl Restore {
+    /// Whether the state is of an initialised instance (past `fmi2ExitInitializationMode`).
+    pub fn initialised(&self) -> bool {
+        !matches!(
+            self.phase,
+            crate::call::Phase::Instantiated | crate::call::Phase::InitializationMode
+        )
+    }
+
+    /// Whether the model's contents must be as a running instance's: initialised and not in
+    /// the error state (whose values are for reading only).
+    pub fn running(&self) -> bool {
+        self.initialised() && self.phase != crate::call::Phase::Error
+    }
+}
+
 /// One communication step asked of the model: from `from` to `to` with the inputs held; the
 /// model may integrate up to `stop` (the stop time, or `to`) to look ahead.
 #[derive(Clone, Copy, Debug, PartialEq)]

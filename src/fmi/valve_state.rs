@@ -257,7 +257,7 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
 /// `fmi2ExitInitializationMode` would refuse its values.
 fn check_contents(c: &Valve, at: &Restore) -> Result<(), String> {
     check_inputs(&c.inputs).map_err(|e| e.0)?;
-    let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
+    let initialised = at.initialised();
     let me = matches!(at.phase, Phase::EventMode | Phase::ContinuousTimeMode);
     if c.exchange && c.running.is_some() {
         return Err("a model-exchange state with a co-simulation solver".into());

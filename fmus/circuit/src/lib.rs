@@ -19,7 +19,7 @@
 use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, StateError, Writer};
 use fmi2_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
-use fmi2_shell::{CallError, Experiment, Fail, Model, ModelError, Phase};
+use fmi2_shell::{CallError, Experiment, Fail, Model, ModelError};
 use hybrid_solver::{Config, Integrator, SolverError, System};
 use pneumatics::orifice::{orifice, Gas, Side};
 use pneumatics::scalar::{Dual, Scalar};
@@ -642,8 +642,7 @@ impl Model for Circuit {
             z,
             tolerance,
         };
-        let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
-        if initialised && at.phase != Phase::Error {
+        if at.running() {
             if let Some(why) = c.broken().first() {
                 return Err(StateError::Contents(why.clone()));
             }

@@ -16,7 +16,7 @@ use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, StateError, Writer};
 use fmi2_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
 use fmi2_shell::{Causality as C, Initial as I, VarType, Variability as V};
-use fmi2_shell::{Experiment, Fail, Model, Phase, Violations};
+use fmi2_shell::{Experiment, Fail, Model, Violations};
 
 /// Gas constant of air, J/(kg K).
 const R_AIR: f64 = 287.0;
@@ -315,8 +315,7 @@ impl Model for Compressor {
             unloaded,
             delivered,
         };
-        let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
-        if initialised && at.phase != Phase::Error {
+        if at.running() {
             if let Some(why) = c.broken().first() {
                 return Err(StateError::Contents(why.clone()));
             }

@@ -12,7 +12,7 @@ use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, StateError, Writer};
 use fmi2_shell::types::fmi2Status;
 use fmi2_shell::variable::{Kind::*, Variable};
-use fmi2_shell::{Experiment, Fail, Model, ModelError, Phase};
+use fmi2_shell::{Experiment, Fail, Model, ModelError};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Binding {
@@ -149,8 +149,7 @@ impl Model for Lag {
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
         let [u, y, k, t] = r.fs::<4>("value")?;
-        let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
-        if initialised && at.phase != Phase::Error && t < T_MIN {
+        if at.running() && t < T_MIN {
             return Err(StateError::Contents(BadTimeConstant(t).to_string()));
         }
         Ok(Lag { u, y, k, t })

@@ -22,7 +22,7 @@ use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi2_shell::state::{Reader, StateError, Writer};
 use fmi2_shell::variable::{Kind::*, Variable};
 use fmi2_shell::{at_least, Causality, Initial, VarType, Variability};
-use fmi2_shell::{Experiment, Fail, Model, Phase, Violations};
+use fmi2_shell::{Experiment, Fail, Model, Violations};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Binding {
@@ -311,8 +311,7 @@ impl Model for Limiter {
             applied,
             pending,
         };
-        let initialised = !matches!(at.phase, Phase::Instantiated | Phase::InitializationMode);
-        if initialised && at.phase != Phase::Error {
+        if at.running() {
             if let Some(why) = l.broken().first() {
                 return Err(StateError::Contents(why.clone()));
             }
