@@ -64,3 +64,20 @@ def test_both_interfaces_are_declared_and_validate(fmu_path):
     assert states == ["m1", "p1", "m2", "p2", "m3", "p3", "xPV", "vPV", "xMV", "vMV", "I",
                       "mSupply", "mCircuit", "mExhaust", "mLeak"]
     assert validate_fmu(str(fmu_path)) == []
+
+
+def test_model_exchange_opens_the_valve_when_co_simulation_does_at_a_tight_tolerance(fmu_path, scenarios):
+    """The fill-up's opening is ill-conditioned: the piston leaves its seat where the forces on
+    it cross slowly. At rtol 1e-6 CVode opens the valve 2 ms early (printed); at 1e-8 it opens
+    within 10 us of co-simulation (asserted)."""
+    from pvfmu.experiment import crossings
+
+    scn = scenarios["fill-up"]
+    cs, _ = simulate(fmu_path, scn, output_interval=1e-4, stop_time=1.2, rtol=1e-9, outputs=["xPV"])
+    t_cs = crossings(cs["time"], cs["xPV"], 1e-5)[0][0]
+    for rtol in (1e-6, 1e-8):
+        me, wall, stats = exchange.simulate(fmu_path, scn, 1.2, rtol=rtol, outputs=["xPV"])
+        t_me = crossings(me["time"], me["xPV"], 1e-5)[0][0]
+        print(f"fill-up, rtol {rtol:g}: Model Exchange opens at {t_me:.6f} s ({(t_me - t_cs) * 1e6:+.0f} us), "
+              f"{stats['NumSteps']} CVode steps, {wall:.1f} s; co-simulation at {t_cs:.6f} s")
+    assert abs(t_me - t_cs) < 10e-6
