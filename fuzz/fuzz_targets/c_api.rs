@@ -109,14 +109,16 @@ fuzz_target!(|data: &[u8]| {
     };
     // SAFETY: every pointer handed over is valid for the announced lengths.
     unsafe {
+        // Co-simulation or model exchange, as the first byte says.
+        let flags = b.byte();
         let c = fmi2Instantiate(
             c"fuzz".as_ptr(),
-            FMI2_COSIMULATION,
+            if flags & 2 == 0 { FMI2_COSIMULATION } else { 0 },
             guid.as_ptr(),
             std::ptr::null(),
             &cb,
             0,
-            i32::from(b.byte() & 1),
+            i32::from(flags & 1),
         );
         if c.is_null() {
             return;
@@ -127,7 +129,7 @@ fuzz_target!(|data: &[u8]| {
             if b.0.is_empty() {
                 break;
             }
-            match b.byte() % 14 {
+            match b.byte() % 20 {
                 0 => {
                     let (tol, start, stop) = (b.real(), b.real(), b.real());
                     let flags = b.byte();
@@ -225,6 +227,62 @@ fuzz_target!(|data: &[u8]| {
                     ];
                     let n = (b.byte() % 4) as usize;
                     fmi2SetDebugLogging(c, c_int::from(b.byte() & 1), n.min(3), names.as_ptr());
+                }
+                13 => {
+                    fmi2SetTime(c, b.real());
+                }
+                14 => {
+                    // The states read back, one of them replaced, written again (any length).
+                    let n = (b.byte() % 20) as usize;
+                    let mut x = vec![0.0; n];
+                    fmi2GetContinuousStates(c, x.as_mut_ptr(), n);
+                    if let Some(v) = x.get_mut(b.byte() as usize % n.max(1)) {
+                        *v = b.real();
+                    }
+                    fmi2SetContinuousStates(c, x.as_ptr(), n);
+                }
+                15 => {
+                    let n = (b.byte() % 20) as usize;
+                    let mut out = vec![0.0; n];
+                    let s = if b.byte() & 1 == 0 {
+                        fmi2GetDerivatives(c, out.as_mut_ptr(), n)
+                    } else {
+                        fmi2GetEventIndicators(c, out.as_mut_ptr(), n)
+                    };
+                    if s == fmi2Status::OK {
+                        assert!(out.iter().all(|v| v.is_finite()), "{out:?}");
+                    }
+                }
+                16 => {
+                    let mut info = fmi2EventInfo::default();
+                    match b.byte() % 3 {
+                        0 => fmi2EnterEventMode(c),
+                        1 => fmi2NewDiscreteStates(c, &mut info),
+                        _ => fmi2EnterContinuousTimeMode(c),
+                    };
+                }
+                17 => {
+                    let (mut event, mut stop) = (0, 0);
+                    fmi2CompletedIntegratorStep(c, 1, &mut event, &mut stop);
+                }
+                18 => {
+                    let (nu, nk) = ((b.byte() % 4) as usize, (b.byte() % 4) as usize);
+                    let unknowns: Vec<u32> = (0..nu).map(|_| b.vr(reals)).collect();
+                    let knowns: Vec<u32> = (0..nk).map(|_| b.vr(reals)).collect();
+                    let seed: Vec<f64> = (0..nk).map(|_| b.real()).collect();
+                    let mut out = vec![0.0; nu];
+                    let s = fmi2GetDirectionalDerivative(
+                        c,
+                        unknowns.as_ptr(),
+                        nu,
+                        knowns.as_ptr(),
+                        nk,
+                        seed.as_ptr(),
+                        out.as_mut_ptr(),
+                    );
+                    if s == fmi2Status::OK {
+                        assert!(out.iter().all(|v| v.is_finite()), "{out:?}");
+                    }
                 }
                 _ => {
                     let mut x = 0.0;
