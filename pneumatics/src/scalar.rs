@@ -66,6 +66,18 @@ impl<const N: usize> Dual<N> {
         Dual { v, d }
     }
 
+    /// The values `x` as seed variables `first`, `first + 1`, ...: the knowns of one
+    /// forward-mode pass.
+    #[inline]
+    pub fn vars<const M: usize>(x: &[f64; M], first: usize) -> [Self; M] {
+        // A plain loop: on the solver's hot path it costs less than `array::from_fn`.
+        let mut out = [Dual::cst(0.0); M];
+        for (j, (slot, v)) in out.iter_mut().zip(x.iter()).enumerate() {
+            *slot = Dual::var(*v, first + j);
+        }
+        out
+    }
+
     #[inline]
     fn chain(self, v: f64, dv: f64) -> Self {
         let mut d = self.d;

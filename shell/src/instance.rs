@@ -574,7 +574,7 @@ impl<M: Model> Instance<M> {
         // The importer's time may differ from the FMU's clock by the round-off its own grid
         // accumulates (a t = n*h master against the FMU's sum of steps drifts by up to about
         // n*eps*t): 1e-9 relative covers ten million steps.
-        let slack = 1e-9 * c.time.abs().max(1.0) + 1e-6 * h;
+        let slack = crate::model::clock_slack(c.time) + 1e-6 * h;
         if !tc.is_finite() || (tc - c.time).abs() > slack {
             return Err(CallError::Argument(format!(
                 "currentCommunicationPoint = {tc} s, but the FMU is at t = {} s (expected within {slack:e} s)",

@@ -25,6 +25,7 @@ pub use call::{Call, Phase};
 pub use error::{at_least, CallError, Fail, ModelError, Violations};
 pub use instance::{Core, Instance, Outcome};
 pub use model::{
-    DefaultExperiment, EventUpdate, Exchange, Experiment, Info, Log, Model, Restore, StepRequest,
+    clock_slack, DefaultExperiment, EventUpdate, Exchange, Experiment, Info, Log, Model, Restore,
+    StepRequest,
 };
 pub use variable::{Causality, Initial, VarType, Variability, Variable};

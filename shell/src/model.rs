@@ -63,6 +63,14 @@ impl Restore {
     }
 }
 
+/// How far a time may lie from an instant and still be that instant: 1e-9 of its size (at
+/// least 1 s). Importers' clocks carry round-off: a `t += h` master drifts by about `n*eps*t`,
+/// and libcosim, counting nanoseconds, hands over 5 s as 4.999999999999 s.
+#[inline]
+pub fn clock_slack(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
 /// One communication step asked of the model: from `from` to `to` with the inputs held; the
 /// model may integrate up to `stop` (the stop time, or `to`) to look ahead.
 #[derive(Clone, Copy, Debug, PartialEq)]

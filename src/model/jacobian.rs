@@ -31,10 +31,7 @@ pub fn rhs_and_jacobian_with(
     u: f64,
     mode: Mode,
 ) -> ([f64; NQ], StateJacobian) {
-    let mut xd = [Dual::<NQ>::cst(0.0); NQ];
-    for (j, (slot, v)) in xd.iter_mut().zip(x.iter()).enumerate() {
-        *slot = Dual::var(*v, j);
-    }
+    let xd = Dual::<NQ>::vars(x, 0);
     let dd = dist.map(Dual::<NQ>::cst);
     let f = evaluate_with(p, gas, &xd, &dd, Dual::cst(u), mode).dq;
     (f.map(|fi| fi.v), f.map(|fi| fi.d))
@@ -52,10 +49,7 @@ pub fn rhs_jacobian_and_vents(
     u: f64,
     mode: Mode,
 ) -> ([f64; NQ], StateJacobian, [(f64, [f64; NQ]); 2]) {
-    let mut xd = [Dual::<NQ>::cst(0.0); NQ];
-    for (j, (slot, v)) in xd.iter_mut().zip(x.iter()).enumerate() {
-        *slot = Dual::var(*v, j);
-    }
+    let xd = Dual::<NQ>::vars(x, 0);
     let dd = dist.map(Dual::<NQ>::cst);
     let e = evaluate_with(p, gas, &xd, &dd, Dual::cst(u), mode);
     let vents = [e.sigma_mv_exh, e.sigma_leak].map(|s| (s.v, s.d));

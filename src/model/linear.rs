@@ -64,14 +64,8 @@ pub fn pattern() -> &'static Evaluation<[bool; NK]> {
                 let mode = Mode { pv, mv };
                 for _ in 0..24 {
                     let (x, inputs) = sample(&mut rng, &p, mode);
-                    let mut xd = [Dual::<NK>::cst(0.0); NQ];
-                    for (k, (slot, v)) in xd.iter_mut().zip(x).enumerate() {
-                        *slot = Dual::var(v, k);
-                    }
-                    let mut dd = [Dual::<NK>::cst(0.0); ND];
-                    for (k, (slot, v)) in dd.iter_mut().zip(inputs.d).enumerate() {
-                        *slot = Dual::var(v, NQ + k);
-                    }
+                    let xd = Dual::<NK>::vars(&x, 0);
+                    let dd = Dual::<NK>::vars(&inputs.d, NQ);
                     let e = evaluate(&p, &xd, &dd, Dual::var(inputs.u, NQ + ND), mode);
                     acc = union(&acc, &e.map(|s| s.d.map(|d| d != 0.0)));
                 }

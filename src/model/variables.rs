@@ -157,6 +157,28 @@ const STATE_TEXT: [&str; 11] = [
     "magnet valve body speed",
     "solenoid current",
 ];
+/// The row of `der(state)`: a calculated continuous local, `Binding::Derivative(k)`, with the
+/// knowns it depends on.
+fn derivative_row(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    text: String,
+    state: &'static str,
+    k: usize,
+    depends_on: Vec<&'static str>,
+) -> Variable {
+    let (c, var, init) = (
+        Causality::Local,
+        Variability::Continuous,
+        Initial::Calculated,
+    );
+    let b = Binding::Derivative(k);
+    let mut row = Variable::new(name, vr, VarType::Real, c, var, init, None, unit, text, b);
+    (row.derivative_of, row.depends_on) = (Some(state), depends_on);
+    row
+}
+
 /// The whole table, in `ModelVariables` order.
 pub fn table() -> Vec<Variable> {
     use fmi2_shell::variable::Kind;
@@ -203,21 +225,17 @@ pub fn table() -> Vec<Variable> {
     let pattern = linear::pattern();
     for (k, (name, unit)) in DERIVATIVE_NAMES.iter().zip(DERIVATIVE_UNITS).enumerate() {
         let state = q::NAMES.get(k).copied().unwrap_or("?");
-        let mut row = Variable::new(
+        let text = format!("time derivative of {state} (the model's right-hand side at the current point and hybrid mode)");
+        let deps = pattern.dq.get(k).map(knowns).unwrap_or_default();
+        v.push(derivative_row(
             name,
             VR_DERIVATIVE + k as u32,
-            VarType::Real,
-            Causality::Local,
-            Variability::Continuous,
-            Initial::Calculated,
-            None,
             unit,
-            format!("time derivative of {state} (the model's right-hand side at the current point and hybrid mode)"),
-            Binding::Derivative(k),
-        );
-        row.derivative_of = Some(state);
-        row.depends_on = pattern.dq.get(k).map(knowns).unwrap_or_default();
-        v.push(row);
+            text,
+            state,
+            k,
+            deps,
+        ));
     }
     let algebraic = |o: &super::outputs::OutputSpec, vr: u32, causality, binding| {
         let (ty, var, init) = (VarType::Real, Variability::Continuous, Initial::Calculated);
@@ -292,25 +310,24 @@ pub fn table() -> Vec<Variable> {
             Port::Exhaust => ("der(mExhaust)", "mExhaust"),
             Port::Leak => ("der(mLeak)", "mLeak"),
         };
-        let mut row = Variable::new(
-            name,
-            VR_PORT_DERIVATIVE + k as u32,
-            VarType::Real,
-            Causality::Local,
-            Variability::Continuous,
-            Initial::Calculated,
-            None,
-            "kg/s",
-            format!("time derivative of {state}: the flow {flow}"),
-            Binding::Derivative(super::state::NQ + k),
-        );
-        row.derivative_of = Some(state);
         // The supply and circuit flows are the inputs themselves.
-        row.depends_on = match port {
+        let deps = match port {
             Port::Supply | Port::Circuit => vec![flow],
             _ => output_knowns(get),
         };
-        v.push(row);
+        let (vr, text) = (
+            VR_PORT_DERIVATIVE + k as u32,
+            format!("time derivative of {state}: the flow {flow}"),
+        );
+        v.push(derivative_row(
+            name,
+            vr,
+            "kg/s",
+            text,
+            state,
+            super::state::NQ + k,
+            deps,
+        ));
     }
     let starts = [(q::P1, "p1Start"), (q::P2, "p2Start"), (q::P3, "p3Start")];
     for (n, (k, name)) in starts.into_iter().enumerate() {

@@ -160,7 +160,7 @@ impl CircuitSystem {
     /// 5 s as 4.999999999999 s.
     pub fn scheduled(&self, t: f64) -> bool {
         let (period, duration, first) = (self.p(11), self.p(12), self.p(13));
-        let since = t - first + 1e-9 * t.abs().max(1.0);
+        let since = t - first + fmi2_shell::clock_slack(t);
         period > 0.0 && since >= 0.0 && since % period < duration
     }
 

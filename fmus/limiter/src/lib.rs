@@ -72,7 +72,7 @@ impl Limiter {
 
     /// The number of sample instants before `t` (`strictly`) or at or before it.
     fn instants(&self, t: f64, strictly: bool) -> u64 {
-        let slack = 1e-9 * t.abs().max(1.0);
+        let slack = fmi2_shell::clock_slack(t);
         let edge = if strictly { t - slack } else { t + slack };
         let n = ((edge - self.t0) / self.sample_period).floor() + 1.0;
         if n.is_finite() && n > 0.0 {
