@@ -155,43 +155,109 @@ fn unsafe_instance() -> fmi2Component {
     c
 }
 
+/// The README's bound on one call's work: step attempts, accepted and rejected, the
+/// look-ahead's retry included.
+const MAX_ATTEMPTS_PER_CALL: i64 = 50_000;
+
 #[test]
-fn a_huge_step_without_a_stop_time_answers_within_a_second() {
-    let c = unsafe_instance();
-    // SAFETY: c is live.
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
-        let s = quick("doStep(0, 1e300)", || fmi2DoStep(c, 0.0, 1e300, 1));
-        assert!(matches!(s, fmi2Status::OK | fmi2Status::Discard), "{s:?}");
-        if s == fmi2Status::OK {
-            let vrs = [vr("p1"), vr("p2"), vr("T2")];
-            let mut out = [0.0; 3];
-            let g = fmi2GetReal(c, vrs.as_ptr(), 3, out.as_mut_ptr());
-            assert!(g != fmi2Status::OK || out.iter().all(|v| v.is_finite()));
-        }
-        fmi2FreeInstance(c);
-    }
+fn a_huge_step_without_a_stop_time_answers_within_a_second_and_the_work_bound() {
+    // From the fill-up's start (the defaults), no stop time: nothing limits the look-ahead.
+    let mut m = Master::start("huge", 1e-6, f64::INFINITY, &[]);
+    let before = m.counters();
+    let s = quick("doStep(0, 1e300)", || m.step(1e300));
+    let after = m.counters();
+    let attempts = (after[0] - before[0]) + (after[1] - before[1]);
+    println!(
+        "fmi2DoStep(0, 1e300): {attempts} step attempts; {}",
+        m.log()
+    );
+    assert_eq!(s, fmi2Status::Discard, "{}", m.log());
+    assert!(
+        attempts <= MAX_ATTEMPTS_PER_CALL,
+        "{attempts} step attempts in one call, at most {MAX_ATTEMPTS_PER_CALL} allowed"
+    );
+    // The whole budget is spent (so the bound, not something else, ended the call).
+    assert!(attempts > MAX_ATTEMPTS_PER_CALL / 2, "{attempts}");
+    let log = m.log();
+    let line = log
+        .lines()
+        .find(|l| l.contains("not completed"))
+        .unwrap_or_else(|| panic!("no Discard message: {log}"));
+    assert!(line.contains("step 0 -> 1e300 s"), "{line}");
+    assert!(
+        line.contains(&format!("after {MAX_ATTEMPTS_PER_CALL} step attempts")),
+        "{line}"
+    );
+    assert!(line.len() < 300, "an unreadable message: {line}");
+    // Where the budget ran out, not the start of a retry with nothing left.
+    assert!(!line.contains("gave up at t = 0 s"), "{line}");
+    // The FMU stays at the start of the step, with finite values.
+    assert_eq!(m.t, 0.0);
+    let values = m.get(&[vr("p1"), vr("p2"), vr("T2")]);
+    assert!(values.iter().all(|v| v.is_finite()), "{values:?}");
+}
+
+/// The solver counters after `h` of the fill-up at `tolerance`, the status of
+/// `fmi2SetupExperiment` and its Warning messages.
+fn run_at_tolerance(tolerance: f64, h: f64) -> ([i64; 5], fmi2Status, Vec<String>) {
+    let (mut m, setup) = Master::initialising("tolerance", tolerance);
+    assert_eq!(m.exit_initialization(), fmi2Status::OK, "{}", m.log());
+    let s = quick("a step at the clamped tolerance", || m.step(h));
+    assert_eq!(s, fmi2Status::OK, "{}", m.log());
+    (m.counters(), setup, m.logged_with(fmi2Status::Warning))
 }
 
 #[test]
 fn an_absurd_tolerance_is_clamped_with_a_warning() {
-    let c = unsafe_instance();
-    // SAFETY: c is live.
-    unsafe {
-        assert_eq!(
-            fmi2SetupExperiment(c, 1, 1e-300, 0.0, 0, 0.0),
-            fmi2Status::Warning
+    // (tolerance, the bound it is clamped to, the bound's neighbour, the step)
+    for (absurd, bound, other, h) in [(1e-300, 1e-12, 1e-11, 1e-2), (0.5, 1e-2, 1e-3, 1.0)] {
+        let (clamped, status, warnings) = run_at_tolerance(absurd, h);
+        assert_eq!(status, fmi2Status::Warning, "tolerance {absurd}");
+        assert!(
+            warnings
+                .iter()
+                .any(|w| w.contains("tolerance") && w.contains(&format!("taken as {bound:e}"))),
+            "tolerance {absurd}: {warnings:?}"
         );
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
-        let s = quick("a 10 ms step at the clamped tolerance", || {
-            fmi2DoStep(c, 0.0, 1e-2, 1)
-        });
-        assert_eq!(s, fmi2Status::OK);
-        fmi2FreeInstance(c);
+        // Clamped means run at the bound: the same work to the last step...
+        let (at_bound, status, warnings) = run_at_tolerance(bound, h);
+        assert_eq!(status, fmi2Status::OK, "{warnings:?}");
+        assert_eq!(clamped, at_bound, "tolerance {absurd} against {bound}");
+        // ...which a different tolerance does not give: the comparison sees a difference.
+        let (near, _, _) = run_at_tolerance(other, h);
+        assert_ne!(clamped, near, "tolerance {absurd} against {other}");
     }
+}
+
+/// The answer the README promises for a value that is not finite: fmi2Error, a message with
+/// the error status naming the variable, and never the value with fmi2OK.
+fn answers_not_finite(status: fmi2Status, errors: &[String], name: &str) -> Result<(), String> {
+    if status != fmi2Status::Error {
+        return Err(format!("{status:?} instead of Error"));
+    }
+    if !errors.iter().any(|e| e.contains(name)) {
+        return Err(format!("no error message names {name}: {errors:?}"));
+    }
+    Ok(())
+}
+
+#[test]
+fn a_value_that_is_not_finite_is_an_error_naming_it() {
+    let (m, setup) = Master::initialising("not-finite", 1e-6);
+    assert_eq!(setup, fmi2Status::OK);
+    // No output chamber: T2 = p2*V2/(m2*R) is 0/0 before initialisation.
+    assert_eq!(m.set(&[(vr("V2"), 0.0)]), fmi2Status::OK, "{}", m.log());
+    let (s, out) = m.try_get(&[vr("T2")]);
+    let errors = m.logged_with(fmi2Status::Error);
+    assert_eq!(answers_not_finite(s, &errors, "T2"), Ok(()), "{}", out[0]);
+    // The check fails on the answers it exists to catch.
+    let nan_with_ok = answers_not_finite(fmi2Status::OK, &[], "T2");
+    let unnamed = answers_not_finite(fmi2Status::Error, &["internal error".into()], "T2");
+    assert!(nan_with_ok.is_err() && unnamed.is_err());
+    // An environment pressure that would give an infinite exhaust flow is refused.
+    let m = fresh("penv", &[]);
+    assert_eq!(m.set(&[(vr("penv"), 1e160)]), fmi2Status::Discard);
+    assert!(m.get(&[vr("sigmaMVexh")])[0].is_finite());
 }
 
 #[test]
@@ -233,34 +299,6 @@ fn a_step_that_does_not_move_the_clock_is_an_error() {
             let _ = &mut t;
         }
     }
-}
-
-#[test]
-fn a_value_that_is_not_finite_is_never_returned_with_ok() {
-    let c = unsafe_instance();
-    // SAFETY: c is live; arrays of the announced lengths.
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
-        let v2 = [vr("V2")];
-        assert_eq!(
-            fmi2SetReal(c, v2.as_ptr(), 1, [0.0].as_ptr()),
-            fmi2Status::OK
-        );
-        let t2 = [vr("T2")];
-        let mut out = [0.0];
-        let s = fmi2GetReal(c, t2.as_ptr(), 1, out.as_mut_ptr());
-        assert!(
-            s == fmi2Status::Error || out[0].is_finite(),
-            "{s:?} {}",
-            out[0]
-        );
-        fmi2FreeInstance(c);
-    }
-    // An environment pressure that would give an infinite exhaust flow is refused.
-    let m = fresh("penv", &[]);
-    assert_eq!(m.set(&[(vr("penv"), 1e160)]), fmi2Status::Discard);
-    assert!(m.get(&[vr("sigmaMVexh")])[0].is_finite());
 }
 
 #[test]

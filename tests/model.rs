@@ -36,11 +36,12 @@ fn jacobian_matches_central_differences_over_all_hybrid_states() {
     let mut worst: f64 = 0.0;
     while checked < 1000 {
         let (x, inputs) = random_sample(&mut rng, &p);
-        for g in HybridReport::of(&x, &inputs, &p).global_indices() {
-            seen[g] = true;
-        }
         if near_tracked_surface(&x, &inputs, &p) {
             continue;
+        }
+        // Counted only once its Jacobian is checked below.
+        for g in HybridReport::of(&x, &inputs, &p).global_indices() {
+            seen[g] = true;
         }
         let mode = mode_of(&x, &p);
         let (f0, jac) = rhs_and_jacobian(&p, &x, &inputs.d, inputs.u, mode);

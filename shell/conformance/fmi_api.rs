@@ -57,6 +57,13 @@ fn logged(needle: &str) -> bool {
         .unwrap_or(false)
 }
 
+/// Whether the instance `name` logged a message containing `needle`.
+fn logged_by(name: &str, needle: &str) -> bool {
+    LOG.lock()
+        .map(|l| l.iter().any(|m| m.0 == name && m.3.contains(needle)))
+        .unwrap_or(false)
+}
+
 fn guid() -> CString {
     CString::new(fmi2_shell::variable::guid(&fmu::Model::variables())).unwrap_or_default()
 }
@@ -556,27 +563,145 @@ fn model_exchange_is_offered_exactly_when_the_model_has_it() {
     }
 }
 
+/// The model-exchange functions by name.
+const MODEL_EXCHANGE_CALLS: [&str; 10] = [
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2SetTime",
+    "fmi2GetContinuousStates",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetNominalsOfContinuousStates",
+    "fmi2CompletedIntegratorStep",
+];
+
+/// The model-exchange function `k` of [`MODEL_EXCHANGE_CALLS`], called on `c` with arrays of
+/// `n` states and `ni` event indicators.
+unsafe fn model_exchange_call(c: fmi2Component, k: usize, n: usize, ni: usize) -> fmi2Status {
+    let (mut x, mut z) = (vec![0.0; n], vec![0.0; ni]);
+    let mut info = fmi2EventInfo::default();
+    let (mut a, mut b) = (0, 0);
+    // SAFETY: c is live; every array holds what the call is told.
+    unsafe {
+        match k {
+            0 => fmi2EnterEventMode(c),
+            1 => fmi2NewDiscreteStates(c, &mut info),
+            2 => fmi2EnterContinuousTimeMode(c),
+            3 => fmi2SetTime(c, 1e-4),
+            4 => fmi2GetContinuousStates(c, x.as_mut_ptr(), n),
+            5 => fmi2SetContinuousStates(c, x.as_ptr(), n),
+            6 => fmi2GetDerivatives(c, x.as_mut_ptr(), n),
+            7 => fmi2GetEventIndicators(c, z.as_mut_ptr(), ni),
+            8 => fmi2GetNominalsOfContinuousStates(c, x.as_mut_ptr(), n),
+            _ => fmi2CompletedIntegratorStep(c, 1, &mut a, &mut b),
+        }
+    }
+}
+
+/// Every model-exchange function called on `c` in turn: the status of each, by name.
+unsafe fn every_model_exchange_call(
+    c: fmi2Component,
+    n: usize,
+    ni: usize,
+) -> Vec<(&'static str, fmi2Status)> {
+    (0..MODEL_EXCHANGE_CALLS.len())
+        // SAFETY: as model_exchange_call.
+        .map(|k| (MODEL_EXCHANGE_CALLS[k], unsafe { model_exchange_call(c, k, n, ni) }))
+        .collect()
+}
+
+/// The model-exchange calls of `statuses` that were not refused with fmi2Error.
+fn accepted(statuses: &[(&'static str, fmi2Status)]) -> Vec<&'static str> {
+    statuses
+        .iter()
+        .filter(|(_, s)| *s != fmi2Status::Error)
+        .map(|(f, _)| *f)
+        .collect()
+}
+
+#[test]
+fn a_co_simulation_instance_refuses_every_model_exchange_call() {
+    let sizes = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE;
+    let (n, ni) = sizes.map_or((4, 2), |s| (s.states, s.indicators.max(1)));
+    // SAFETY: live instances; arrays of the announced lengths.
+    unsafe {
+        // Instantiated, in initialisation mode, initialised, after a step, terminated, and in
+        // the error state (phases both interfaces share): each model-exchange call an
+        // fmi2Error with the function named in the log.
+        for phase in 0..6 {
+            for (k, f) in MODEL_EXCHANGE_CALLS.iter().enumerate() {
+                let name = format!("cs-refuses-me-{phase}-{k}");
+                let c = instantiate(&name);
+                assert!(!c.is_null());
+                if phase >= 1 {
+                    fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+                    fmi2EnterInitializationMode(c);
+                }
+                if phase >= 2 {
+                    fmi2ExitInitializationMode(c);
+                }
+                if phase >= 3 {
+                    assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), fmi2Status::OK);
+                }
+                if phase == 4 {
+                    assert_eq!(fmi2Terminate(c), fmi2Status::OK);
+                }
+                if phase == 5 {
+                    assert_eq!(fmi2DoStep(c, 0.0, f64::NAN, 1), fmi2Status::Error);
+                }
+                let s = model_exchange_call(c, k, n, ni);
+                assert_eq!(s, fmi2Status::Error, "{f} in phase {phase}");
+                assert!(logged_by(&name, f), "{f} refused without naming it");
+                fmi2FreeInstance(c);
+            }
+        }
+        // The check can fail: a model-exchange instance, where the model has one, accepts
+        // these calls, and `accepted` sees it.
+        if sizes.is_some() {
+            let (cname, g, cb) = (c"me-accepts".to_owned(), guid(), callbacks());
+            let c = fmi2Instantiate(cname.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+            assert!(!c.is_null());
+            initialise(c);
+            let seen = accepted(&every_model_exchange_call(c, n, ni));
+            assert!(seen.len() >= 5, "a model-exchange instance accepted only {seen:?}");
+            fmi2FreeInstance(c);
+        } else {
+            // Without one, a call the co-simulation instance does take is seen as taken.
+            let c = ready("cs-accepts");
+            let s = fmi2DoStep(c, 0.0, 1e-3, 1);
+            assert_eq!(accepted(&[("fmi2DoStep", s)]), ["fmi2DoStep"]);
+            fmi2FreeInstance(c);
+        }
+    }
+}
+
 #[test]
 fn random_model_exchange_sequences_never_panic() {
-    let Some(sizes) = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE else {
-        return;
-    };
+    // A co-simulation-only model gets the same random calls on a co-simulation instance, and
+    // must refuse every model-exchange call among them.
+    let sizes = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE;
+    let refuse = sizes.is_none();
     let (cname, g, cb) = (c"random-me".to_owned(), guid(), callbacks());
     let vars = fmu::Model::variables();
     let vrs: Vec<u32> = vars.iter().map(|v| v.vr).chain([9999]).collect();
     let mut rng = Rng(777);
-    let (n, ni) = (sizes.states, sizes.indicators);
+    let (n, ni) = sizes.map_or((4, 2), |s| (s.states, s.indicators));
+    let fmu_type = if refuse { FMI2_COSIMULATION } else { 0 };
+    let mut refused = 0;
     // SAFETY: arrays of the announced lengths (or of the wrong length on purpose, but never
     // shorter than the length given) and a live instance.
     unsafe {
-        let c = fmi2Instantiate(cname.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = fmi2Instantiate(cname.as_ptr(), fmu_type, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
         assert!(!c.is_null());
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         let mut x = vec![0.0; n + 4];
         let (mut derivatives_ok, mut time) = (0, 0.0);
         for _ in 0..20000 {
             let len = if rng.below(10) == 0 { rng.below(n as u64 + 4) as usize } else { n };
-            let status = match rng.below(14) {
+            let choice = rng.below(14);
+            let status = match choice {
                 0 => {
                     time = 0.0;
                     fmi2Reset(c);
@@ -632,10 +757,18 @@ fn random_model_exchange_sequences_never_panic() {
                 }
             };
             assert!(status <= fmi2Status::Error, "{status:?}");
+            if refuse && (1..=10).contains(&choice) {
+                assert_eq!(status, fmi2Status::Error, "model-exchange call {choice} taken");
+                refused += 1;
+            }
         }
         fmi2FreeFMUstate(c, &mut state);
         fmi2FreeInstance(c);
-        assert!(derivatives_ok > 100, "only {derivatives_ok} derivative evaluations");
+        if refuse {
+            assert!(refused > 10_000, "only {refused} model-exchange calls made");
+        } else {
+            assert!(derivatives_ok > 100, "only {derivatives_ok} derivative evaluations");
+        }
     }
     let caught = LOG
         .lock()

@@ -174,6 +174,42 @@ impl Call {
         }
     }
 
+    /// The interface the function belongs to: `Some(true)` model exchange only,
+    /// `Some(false)` co-simulation only, `None` both. A phase both share (error, terminated)
+    /// does not make a function of one interface callable on an instance of the other.
+    #[inline]
+    pub fn interface(self) -> Option<bool> {
+        match self {
+            Call::SetTime
+            | Call::SetContinuousStates
+            | Call::EnterEventMode
+            | Call::NewDiscreteStates
+            | Call::EnterContinuousTimeMode
+            | Call::CompletedIntegratorStep
+            | Call::GetDerivatives
+            | Call::GetEventIndicators
+            | Call::GetContinuousStates
+            | Call::GetNominalsOfContinuousStates => Some(true),
+            Call::SetRealInputDerivatives
+            | Call::GetRealOutputDerivatives
+            | Call::DoStep
+            | Call::CancelStep
+            | Call::GetStatus
+            | Call::GetRealStatus
+            | Call::GetIntegerStatus
+            | Call::GetBooleanStatus
+            | Call::GetStringStatus => Some(false),
+            _ => None,
+        }
+    }
+
+    /// Whether the function may be called on an instance of model exchange (`me`) or
+    /// co-simulation.
+    #[inline]
+    pub fn of_interface(self, me: bool) -> bool {
+        self.interface().is_none_or(|i| i == me)
+    }
+
     /// Whether the function may be called in `phase` (by [`Call::allowed`]).
     #[inline]
     pub fn allows(self, phase: Phase) -> bool {

@@ -163,9 +163,29 @@ impl<E: fmt::Display> fmt::Display for CallError<E> {
             CallError::StateRefused(why) => write!(f, "refused: {why}"),
             CallError::StepFailed { from, to, error } => write!(
                 f,
-                "step {from} -> {to} s not completed: {error}; the FMU stays at t = {from} s"
+                "step {} -> {} s not completed: {error}; the FMU stays at t = {} s",
+                Seconds(*from),
+                Seconds(*to),
+                Seconds(*from)
             ),
             CallError::Model(e) => e.fmt(f),
+        }
+    }
+}
+
+/// A time for a message: the shortest decimal that reads back to the same `f64` where that is
+/// short, scientific notation where Rust's plain `{}` would spell out hundreds of digits
+/// (`1e300` as a 1 and 300 zeros).
+#[derive(Clone, Copy, Debug)]
+pub struct Seconds(pub f64);
+
+impl fmt::Display for Seconds {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e15).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
         }
     }
 }

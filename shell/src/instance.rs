@@ -84,7 +84,7 @@ impl<M: Model> Instance<M> {
     /// Reject a call in a phase the state machine does not allow it in.
     #[inline]
     pub fn require(&self, call: Call) -> Result<(), Fail<M::Error>> {
-        if !self.poisoned && call.allows(self.core.phase) {
+        if !self.poisoned && call.allows(self.core.phase) && call.of_interface(self.exchange) {
             Ok(())
         } else {
             Err(self.refusal(call))
@@ -95,6 +95,16 @@ impl<M: Model> Instance<M> {
     fn refusal(&self, call: Call) -> Fail<M::Error> {
         if self.poisoned {
             CallError::Poisoned.into()
+        } else if !call.of_interface(self.exchange) {
+            let (of, this) = if self.exchange {
+                ("co-simulation", "model exchange")
+            } else {
+                ("model-exchange", "co-simulation")
+            };
+            CallError::Argument(format!(
+                "a {of} function, and this instance was instantiated for {this}"
+            ))
+            .into()
         } else {
             CallError::WrongState {
                 phase: self.core.phase,

@@ -93,18 +93,22 @@ where
             return self.at_target(target).map(|(x, m)| (x, m, report));
         }
         let saved = self.integrator.state.clone();
+        // One budget for the whole call, the retry included: a call's work stays bounded by
+        // `max_steps_per_call` attempts, not twice that.
+        let mut attempts: u64 = 0;
         let first = self
             .integrator
-            .advance(&self.system, target, limit, &mut observe)
+            .advance_within(&self.system, target, limit, &mut attempts, &mut observe)
             .and_then(|_| self.at_target(target));
         let outcome = match first {
-            Err(_) if limit > target => {
+            // A spent budget leaves nothing for a retry: the first failure says where it ran out.
+            Err(e) if limit > target && !matches!(e, SolverError::TooManySteps { .. }) => {
                 // The failure may lie in the look-ahead, past what the master asked for: take
                 // the step again with the target as the limit.
                 self.roll_back(&saved, &mut observe);
                 report.retried = true;
                 self.integrator
-                    .advance(&self.system, target, target, &mut observe)
+                    .advance_within(&self.system, target, target, &mut attempts, &mut observe)
                     .and_then(|_| self.at_target(target))
             }
             other => other,

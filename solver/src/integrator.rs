@@ -138,7 +138,7 @@ impl std::fmt::Display for SolverError {
             SolverError::TooManySteps { t, steps } => {
                 write!(
                     f,
-                    "gave up at t = {t} s after {steps} step attempts in one call"
+                    "gave up at t = {t} s after {steps} step attempts, the most one call may take"
                 )
             }
             SolverError::Chattering { t, surface, events } => write!(
@@ -346,12 +346,31 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
 
     /// Integrate until `target`, never stepping beyond `limit` (>= target); the state at
     /// `target` is returned, from the dense output when the solver stepped past it.
-    /// `observe` sees each accepted segment.
+    /// `observe` sees each accepted segment. At most `max_steps_per_call` step attempts.
     pub fn advance<S, const M: usize, O>(
         &mut self,
         sys: &S,
         target: f64,
         limit: f64,
+        observe: O,
+    ) -> Result<[f64; N], SolverError>
+    where
+        S: System<N, M, Q, Mode = Mo>,
+        O: FnMut(Observed<'_, N, Mo, Q>),
+    {
+        let mut attempts: u64 = 0;
+        self.advance_within(sys, target, limit, &mut attempts, observe)
+    }
+
+    /// As [`Integrator::advance`], charging its step attempts to `attempts`, the work already
+    /// done for the same caller: so that a caller that tries twice (a look-ahead, then the
+    /// step to its target) still stays within one `max_steps_per_call` in all.
+    pub fn advance_within<S, const M: usize, O>(
+        &mut self,
+        sys: &S,
+        target: f64,
+        limit: f64,
+        attempts: &mut u64,
         mut observe: O,
     ) -> Result<[f64; N], SolverError>
     where
@@ -359,9 +378,8 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         O: FnMut(Observed<'_, N, Mo, Q>),
     {
         let limit = limit.max(target);
-        let mut attempts: u64 = 0;
         while self.state.t < target && !self.reached(target) {
-            let event = self.step(sys, limit, &mut attempts)?;
+            let event = self.step(sys, limit, attempts)?;
             if let Some(seg) = &self.state.segment {
                 observe(Observed::Segment(seg));
             }
@@ -422,13 +440,13 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         // that a step allocates nothing.
         let mut last_failure = Failure::ErrorTest(f64::NAN);
         let (res, h_acc) = loop {
-            *attempts += 1;
-            if *attempts > cfg.max_steps_per_call {
+            if *attempts >= cfg.max_steps_per_call {
                 return Err(SolverError::TooManySteps {
                     t,
                     steps: *attempts,
                 });
             }
+            *attempts += 1;
             h = h.min(cfg.h_max);
             // Land on the limit exactly: stretch a step that nearly reaches it, split one
             // that overshoots by less than a step into two halves rather than leave a sliver.

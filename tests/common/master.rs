@@ -90,6 +90,39 @@ impl Master {
         stop: f64,
         values: &[(u32, f64)],
     ) -> Master {
+        let (m, setup) = Self::initialising_as(fmu_type, name, tolerance, stop);
+        assert_eq!(setup, fmi2Status::OK, "{}", m.log());
+        assert_eq!(m.set(values), fmi2Status::OK, "{}", m.log());
+        // SAFETY: c is a live instance.
+        let s = unsafe { fmi2ExitInitializationMode(m.c) };
+        assert_eq!(s, fmi2Status::OK, "{}", m.log());
+        m
+    }
+
+    /// A co-simulation instance with the logger, set up (`tolerance`, start 0, no stop time)
+    /// and left in initialisation mode; with the status of `fmi2SetupExperiment`.
+    pub fn initialising(name: &str, tolerance: f64) -> (Master, fmi2Status) {
+        Self::initialising_as(FMI2_COSIMULATION, name, tolerance, f64::INFINITY)
+    }
+
+    fn initialising_as(
+        fmu_type: i32,
+        name: &str,
+        tolerance: f64,
+        stop: f64,
+    ) -> (Master, fmi2Status) {
+        let m = Self::instantiated(fmu_type, name);
+        let c = m.c;
+        // SAFETY: c is a live instance.
+        unsafe {
+            let s = fmi2SetupExperiment(c, 1, tolerance, 0.0, i32::from(stop.is_finite()), stop);
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
+            (m, s)
+        }
+    }
+
+    /// An instance with the logger, just instantiated.
+    pub fn instantiated(fmu_type: i32, name: &str) -> Master {
         let messages: Box<Messages> = Box::default();
         let env = (&*messages as *const Messages).cast_mut().cast();
         // SAFETY: see logger_fixed.
@@ -116,24 +149,11 @@ impl Master {
             )
         };
         assert!(!c.is_null(), "fmi2Instantiate failed");
-        let m = Master {
+        Master {
             c,
             messages,
             t: 0.0,
-        };
-        // SAFETY: c is a live instance.
-        unsafe {
-            assert_eq!(
-                fmi2SetupExperiment(c, 1, tolerance, 0.0, i32::from(stop.is_finite()), stop),
-                fmi2Status::OK
-            );
-            assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
         }
-        assert_eq!(m.set(values), fmi2Status::OK, "{}", m.log());
-        // SAFETY: c is a live instance.
-        let s = unsafe { fmi2ExitInitializationMode(c) };
-        assert_eq!(s, fmi2Status::OK, "{}", m.log());
-        m
     }
 
     /// The instance, for calls made directly (the instruction-count bench).
@@ -161,6 +181,33 @@ impl Master {
         let s = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         assert_eq!(s, fmi2Status::OK, "{}", self.log());
         out
+    }
+
+    /// `fmi2ExitInitializationMode`, for an instance made by [`Master::initialising`].
+    pub fn exit_initialization(&self) -> fmi2Status {
+        // SAFETY: c is a live instance.
+        unsafe { fmi2ExitInitializationMode(self.c) }
+    }
+
+    /// `fmi2GetReal` as it answers, whatever the status.
+    pub fn try_get(&self, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
+        let mut out = vec![f64::NAN; vrs.len()];
+        // SAFETY: arrays of the announced length.
+        let s = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        (s, out)
+    }
+
+    /// The messages logged with `status` (an fmi2Status code).
+    pub fn logged_with(&self, status: fmi2Status) -> Vec<String> {
+        self.messages
+            .lock()
+            .map(|m| {
+                m.iter()
+                    .filter(|(s, _, _)| *s == status as c_int)
+                    .map(|(_, _, t)| t.clone())
+                    .collect()
+            })
+            .unwrap_or_default()
     }
 
     /// Integer variables (the solver counters, the hybrid states).
