@@ -501,19 +501,70 @@ fn scenarios_show_what_the_paper_describes() {
     );
 }
 
-/// The tolerance policy at the default tolerance: p2 within 1e-5 of its range of a tight run,
-/// and every event the tight run locates is located.
+/// The README's tolerance policy at the default tolerance: the pressures within 5e-6 of their
+/// range of a tight run, and every event the tight run locates (each contact, opening,
+/// closing and port breakpoint) located on the same surface, in the same direction, close by.
+const POLICY_PRESSURE_BOUND: f64 = 5e-6;
+
+/// The events of `tight` that `run` does not locate: the same surface and direction within
+/// `dt` of the tight time, matched in order.
+fn events_missed(run: &[(f64, usize, bool)], tight: &[(f64, usize, bool)], dt: f64) -> usize {
+    let mut from = 0;
+    let mut missed = 0;
+    for &(t, surface, up) in tight {
+        let found = run
+            .iter()
+            .enumerate()
+            .skip(from)
+            .take_while(|(_, e)| e.0 <= t + dt)
+            .find(|(_, e)| e.1 == surface && e.2 == up && (e.0 - t).abs() <= dt);
+        match found {
+            Some((k, _)) => from = k + 1,
+            None => missed += 1,
+        }
+    }
+    missed
+}
+
 #[test]
-fn default_tolerance_keeps_every_event_and_p2_within_1e_5() {
+fn default_tolerance_keeps_every_event_and_the_pressures_within_5e_6() {
     for name in SCENARIOS {
         let scn = scenario(name);
         let tight = run_ok(&scn, 1e-10, Grid::Multiply(1e-3));
         let default = run_ok(&scn, 1e-6, Grid::Multiply(1e-3));
-        assert_eq!(
-            default.stats.events, tight.stats.events,
-            "{name}: located events"
+        assert!(!tight.events.is_empty(), "{name}: no events");
+        // Within 10 us: a bounce lasts about 50 us (the limiters ring at 11 and 19 kHz).
+        let missed = events_missed(&default.events, &tight.events, 1e-5);
+        println!(
+            "{name}: {} events at rtol 1e-10, {} at 1e-6, {missed} missed",
+            tight.events.len(),
+            default.events.len()
         );
-        let dev = deviation(&default, &tight, "p2", 0.0).unwrap_or(f64::NAN);
-        assert!(dev <= 1e-5, "{name}: p2 deviates by {dev:.2e} of its range");
+        assert_eq!(missed, 0, "{name}: events of the tight run not located");
+        for k in ["p1", "p2", "p3"] {
+            let dev = deviation(&default, &tight, k, 0.0).unwrap_or(f64::NAN);
+            let col = tight.column(k).unwrap_or_default();
+            let range = col.iter().copied().fold(f64::MIN, f64::max)
+                - col.iter().copied().fold(f64::MAX, f64::min);
+            // A pressure that stays put (p3 of the fill-up) has no range to speak of: its
+            // error is judged against the tolerance policy's scale of a pressure, 1 bar.
+            let (dev, of) = if range < 1.0 {
+                (dev * range / 1e5, "1 bar")
+            } else {
+                (dev, "its range")
+            };
+            println!("{name}: {k} within {dev:.2e} of {of}");
+            assert!(
+                dev <= POLICY_PRESSURE_BOUND,
+                "{name}: {k} deviates by {dev:.2e} of {of}"
+            );
+        }
     }
+    // The event check fails where an event is lost: a run at rtol 1e-4 smooths over bounces.
+    let scn = scenario("pressure-limiting");
+    let (tight, loose) = (
+        run_ok(&scn, 1e-10, Grid::Multiply(1e-3)),
+        run_ok(&scn, 1e-4, Grid::Multiply(1e-3)),
+    );
+    assert!(events_missed(&loose.events, &tight.events, 1e-5) > 0);
 }

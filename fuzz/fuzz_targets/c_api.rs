@@ -91,7 +91,7 @@ impl Bytes<'_> {
         let b = self.byte() as usize;
         pool.get(b % (pool.len() + 2))
             .copied()
-            .unwrap_or(if b % 2 == 0 { 9999 } else { u32::MAX })
+            .unwrap_or(if b.is_multiple_of(2) { 9999 } else { u32::MAX })
     }
 }
 

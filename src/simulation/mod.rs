@@ -73,6 +73,8 @@ pub struct Run {
     pub rows: Vec<Vec<f64>>,
     /// crossings of the probed state through the probed level
     pub crossings: Vec<Crossing>,
+    /// the located events that stand: time, surface and direction
+    pub events: Vec<(f64, usize, bool)>,
     pub stats: Stats,
     pub wall_seconds: f64,
 }
@@ -142,6 +144,7 @@ pub fn run_with(
     let points = grid.points(scn.stop_time, &scn.switch_times());
     let mut rows = Vec::with_capacity(points.len());
     let mut crossings: Vec<Crossing> = Vec::new();
+    let mut events: Vec<(f64, usize, bool)> = Vec::new();
     rows.push(row(&cosim.system, 0.0, &x0, mode0));
     let mut t_prev = 0.0;
     for &t in points.iter().skip(1) {
@@ -152,7 +155,11 @@ pub fn run_with(
                     (Observed::Segment(seg), Some((k, level))) => {
                         level_crossings(seg, k, level, &mut crossings)
                     }
-                    (Observed::RolledBack(t0), _) => crossings.retain(|c| c.t <= t0),
+                    (Observed::Event(ev), _) => events.push((ev.t, ev.surface, ev.upward)),
+                    (Observed::RolledBack(t0), _) => {
+                        crossings.retain(|c| c.t <= t0);
+                        events.retain(|e| e.0 <= t0);
+                    }
                     _ => {}
                 }
             })
@@ -165,6 +172,7 @@ pub fn run_with(
         names: column_names(),
         rows,
         crossings,
+        events,
         stats: integ.state.stats,
         wall_seconds: start.elapsed().as_secs_f64(),
     })

@@ -26,13 +26,16 @@ fn get(i: &mut Instance<Compressor>, vr: u32) -> f64 {
 fn delivery_at_1500_rpm_and_8_bar_is_about_the_papers_10_g_per_s() {
     let mut i = instance();
     assert!(i.set_real(&[0], &[8e5]).is_ok());
-    // By hand: eta_v = 1 - 0.05*(8^(1/1.3) - 1) = 0.8027; rho = 1e5/(287*293) = 1.1892 kg/m3;
-    // 0.85 * 0.8027 * 360e-6 m3 * 25 1/s * 1.1892 = 7.30 g/s.
+    // By hand (docs/compressor.md): eta_v = 1 - 0.05*(8^(1/1.3) - 1) = 0.802455;
+    // rho = 1e5/(287*293) = 1.189188 kg/m3; 0.85 * 0.802455 * 360e-6 m3 * 25 1/s * 1.189188
+    // = 7.30016e-3 kg/s. Held to the six digits written here: a slip in the fourth digit
+    // (0.8027, 7.302e-3) is 200 times this tolerance.
     let sigma = get(&mut i, 2);
-    assert!((sigma - 7.302e-3).abs() < 1e-5, "sigmaC = {sigma}");
-    // T_d = 293 * 8^(0.3/1.3) = 473.5 K; 30 % of the rise kept: 347.1 K.
+    assert!((sigma / 7.30016e-3 - 1.0).abs() < 1e-6, "sigmaC = {sigma}");
+    // T_d = 293 * 8^(0.3/1.3) = 473.4488 K; 30 % of the rise kept: 293 + 0.3*180.4488 =
+    // 347.1346 K.
     let t = get(&mut i, 3);
-    assert!((t - 347.1).abs() < 0.1, "TC = {t}");
+    assert!((t - 347.1346).abs() < 1e-4, "TC = {t}");
     // The delivered mass is the held flow times the step.
     assert!(i.do_step(0.0, 2.0).is_ok());
     assert!((get(&mut i, 5) - 2.0 * sigma).abs() < 1e-15);
