@@ -74,6 +74,23 @@ class Log:
         return "\n".join(f"[{s}] {c}: {m}" for _, s, c, m in self.messages)
 
 
+# Every fmi2Warning returned to an instance made by Fmu.slave: (instance name, function).
+# fmpy raises on Discard and worse and lets a Warning pass without a trace, so the tests read
+# this list (tests/python/conftest.py fails a test that got one it did not declare).
+WARNINGS = []
+
+
+class FMU2RecordingSlave(FMU2Slave):
+    """fmpy's FMU2Slave, recording the fmi2Warning statuses it otherwise hides (the name must
+    start with FMU2: fmpy picks the function prefix by the class name)."""
+
+    def _call(self, fname, *args):
+        res = super()._call(fname, *args)
+        if res == 1 and self._functions[fname].restype == ctypes.c_int:
+            WARNINGS.append((self.instanceName, fname))
+        return res
+
+
 class Fmu:
     """An extracted FMU and its variables."""
 
@@ -87,7 +104,7 @@ class Fmu:
     def slave(self, name="pv", log=None, logging_on=False):
         log = log or Log()
         log.attach(name)
-        s = FMU2Slave(
+        s = FMU2RecordingSlave(
             guid=self.md.guid,
             unzipDirectory=self.dir,
             modelIdentifier=self.md.coSimulation.modelIdentifier,
@@ -182,10 +199,19 @@ def outcome(check, res):
 def assert_bands(scn, res):
     """MODEL.md's check points at the default tolerance: pressures within 0.1 %, event times
     within 1 ms (the bands the Rust solver tests state)."""
+    failures = band_failures(scn, res)
+    assert not failures, "; ".join(failures)
+
+
+def band_failures(scn, res):
+    """The check points of `scn` that `res` misses by more than assert_bands allows."""
+    failures = []
     for c in scn.checks:
         label, exp, got, digit, is_time = outcome(c, res)
         band = 1e-3 if is_time else 1e-3 * abs(exp)
-        assert abs(got - exp) <= max(band, digit), f"{scn.name}: {label} = {got}, expected {exp}"
+        if not abs(got - exp) <= max(band, digit):
+            failures.append(f"{scn.name}: {label} = {got}, expected {exp}")
+    return failures
 
 
 def refine_window(scn, half_width=5e-3, h=1e-6):

@@ -2,13 +2,17 @@
 
 from fmpy.fmi1 import FMICallException
 
+from pvfmu.runner import WARNINGS
+
 WARNING, DISCARD, ERROR = 1, 2, 3
 
 
 def status_of(fn, *args, **kw):
-    """0 if `fn` returned fmi2OK, else the status fmpy raised."""
+    """The status of `fn`'s FMI call: what fmpy raised, 1 if it returned fmi2Warning (which fmpy
+    hides; pvfmu.runner.FMU2RecordingSlave records it), else 0."""
+    before = len(WARNINGS)
     try:
         fn(*args, **kw)
-        return 0
     except FMICallException as e:
         return e.status
+    return WARNING if len(WARNINGS) > before else 0

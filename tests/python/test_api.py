@@ -235,6 +235,7 @@ def test_emptied_chamber_is_a_discard_with_status(fmu):
     s.freeInstance()
 
 
+@pytest.mark.warnings_expected
 def test_logging_categories_and_events(fmu, scenarios):
     log = Log()
     s = fmu.slave("logged", log, logging_on=True)
@@ -256,44 +257,110 @@ def test_logging_categories_and_events(fmu, scenarios):
     s.doStep(t + 1e-3, 1e-3)
     assert log.messages[-1][2] == "logSolver"
     # An unknown category is ignored with a Warning, and the instance goes on.
-    assert status_of(s.setDebugLogging, True, ["noSuchCategory"]) in (0, 1)
+    assert status_of(s.setDebugLogging, True, ["noSuchCategory"]) == WARNING
     assert any("unknown log categories ['noSuchCategory'] ignored".replace("'", '"') in m
                for *_, m in log.messages), log.text()
     s.doStep(t + 2e-3, 1e-3)
     s.freeInstance()
 
 
-def test_hybrid_state_variables_report_the_34_states(fmu, scenarios):
-    """The Integer locals hybrid.* name the active state of each hybrid item, consistent with
-    the strokes they are read from, and tracked changes are logged with their interval."""
-    scn = scenarios["pressure-limiting"]
+HYBRID_READS = ["p1", "p2", "p3", "xPV", "xMV", "sigmaPV", "sigmaMVin", "sigmaS", "penv"]
+
+
+def hybrid_states_by_model_md(v, par):
+    """The active state of each of the ten hybrid items, classified from the FMU's real
+    outputs by MODEL.md's rules (its tables of items and orifice regimes), in the order and
+    codes of the hybrid.* variables' descriptions."""
+    kappa, dp_lam = par["kappa"], par["dpLam"]
+    rc = (2.0 / (kappa + 1.0)) ** (kappa / (kappa - 1.0))
+
+    def choked(pa, pb):
+        pu, pd = max(pa, pb), min(pa, pb)
+        # inside the laminar blend the regime is that of pd = pu - dpLam
+        return (pd if pu - pd >= dp_lam else pu - dp_lam) <= rc * pu
+
+    pv_back, in_back = int(v["sigmaPV"] < 0), int(v["sigmaMVin"] < 0)
+    xpv, xmv = v["xPV"], v["xMV"]
+    mv_section = (0 if xmv <= 0 else 1 if xmv < par["dMVexh"] / 4
+                  else 2 if xmv <= par["xMVmax"] - par["dMVin"] / 4 else 3 if xmv < par["xMVmax"] else 4)
+
+    def limiter(x, xmax):
+        return 0 if x < 0 else 1 if x <= xmax else 2
+
+    def flow4(pa, pb):
+        return 2 * int(pa - pb < 0) + int(choked(pa, pb))
+
+    return {
+        "hybrid.energy1": 2 * pv_back + in_back,
+        "hybrid.energy2": 2 * pv_back + int(v["sigmaS"] < 0),
+        "hybrid.energy3": in_back,
+        "hybrid.pvSection": int(xpv > 0),
+        "hybrid.mvSection": mv_section,
+        "hybrid.pvLimiter": limiter(xpv, par["xPVmax"]),
+        "hybrid.mvLimiter": limiter(xmv, par["xMVmax"]),
+        "hybrid.pvFlow": 0 if xpv <= 0 else 1 + flow4(v["p1"], v["p2"]),
+        "hybrid.mvInletFlow": flow4(v["p1"], v["p3"]),
+        "hybrid.mvExhaustFlow": int(choked(v["p3"], v["penv"])),
+    }
+
+
+def hybrid_run(fmu, scn, name, sigma_s=None, points=500):
+    """(FMU's hybrid.* values, MODEL.md's classification) at each 1 ms point of a scenario
+    (with an optional prescribed sigmaS(t)), and the log."""
     log = Log()
-    s = fmu.slave("hybrid", log, logging_on=True)
-    s.setupExperiment(startTime=0.0, stopTime=scn.stop_time)
-    for k, v in scn.start.items():
+    s = fmu.slave(name, log, logging_on=True)
+    s.setupExperiment(startTime=0.0)
+    for k, v in {**scn.parameters, **scn.start}.items():
         s.setReal([fmu.vr[k]], [v])
     s.enterInitializationMode()
     s.exitInitializationMode()
     names = [v.name for v in fmu.md.modelVariables if v.name.startswith("hybrid.")]
     assert len(names) == 10
-    vrs = [fmu.vr[n] for n in names]
-    seen = {n: set() for n in names}
+    pnames = ["kappa", "dpLam", "dMVexh", "dMVin", "xMVmax", "xPVmax"]
+    par = dict(zip(pnames, s.getReal([fmu.vr[n] for n in pnames])))
+    out = []
     t = 0.0
-    for _ in range(500):
-        s.setReal([fmu.vr["U"]], [scn.inputs_at(t)["U"]])
+    for _ in range(points):
+        u = scn.inputs_at(t)
+        if sigma_s is not None:
+            u["sigmaS"] = sigma_s(t)
+        s.setReal([fmu.vr[k] for k in u], list(u.values()))
         s.doStep(t, 1e-3)
         t += 1e-3
-        states = dict(zip(names, s.getInteger(vrs)))
-        xpv, xmv = s.getReal([fmu.vr["xPV"], fmu.vr["xMV"]])
-        assert states["hybrid.pvSection"] == (1 if xpv > 0 else 0)
-        assert states["hybrid.mvSection"] == (0 if xmv <= 0 else 4 if xmv >= 7e-4 else states["hybrid.mvSection"])
-        for n, v in states.items():
-            seen[n].add(v)
+        got = dict(zip(names, s.getInteger([fmu.vr[n] for n in names])))
+        reads = dict(zip(HYBRID_READS, s.getReal([fmu.vr[n] for n in HYBRID_READS])))
+        out.append((t, got, hybrid_states_by_model_md(reads, par)))
     s.freeInstance()
+    return out, log
+
+
+def test_hybrid_state_variables_report_the_34_states(fmu, scenarios):
+    """The Integer locals hybrid.* name the active state of each of the ten hybrid items, as
+    MODEL.md's rules classify the FMU's pressures, strokes and flows at every point; tracked
+    changes are logged with their interval. Pressure limiting, and the circuit defect with a
+    circuit that takes air and then pushes it back."""
+    seen = {}
+    runs = [
+        ("pressure-limiting", None, 500),
+        ("circuit-defect", lambda t: 0.02 if t < 0.3 else -0.02, 600),
+    ]
+    for case, sigma_s, n in runs:
+        rows, log = hybrid_run(fmu, scenarios[case], f"hybrid-{case}", sigma_s, n)
+        for t, got, expected in rows:
+            assert got == expected, f"{case} at t = {t:.3f} s: the FMU reports {got}, MODEL.md gives {expected}"
+            for k, v in got.items():
+                seen.setdefault(k, set()).add(v)
+        if case == "pressure-limiting":
+            assert any(m.startswith("between t = ") and "MV inlet flow" in m for *_, m in log.messages)
+    print({k: sorted(v) for k, v in seen.items()})
     assert seen["hybrid.pvSection"] == {0, 1}
     assert {0, 4} <= seen["hybrid.mvSection"]
-    assert len(seen["hybrid.mvInletFlow"]) >= 2
-    assert any(m.startswith("between t = ") and "MV inlet flow" in m for *_, m in log.messages)
+    assert len(seen["hybrid.mvInletFlow"]) >= 2 and len(seen["hybrid.energy2"]) >= 2
+    # The comparison sees a wrong report: a state off by one in any item is caught.
+    t, got, expected = rows[-1]
+    for k in got:
+        wrong = {**got, k: got[k] + 1}
+        assert wrong != expected
 
 
 def test_multiplied_and_accumulated_grids_give_the_same_results(fmu, scenarios):
@@ -314,3 +381,27 @@ def test_multiplied_and_accumulated_grids_give_the_same_results(fmu, scenarios):
         s.freeInstance()
         runs.append(np.array(out))
     assert np.array_equal(runs[0], runs[1])
+
+
+@pytest.mark.warnings_expected
+def test_an_absurd_tolerance_is_a_warning_that_the_tests_see(fmu, fmi_warnings):
+    """fmpy lets fmi2Warning pass without a trace; the tests' slave records it. A tolerance of
+    0.5 is clamped to 1e-2 with a Warning and a logged reason; 1e-6 gives none."""
+    from conftest import unexpected_warnings
+
+    log = Log()
+    s = fmu.slave("tol", log)
+    assert status_of(s.setupExperiment, tolerance=0.5, startTime=0.0) == WARNING
+    assert fmi_warnings == [("tol", "fmi2SetupExperiment")]
+    assert any(st == WARNING and "taken as 1e-2" in m for _, st, _, m in log.messages), log.text()
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, 1e-3)  # a Warning leaves the instance usable
+    s.freeInstance()
+    s = fmu.slave("tol-ok", Log())
+    assert status_of(s.setupExperiment, tolerance=1e-6, startTime=0.0) == 0
+    s.freeInstance()
+    assert fmi_warnings == [("tol", "fmi2SetupExperiment")]
+    # The autouse check fails a test that got a Warning it did not declare.
+    assert isinstance(unexpected_warnings(list(fmi_warnings), None), AssertionError)
+    assert unexpected_warnings([], None) is None

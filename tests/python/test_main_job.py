@@ -12,7 +12,7 @@ from fmpy.util import validate_result
 
 from pvfmu.experiment import simulate
 from pvfmu.reference import REF_OUTPUTS, REFERENCE_DIR, read_csv, read_options
-from pvfmu.runner import assert_bands
+from pvfmu.runner import assert_bands, outcome
 
 ROOT = Path(__file__).resolve().parents[2]
 NAMES = ["fill-up", "circuit-defect", "pressure-limiting"]
@@ -24,6 +24,38 @@ def test_simulate_fmu_runs_show_the_check_points(fmu_path, scenarios, name):
     scn = scenarios[name]
     res, _ = simulate(fmu_path, scn)
     assert_bands(scn, {k: res[k] for k in res.dtype.names})
+
+
+# How far a fresh run may stray from the shipped reference results, relative to each signal's
+# range. The reference is this FMU's own output at the default tolerance, and on this platform
+# a rebuild reproduces it to the last bit (the Linux binaries give the same bits, asserted in
+# test_platforms.py). 1e-6 is below the solver's own error at the default tolerance (p2 within
+# 1.2e-6 to 4.7e-6 of a tight run): any change of the model or of the solver's steps shows, and
+# then the reference must be regenerated (./run demo --write-reference) and its diff reviewed.
+REFERENCE_BOUND = 1e-6
+
+
+def reference_failures(res, ref, bound=REFERENCE_BOUND):
+    """What keeps a fresh run `res` (on the reference's time stamps) from reproducing the
+    reference `ref`: fmpy's cross-check rule (validate_result) and each signal within `bound`
+    of its range; a signal constant to round-off must stay constant to that round-off."""
+    failures = []
+    # The FMI cross-check rule (fmpy's validate_result): no sample outside the band. Its band
+    # has zero width for a signal constant to round-off (p3 and T3 of the fill-up), where it
+    # flags a sample of an identical copy; constants are judged by the check below.
+    varying = [k for k in REF_OUTPUTS if np.ptp(ref[k]) > 1e-9 * np.abs(ref[k]).max()]
+    outside = validate_result(res[["time"] + varying], ref[["time"] + varying])
+    if outside:
+        failures.append(f"validate_result: {outside} samples outside the band")
+    for k in REF_OUTPUTS:
+        diff = np.abs(res[k] - ref[k]).max()
+        if k in varying:
+            dev = diff / (ref[k].max() - ref[k].min())
+            if not dev <= bound:
+                failures.append(f"{k} deviates by {dev:.2e} of its range")
+        elif not diff <= 1e-9 * np.abs(ref[k]).max():
+            failures.append(f"constant {k} moves by {diff:.2e}")
+    return failures
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -38,28 +70,32 @@ def test_fresh_run_reproduces_the_shipped_reference(fmu_path, scenarios, name):
     # The fresh run on the reference's time stamps (the reference is the 1 ms run resampled).
     idx = np.searchsorted(res["time"], ref["time"] - 1e-9)
     assert np.allclose(res["time"][idx], ref["time"], atol=1e-9)
-    # The FMI cross-check rule (fmpy's validate_result): no sample outside the band. Its band
-    # has zero width for a signal constant to round-off (p3 and T3 of the fill-up), where it flags a sample
-    # of an identical copy; constants are judged by the tighter check below.
-    varying = [k for k in REF_OUTPUTS if np.ptp(ref[k]) > 1e-9 * np.abs(ref[k]).max()]
-    assert validate_result(res[idx][["time"] + varying], ref[["time"] + varying]) == 0
-    # Tighter: within 0.1 % of each signal's range; a signal constant to round-off (the same
-    # 1e-9 of its size as above) must stay constant to that round-off.
+    fresh = res[idx]
+    assert reference_failures(fresh, ref) == []
     for k in REF_OUTPUTS:
-        diff = np.abs(res[k][idx] - ref[k]).max()
-        if k in varying:
-            dev = diff / (ref[k].max() - ref[k].min())
-            assert dev < 1e-3, f"{name}: {k} deviates by {dev:.2e} of its range"
-        else:
-            assert diff <= 1e-9 * np.abs(ref[k]).max(), f"{name}: constant {k} moves by {diff:.2e}"
+        dev = np.abs(fresh[k] - ref[k]).max() / max(np.ptp(ref[k]), 1e-300)
+        print(f"{name}: {k} within {dev:.1e} of its range")
+    # The check fails at a drift a model change would cause: p2 moved by 1e-4 of its range.
+    perturbed = ref.copy()
+    perturbed["p2"] = ref["p2"] + 1e-4 * np.ptp(ref["p2"])
+    assert any(f.startswith("p2 deviates") for f in reference_failures(fresh, perturbed))
+    # The reference itself shows MODEL.md's check points where its samples fall on them.
+    on_grid = [c for c in scn.checks if c["kind"] == "value"
+               and np.min(np.abs(ref["time"] - c["time"])) < 1e-9]
+    for c in on_grid:
+        label, exp, got, digit, _ = outcome(c, {k: ref[k] for k in ref.dtype.names})
+        assert abs(got - exp) <= max(1e-3 * abs(exp), digit), f"{name}: {label} = {got}, expected {exp}"
 
 
 def test_reference_results_travel_in_the_fmu(fmu_path):
     with zipfile.ZipFile(fmu_path) as z:
         names = set(z.namelist())
-    for n in NAMES:
-        for f in ["ProtectionValve_ref.csv", "ProtectionValve_in.csv", "ProtectionValve_ref.opt"]:
-            assert f"extra/io.github.protectionvalve.reference/{n}/{f}" in names
+        for n in NAMES:
+            for f in ["ProtectionValve_ref.csv", "ProtectionValve_in.csv", "ProtectionValve_ref.opt"]:
+                member = f"extra/io.github.protectionvalve.reference/{n}/{f}"
+                assert member in names
+                # the files the test above holds the FMU to, not an older copy
+                assert z.read(member) == (REFERENCE_DIR / n / f).read_bytes(), member
 
 
 def test_demo_writes_csv_and_png_reproducibly(fmu_path, tmp_path):

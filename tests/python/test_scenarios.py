@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from pvfmu.runner import assert_bands, outcome, refine_window, run
+from pvfmu.runner import assert_bands, band_failures, outcome, refine_window, run
 
 NAMES = ["fill-up", "circuit-defect", "pressure-limiting"]
 
@@ -35,20 +35,31 @@ def test_default_experiment_with_simulate_fmu_is_the_fill_up(fmu_path, scenarios
     assert abs(r["p2"][i] - 8.16560e5) < 1e-3 * 8.16560e5
 
 
-def test_switched_input_through_simulate_fmu(fmu_path, scenarios):
-    """fmpy with the U schedule as duplicated time stamps (held, not interpolated)."""
+def simulate_pressure_limiting(fmu_path, scn, u_of_t):
+    """The pressure-limiting case through simulate_fmu with the voltage `u_of_t(t)` given as a
+    table whose switches are duplicated time stamps (held, not interpolated)."""
     from fmpy import simulate_fmu
 
-    scn = scenarios["pressure-limiting"]
-    ts = scn.switch_times()
-    rows = [(0.0, 0.0)]
-    for t in ts:
-        rows.append((t, scn.inputs["U"].at(t - 1e-9)))
-        rows.append((t, scn.inputs["U"].at(t)))
-    rows.append((scn.stop_time, scn.inputs["U"].at(scn.stop_time)))
+    rows = [(0.0, u_of_t(0.0))]
+    for t in scn.switch_times():
+        rows.append((t, u_of_t(t - 1e-9)))
+        rows.append((t, u_of_t(t)))
+    rows.append((scn.stop_time, u_of_t(scn.stop_time)))
     u = np.array(rows, dtype=[("time", np.float64), ("U", np.float64)])
-    start = dict(scn.start)
     r = simulate_fmu(str(fmu_path), stop_time=scn.stop_time, output_interval=1e-3, input=u,
-                     start_values={**start, "sigmaC": 0.0}, output=["p2", "U"])
-    i = int(np.argmin(np.abs(r["time"] - 0.5)))
-    assert abs(r["p2"][i] - 12.93317e5) < 1e-3 * 12.93317e5
+                     start_values={**scn.start, "sigmaC": 0.0}, output=["p1", "p2", "U"])
+    return {k: np.asarray(r[k], dtype=np.float64) for k in r.dtype.names}
+
+
+def test_switched_input_through_simulate_fmu(fmu_path, scenarios):
+    """fmpy with the U schedule as duplicated time stamps: every MODEL.md check point of the
+    case, the steps of p2 at 0.083, 0.166 and 0.249 s among them. The same run with U held at
+    0 V (the schedule dropped) reaches the same end pressures but misses the steps, and the
+    check sees it."""
+    scn = scenarios["pressure-limiting"]
+    res = simulate_pressure_limiting(fmu_path, scn, lambda t: scn.inputs["U"].at(t))
+    assert set(np.round(res["U"], 9)) == {0.0, 24.0}  # switched, never interpolated between
+    assert band_failures(scn, res) == []
+    dropped = simulate_pressure_limiting(fmu_path, scn, lambda t: 0.0)
+    missed = band_failures(scn, dropped)
+    assert any("p2(0.083 s)" in m for m in missed), missed

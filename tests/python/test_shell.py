@@ -262,7 +262,8 @@ def test_wrong_guid_and_null_name_give_no_instance(any_fmu):
     lib.fmi2FreeInstance(None)
 
 
-def test_log_categories_of_the_model_description_are_taken_and_unknown_ones_warned(any_fmu):
+@pytest.mark.warnings_expected
+def test_log_categories_of_the_model_description_are_taken_and_unknown_ones_warned(any_fmu, fmi_warnings):
     f = any_fmu
     log = Log()
     s = f.slave("cats", log)
@@ -272,7 +273,8 @@ def test_log_categories_of_the_model_description_are_taken_and_unknown_ones_warn
                           "logStatusFatal", "logAll"]
     s.setDebugLogging(True, names)
     assert not log.messages
-    s.setDebugLogging(True, ["noSuchCategory"])  # fmpy raises only from fmi2Discard on
+    assert status_of(s.setDebugLogging, True, ["noSuchCategory"]) == WARNING
+    assert fmi_warnings == [("cats", "fmi2SetDebugLogging")]
     assert any(st == WARNING and "noSuchCategory" in m for _, st, _, m in log.messages), log.text()
     to_phase(s, f, "stepComplete")  # a Warning leaves the instance usable
     s.doStep(0.0, 1e-3)
@@ -314,6 +316,7 @@ def random_call(rng, s, f, vrs, saved):
         s.setDebugLogging(pick() < 0.5, rng.sample([c.name if hasattr(c, "name") else c for c in f.md.logCategories] + ["bogus"], k=2))
 
 
+@pytest.mark.warnings_expected
 def test_random_call_sequences_never_crash_and_every_failure_says_why(any_fmu):
     f = any_fmu
     vrs = [v.valueReference for v in f.md.modelVariables if v.type == "Real"]
