@@ -170,8 +170,9 @@ def companions(work):
 
 @pytest.mark.parametrize("name", list(COMPANIONS))
 def test_companion_binaries_agree_on_every_platform(work, companions, name):
-    """linux64 natively, aarch64-linux under qemu (the same bits) and win64 under Wine (within
-    1e-9 of each signal's range: msvcrt's pow may differ in the last bit)."""
+    """linux64 natively, aarch64-linux under qemu and win64 under Wine give the same bits (the
+    README's claim; msvcrt's pow, which parts the valve's DLL from Linux in the last bit, does
+    not reach these runs)."""
     linux, _, text = run(work, "native", companions[name] / "linux64" / f"{name}.so", name)
     assert len(linux) == round(COMPANIONS[name][3] / 0.01) + 1
     recorded = COMPANIONS[name][2]
@@ -179,9 +180,9 @@ def test_companion_binaries_agree_on_every_platform(work, companions, name):
     assert all(np.ptp(linux[:, j]) > 0 for j in range(1, len(recorded) + 1)), linux[[0, -1]]
     _, _, arm = run(work, "aarch64-linux", companions[name] / "aarch64-linux" / f"{name}.so", name)
     assert arm == text
-    win, _, _ = run(work, "win64", f"{name}.dll", name)
+    win, _, win_text = run(work, "win64", f"{name}.dll", name)
     assert win.shape == linux.shape
     for j, k in enumerate(recorded, start=1):
         dev = np.max(np.abs(win[:, j] - linux[:, j])) / np.ptp(linux[:, j])
         print(f"{name}: win64 {k} differs from linux by {dev:.1e} of its range")
-        assert dev <= 1e-9, f"{name}: {k} differs by {dev:.2e} of its range"
+    assert win_text == text, f"{name}: the win64 binary's results differ from linux64's"
