@@ -176,8 +176,8 @@ fn a_huge_step_without_a_stop_time_answers_within_a_second_and_the_work_bound() 
         attempts <= MAX_ATTEMPTS_PER_CALL,
         "{attempts} step attempts in one call, at most {MAX_ATTEMPTS_PER_CALL} allowed"
     );
-    // The whole budget is spent (so the bound, not something else, ended the call).
-    assert!(attempts > MAX_ATTEMPTS_PER_CALL / 2, "{attempts}");
+    // The whole budget is spent, to the attempt (so the bound, not something else, ended it).
+    assert_eq!(attempts, MAX_ATTEMPTS_PER_CALL);
     let log = m.log();
     let line = log
         .lines()
