@@ -9,7 +9,7 @@ mod common;
 use common::coupled::{scenario, CIRCUIT_K};
 use common::master::{vr, Master};
 use protection_valve::fmi::types::fmi2Status;
-use protection_valve::model::state::INPUTS;
+use protection_valve::model::state::{d, INPUTS, NI};
 use protection_valve::simulation::Grid;
 
 /// The README's bound on the mass balance, relative to the air handled.
@@ -41,11 +41,11 @@ fn imbalance(name: &str, circuit: bool, noisy_u: bool) -> (f64, [f64; 4]) {
         let (t, next) = (pair[0], pair[1]);
         let mut u = scn.inputs_at(t).values();
         if circuit {
-            u[2] = (CIRCUIT_K * (m.get(&[p2])[0] - 6e5)).max(0.0);
+            u[d::SIGMA_S] = (CIRCUIT_K * (m.get(&[p2])[0] - 6e5)).max(0.0);
         }
         if noisy_u {
             wobble = -wobble;
-            u[6] += 0.05 * wobble;
+            u[NI - 1] += 0.05 * wobble;
         }
         let set: Vec<(u32, f64)> = input_vrs.iter().copied().zip(u).collect();
         assert_eq!(m.set(&set), fmi2Status::OK, "{}", m.log());

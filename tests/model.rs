@@ -415,16 +415,19 @@ fn declared_dependencies_are_what_the_equations_give() {
     use protection_valve::model::state::INPUTS;
     use protection_valve::model::variables::{table, Causality};
     use std::collections::BTreeSet;
-    // With a leak, as in the circuit-defect case: the default has none.
-    let mut p = Params::default();
-    p.dS = 2e-3;
+    // With a leak, as in the circuit-defect case: the default has none; the circuit port by
+    // flow and by pressure (ModelStructure lists what either kind may depend on).
+    let mut by_flow = Params::default();
+    by_flow.dS = 2e-3;
+    let mut by_pressure = by_flow.clone();
+    by_pressure.circuitPort = 2.0;
     let mut rng = Rng(0x5eed_f00d);
     let mut found: BTreeSet<(String, &str)> = BTreeSet::new();
     let der = |k: usize| format!("der({})", q::NAMES[k]);
-    for _ in 0..500 {
-        let (x, inputs) = random_sample(&mut rng, &p);
-        let mode = mode_of(&x, &p);
-        let base = evaluate(&p, &x, &inputs.d, inputs.u, mode);
+    for p in (0..1000).map(|k| if k < 500 { &by_flow } else { &by_pressure }) {
+        let (x, inputs) = random_sample(&mut rng, p);
+        let mode = mode_of(&x, p);
+        let base = evaluate(p, &x, &inputs.d, inputs.u, mode);
         let mut record = |e: &protection_valve::model::Evaluation<f64>, known: &'static str| {
             let moved = |a: f64, b: f64| (a - b).abs() > 1e-12 * a.abs().max(b.abs()).max(1e-300);
             for o in OUTPUTS {
@@ -444,20 +447,23 @@ fn declared_dependencies_are_what_the_equations_give() {
             if moved(base.sigma_leak, e.sigma_leak) {
                 found.insert(("der(mLeak)".into(), known));
             }
+            if moved(base.sigma_s, e.sigma_s) {
+                found.insert(("der(mCircuit)".into(), known));
+            }
         };
         for (k, spec) in INPUTS.iter().enumerate() {
             let mut moved = inputs;
             moved.set(k, inputs.get(k).unwrap_or(0.0) + 1e-3 * spec.nominal);
-            record(&evaluate(&p, &x, &moved.d, moved.u, mode), spec.name);
+            record(&evaluate(p, &x, &moved.d, moved.u, mode), spec.name);
         }
         for k in 0..NQ {
             let mut y = x;
             y[k] += 1e-6 * x[k].abs().max(1e-6);
-            record(&evaluate(&p, &y, &inputs.d, inputs.u, mode), q::NAMES[k]);
+            record(&evaluate(p, &y, &inputs.d, inputs.u, mode), q::NAMES[k]);
         }
     }
     // The states are outputs too, each depending on itself alone; so are the masses through
-    // the ports, whose supply and circuit flows are the inputs themselves.
+    // the ports, whose supply flow is the input itself.
     for name in q::NAMES
         .into_iter()
         .chain(["mSupply", "mCircuit", "mExhaust", "mLeak"])
@@ -465,7 +471,6 @@ fn declared_dependencies_are_what_the_equations_give() {
         found.insert((name.to_string(), name));
     }
     found.insert(("der(mSupply)".into(), "sigmaC"));
-    found.insert(("der(mCircuit)".into(), "sigmaS"));
     let declared: BTreeSet<(String, &str)> = table()
         .iter()
         .filter(|v| v.causality == Causality::Output || v.derivative_of.is_some())

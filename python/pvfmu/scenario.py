@@ -7,7 +7,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO_DIR = ROOT / "scenarios"
 NAMES = ["fill-up", "circuit-defect", "pressure-limiting"]
-INPUTS = ["sigmaC", "TC", "sigmaS", "TS", "Tenv", "penv", "U"]
+INPUTS = ["sigmaC", "TC", "sigmaS", "TS", "Tenv", "penv", "pCircuit", "U"]
 START = ["p1", "p2", "p3", "xPV", "vPV", "xMV", "vMV", "I"]
 PHASE_EPS = 1e-9
 

@@ -58,6 +58,8 @@ pub struct Valve {
     pub x: State,
     /// mass through each [`Port`] from the start to the FMU's clock
     pub ports: [f64; NZ],
+    /// the mean flow through the circuit port over the last communication step
+    pub circuit_step: f64,
     pub mode: Mode,
     pub running: Option<Running>,
     /// initialised for model exchange: the importer integrates `x` and `ports`
@@ -177,11 +179,12 @@ impl Valve {
     }
 }
 
-/// The flows through the [`Port`]s: the derivatives of the masses through them.
+/// The flows through the [`Port`]s: the derivatives of the masses through them (the
+/// circuit's is the input `sigmaS` by flow, the line's by pressure: `e.sigma_s` either way).
 fn port_flows(e: &Evaluation<f64>, inputs: &Inputs) -> [f64; NZ] {
     [
         inputs.d[d::SIGMA_C],
-        inputs.d[d::SIGMA_S],
+        e.sigma_s,
         e.sigma_mv_exh,
         e.sigma_leak,
     ]
@@ -276,6 +279,7 @@ impl Model for Valve {
             params,
             x: start,
             ports: [0.0; NZ],
+            circuit_step: 0.0,
             start,
             inputs,
             running: None,
@@ -297,10 +301,11 @@ impl Model for Valve {
         check_state(&x0, &self.params)
             .and_then(|_| check_inputs(&self.inputs))
             .map_err(ValveError::InvalidStart)?;
-        let system = ValveSystem::new(self.params.clone(), self.inputs);
+        let system = ValveSystem::new(self.params.clone(), self.inputs.used_by(&self.params));
         let mode = system.mode_of(&x0);
         self.x = x0;
         self.ports = [0.0; NZ];
+        self.circuit_step = 0.0;
         self.mode = mode;
         self.exchange = false;
         self.running = Some(Running::new(
@@ -332,6 +337,8 @@ impl Model for Valve {
             Binding::State(k) => self.start_state().get(k).copied(),
             Binding::Start(k) => self.start.get(k).copied(),
             Binding::Port(p) => self.ports.get(p as usize).copied(),
+            Binding::CircuitStep if self.exchange => Some(self.evaluated(cache).sigma_s),
+            Binding::CircuitStep => Some(self.circuit_step),
             Binding::Output(k) => outputs::OUTPUTS
                 .get(k)
                 .map(|o| (o.get)(self.evaluated(cache))),
@@ -408,7 +415,8 @@ impl Model for Valve {
         memo: &mut Memo,
         log: &mut Log<'_>,
     ) -> Result<(), Fail<ValveError>> {
-        let inputs = self.inputs;
+        // The input the kind of circuit port does not use never moves the solver back.
+        let inputs = self.inputs.used_by(&self.params);
         let Some(run) = self.running.as_mut() else {
             return Err(CallError::Model(ValveError::NotInitialised).into());
         };
@@ -449,7 +457,14 @@ impl Model for Valve {
         match res {
             Ok((x, mode, _)) => {
                 self.x = x;
-                self.ports = run.integrator.quadratures_at(req.to);
+                let ports = run.integrator.quadratures_at(req.to);
+                let through = |z: &[f64; NZ]| {
+                    z.get(crate::simulation::valve::Port::Circuit as usize)
+                        .copied()
+                        .unwrap_or(0.0)
+                };
+                self.circuit_step = (through(&ports) - through(&self.ports)) / (req.to - req.from);
+                self.ports = ports;
                 self.mode = mode;
                 if log_events {
                     self.log_tracked_changes(memo, req.from, req.to, log);
@@ -534,7 +549,7 @@ impl Model for Valve {
     /// The solver's own scales: chamber air at 1 bar, 1 bar, strokes to the limiter contacts,
     /// 1 A; 1 g for the masses through the ports.
     fn exchange_nominals(&self, out: &mut [f64]) {
-        let sys = ValveSystem::new(self.params.clone(), self.inputs);
+        let sys = ValveSystem::new(self.params.clone(), self.inputs.used_by(&self.params));
         let ports = [1e-3; NZ];
         for (o, v) in out.iter_mut().zip(sys.scales().iter().chain(ports.iter())) {
             *o = *v;
@@ -599,12 +614,14 @@ impl Model for Valve {
             // The ports' flows along the seed: the inputs' seeds and the derivatives of the
             // vents.
             let seeded = Inputs {
-                d: [du[0], du[1], du[2], du[3], du[4], du[5]],
+                d: [du[0], du[1], du[2], du[3], du[4], du[5], du[6]],
                 u: du[ND],
             };
             let value = match *b {
                 Binding::State(k) => dx.get(k).copied(),
                 Binding::Port(p) => dz.get(p as usize).copied(),
+                // the past step's mean: no known of the present point moves it
+                Binding::CircuitStep => Some(0.0),
                 Binding::Derivative(k) => {
                     e.dq.get(k)
                         .copied()

@@ -43,6 +43,7 @@ pub fn write(c: &Valve, w: &mut Writer) {
     w.f(c.inputs.u);
     w.fs(&c.x);
     w.fs(&c.ports);
+    w.f(c.circuit_step);
     write_mode(w, c.mode);
     w.b(u8::from(c.running.is_some()));
     if let Some(r) = &c.running {
@@ -122,6 +123,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
     };
     let x: [f64; NQ] = r.fs("state")?;
     let ports: [f64; NZ] = r.fs("mass through a port")?;
+    let circuit_step = r.finite("mean circuit flow of the last step")?;
     let mode = read_mode(r)?;
     let running = if r.flag("running")? {
         Some(read_running(r, &params)?)
@@ -135,6 +137,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         inputs,
         x,
         ports,
+        circuit_step,
         mode,
         running,
         exchange,

@@ -26,6 +26,9 @@ pub struct Evaluation<S> {
     pub sigma_mv_exh: S,
     /// leak flow, chamber 2 -> environment (circuit defect)
     pub sigma_leak: S,
+    /// flow out of the output chamber into the brake circuit: the input `sigmaS` by flow, the
+    /// line's flow to `pCircuit` by pressure
+    pub sigma_s: S,
     pub regime_pv: Regime,
     pub regime_mv_in: Regime,
     pub regime_mv_exh: Regime,
@@ -64,6 +67,7 @@ impl<S: Copy> Evaluation<S> {
             sigma_mv_in: f(self.sigma_mv_in),
             sigma_mv_exh: f(self.sigma_mv_exh),
             sigma_leak: f(self.sigma_leak),
+            sigma_s: f(self.sigma_s),
             regime_pv: self.regime_pv,
             regime_mv_in: self.regime_mv_in,
             regime_mv_exh: self.regime_mv_exh,
@@ -130,7 +134,7 @@ pub fn evaluate_with<S: Scalar>(
     let gas = *gas;
     let cp = gas.cp();
     let [m1, p1, m2, p2, m3, p3, x_pv, v_pv, x_mv, v_mv, i] = *x;
-    let [sigma_c, t_c, sigma_s, t_s, t_env, p_env] = *dist;
+    let [sigma_c, t_c, sigma_s_in, t_s, t_env, p_env, p_circuit] = *dist;
     let vol = [p.V1, p.V2, p.V3];
 
     // Chamber temperatures and densities.
@@ -174,6 +178,19 @@ pub fn evaluate_with<S: Scalar>(
     let o_exh = orifice(&gas, p.alphaMV, a_mv_exh, &c3, &env, p.dpLam);
     let o_leak = orifice(&gas, p.alphaS, a_leak, &c2, &env, p.dpLam);
     let (s_pv_f, s_in, s_exh, s_leak) = (o_pv.flow, o_in.flow, o_exh.flow, o_leak.flow);
+    // The circuit port (docs/model.md): by flow, the flow the circuit prescribes; by pressure,
+    // the line to the circuit's far end as one more orifice, its back-flow at TS.
+    let sigma_s = if p.port_by_pressure() {
+        let far = Side {
+            p: p_circuit,
+            rho: p_circuit / (t_s * p.R),
+            t: t_s,
+        };
+        let a_line = S::cst(PI * p.dLine * p.dLine / 4.0);
+        orifice(&gas, p.alphaLine, Some(a_line), &c2, &far, p.dpLam).flow
+    } else {
+        sigma_s_in
+    };
     let zero = S::cst(0.0);
     let (a_pv, a_mv_in, a_mv_exh, a_leak) = (
         a_pv.unwrap_or(zero),
@@ -246,6 +263,7 @@ pub fn evaluate_with<S: Scalar>(
         sigma_mv_in: s_in,
         sigma_mv_exh: s_exh,
         sigma_leak: s_leak,
+        sigma_s,
         regime_pv: o_pv.regime,
         regime_mv_in: o_in.regime,
         regime_mv_exh: o_exh.regime,

@@ -37,9 +37,9 @@ pub fn rhs_and_jacobian_with(
     (f.map(|fi| fi.v), f.map(|fi| fi.d))
 }
 
-/// [`rhs_and_jacobian_with`] with the port flows that leave the valve through the magnet
-/// valve's exhaust and the leak, and their gradients `d sigma/dq`: the quadratures of the
-/// solver's mass accounting.
+/// [`rhs_and_jacobian_with`] with the port flows that leave the valve through the circuit
+/// port, the magnet valve's exhaust and the leak, and their gradients `d sigma/dq`: the
+/// quadratures of the solver's mass accounting.
 #[allow(clippy::type_complexity)]
 pub fn rhs_jacobian_and_vents(
     p: &Params,
@@ -48,15 +48,15 @@ pub fn rhs_jacobian_and_vents(
     dist: &[f64; ND],
     u: f64,
     mode: Mode,
-) -> ([f64; NQ], StateJacobian, [(f64, [f64; NQ]); 2]) {
+) -> ([f64; NQ], StateJacobian, [(f64, [f64; NQ]); 3]) {
     let xd = Dual::<NQ>::vars(x, 0);
     let dd = dist.map(Dual::<NQ>::cst);
     let e = evaluate_with(p, gas, &xd, &dd, Dual::cst(u), mode);
-    let vents = [e.sigma_mv_exh, e.sigma_leak].map(|s| (s.v, s.d));
+    let vents = [e.sigma_s, e.sigma_mv_exh, e.sigma_leak].map(|s| (s.v, s.d));
     (e.dq.map(|fi| fi.v), e.dq.map(|fi| fi.d), vents)
 }
 
-/// `df/dd` (11 x 6) and `df/dU` (11).
+/// `df/dd` (11 x 7) and `df/dU` (11).
 pub fn input_jacobians(
     p: &Params,
     x: &[f64; NQ],

@@ -36,23 +36,44 @@ pub fn directional(
     evaluate(p, &xd, &dd, u, mode).map(|s| s.d[0])
 }
 
-/// The dependency pattern over every located mode: the union of the nonzero derivatives at
-/// 24 points spread over each of the 15 modes, with a leak (the default has none) and every
-/// flow regime. Computed once.
+/// The dependency pattern over every located mode and both kinds of circuit port: the union
+/// of the nonzero derivatives at 24 points spread over each of the 15 modes, with a leak (the
+/// default has none) and every flow regime. Computed once.
 pub fn pattern() -> &'static Evaluation<[bool; NK]> {
     static PATTERN: OnceLock<Evaluation<[bool; NK]>> = OnceLock::new();
     PATTERN.get_or_init(|| {
-        let p = Params {
+        let by_flow = Params {
             dS: 2e-3,
             ..Params::default()
+        };
+        let by_pressure = Params {
+            circuitPort: 2.0,
+            ..by_flow.clone()
         };
         let mut rng = SplitMix(0x51de_ba55);
         let none = Mode {
             pv: PvRegion::Open,
             mv: MvRegion::BothOpen,
         };
-        let (x0, i0) = sample(&mut rng, &p, none);
-        let mut acc = evaluate(&p, &x0, &i0.d, i0.u, none).map(|_| [false; NK]);
+        let (x0, i0) = sample(&mut rng, &by_flow, none);
+        let mut acc = evaluate(&by_flow, &x0, &i0.d, i0.u, none).map(|_| [false; NK]);
+        for p in [&by_flow, &by_pressure] {
+            acc = union(&acc, &pattern_of(p, &mut rng));
+        }
+        acc
+    })
+}
+
+/// The union of the nonzero derivatives at 24 points in each of the 15 modes, for `p`.
+fn pattern_of(p: &Params, rng: &mut SplitMix) -> Evaluation<[bool; NK]> {
+    let none = Mode {
+        pv: PvRegion::Open,
+        mv: MvRegion::BothOpen,
+    };
+    let (x0, i0) = sample(rng, p, none);
+    let mut acc = evaluate(p, &x0, &i0.d, i0.u, none).map(|_| [false; NK]);
+    {
+        let rng = &mut *rng;
         for pv in [PvRegion::Seated, PvRegion::Open, PvRegion::AtStop] {
             for mv in [
                 MvRegion::PulledIn,
@@ -63,16 +84,16 @@ pub fn pattern() -> &'static Evaluation<[bool; NK]> {
             ] {
                 let mode = Mode { pv, mv };
                 for _ in 0..24 {
-                    let (x, inputs) = sample(&mut rng, &p, mode);
+                    let (x, inputs) = sample(rng, p, mode);
                     let xd = Dual::<NK>::vars(&x, 0);
                     let dd = Dual::<NK>::vars(&inputs.d, NQ);
-                    let e = evaluate(&p, &xd, &dd, Dual::var(inputs.u, NQ + ND), mode);
+                    let e = evaluate(p, &xd, &dd, Dual::var(inputs.u, NQ + ND), mode);
                     acc = union(&acc, &e.map(|s| s.d.map(|d| d != 0.0)));
                 }
             }
         }
-        acc
-    })
+    }
+    acc
 }
 
 fn union(a: &Evaluation<[bool; NK]>, b: &Evaluation<[bool; NK]>) -> Evaluation<[bool; NK]> {
@@ -152,6 +173,12 @@ fn sample(rng: &mut SplitMix, p: &Params, mode: Mode) -> ([f64; NQ], Inputs) {
         rng.uniform(250.0, 350.0),
         rng.uniform(250.0, 350.0),
         rng.uniform(0.8e5, 1.2e5),
+        // the circuit's far end on both sides of p2 and of its choke ratios
+        if p.port_by_pressure() {
+            (rng.uniform(1.0e5, 2.0e6) * if rng.next() < 0.3 { 0.5 } else { 1.0 }).max(0.6e5)
+        } else {
+            1e5
+        },
     ];
     (
         x,

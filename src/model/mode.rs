@@ -218,7 +218,7 @@ impl HybridReport {
         let fwd = |s: f64| usize::from(s < 0.0);
         let pv_fwd = fwd(e.sigma_pv);
         let in_fwd = fwd(e.sigma_mv_in);
-        let s_fwd = fwd(inputs.d[super::state::d::SIGMA_S]);
+        let s_fwd = fwd(e.sigma_s);
         let flow4 =
             |r: super::orifice::Regime| usize::from(!r.forward()) * 2 + usize::from(r.choked());
         let xpv = x[q::XPV];

@@ -62,6 +62,12 @@ pub const OUTPUTS: &[OutputSpec] = &[
         description: "gas speed at the protection valve's vena contracta",
         get: |e| e.s_pv,
     },
+    OutputSpec {
+        name: "sigmaCircuit",
+        unit: "kg/s",
+        description: "flow out of the output chamber into the brake circuit: the input sigmaS (circuitPort = 1) or the flow through the circuit line to pCircuit (circuitPort = 2; < 0: back-flow)",
+        get: |e| e.sigma_s,
+    },
 ];
 
 /// Further algebraic quantities (exposed as local variables).

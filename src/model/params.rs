@@ -25,6 +25,8 @@ pub enum Rule {
     Volume,
     /// a moving body's mass a real valve can have: [1e-5, 10] kg
     BodyMass,
+    /// how the circuit port is connected: 1 (by flow) or 2 (by pressure)
+    PortKind,
 }
 
 impl Rule {
@@ -38,6 +40,7 @@ impl Rule {
                 Rule::Finite => true,
                 Rule::Volume => (1e-7..=10.0).contains(&x),
                 Rule::BodyMass => (1e-5..=10.0).contains(&x),
+                Rule::PortKind => x == 1.0 || x == 2.0,
             }
     }
 
@@ -49,6 +52,7 @@ impl Rule {
             Rule::Fraction => (None, Some(1.0)),
             Rule::Volume => (Some(1e-7), Some(10.0)),
             Rule::BodyMass => (Some(1e-5), Some(10.0)),
+            Rule::PortKind => (Some(1.0), Some(2.0)),
             Rule::Positive | Rule::GreaterThanOne | Rule::Finite => (None, None),
         }
     }
@@ -64,6 +68,7 @@ impl Rule {
                 "must lie in [1e-7, 10] m3 (0.1 cm3 to 10 L; no real valve chamber is outside)"
             }
             Rule::BodyMass => "must lie in [1e-5, 10] kg (no real valve body is outside)",
+            Rule::PortKind => "must be 1 (the circuit port by flow: input sigmaS) or 2 (by pressure: input pCircuit through the line)",
         }
     }
 }
@@ -151,10 +156,13 @@ parameters! {
     T1_0 = 293.0, "K", Positive, "input chamber temperature at the start";
     T2_0 = 293.0, "K", Positive, "output chamber temperature at the start";
     T3_0 = 293.0, "K", Positive, "control chamber temperature at the start";
+    circuitPort = 1.0, "", PortKind, "how the circuit port is connected (structural): 1 = by flow, the input sigmaS as in the paper; 2 = by pressure, the valve integrates the flow through the circuit line (dLine, alphaLine) from the output chamber to the input pCircuit itself (docs/model.md: beyond the paper)";
+    dLine = 0.008, "m", Positive, "inner diameter of the circuit line's narrowest section (circuitPort = 2)";
+    alphaLine = 0.8, "", Fraction, "contraction coefficient of the circuit line (circuitPort = 2)";
 }
 
 /// Number of parameters.
-pub const NP: usize = 44;
+pub const NP: usize = 47;
 
 /// Vacuum permeability, Vs/(Am) (a constant, not a parameter: MODEL.md errata).
 pub const MU0: f64 = 4.0 * std::f64::consts::PI * 1e-7;
@@ -173,6 +181,12 @@ impl std::fmt::Display for Violation {
 }
 
 impl Params {
+    /// The circuit port is connected by pressure (`circuitPort = 2`).
+    #[inline]
+    pub fn port_by_pressure(&self) -> bool {
+        self.circuitPort == 2.0
+    }
+
     /// Index of a parameter by name.
     pub fn index_of(name: &str) -> Option<usize> {
         PARAMETERS.iter().position(|p| p.name == name)

@@ -5,8 +5,9 @@ use super::params::Params;
 
 /// Number of states.
 pub const NQ: usize = 11;
-/// Number of disturbances.
-pub const ND: usize = 6;
+/// Number of disturbances: the paper's six (38), then the circuit pressure of the pressure
+/// port (an extension, docs/model.md).
+pub const ND: usize = 7;
 
 /// Indices into the state vector `q = [m1, p1, m2, p2, m3, p3, xPV, vPV, xMV, vMV, I]` (37).
 pub mod q {
@@ -26,7 +27,8 @@ pub mod q {
     ];
 }
 
-/// Indices into the disturbance vector `d = [sigmaC, TC, sigmaS, TS, Tenv, penv]` (38).
+/// Indices into the disturbance vector `d = [sigmaC, TC, sigmaS, TS, Tenv, penv]` (38) and
+/// `pCircuit`, the pressure at the far end of the circuit line (`circuitPort = 2`).
 pub mod d {
     pub const SIGMA_C: usize = 0;
     pub const TC: usize = 1;
@@ -34,6 +36,7 @@ pub mod d {
     pub const TS: usize = 3;
     pub const TENV: usize = 4;
     pub const PENV: usize = 5;
+    pub const P_CIRCUIT: usize = 6;
 }
 
 pub type State = [f64; NQ];
@@ -77,6 +80,22 @@ impl Inputs {
         } else if let Some(slot) = self.d.get_mut(k) {
             *slot = v;
         }
+    }
+
+    /// These inputs with the one the kind of circuit port ignores at its start value (`sigmaS`
+    /// by pressure, `pCircuit` by flow): what the solver is handed, so that a master writing
+    /// the unused input does not restart it.
+    pub fn used_by(&self, p: &Params) -> Inputs {
+        let mut i = *self;
+        let unused = if p.port_by_pressure() {
+            d::SIGMA_S
+        } else {
+            d::P_CIRCUIT
+        };
+        if let (Some(slot), Some(spec)) = (i.d.get_mut(unused), INPUTS.get(unused)) {
+            *slot = spec.start;
+        }
+        i
     }
 
     pub fn values(&self) -> [f64; NI] {
@@ -171,6 +190,16 @@ pub const INPUTS: [InputSpec; NI] = [
         name: "penv",
         unit: "Pa",
         description: "environment pressure",
+        start: 1e5,
+        min: Some(1.0),
+        max: Some(1e7),
+        nominal: 1e5,
+        why: "an absolute pressure is positive; 100 bar is ten times the valve's working pressures",
+    },
+    InputSpec {
+        name: "pCircuit",
+        unit: "Pa",
+        description: "pressure at the far end of the circuit line (circuitPort = 2: the circuit's reservoir; the valve integrates the line's flow itself); unused with circuitPort = 1",
         start: 1e5,
         min: Some(1.0),
         max: Some(1e7),

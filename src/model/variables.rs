@@ -6,7 +6,7 @@
 use super::linear;
 use super::outputs::{LOCALS, OUTPUTS};
 use super::params::{Params, PARAMETERS};
-use super::state::{q, INPUTS};
+use super::state::{d, q, INPUTS};
 use crate::simulation::valve::Port;
 
 pub use fmi2_shell::variable::{Causality, Initial, VarType, Variability};
@@ -38,6 +38,9 @@ pub enum Binding {
     Hybrid(usize),
     /// `dq[k]/dt`, the derivative of state `q[k]`
     Derivative(usize),
+    /// the mass through the circuit port over the last communication step, divided by the
+    /// step: what a circuit fed by this valve must take to receive exactly its air
+    CircuitStep,
 }
 
 /// The solver counters the FMU reports.
@@ -124,12 +127,15 @@ fn output_knowns(get: Getter) -> Vec<&'static str> {
 /// Value-reference bases of the groups (Real and Integer references do not overlap either).
 pub const VR_STATE: u32 = 1;
 pub const VR_INPUT: u32 = 20;
+/// `pCircuit`, the input added after the paper's (value references 20..26 keep theirs).
+pub const VR_P_CIRCUIT: u32 = 19;
 pub const VR_DERIVATIVE: u32 = 27;
 pub const VR_OUTPUT: u32 = 40;
 pub const VR_LOCAL: u32 = 60;
 pub const VR_PORT_DERIVATIVE: u32 = 86;
 pub const VR_PORT: u32 = 90;
 pub const VR_START: u32 = 94;
+pub const VR_CIRCUIT_STEP: u32 = 97;
 pub const VR_PARAM: u32 = 100;
 pub const VR_COUNTER: u32 = 200;
 pub const VR_HYBRID: u32 = 220;
@@ -186,7 +192,11 @@ pub fn table() -> Vec<Variable> {
     let start_values = start_defaults(&defaults);
     let mut v = Vec::new();
     for (k, spec) in INPUTS.iter().enumerate() {
-        let vr = VR_INPUT + k as u32;
+        let vr = match k {
+            d::P_CIRCUIT => VR_P_CIRCUIT,
+            k if k > d::P_CIRCUIT => VR_INPUT + k as u32 - 1,
+            k => VR_INPUT + k as u32,
+        };
         let mut row = Variable::real(
             Kind::Input,
             spec.name,
@@ -273,7 +283,7 @@ pub fn table() -> Vec<Variable> {
     for (k, port) in Port::ALL.into_iter().enumerate() {
         let (name, text) = match port {
             Port::Supply => ("mSupply", "mass into the input chamber through the supply port (sigmaC) since the start"),
-            Port::Circuit => ("mCircuit", "mass out of the output chamber into the brake circuit (sigmaS) since the start"),
+            Port::Circuit => ("mCircuit", "mass out of the output chamber into the brake circuit since the start (sigmaS by flow, the line's flow sigmaCircuit by pressure)"),
             Port::Exhaust => ("mExhaust", "mass out of the control chamber through the magnet valve's exhaust (sigmaMVexh) since the start"),
             Port::Leak => ("mLeak", "mass out of the output chamber through the leak (sigmaLeak) since the start"),
         };
@@ -297,9 +307,24 @@ pub fn table() -> Vec<Variable> {
         row.depends_on = vec![name];
         v.push(row);
     }
+    let mut step = Variable::new(
+        "sigmaCircuitStep",
+        VR_CIRCUIT_STEP,
+        VarType::Real,
+        Causality::Output,
+        Variability::Continuous,
+        Initial::Calculated,
+        None,
+        "kg/s",
+        "mean flow into the brake circuit over the last communication step (the change of mCircuit over the step, divided by it; 0 before the first step; the current sigmaCircuit in model exchange): hand it to a circuit model by flow, and it receives exactly the air that left the valve",
+        Binding::CircuitStep,
+    );
+    // The past step's, not the present point's: no direct dependency on any known.
+    step.depends_on = vec![];
+    v.push(step);
     let port_flow: [(&str, Getter); 4] = [
         ("sigmaC", |_| 0.0),
-        ("sigmaS", |_| 0.0),
+        ("sigmaCircuit", |e| e.sigma_s),
         ("sigmaMVexh", |e| e.sigma_mv_exh),
         ("sigmaLeak", |e| e.sigma_leak),
     ];
@@ -310,9 +335,9 @@ pub fn table() -> Vec<Variable> {
             Port::Exhaust => ("der(mExhaust)", "mExhaust"),
             Port::Leak => ("der(mLeak)", "mLeak"),
         };
-        // The supply and circuit flows are the inputs themselves.
+        // The supply flow is the input itself.
         let deps = match port {
-            Port::Supply | Port::Circuit => vec![flow],
+            Port::Supply => vec![flow],
             _ => output_knowns(get),
         };
         let (vr, text) = (

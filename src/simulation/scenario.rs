@@ -125,7 +125,6 @@ pub struct Scenario {
 }
 
 const START_NAMES: [&str; 8] = ["p1", "p2", "p3", "xPV", "vPV", "xMV", "vMV", "I"];
-const INPUT_NAMES: [&str; 7] = ["sigmaC", "TC", "sigmaS", "TS", "Tenv", "penv", "U"];
 
 impl Scenario {
     pub fn from_json(text: &str) -> Result<Self, String> {
@@ -137,7 +136,7 @@ impl Scenario {
             }
         }
         for k in s.inputs.keys() {
-            if !INPUT_NAMES.contains(&k.as_str()) {
+            if !INPUTS.iter().any(|i| i.name == k.as_str()) {
                 return Err(format!("unknown input {k:?}"));
             }
         }

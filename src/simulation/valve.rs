@@ -15,7 +15,8 @@ use crate::solver::{Driven, System};
 pub enum Port {
     /// `sigmaC`, into the input chamber
     Supply,
-    /// `sigmaS`, out of the output chamber into the brake circuit
+    /// `sigmaS` (by flow) or the line's flow (by pressure), out of the output chamber into the
+    /// brake circuit
     Circuit,
     /// `sigmaMVexh`, out of the control chamber through the magnet valve's exhaust
     Exhaust,
@@ -115,12 +116,7 @@ impl System<NQ, N_LOCATED, NZ> for ValveSystem {
     fn rhs_and_quadratures(&self, x: &State, mode: Mode) -> (State, [f64; NZ]) {
         let i = &self.inputs;
         let e = evaluate_with(&self.params, &self.gas, x, &i.d, i.u, mode);
-        let flows = [
-            i.d[d::SIGMA_C],
-            i.d[d::SIGMA_S],
-            e.sigma_mv_exh,
-            e.sigma_leak,
-        ];
+        let flows = [i.d[d::SIGMA_C], e.sigma_s, e.sigma_mv_exh, e.sigma_leak];
         (e.dq, flows)
     }
 
@@ -132,10 +128,11 @@ impl System<NQ, N_LOCATED, NZ> for ValveSystem {
         let i = &self.inputs;
         let (f, j, vents) =
             jacobian::rhs_jacobian_and_vents(&self.params, &self.gas, x, &i.d, i.u, mode);
-        let [(exh, d_exh), (leak, d_leak)] = vents;
-        // Supply and circuit flows are inputs, held: their gradients are zero.
-        let flows = [i.d[d::SIGMA_C], i.d[d::SIGMA_S], exh, leak];
-        (f, j, flows, [[0.0; NQ], [0.0; NQ], d_exh, d_leak])
+        let [(circuit, d_circuit), (exh, d_exh), (leak, d_leak)] = vents;
+        // The supply flow is an input, held: its gradient is zero (and so is the circuit
+        // flow's by flow, where it is the input sigmaS).
+        let flows = [i.d[d::SIGMA_C], circuit, exh, leak];
+        (f, j, flows, [[0.0; NQ], d_circuit, d_exh, d_leak])
     }
 
     fn indicators(&self, x: &State) -> [f64; N_LOCATED] {

@@ -5,7 +5,7 @@
 
 use super::master::{vr, Master};
 use protection_valve::fmi::types::fmi2Status;
-use protection_valve::model::state::INPUTS;
+use protection_valve::model::state::{d, INPUTS, NI};
 use protection_valve::simulation::scenario::Scenario;
 use protection_valve::simulation::Grid;
 
@@ -79,7 +79,7 @@ pub fn run(scn: &Scenario, drive: Drive, h: f64, tolerance: f64) -> Result<Trace
         .map(|(k, v)| (vr(k), *v))
         .collect();
     let input_vrs: Vec<u32> = INPUTS.iter().map(|s| vr(s.name)).collect();
-    let with_inputs = |vals: [f64; 7]| -> Vec<(u32, f64)> {
+    let with_inputs = |vals: [f64; NI]| -> Vec<(u32, f64)> {
         input_vrs.iter().copied().zip(vals).collect::<Vec<_>>()
     };
     start.extend(with_inputs(scn.inputs_at(0.0).values()));
@@ -110,8 +110,8 @@ pub fn run(scn: &Scenario, drive: Drive, h: f64, tolerance: f64) -> Result<Trace
                     *v += 4.0 * f64::EPSILON * spec.nominal * noise.next();
                 }
             }
-            Drive::NoisyU => u[6] += 0.1 * noise.next(),
-            Drive::Circuit => u[2] = (CIRCUIT_K * (p2 - 6e5)).max(0.0),
+            Drive::NoisyU => u[NI - 1] += 0.1 * noise.next(),
+            Drive::Circuit => u[d::SIGMA_S] = (CIRCUIT_K * (p2 - 6e5)).max(0.0),
         }
         let status = m.set(&with_inputs(u));
         if status != fmi2Status::OK {

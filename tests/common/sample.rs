@@ -65,6 +65,8 @@ pub fn random_sample(rng: &mut Rng, p: &Params) -> ([f64; NQ], Inputs) {
             rng.uniform(250.0, 350.0),
             rng.uniform(250.0, 320.0),
             rng.uniform(0.8e5, 1.2e5),
+            // pCircuit, for the pressure port
+            rng.uniform(0.6e5, 1.5e6),
         ],
         u: rng.uniform(0.0, 24.0),
     };
