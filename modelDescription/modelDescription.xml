@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{2f5420c4-d707-044a-85b7-1a7fc3ae76f1}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{9370faff-9a77-3b14-b78e-feaf5745ec4f}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="ProtectionValve" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ProtectionValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -313,278 +313,282 @@
       <Real unit="kg/s"/>
     </ScalarVariable>
     <!-- index 57 -->
+    <ScalarVariable name="sigmaCircuitNext" valueReference="98" description="flow to hand the brake circuit for the next communication step, fixed at the end of the last one: the port&apos;s flow then plus the air the circuit has been handed too little so far through this output (mCircuit less the integral of this output over the steps taken, spread over a step as long as the last), so that a circuit fed by it receives exactly the valve&apos;s air, less one step&apos;s forecast error in transit, without lagging a step behind as sigmaCircuitStep does (model exchange: sigmaCircuit)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/s"/>
+    </ScalarVariable>
+    <!-- index 58 -->
     <ScalarVariable name="der(mSupply)" valueReference="86" description="time derivative of mSupply: the flow sigmaC" causality="local" variability="continuous" initial="calculated">
       <Real unit="kg/s" derivative="52"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="der(mCircuit)" valueReference="87" description="time derivative of mCircuit: the flow sigmaCircuit" causality="local" variability="continuous" initial="calculated">
       <Real unit="kg/s" derivative="53"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="der(mExhaust)" valueReference="88" description="time derivative of mExhaust: the flow sigmaMVexh" causality="local" variability="continuous" initial="calculated">
       <Real unit="kg/s" derivative="54"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="der(mLeak)" valueReference="89" description="time derivative of mLeak: the flow sigmaLeak" causality="local" variability="continuous" initial="calculated">
       <Real unit="kg/s" derivative="55"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="p1Start" valueReference="94" description="start value of p1, as a parameter: the same value as p1&apos;s own start (set either); for importers that set start values of parameters and inputs only, such as libcosim from an SSP" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0.0" start="710000.0"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="p2Start" valueReference="95" description="start value of p2, as a parameter: the same value as p2&apos;s own start (set either); for importers that set start values of parameters and inputs only, such as libcosim from an SSP" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0.0" start="100000.0"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="p3Start" valueReference="96" description="start value of p3, as a parameter: the same value as p3&apos;s own start (set either); for importers that set start values of parameters and inputs only, such as libcosim from an SSP" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0.0" start="100000.0"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="a1" valueReference="100" description="pressure distribution parameter 1 of the protection valve (cone angle at zero speed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="a2" valueReference="101" description="pressure distribution parameter 2 of the protection valve (cone angle per gas speed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad.s/m" start="0.0002"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="A1" valueReference="102" description="heat-transfer surface of the input chamber" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="0.1"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="A2" valueReference="103" description="heat-transfer surface of the output chamber" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="0.01"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 69 -->
     <ScalarVariable name="A3" valueReference="104" description="heat-transfer surface of the control chamber" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="0.001"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 70 -->
     <ScalarVariable name="alphaMV" valueReference="105" description="contraction coefficient of the magnet valve ports" causality="parameter" variability="fixed" initial="exact">
       <Real max="1.0" start="0.7"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 71 -->
     <ScalarVariable name="alphaPV" valueReference="106" description="contraction coefficient of the protection valve" causality="parameter" variability="fixed" initial="exact">
       <Real max="1.0" start="0.8"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 72 -->
     <ScalarVariable name="cMV" valueReference="107" description="stiffness of the magnet valve spring" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="1100.0"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 73 -->
     <ScalarVariable name="cMVlim" valueReference="108" description="stiffness of the magnet valve stroke limiter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="10000000.0"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 74 -->
     <ScalarVariable name="cPV" valueReference="109" description="stiffness of the protection valve spring" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="15000.0"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 75 -->
     <ScalarVariable name="cPVlim" valueReference="110" description="stiffness of the protection valve stroke limiter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="280000000.0"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 76 -->
     <ScalarVariable name="d1" valueReference="111" description="diameter of the protection valve piston" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.023"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 77 -->
     <ScalarVariable name="d2" valueReference="112" description="valve seat diameter of the protection valve" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.012"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 78 -->
     <ScalarVariable name="dMB" valueReference="113" description="magnet valve body diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.008"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 79 -->
     <ScalarVariable name="dMVin" valueReference="114" description="magnet valve inlet port diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.001"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 80 -->
     <ScalarVariable name="dMVexh" valueReference="115" description="magnet valve exhaust port diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.001"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 81 -->
     <ScalarVariable name="k1" valueReference="116" description="heat transfer coefficient of the input chamber" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W/(m2.K)" min="0.0" start="100.0"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 82 -->
     <ScalarVariable name="k2" valueReference="117" description="heat transfer coefficient of the output chamber" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W/(m2.K)" min="0.0" start="100.0"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 83 -->
     <ScalarVariable name="k3" valueReference="118" description="heat transfer coefficient of the control chamber" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W/(m2.K)" min="0.0" start="100.0"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 84 -->
     <ScalarVariable name="kMV" valueReference="119" description="damping coefficient of the magnet valve body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 85 -->
     <ScalarVariable name="kPV" valueReference="120" description="damping coefficient of the protection valve piston" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" start="50.0"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 86 -->
     <ScalarVariable name="kappa" valueReference="121" description="adiabatic exponent of air" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.4"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 87 -->
     <ScalarVariable name="mMV" valueReference="122" description="mass of the magnet valve body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-5" max="10.0" start="0.002"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 88 -->
     <ScalarVariable name="mPV" valueReference="123" description="mass of the protection valve piston" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-5" max="10.0" start="0.02"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 89 -->
     <ScalarVariable name="N" valueReference="124" description="number of solenoid turns" causality="parameter" variability="fixed" initial="exact">
       <Real start="2200.0"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 90 -->
     <ScalarVariable name="Rel" valueReference="125" description="electric resistance of the solenoid (Table 1&apos;s R)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Ohm" start="30.0"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 91 -->
     <ScalarVariable name="RMB" valueReference="126" description="magnetic resistance of the valve body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A/(V.s)" start="10000.0"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 92 -->
     <ScalarVariable name="RMC1" valueReference="127" description="magnetic resistance of air clearance 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A/(V.s)" start="19000000.0"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 93 -->
     <ScalarVariable name="RMF" valueReference="128" description="magnetic resistance of the magnet valve frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A/(V.s)" start="10000.0"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 94 -->
     <ScalarVariable name="RMP" valueReference="129" description="magnetic resistance of the plug part" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A/(V.s)" start="10000.0"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 95 -->
     <ScalarVariable name="R" valueReference="130" description="specific gas constant of air" causality="parameter" variability="fixed" initial="exact">
       <Real unit="J/(kg.K)" start="287.14"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 96 -->
     <ScalarVariable name="V1" valueReference="131" description="input chamber volume" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-7" max="10.0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 97 -->
     <ScalarVariable name="V2" valueReference="132" description="output chamber volume" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-7" max="10.0" start="0.001"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 98 -->
     <ScalarVariable name="V3" valueReference="133" description="control chamber volume (with the magnet valve&apos;s inner volume, A8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="1e-7" max="10.0" start="5e-6"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 99 -->
     <ScalarVariable name="x0MV" valueReference="134" description="spring preset stroke of the magnet valve (Table 1&apos;s x_MV0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0025"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 100 -->
     <ScalarVariable name="xMVmax" valueReference="135" description="maximal magnet valve stroke (air gap when released)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0007"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 101 -->
     <ScalarVariable name="x0PV" valueReference="136" description="spring preset stroke of the protection valve (Table 1&apos;s x_PV0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0125"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 102 -->
     <ScalarVariable name="xPVmax" valueReference="137" description="maximal piston stroke" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0025"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 103 -->
     <ScalarVariable name="alphaS" valueReference="138" description="contraction coefficient of the leak orifice (circuit defect, 4.1.2)" causality="parameter" variability="fixed" initial="exact">
       <Real max="1.0" start="0.8"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 104 -->
     <ScalarVariable name="dS" valueReference="139" description="diameter of the leak orifice from the output chamber to the environment (0 = no leak)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 105 -->
     <ScalarVariable name="dpLam" valueReference="140" description="pressure difference below which orifice flows are blended to a finite slope" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" start="100.0"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 106 -->
     <ScalarVariable name="T1_0" valueReference="141" description="input chamber temperature at the start" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" start="293.0"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 107 -->
     <ScalarVariable name="T2_0" valueReference="142" description="output chamber temperature at the start" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" start="293.0"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 108 -->
     <ScalarVariable name="T3_0" valueReference="143" description="control chamber temperature at the start" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" start="293.0"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 109 -->
     <ScalarVariable name="circuitPort" valueReference="144" description="how the circuit port is connected (structural): 1 = by flow, the input sigmaS as in the paper; 2 = by pressure, the valve integrates the flow through the circuit line (dLine, alphaLine) from the output chamber to the input pCircuit itself (docs/model.md: beyond the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1.0" max="2.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 110 -->
     <ScalarVariable name="dLine" valueReference="145" description="inner diameter of the circuit line&apos;s narrowest section (circuitPort = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.008"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 111 -->
     <ScalarVariable name="alphaLine" valueReference="146" description="contraction coefficient of the circuit line (circuitPort = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real max="1.0" start="0.8"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 112 -->
     <ScalarVariable name="solverSteps" valueReference="200" description="accepted steps of the internal solver so far (all work, including steps past a communication point that a later input change discarded)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 113 -->
     <ScalarVariable name="solverRejected" valueReference="201" description="rejected step attempts of the internal solver so far (all work)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 114 -->
     <ScalarVariable name="solverEvents" valueReference="202" description="located hybrid events (switching-surface crossings) so far that stand: an event past a communication point that an input change there undid is not counted" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 115 -->
     <ScalarVariable name="solverRhs" valueReference="203" description="right-hand side evaluations of the internal solver so far (all work)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 116 -->
     <ScalarVariable name="solverJacobians" valueReference="204" description="Jacobian evaluations of the internal solver so far (all work)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 117 -->
     <ScalarVariable name="hybrid.energy1" valueReference="220" description="active hybrid state of energy, chamber 1: 0 = PV flow forward, MV inlet forward; 1 = PV flow forward, MV inlet back; 2 = PV flow back, MV inlet forward; 3 = PV flow back, MV inlet back" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 118 -->
     <ScalarVariable name="hybrid.energy2" valueReference="221" description="active hybrid state of energy, chamber 2: 0 = PV flow forward, sigmaS out; 1 = PV flow forward, sigmaS back; 2 = PV flow back, sigmaS out; 3 = PV flow back, sigmaS back" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 119 -->
     <ScalarVariable name="hybrid.energy3" valueReference="222" description="active hybrid state of energy, chamber 3: 0 = MV inlet forward; 1 = MV inlet back" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 120 -->
     <ScalarVariable name="hybrid.pvSection" valueReference="223" description="active hybrid state of PV cross-section: 0 = shut; 1 = open" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 121 -->
     <ScalarVariable name="hybrid.mvSection" valueReference="224" description="active hybrid state of MV cross-sections: 0 = pulled in (exhaust shut); 1 = exhaust opening; 2 = both ports full; 3 = inlet closing; 4 = released (inlet shut)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 122 -->
     <ScalarVariable name="hybrid.pvLimiter" valueReference="225" description="active hybrid state of PV stroke limiter: 0 = seat contact; 1 = free; 2 = upper stop" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 123 -->
     <ScalarVariable name="hybrid.mvLimiter" valueReference="226" description="active hybrid state of MV stroke limiter: 0 = lower stop; 1 = free; 2 = upper stop" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 124 -->
     <ScalarVariable name="hybrid.pvFlow" valueReference="227" description="active hybrid state of PV flow and speed: 0 = closed; 1 = forward subsonic; 2 = forward choked; 3 = back subsonic; 4 = back choked" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 125 -->
     <ScalarVariable name="hybrid.mvInletFlow" valueReference="228" description="active hybrid state of MV inlet flow: 0 = forward subsonic; 1 = forward choked; 2 = back subsonic; 3 = back choked" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 126 -->
     <ScalarVariable name="hybrid.mvExhaustFlow" valueReference="229" description="active hybrid state of MV exhaust flow: 0 = subsonic; 1 = choked" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
@@ -616,6 +620,7 @@
       <Unknown index="54" dependencies="54" dependenciesKind="dependent"/>
       <Unknown index="55" dependencies="55" dependenciesKind="dependent"/>
       <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="20" dependencies="1 9 10 11 12 13 14 15 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -629,10 +634,10 @@
       <Unknown index="28" dependencies="18" dependenciesKind="dependent"/>
       <Unknown index="29" dependencies="17 18 19" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="30" dependencies="8 17 18 19" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="58" dependencies="3 4 7 11 12" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="5 6 13 14 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="5 6 11 12" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="59" dependencies="3 4 7 11 12" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="5 6 13 14 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="5 6 11 12" dependenciesKind="dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -667,6 +672,7 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
+      <Unknown index="61"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

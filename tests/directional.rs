@@ -57,6 +57,9 @@ fn directional(
 }
 
 /// The unknowns (every output and state derivative) and the knowns (states, then inputs).
+/// The circuit port's step outputs are left out: they hold what the last step handed over,
+/// fixed when it ended, so no known of the present point moves them (their directional
+/// derivative is 0) while a run started elsewhere starts them elsewhere.
 fn references() -> (Vec<u32>, Vec<u32>) {
     let t = table();
     let unknowns = t
@@ -64,6 +67,7 @@ fn references() -> (Vec<u32>, Vec<u32>) {
         .filter(|v| {
             v.ty == VarType::Real && (v.causality == Causality::Output || v.derivative_of.is_some())
         })
+        .filter(|v| !matches!(v.name, "sigmaCircuitStep" | "sigmaCircuitNext"))
         .map(|v| v.vr)
         .collect();
     let knowns = q::NAMES

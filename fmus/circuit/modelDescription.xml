@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{83ee9527-0856-b1e1-7adf-f8143fbace03}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{25374e5d-96e8-f266-a106-4fbe81337bdc}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BrakeCircuit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -134,8 +134,16 @@
       <Real unit="s" min="0.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="VPort" valueReference="24" description="volume of the chamber that feeds the port (the valve&apos;s output chamber, its V2): over each communication step the circuit draws the pipe&apos;s flow from a chamber of this volume, as the valve&apos;s chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="VPort" valueReference="24" description="volume of the chamber that feeds the port (the valve&apos;s output chamber, its V2): over each communication step the circuit draws the pipe&apos;s flow from a chamber of this volume, as the valve&apos;s chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step; valvePort = 1 only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="valvePort" valueReference="25" description="how the valve is connected (structural): 1 = by flow (input p2, output sigmaSStep; the circuit holds the pipe), 2 = by pressure (input sigmaValve, the valve&apos;s mean flow over the step, output pReservoir; the valve holds the line, its circuitPort = 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="sigmaValve" valueReference="26" description="with valvePort = 2: the flow the valve gives the circuit, as its mean over the step (connect the valve&apos;s sigmaCircuitStep: the circuit then receives exactly the air that left the valve); &lt; 0: back-flow" causality="input" variability="continuous">
+      <Real unit="kg/s" nominal="0.01" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

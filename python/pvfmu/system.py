@@ -1,11 +1,17 @@
 """A coupled system of FMUs described once as an SSP package (`SystemStructure.ssd` and the
 FMUs in `resources/`), run by a small co-simulation master over fmpy.
 
-The master is Jacobi-type: at each communication point it reads every connected output,
-then sets every connected input, then steps every FMU from t to t + h (in the order of the
-`.ssd`'s elements; the order does not matter, since all inputs are set before any step).
+Two kinds of master (`master=`):
+- "jacobi": at each communication point it reads every connected output, then sets every
+  connected input, then steps every FMU from t to t + h (the order does not matter, since all
+  inputs are set before any step);
+- "gauss-seidel": it steps the FMUs one after the other, in the `.ssd`'s element order or in
+  `order`, each after taking its inputs as the others' outputs are at that moment (so an FMU
+  stepped later sees the outputs its predecessors reached at t + h), as many masters do.
 Parameter bindings of the `.ssd` are start values, set in initialisation mode. Times are
 k * h, never sums of steps, so that sample instants land on communication points exactly.
+A component of the `.ssd` can be replaced by a model written in Python (`components=`), with
+the interface of `FmuComponent`: a user's own circuit, coupled as an FMU would be.
 """
 
 import shutil
@@ -78,26 +84,80 @@ def load(ssp):
     return System(root, components, starts, connections, stop, doc.get("name", ""), tmp)
 
 
-def simulate(ssp, step, stop=None, record=(), every=0.1):
+class FmuComponent:
+    """An FMU of the system through fmpy: what the master asks of every component."""
+
+    def __init__(self, name, path):
+        self.fmu = Fmu(path)
+        self.slave = self.fmu.slave(name, Log())
+        self._started = False
+
+    def setup(self, starts):
+        """Set up, set the start values in initialisation mode, initialise."""
+        s = self.slave
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        self._started = True
+        for var, value in starts.items():
+            s.setReal([self.fmu.vr[var]], [value])
+        s.exitInitializationMode()
+
+    def get(self, var):
+        v = self.fmu.vars[var]
+        if v.type == "Real":
+            return self.slave.getReal([v.valueReference])[0]
+        if v.type == "Boolean":
+            return float(self.slave.getBoolean([v.valueReference])[0])
+        return float(self.slave.getInteger([v.valueReference])[0])
+
+    def set(self, var, value):
+        self.slave.setReal([self.fmu.vr[var]], [value])
+
+    def do_step(self, t, h):
+        self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+
+    def final(self):
+        """Every Real variable's value."""
+        return {v.name: self.slave.getReal([v.valueReference])[0]
+                for v in self.fmu.md.modelVariables if v.type == "Real"}
+
+    def close(self):
+        try:
+            if self._started:
+                self.slave.terminate()
+        except Exception:
+            pass  # an instance that failed to initialise: freed all the same
+        self.slave.freeInstance()
+        self.fmu.close()
+
+
+MASTERS = ("jacobi", "gauss-seidel")
+
+
+def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=None, components=None):
     """Run the system with communication step `step` until `stop` (the DefaultExperiment's
-    by default). Returns (time, {"component.variable": array}) sampled every `every` seconds,
-    and the final values of every recorded variable's FMU as `final[component][variable]`."""
+    by default), by the `master` ("jacobi" or "gauss-seidel"; the latter steps the components
+    in `order`, by default the `.ssd`'s element order). `components` maps names of the
+    `.ssd` to Python models that replace its FMUs there (the interface of FmuComponent).
+    Returns (time, {"component.variable": array}) sampled every `every` seconds, and the
+    final Real values of every component as `final[component][variable]`."""
+    if master not in MASTERS:
+        raise ValueError(f"master {master!r}: expected one of {MASTERS}")
     sys_ = load(ssp)
     stop = sys_.stop_time if stop is None else stop
-    fmus, slaves = {}, {}
+    names = list(sys_.components)
+    order = names if order is None else list(order)
+    if sorted(order) != sorted(names):
+        raise ValueError(f"order {order}: expected each of {names} once")
+    parts = {}
     try:
         for name, path in sys_.components.items():
-            fmus[name] = Fmu(path)
-            s = fmus[name].slave(name, Log())
-            s.setupExperiment(startTime=0.0)
-            s.enterInitializationMode()
-            for var, value in sys_.starts[name].items():
-                s.setReal([fmus[name].vr[var]], [value])
-            slaves[name] = s
-        for s in slaves.values():
-            s.exitInitializationMode()
-        links = [(slaves[a], fmus[a].vr[av], slaves[b], fmus[b].vr[bv]) for a, av, b, bv in sys_.connections]
-        rec = [_recorder(k, fmus, slaves) for k in record]
+            parts[name] = (components or {}).get(name) or FmuComponent(name, path)
+        for name in names:
+            parts[name].setup(sys_.starts[name])
+        links = [(parts[a], av, b, bv) for a, av, b, bv in sys_.connections]
+        into = {name: [(a, av, bv) for a, av, b, bv in links if b == name] for name in names}
+        rec = [(key, _reader(parts, key)) for key in record]
         n = int(round(stop / step))
         keep = max(1, int(round(every / step)))
         times, rows = [], []
@@ -108,39 +168,33 @@ def simulate(ssp, step, stop=None, record=(), every=0.1):
                 rows.append([get() for _, get in rec])
             if k == n:
                 break
-            values = [(b, bvr, a.getReal([avr])[0]) for a, avr, b, bvr in links]
-            for b, bvr, v in values:
-                b.setReal([bvr], [v])
-            for s in slaves.values():
-                s.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+            if master == "jacobi":
+                values = [(parts[b], bv, a.get(av)) for a, av, b, bv in links]
+                for b, bv, v in values:
+                    b.set(bv, v)
+                for name in order:
+                    parts[name].do_step(t, step)
+            else:
+                for name in order:
+                    for a, av, bv in into[name]:
+                        parts[name].set(bv, a.get(av))
+                    parts[name].do_step(t, step)
             t = (k + 1) * step
         data = np.array(rows)
         out = {key: data[:, i] for i, (key, _) in enumerate(rec)}
-        final = {name: {v.name: s.getReal([v.valueReference])[0]
-                        for v in fmus[name].md.modelVariables if v.type == "Real"}
-                 for name, s in slaves.items()}
+        final = {name: part.final() for name, part in parts.items()}
         return np.array(times), out, final
     finally:
-        for s in slaves.values():
-            try:
-                s.terminate()
-            except Exception:
-                pass  # an instance that failed to initialise: freed all the same
-            s.freeInstance()
-        for f in fmus.values():
-            f.close()
+        for part in parts.values():
+            part.close()
         sys_.close()
 
 
-def _recorder(key, fmus, slaves):
-    """`(key, read)` for "component.variable": read() gives its value as a float."""
+def _reader(parts, key):
+    """read() of "component.variable" as a float."""
     comp, var = key.split(".", 1)
-    v, s = fmus[comp].vars[var], slaves[comp]
-    if v.type == "Real":
-        return key, lambda: s.getReal([v.valueReference])[0]
-    if v.type == "Boolean":
-        return key, lambda: float(s.getBoolean([v.valueReference])[0])
-    return key, lambda: float(s.getInteger([v.valueReference])[0])
+    part = parts[comp]
+    return lambda: part.get(var)
 
 
 R_AIR = 287.0
@@ -152,6 +206,9 @@ def mass_balance(final, valve_start):
     final values and the valve's chamber masses at the start (`valve_start`, kg)."""
     v, c = final["valve"], final["circuit"]
     delivered = final["compressor"]["mDelivered"]
+    if "air" in c:  # a circuit that reports its own air (a user's model)
+        out = v["mExhaust"] + v["mLeak"] + c["mVented"]
+        return delivered, delivered - (v["m1"] + v["m2"] + v["m3"] - valve_start) - (c["air"] - c["airStart"]) - out
     valve_now = v["m1"] + v["m2"] + v["m3"]
     circuit_air = lambda pr, pb: (pr * c["VReservoir"] + pb * c["VBrake"]) / (R_AIR * c["TCircuit"])
     circuit_now = circuit_air(c["pReservoir"], c["pBrake"])

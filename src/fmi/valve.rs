@@ -11,7 +11,7 @@ use crate::model::surfaces::{
 };
 use crate::model::variables::{self, Binding, Variable};
 use crate::model::{evaluate, linear, outputs, Evaluation};
-use crate::simulation::valve::NZ;
+use crate::simulation::valve::{Port, NZ};
 use crate::simulation::ValveSystem;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
 use fmi2_shell::logger::{Category, LogCategory};
@@ -60,6 +60,11 @@ pub struct Valve {
     pub ports: [f64; NZ],
     /// the mean flow through the circuit port over the last communication step
     pub circuit_step: f64,
+    /// `sigmaCircuitNext`, fixed at the end of the last step (so that setting the inputs
+    /// for the next step does not change what the master has read), and the circuit's air
+    /// as it has handed it so far (its value at each point times the step that followed)
+    pub circuit_next: f64,
+    pub circuit_handed: f64,
     pub mode: Mode,
     pub running: Option<Running>,
     /// initialised for model exchange: the importer integrates `x` and `ports`
@@ -130,6 +135,29 @@ impl Valve {
     }
 
     /// The algebraic outputs at the current state, evaluated once per get call.
+    /// The port's flow at the FMU's clock with the inputs the solver holds, and the air the
+    /// circuit was handed too little through `sigmaCircuitNext` so far, spread over `h`.
+    fn circuit_forecast(&self, inputs: &Inputs, h: f64) -> f64 {
+        let through = self
+            .ports
+            .get(Port::Circuit as usize)
+            .copied()
+            .unwrap_or(0.0);
+        let owed = if h > 0.0 {
+            (through - self.circuit_handed) / h
+        } else {
+            0.0
+        };
+        // By flow the port's flow is the input itself: no evaluation on the step's path.
+        let now = if self.params.port_by_pressure() {
+            let (x, mode) = self.current();
+            evaluate(&self.params, &x, &inputs.d, inputs.u, mode).sigma_s
+        } else {
+            inputs.d[d::SIGMA_S]
+        };
+        now + owed
+    }
+
     fn evaluated<'c>(&self, cache: &'c mut Option<Evaluation<f64>>) -> &'c Evaluation<f64> {
         cache.get_or_insert_with(|| {
             let (x, mode) = self.current();
@@ -280,6 +308,8 @@ impl Model for Valve {
             x: start,
             ports: [0.0; NZ],
             circuit_step: 0.0,
+            circuit_next: 0.0,
+            circuit_handed: 0.0,
             start,
             inputs,
             running: None,
@@ -305,7 +335,8 @@ impl Model for Valve {
         let mode = system.mode_of(&x0);
         self.x = x0;
         self.ports = [0.0; NZ];
-        self.circuit_step = 0.0;
+        (self.circuit_step, self.circuit_handed) = (0.0, 0.0);
+        self.circuit_next = self.circuit_forecast(&self.inputs.used_by(&self.params), 0.0);
         self.mode = mode;
         self.exchange = false;
         self.running = Some(Running::new(
@@ -339,6 +370,8 @@ impl Model for Valve {
             Binding::Port(p) => self.ports.get(p as usize).copied(),
             Binding::CircuitStep if self.exchange => Some(self.evaluated(cache).sigma_s),
             Binding::CircuitStep => Some(self.circuit_step),
+            Binding::CircuitNext if self.exchange => Some(self.evaluated(cache).sigma_s),
+            Binding::CircuitNext => Some(self.circuit_next),
             Binding::Output(k) => outputs::OUTPUTS
                 .get(k)
                 .map(|o| (o.get)(self.evaluated(cache))),
@@ -463,9 +496,13 @@ impl Model for Valve {
                         .copied()
                         .unwrap_or(0.0)
                 };
-                self.circuit_step = (through(&ports) - through(&self.ports)) / (req.to - req.from);
+                let h = req.to - req.from;
+                self.circuit_step = (through(&ports) - through(&self.ports)) / h;
+                // What sigmaCircuitNext handed the circuit for this step, as read at its start.
+                self.circuit_handed += self.circuit_next * h;
                 self.ports = ports;
                 self.mode = mode;
+                self.circuit_next = self.circuit_forecast(&inputs, h);
                 if log_events {
                     self.log_tracked_changes(memo, req.from, req.to, log);
                 }
@@ -622,6 +659,8 @@ impl Model for Valve {
                 Binding::Port(p) => dz.get(p as usize).copied(),
                 // the past step's mean: no known of the present point moves it
                 Binding::CircuitStep => Some(0.0),
+                // fixed at the end of the last step
+                Binding::CircuitNext => Some(0.0),
                 Binding::Derivative(k) => {
                     e.dq.get(k)
                         .copied()

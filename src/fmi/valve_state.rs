@@ -43,7 +43,7 @@ pub fn write(c: &Valve, w: &mut Writer) {
     w.f(c.inputs.u);
     w.fs(&c.x);
     w.fs(&c.ports);
-    w.f(c.circuit_step);
+    w.fs(&[c.circuit_step, c.circuit_next, c.circuit_handed]);
     write_mode(w, c.mode);
     w.b(u8::from(c.running.is_some()));
     if let Some(r) = &c.running {
@@ -123,7 +123,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
     };
     let x: [f64; NQ] = r.fs("state")?;
     let ports: [f64; NZ] = r.fs("mass through a port")?;
-    let circuit_step = r.finite("mean circuit flow of the last step")?;
+    let [circuit_step, circuit_next, circuit_handed] = r.fs("circuit port accounting")?;
     let mode = read_mode(r)?;
     let running = if r.flag("running")? {
         Some(read_running(r, &params)?)
@@ -138,6 +138,8 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         x,
         ports,
         circuit_step,
+        circuit_next,
+        circuit_handed,
         mode,
         running,
         exchange,

@@ -41,6 +41,9 @@ pub enum Binding {
     /// the mass through the circuit port over the last communication step, divided by the
     /// step: what a circuit fed by this valve must take to receive exactly its air
     CircuitStep,
+    /// the flow to hand the circuit for the next step: the port's flow now and what the
+    /// circuit was handed too little so far
+    CircuitNext,
 }
 
 /// The solver counters the FMU reports.
@@ -136,6 +139,7 @@ pub const VR_PORT_DERIVATIVE: u32 = 86;
 pub const VR_PORT: u32 = 90;
 pub const VR_START: u32 = 94;
 pub const VR_CIRCUIT_STEP: u32 = 97;
+pub const VR_CIRCUIT_NEXT: u32 = 98;
 pub const VR_PARAM: u32 = 100;
 pub const VR_COUNTER: u32 = 200;
 pub const VR_HYBRID: u32 = 220;
@@ -322,6 +326,21 @@ pub fn table() -> Vec<Variable> {
     // The past step's, not the present point's: no direct dependency on any known.
     step.depends_on = vec![];
     v.push(step);
+    let mut next = Variable::new(
+        "sigmaCircuitNext",
+        VR_CIRCUIT_NEXT,
+        VarType::Real,
+        Causality::Output,
+        Variability::Continuous,
+        Initial::Calculated,
+        None,
+        "kg/s",
+        "flow to hand the brake circuit for the next communication step, fixed at the end of the last one: the port's flow then plus the air the circuit has been handed too little so far through this output (mCircuit less the integral of this output over the steps taken, spread over a step as long as the last), so that a circuit fed by it receives exactly the valve's air, less one step's forecast error in transit, without lagging a step behind as sigmaCircuitStep does (model exchange: sigmaCircuit)",
+        Binding::CircuitNext,
+    );
+    // Fixed at the end of the last step: no direct dependency on any known.
+    next.depends_on = vec![];
+    v.push(next);
     let port_flow: [(&str, Getter); 4] = [
         ("sigmaC", |_| 0.0),
         ("sigmaCircuit", |e| e.sigma_s),

@@ -1,10 +1,13 @@
 """The coupled air-brake supply of systems/pressure-limiting (compressor -> valve -> circuit,
-the limiter reading the circuit pressure and writing U), described once as an SSP package
-and run three ways: by the project's master over fmpy (python/pvfmu/system.py) at 10 ms and
-at 1 ms, and by the Open Simulation Platform's libcosim at 10 ms. The paper's control aim
-C1, the governor, the mass balance of the whole system, and the agreement of the three runs,
-compared at every 10 ms point of the 150 s."""
+the limiter reading the circuit pressure and writing U; the valve connects the circuit by
+pressure), described once as an SSP package and run by the project's master over fmpy
+(python/pvfmu/system.py) as Jacobi at 10 ms and at 1 ms and as Gauss-Seidel at 10 ms in the
+`.ssd`'s order and the reverse one, and by the Open Simulation Platform's libcosim at 10 ms;
+and the same with a plain circuit written here, that knows nothing of the valve. The paper's
+control aim C1, the governor, the mass balance of the whole system, and the agreement of the
+runs, compared at every 10 ms point of the 150 s."""
 
+import math
 import zipfile
 
 import numpy as np
@@ -27,9 +30,96 @@ def ssp(tmp_path_factory):
                        tmp_path_factory.mktemp("ssp") / "PressureLimiting.ssp")
 
 
+ORDER = ["compressor", "valve", "circuit", "limiter"]  # the .ssd's element order
+# (label, step, master, order): the runs of each system; "J1" is the reference of the others.
+RUNS = [("J10", 0.01, "jacobi", None), ("J1", 0.001, "jacobi", None),
+        ("GS10", 0.01, "gauss-seidel", ORDER), ("GS10-reverse", 0.01, "gauss-seidel", ORDER[::-1])]
+
+
 @pytest.fixture(scope="module")
 def runs(ssp):
-    return {h: system.simulate(ssp, h, record=RECORD, every=0.01) for h in STEPS}
+    """label -> (time, {component.variable: values}, final values), and h -> the Jacobi run."""
+    out = {label: system.simulate(ssp, h, record=RECORD, every=0.01, master=m, order=o)
+           for label, h, m, o in RUNS}
+    out[0.01], out[0.001] = out["J10"], out["J1"]
+    return out
+
+
+class PlainCircuit:
+    """A brake circuit as a user would write one, knowing nothing of the valve: a 20 L
+    reservoir at a constant 293 K fed by the flow it is handed (the valve's flow for the step,
+    `sigmaValve`), and a 1 L brake chamber filled from it through a 5 mm orifice for 1 s every
+    10 s from 5 s on, vented through the same orifice between applications. Integrated by
+    Heun's method at 0.5 ms, whatever the communication step. The interface of the master's
+    components (FmuComponent)."""
+
+    R, T, V, VB, AREA, ALPHA, PENV, DPLAM = 287.0, 293.0, 0.02, 0.001, math.pi / 4 * 0.005**2, 0.8, 1e5, 1e4
+
+    def setup(self, starts):
+        p0 = starts.get("pReservoirStart", 6e5)
+        self.m = [p0 * self.V / (self.R * self.T), self.PENV * self.VB / (self.R * self.T)]
+        self.air_start = sum(self.m)
+        self.sigma, self.taken, self.vented = 0.0, 0.0, 0.0
+
+    def _flow(self, pa, pb):
+        """Air from a to b through the orifice: compressible, choked, a linear blend near dp = 0."""
+        k = 1.4
+        rc = (2 / (k + 1)) ** (k / (k - 1))
+        pu, pd, sign = (pa, pb, 1.0) if pa >= pb else (pb, pa, -1.0)
+        rho = pu / (self.R * self.T)
+
+        def nozzle(pd):
+            r = max(pd / pu, rc)
+            psi = math.sqrt(2 * k / (k - 1) * (r ** (2 / k) - r ** ((k + 1) / k)))
+            return self.ALPHA * self.AREA * math.sqrt(pu * rho) * psi
+
+        dp = pu - pd
+        if dp >= self.DPLAM:
+            return sign * nozzle(pd)
+        z = dp / self.DPLAM
+        return sign * nozzle(pu - self.DPLAM) * (5 * z - z**3) / 4
+
+    def _rates(self, t, m):
+        pr, pb = (mi * self.R * self.T / v for mi, v in zip(m, (self.V, self.VB)))
+        on = t >= 5.0 - 1e-9 and (t - 5.0 + 1e-9) % 10.0 < 1.0
+        apply = self._flow(pr, pb) if on else 0.0
+        vent = 0.0 if on else self._flow(pb, self.PENV)
+        return [self.sigma - apply, apply - vent], vent
+
+    def do_step(self, t, h):
+        n = max(1, int(round(h / 5e-4)))
+        dt = h / n
+        for i in range(n):
+            ts = t + i * dt
+            f0, v0 = self._rates(ts, self.m)
+            m1 = [a + dt * b for a, b in zip(self.m, f0)]
+            f1, v1 = self._rates(ts + dt, m1)
+            self.m = [a + dt / 2 * (b + c) for a, b, c in zip(self.m, f0, f1)]
+            self.vented += dt / 2 * (v0 + v1)
+        self.taken += self.sigma * h
+
+    def set(self, var, value):
+        assert var == "sigmaValve", var
+        self.sigma = value
+
+    def get(self, var):
+        return {"pReservoir": self.m[0] * self.R * self.T / self.V,
+                "pBrake": self.m[1] * self.R * self.T / self.VB,
+                "TS": self.T, "mTaken": self.taken}[var]
+
+    def final(self):
+        return {"air": sum(self.m), "airStart": self.air_start, "mVented": self.vented}
+
+    def close(self):
+        pass
+
+
+@pytest.fixture(scope="module")
+def plain_runs(ssp):
+    """The system with PlainCircuit in place of the BrakeCircuit FMU."""
+    return {label: system.simulate(ssp, h, record=RECORD, every=0.01, master=m, order=o,
+                                   components={"circuit": PlainCircuit()})
+            for label, h, m, o in RUNS}
 
 
 @pytest.fixture(scope="module")
@@ -54,7 +144,7 @@ def libcosim(ssp, runs, tmp_path_factory):
         where[key] = (idx, refs[var])
     obs = CosimObserver.create_last_value()
     ex.add_observer(observer=obs)
-    t = runs[0.01][0]
+    t = runs["J10"][0]
     got = {k: [] for k in COMPARED}
     for k in range(1, len(t)):
         assert ex.simulate_until(target_time=k * 10_000_000)
@@ -63,8 +153,14 @@ def libcosim(ssp, runs, tmp_path_factory):
     return {k: np.array(v) for k, v in got.items()}
 
 
-def test_the_circuit_pressure_stays_within_500_mbar_of_the_target(runs):
-    for h, (t, out, _) in runs.items():
+def every_run(runs, plain_runs):
+    for label, _, _, _ in RUNS:
+        yield f"{label}, BrakeCircuit", runs[label]
+        yield f"{label}, plain circuit", plain_runs[label]
+
+
+def test_the_circuit_pressure_stays_within_500_mbar_of_the_target(runs, plain_runs):
+    for h, (t, out, _) in every_run(runs, plain_runs):
         p = out["circuit.pReservoir"]
         first = np.argmax(p >= 8.5e5)
         assert p[first] >= 8.5e5, f"h = {h}: the circuit never reached the target"
@@ -80,8 +176,8 @@ def test_the_circuit_pressure_stays_within_500_mbar_of_the_target(runs):
         assert out["circuit.pBrake"].max() > 8.0e5
 
 
-def test_p1_reaches_the_cut_out_and_the_unloader_cycles(runs):
-    for h, (t, out, _) in runs.items():
+def test_p1_reaches_the_cut_out_and_the_unloader_cycles(runs, plain_runs):
+    for h, (t, out, _) in every_run(runs, plain_runs):
         p1, unloaded = out["valve.p1"], out["compressor.unloaded"]
         assert p1.max() >= 12.5e5 - 1e3, f"h = {h}: p1 at most {p1.max()}"
         changes = t[1:][np.diff(unloaded) != 0]
@@ -91,8 +187,8 @@ def test_p1_reaches_the_cut_out_and_the_unloader_cycles(runs):
         assert unloaded[0] == 0 and len(changes) >= 2, f"h = {h}: the unloader did not cycle"
 
 
-def test_the_air_delivered_is_accounted_for(runs):
-    for h, (t, out, final) in runs.items():
+def test_the_air_delivered_is_accounted_for(runs, plain_runs):
+    for h, (t, out, final) in every_run(runs, plain_runs):
         m0 = out["valve.m1"][0] + out["valve.m2"][0] + out["valve.m3"][0]
         delivered, residue = system.mass_balance(final, m0)
         # The air in transit at the end: delivered by the compressor over the last step and
@@ -101,16 +197,34 @@ def test_the_air_delivered_is_accounted_for(runs):
             (out["circuit.mTaken"][-1] - out["valve.mCircuit"][-1])
         print(f"h = {h}: {delivered:.4f} kg delivered, {residue / delivered:+.2e} of it unaccounted "
               f"for; {transit / delivered:+.2e} in transit between the FMUs at the end")
-        if h == 0.001:
-            assert abs(residue) < 1e-3 * delivered
+        # What is in transit is at most a step's air: within 1e-4 of the delivered at 10 ms.
+        assert abs(residue) < 1e-4 * delivered
         # The residue is the air in transit, nothing else.
         assert abs(residue - transit) < 1e-6 * delivered
 
 
-def test_the_three_runs_agree_within_100_mbar(runs, libcosim):
-    """The master at 10 ms and at 1 ms, and libcosim at 10 ms, on the circuit pressure and
-    on p1 at every 10 ms point of the run (libcosim's observer from its first step on)."""
+# Gauss-Seidel steps the limiter after the circuit (or the valve after the limiter), so that
+# it reads the reservoir's pressure, or the valve its voltage, a step later than a Jacobi
+# master hands them: a 10 ms shift of the 100 Hz on/off loop, which moves its switchings by a
+# sample (30 mbar of a 3 bar/s refill) and, through the next brake application, by up to
+# four. What such runs are held to: the same cycles as the reference (C1, the governor, the
+# mass balance, above) within 300 mbar at every point. A coupling that lost or lagged air
+# (a forecast handed twice: 574 mbar) fails it.
+GAUSS_SEIDEL_BOUND = 300e2
+
+
+def test_jacobi_and_libcosim_agree_within_100_mbar_and_gauss_seidel_within_its_bound(runs, plain_runs, libcosim):
+    """Every run at 10 ms against the master's Jacobi run at 1 ms, on the circuit pressure
+    and on p1 at every 10 ms point of the run (libcosim's observer from its first step on)."""
     coarse, fine = runs[0.01][1], runs[0.001][1]
+    for circuit, rs in [("BrakeCircuit", runs), ("plain circuit", plain_runs)]:
+        for label in ["J10", "GS10", "GS10-reverse"]:
+            for key in COMPARED:
+                diff = np.abs(rs[label][1][key] - rs["J1"][1][key])
+                print(f"{circuit}, {label} against J1: {key} {diff.max() / 100:.1f} mbar at most, "
+                      f"median {np.median(diff) / 100:.1f}")
+                bound = 100e2 if label == "J10" else GAUSS_SEIDEL_BOUND
+                assert diff.max() < bound, f"{circuit}, {label}: {key}: {diff.max() / 100:.1f} mbar"
     for key in COMPARED:
         pairs = {
             "the master at 1 ms against 10 ms": np.abs(fine[key] - coarse[key]),
@@ -137,3 +251,22 @@ def test_fmpy_ssp_cannot_run_the_system_and_why(ssp):
 
     with pytest.raises(FMICallException, match="fmi2SetReal failed with status 2"):
         simulate_ssp(str(ssp), stop_time=0.1, step_size=0.01)
+
+
+def test_the_system_carries_omsimulators_annotation():
+    """OMSimulator reads the kind of system from its own vendor annotation and refuses the
+    .ssd without it; other tools ignore it. It asks for a fixed-step co-simulation master at
+    the system's 10 ms. (OMSimulator itself cannot be installed here: its PyPI package fetches
+    its binaries at install time.)"""
+    import xml.etree.ElementTree as ET
+
+    oms = "{https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd}"
+    root = ET.parse(system.SYSTEMS / "pressure-limiting" / "SystemStructure.ssd").getroot()
+    sys_ = root.find("ssd:System", system.NS)
+    annotations = sys_.findall("ssd:Annotations/{http://ssp-standard.org/SSP1/SystemStructureCommon}Annotation", system.NS)
+    ours = [a for a in annotations if a.get("type") == "org.openmodelica"]
+    assert len(ours) == 1
+    master = ours[0].find(f"{oms}Annotations/{oms}SimulationInformation/{oms}FixedStepMaster")
+    assert master is not None and float(master.get("stepSize")) == 0.01
+    # Annotations come last in an ssd:System (SSP 1.0), after the connections.
+    assert [c.tag.split("}")[1] for c in sys_][-1] == "Annotations"

@@ -7,8 +7,14 @@
 //! temperature (their walls' heat exchange is fast against a brake application). It is stiff
 //! (the brake chamber fills in milliseconds, the reservoir in tens of seconds) and integrates
 //! with the workspace's Rosenbrock solver and exact Jacobians; the masses taken from the valve
-//! and vented are its quadratures, so that its mass balance holds to round-off. How it couples
-//! to the valve's output chamber without ringing at a 10 ms step: [`Circuit::step`].
+//! and vented are its quadratures, so that its mass balance holds to round-off.
+//!
+//! Two ways to connect it to the valve (`valvePort`): by pressure (2), the way to cut a
+//! system at its large, slow volume, the circuit takes the valve's mean flow over the step
+//! (`sigmaValve`, the valve's `sigmaCircuitStep`) into the reservoir and gives `pReservoir`
+//! to the valve, whose own solver integrates the line (its `circuitPort = 2`); by flow (1,
+//! the default), the circuit holds the pipe itself, takes `p2` and gives the flow: how it
+//! couples to the valve's output chamber without ringing at a 10 ms step: [`Circuit::step`].
 #![deny(
     clippy::unwrap_used,
     clippy::panic,
@@ -25,7 +31,7 @@ use pneumatics::orifice::{orifice, Gas, Side};
 use pneumatics::scalar::{Dual, Scalar};
 
 /// Parameter names, units, defaults, lower bounds and meanings, in value-reference order.
-const PARAMS: [ParamSpec; 15] = [
+const PARAMS: [ParamSpec; 16] = [
     ("VReservoir", "m3", 0.02, 1e-4, "circuit reservoir volume"),
     ("VBrake", "m3", 0.001, 1e-5, "brake chamber volume"),
     (
@@ -111,9 +117,18 @@ const PARAMS: [ParamSpec; 15] = [
         "m3",
         0.001,
         0.0,
-        "volume of the chamber that feeds the port (the valve's output chamber, its V2): over each communication step the circuit draws the pipe's flow from a chamber of this volume, as the valve's chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step)",
+        "volume of the chamber that feeds the port (the valve's output chamber, its V2): over each communication step the circuit draws the pipe's flow from a chamber of this volume, as the valve's chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step; valvePort = 1 only)",
+    ),
+    (
+        "valvePort",
+        "",
+        1.0,
+        1.0,
+        "how the valve is connected (structural): 1 = by flow (input p2, output sigmaSStep; the circuit holds the pipe), 2 = by pressure (input sigmaValve, the valve's mean flow over the step, output pReservoir; the valve holds the line, its circuitPort = 2)",
     ),
 ];
+/// `valvePort`'s index in [`PARAMS`].
+const VALVE_PORT: usize = 15;
 const KAPPA: f64 = 1.4;
 const R_AIR: f64 = 287.0;
 
@@ -129,6 +144,7 @@ pub enum Binding {
     Taken,
     Vented,
     SigmaSStep,
+    SigmaValve,
     Param(usize),
 }
 
@@ -136,10 +152,12 @@ pub enum Binding {
 /// held over a step; quadratures: mass taken from the valve, mass vented and leaked.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CircuitSystem {
-    pub params: [f64; 15],
+    pub params: [f64; 16],
     pub p2: f64,
     pub t2: f64,
     pub demand: f64,
+    /// by pressure: the valve's mean flow over the step, into the reservoir
+    pub sigma_valve: f64,
     /// the valve's own rate of change of the port pressure (from its inflow), estimated
     /// from the last step: Pa/s
     pub port_inflow: f64,
@@ -148,6 +166,11 @@ pub struct CircuitSystem {
 impl CircuitSystem {
     fn p(&self, k: usize) -> f64 {
         self.params.get(k).copied().unwrap_or(f64::NAN)
+    }
+
+    /// The valve is connected by pressure (`valvePort = 2`): no pipe, no port chamber here.
+    fn by_pressure(&self) -> bool {
+        self.p(VALVE_PORT) == 2.0
     }
 
     fn area(&self, k: usize) -> f64 {
@@ -194,7 +217,11 @@ impl CircuitSystem {
             orifice(&g, alpha, area, a, b, lam).flow
         };
         let demand = self.demand.clamp(0.0, 1.0);
-        let sigma_s = flow(self.area(2), &port, &res);
+        let sigma_s = if self.by_pressure() {
+            S::cst(self.sigma_valve)
+        } else {
+            flow(self.area(2), &port, &res)
+        };
         let apply = flow(self.area(3) * demand, &res, &brake);
         let vent = flow(self.area(3) * (1.0 - demand), &brake, &env);
         let leak = flow(self.area(4), &res, &env);
@@ -226,7 +253,7 @@ impl CircuitSystem {
 
     /// The port's `dp/dt`: the pipe's draw and the valve's inflow.
     fn port_derivative<S: Scalar>(&self, sigma_s: S) -> S {
-        if self.p(14) <= 0.0 {
+        if self.p(14) <= 0.0 || self.by_pressure() {
             return S::cst(0.0);
         }
         self.port_rate(sigma_s) + self.port_inflow
@@ -350,7 +377,14 @@ impl Circuit {
     }
 
     fn broken(&self) -> Vec<String> {
-        below_bounds(&PARAMS, &self.system.params)
+        let mut broken = below_bounds(&PARAMS, &self.system.params);
+        let port = self.system.p(VALVE_PORT);
+        if !(port == 1.0 || port == 2.0) {
+            broken.push(format!(
+                "valvePort = {port} must be 1 (by flow) or 2 (by pressure)"
+            ));
+        }
+        broken
     }
 }
 
@@ -426,7 +460,7 @@ impl Model for Circuit {
         default_experiment: DefaultExperiment { start: 0.0, stop: 150.0, tolerance: 1e-6, step: 1e-2 },
         tolerance_range: (1e-12, 1e-2),
         state_magic: *b"BRKCst\0\0",
-        state_version: 2,
+        state_version: 3,
     };
 
     fn variables() -> Vec<Variable<Binding>> {
@@ -478,6 +512,17 @@ impl Model for Circuit {
             out("sigmaSStep", 9, "kg/s", "the flow to hand the valve for the next communication step in an explicit coupling: what the circuit expects to take from the valve over it, plus the air it took and has not yet been given (with VPort = 0: the mean of sigmaS over the last step)", Binding::SigmaSStep),
         ];
         v.extend(parameter_rows(&PARAMS, 10, Binding::Param));
+        let mut sigma_valve = Variable::real(
+            Input,
+            "sigmaValve",
+            26,
+            0.0,
+            "kg/s",
+            "with valvePort = 2: the flow the valve gives the circuit, as its mean over the step (connect the valve's sigmaCircuitStep: the circuit then receives exactly the air that left the valve); < 0: back-flow",
+            Binding::SigmaValve,
+        );
+        sigma_valve.nominal = Some(0.01);
+        v.push(sigma_valve);
         v
     }
 
@@ -487,6 +532,7 @@ impl Model for Circuit {
             p2: 6e5,
             t2: 293.0,
             demand: 0.0,
+            sigma_valve: 0.0,
             port_inflow: 0.0,
         };
         let mut c = Circuit {
@@ -533,6 +579,7 @@ impl Model for Circuit {
             Binding::PBrake => pb,
             Binding::Taken => self.z[0],
             Binding::SigmaSStep => self.sigma_s_step,
+            Binding::SigmaValve => s.sigma_valve,
             Binding::Vented => self.z[1],
             Binding::Param(k) => s.p(k),
         }
@@ -544,6 +591,7 @@ impl Model for Circuit {
             Binding::P2 => s.p2 = value,
             Binding::T2 => s.t2 = value,
             Binding::Demand => s.demand = value,
+            Binding::SigmaValve => s.sigma_valve = value,
             Binding::Param(k) => {
                 if let Some(slot) = s.params.get_mut(k) {
                     *slot = value;
@@ -576,7 +624,7 @@ impl Model for Circuit {
     ) -> Result<(), Fail<CircuitError>> {
         let h = r.to - r.from;
         let p2 = self.system.p2;
-        if self.system.p(14) <= 0.0 {
+        if self.system.p(14) <= 0.0 || self.system.by_pressure() {
             let held = self.held_at(r.from);
             let (m, _, z) = self.integrate(&held, self.m, p2, self.z, r.from, r.to)?;
             self.sigma_s_step = (z[0] - self.z[0]) / h;
@@ -604,7 +652,7 @@ impl Model for Circuit {
     fn write_state(&self, w: &mut Writer) {
         let s = &self.system;
         w.fs(&s.params);
-        w.fs(&[s.p2, s.t2, s.demand, self.tolerance]);
+        w.fs(&[s.p2, s.t2, s.demand, s.sigma_valve, self.tolerance]);
         w.fs(&self.m);
         w.fs(&self.z);
         w.f(self.sigma_s_step);
@@ -616,8 +664,8 @@ impl Model for Circuit {
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let params = r.fs::<15>("parameter")?;
-        let [p2, t2, demand, tolerance] = r.fs::<4>("input")?;
+        let params = r.fs::<16>("parameter")?;
+        let [p2, t2, demand, sigma_valve, tolerance] = r.fs::<5>("input")?;
         let (m, z) = (r.fs::<2>("mass")?, r.fs::<2>("quadrature")?);
         let sigma_s_step = r.finite("mean flow")?;
         let handed = r.finite("air handed")?;
@@ -636,6 +684,7 @@ impl Model for Circuit {
                 p2,
                 t2,
                 demand,
+                sigma_valve,
                 port_inflow: 0.0,
             },
             m,

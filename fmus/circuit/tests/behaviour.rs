@@ -131,3 +131,48 @@ fn the_brake_schedule_takes_a_time_a_rounding_short_of_a_switch_as_the_switch() 
     assert!(!s.scheduled(6.0 - 4e-15) && !s.scheduled(6.0) && !s.scheduled(4.99));
     assert!(s.scheduled(145.0 - 2e-14) && !s.scheduled(146.0 - 2e-14));
 }
+
+#[test]
+fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
+    const VALVE_PORT: u32 = 25;
+    const SIGMA_VALVE: u32 = 26;
+    let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
+    let mut i = Instance::<Circuit>::new(logger);
+    let ok = i
+        .setup_experiment(None, 0.0, None)
+        .and_then(|_| i.enter_initialization_mode())
+        .and_then(|_| i.set_real(&[VALVE_PORT], &[2.0]))
+        .and_then(|_| i.exit_initialization_mode());
+    assert!(ok.is_ok());
+    // A different flow at every step, brake released: the reservoir gains exactly the air
+    // handed, m = p*V/(R*T), and mTaken is the sum of the flows times the step.
+    let (h, mut handed) = (0.01, 0.0);
+    let m_res = |p: f64| p * 0.02 / (287.0 * 293.0);
+    let [p_start, ..] = get(&mut i);
+    for k in 0..200 {
+        let sigma = 0.004 + 0.002 * (k as f64 * 0.3).sin();
+        assert!(i.set_real(&[SIGMA_VALVE], &[sigma]).is_ok());
+        assert!(i.do_step(k as f64 * h, h).is_ok());
+        handed += sigma * h;
+    }
+    let [p_res, _, taken, vented, _] = get(&mut i);
+    assert!(
+        (taken - handed).abs() <= 1e-15 * handed.max(1.0),
+        "{taken} {handed}"
+    );
+    let gained = m_res(p_res) - m_res(p_start);
+    assert!(
+        (gained - (handed - vented)).abs() <= 1e-9 * handed,
+        "{gained} {handed} {vented}"
+    );
+    assert!(p_res > p_start + 3e4, "{p_res}");
+    // A valvePort other than 1 or 2 is refused at initialisation.
+    let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
+    let mut i = Instance::<Circuit>::new(logger);
+    let refused = i
+        .setup_experiment(None, 0.0, None)
+        .and_then(|_| i.enter_initialization_mode())
+        .and_then(|_| i.set_real(&[VALVE_PORT], &[3.0]))
+        .and_then(|_| i.exit_initialization_mode());
+    assert!(refused.is_err());
+}
