@@ -439,3 +439,17 @@ fn a_logger_may_call_back_into_the_instance() {
         "{seen:?}"
     );
 }
+
+#[test]
+fn a_circuit_port_other_than_by_flow_or_by_pressure_is_refused_at_initialisation() {
+    let (m, _) = Master::initialising("port-kind", 1e-6);
+    assert_eq!(m.set(&[(vr("circuitPort"), 1.5)]), fmi2Status::OK);
+    assert_eq!(m.exit_initialization(), fmi2Status::Error);
+    let errors = m.logged_with(fmi2Status::Error);
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.contains("circuitPort = 1.5") && e.contains("by pressure")),
+        "{errors:?}"
+    );
+}

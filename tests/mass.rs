@@ -90,3 +90,55 @@ fn chamber_masses_change_by_what_went_through_the_ports() {
         }
     }
 }
+
+/// By pressure the circuit port's flow is the line's, a function of the state: the balance
+/// holds as tightly, and what `sigmaCircuitNext` hands a circuit (its value at each point
+/// times the step that follows) is `mCircuit` less at most one step's forecast error.
+#[test]
+fn by_pressure_the_line_is_accounted_for_and_sigma_circuit_next_hands_over_the_air() {
+    let start = [
+        (vr("circuitPort"), 2.0),
+        (vr("p1"), 9e5),
+        (vr("p2"), 6e5),
+        (vr("p3"), 9e5),
+        (vr("pCircuit"), 6e5),
+        (vr("sigmaC"), 0.01),
+    ];
+    let mut m = Master::start("by-pressure", 1e-6, 20.0, &start);
+    let chambers = [vr("m1"), vr("m2"), vr("m3")];
+    let ports = [vr("mSupply"), vr("mCircuit"), vr("mExhaust"), vr("mLeak")];
+    let (next, flow) = (vr("sigmaCircuitNext"), vr("sigmaCircuit"));
+    let total = |m: &Master| m.get(&chambers).iter().sum::<f64>();
+    let m0 = total(&m);
+    let (h, mut handed, mut worst, mut largest_flow) = (0.01, 0.0, 0.0_f64, 0.0_f64);
+    let mut backflow = false;
+    for k in 0..1000 {
+        let t = k as f64 * h;
+        // The circuit's pressure swings around the chamber's; the magnet valve switches.
+        let p_circuit = 6e5 + 3e5 * (t * 1.3).sin();
+        let u = if (t * 2.0).fract() < 0.5 { 24.0 } else { 0.0 };
+        assert_eq!(
+            m.set(&[(vr("pCircuit"), p_circuit), (vr("U"), u)]),
+            fmi2Status::OK
+        );
+        handed += m.get(&[next])[0] * h;
+        assert_eq!(m.step(h), fmi2Status::OK, "{}", m.log());
+        let q = m.get(&ports);
+        let balance = (total(&m) - m0) - (q[0] - q[1] - q[2] - q[3]);
+        worst = worst.max(balance.abs() / (m0 + q[0].abs()));
+        let f = m.get(&[flow])[0];
+        backflow |= f < 0.0;
+        largest_flow = largest_flow.max(f.abs());
+    }
+    let through = m.get(&[vr("mCircuit")])[0];
+    println!("imbalance {worst:.1e}; mCircuit {through:.4e} kg, handed {handed:.4e} kg");
+    assert!(worst < MASS_BOUND, "mass imbalance {worst:e}");
+    assert!(
+        backflow && largest_flow > 1e-3,
+        "the line carried {largest_flow} kg/s at most"
+    );
+    assert!(
+        (through - handed).abs() <= largest_flow * h,
+        "handed {handed}, through the port {through}"
+    );
+}

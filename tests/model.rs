@@ -29,12 +29,25 @@ fn scales(x: &[f64; NQ], p: &Params) -> [f64; NQ] {
 
 #[test]
 fn jacobian_matches_central_differences_over_all_hybrid_states() {
-    let p = Params::default();
+    jacobian_against_central_differences(&Params::default(), 1000);
+}
+
+/// The same with the circuit port by pressure: the line's orifice from chamber 2 to
+/// `pCircuit` enters the rows of chamber 2 and its columns of `m2`, `p2`, `pCircuit`, `TS`.
+#[test]
+fn jacobian_matches_central_differences_with_the_circuit_port_by_pressure() {
+    let mut p = Params::default();
+    p.circuitPort = 2.0;
+    jacobian_against_central_differences(&p, 1000);
+}
+
+fn jacobian_against_central_differences(p: &Params, points: usize) {
+    let p = p.clone();
     let mut rng = Rng(20261212);
     let mut seen = [false; N_HYBRID_STATES];
     let mut checked = 0;
     let mut worst: f64 = 0.0;
-    while checked < 1000 {
+    while checked < points {
         let (x, inputs) = random_sample(&mut rng, &p);
         if near_tracked_surface(&x, &inputs, &p) {
             continue;
@@ -87,7 +100,7 @@ fn jacobian_matches_central_differences_over_all_hybrid_states() {
                 "df{i}/dU"
             );
         }
-        for j in 0..6 {
+        for j in 0..protection_valve::model::ND {
             let h = 1e-6 * inputs.d[j].abs().max(1e-3);
             let (mut dp, mut dm) = (inputs.d, inputs.d);
             dp[j] += h;
