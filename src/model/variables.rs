@@ -311,36 +311,31 @@ pub fn table() -> Vec<Variable> {
         row.depends_on = vec![name];
         v.push(row);
     }
-    let mut step = Variable::new(
-        "sigmaCircuitStep",
-        VR_CIRCUIT_STEP,
-        VarType::Real,
-        Causality::Output,
-        Variability::Continuous,
-        Initial::Calculated,
-        None,
-        "kg/s",
-        "mean flow into the brake circuit over the last communication step (the change of mCircuit over the step, divided by it; 0 before the first step; the current sigmaCircuit in model exchange): hand it to a circuit model by flow, and it receives exactly the air that left the valve",
-        Binding::CircuitStep,
-    );
-    // The past step's, not the present point's: no direct dependency on any known.
-    step.depends_on = vec![];
-    v.push(step);
-    let mut next = Variable::new(
-        "sigmaCircuitNext",
-        VR_CIRCUIT_NEXT,
-        VarType::Real,
-        Causality::Output,
-        Variability::Continuous,
-        Initial::Calculated,
-        None,
-        "kg/s",
-        "flow to hand the brake circuit for the next communication step, fixed at the end of the last one: the port's flow then plus the air the circuit has been handed too little so far through this output (mCircuit less the integral of this output over the steps taken, spread over a step as long as the last), so that a circuit fed by it receives exactly the valve's air, less one step's forecast error in transit, without lagging a step behind as sigmaCircuitStep does (model exchange: sigmaCircuit)",
-        Binding::CircuitNext,
-    );
-    // Fixed at the end of the last step: no direct dependency on any known.
-    next.depends_on = vec![];
-    v.push(next);
+    // The circuit port's step outputs: what the last step handed over, fixed when it ended,
+    // so no known of the present point moves them (no direct dependency).
+    let step_outputs = [
+        ("sigmaCircuitStep", VR_CIRCUIT_STEP, Binding::CircuitStep, "mean flow into the brake circuit over the last communication step (the change of mCircuit over the step, divided by it; 0 before the first step; the current sigmaCircuit in model exchange): hand it to a circuit model by flow, and it receives exactly the air that left the valve, a step late with a Jacobi-type master"),
+        ("sigmaCircuitNext", VR_CIRCUIT_NEXT, Binding::CircuitNext, "flow to hand the brake circuit for the next communication step, fixed at the end of the last one: the port's flow then plus the air the circuit has been handed too little so far through this output (mCircuit less the integral of this output over the steps taken, spread over a step as long as the last), so that a circuit fed by it receives exactly the valve's air, less one step's forecast error in transit, without lagging a step behind as sigmaCircuitStep does (model exchange: sigmaCircuit)"),
+    ];
+    for (name, vr, binding, text) in step_outputs {
+        let (c, var, init) = (
+            Causality::Output,
+            Variability::Continuous,
+            Initial::Calculated,
+        );
+        v.push(Variable::new(
+            name,
+            vr,
+            VarType::Real,
+            c,
+            var,
+            init,
+            None,
+            "kg/s",
+            text,
+            binding,
+        ));
+    }
     let port_flow: [(&str, Getter); 4] = [
         ("sigmaC", |_| 0.0),
         ("sigmaCircuit", |e| e.sigma_s),

@@ -136,14 +136,19 @@ fn the_brake_schedule_takes_a_time_a_rounding_short_of_a_switch_as_the_switch() 
 fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
     const VALVE_PORT: u32 = 25;
     const SIGMA_VALVE: u32 = 26;
-    let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
-    let mut i = Instance::<Circuit>::new(logger);
-    let ok = i
-        .setup_experiment(None, 0.0, None)
-        .and_then(|_| i.enter_initialization_mode())
-        .and_then(|_| i.set_real(&[VALVE_PORT], &[2.0]))
-        .and_then(|_| i.exit_initialization_mode());
-    assert!(ok.is_ok());
+    // An instance with valvePort set, and whether it initialised.
+    let with_port = |port: f64| {
+        let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
+        let mut i = Instance::<Circuit>::new(logger);
+        let ok = i
+            .setup_experiment(None, 0.0, None)
+            .and_then(|_| i.enter_initialization_mode())
+            .and_then(|_| i.set_real(&[VALVE_PORT], &[port]))
+            .and_then(|_| i.exit_initialization_mode());
+        (i, ok.is_ok())
+    };
+    let (mut i, ok) = with_port(2.0);
+    assert!(ok);
     // A different flow at every step, brake released: the reservoir gains exactly the air
     // handed, m = p*V/(R*T), and mTaken is the sum of the flows times the step.
     let (h, mut handed) = (0.01, 0.0);
@@ -167,12 +172,5 @@ fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
     );
     assert!(p_res > p_start + 3e4, "{p_res}");
     // A valvePort other than 1 or 2 is refused at initialisation.
-    let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
-    let mut i = Instance::<Circuit>::new(logger);
-    let refused = i
-        .setup_experiment(None, 0.0, None)
-        .and_then(|_| i.enter_initialization_mode())
-        .and_then(|_| i.set_real(&[VALVE_PORT], &[3.0]))
-        .and_then(|_| i.exit_initialization_mode());
-    assert!(refused.is_err());
+    assert!(!with_port(3.0).1);
 }
