@@ -38,7 +38,9 @@ pub fn directional(
 
 /// The dependency pattern over every located mode and both kinds of circuit port: the union
 /// of the nonzero derivatives at 24 points spread over each of the 15 modes, with a leak (the
-/// default has none) and every flow regime. Computed once.
+/// default has none) and every flow regime, and at 48 points with the circuit port by
+/// pressure in one mode (what the line adds, a flow between chamber 2 and `pCircuit`, does not
+/// depend on the located mode). Computed once.
 pub fn pattern() -> &'static Evaluation<[bool; NK]> {
     static PATTERN: OnceLock<Evaluation<[bool; NK]>> = OnceLock::new();
     PATTERN.get_or_init(|| {
@@ -57,40 +59,46 @@ pub fn pattern() -> &'static Evaluation<[bool; NK]> {
         };
         let (x0, i0) = sample(&mut rng, &by_flow, none);
         let mut acc = evaluate(&by_flow, &x0, &i0.d, i0.u, none).map(|_| [false; NK]);
-        for p in [&by_flow, &by_pressure] {
-            acc = union(&acc, &pattern_of(p, &mut rng));
-        }
-        acc
+        acc = union(&acc, &pattern_of(&by_flow, &mut rng, &modes(), 24));
+        union(&acc, &pattern_of(&by_pressure, &mut rng, &[none], 48))
     })
 }
 
-/// The union of the nonzero derivatives at 24 points in each of the 15 modes, for `p`.
-fn pattern_of(p: &Params, rng: &mut SplitMix) -> Evaluation<[bool; NK]> {
+/// The 15 located modes.
+fn modes() -> Vec<Mode> {
+    let mv = [
+        MvRegion::PulledIn,
+        MvRegion::ExhaustOpening,
+        MvRegion::BothOpen,
+        MvRegion::InletClosing,
+        MvRegion::Released,
+    ];
+    [PvRegion::Seated, PvRegion::Open, PvRegion::AtStop]
+        .into_iter()
+        .flat_map(|pv| mv.map(|mv| Mode { pv, mv }))
+        .collect()
+}
+
+/// The union of the nonzero derivatives at `per_mode` points in each of `modes`, for `p`.
+fn pattern_of(
+    p: &Params,
+    rng: &mut SplitMix,
+    modes: &[Mode],
+    per_mode: usize,
+) -> Evaluation<[bool; NK]> {
     let none = Mode {
         pv: PvRegion::Open,
         mv: MvRegion::BothOpen,
     };
     let (x0, i0) = sample(rng, p, none);
     let mut acc = evaluate(p, &x0, &i0.d, i0.u, none).map(|_| [false; NK]);
-    {
-        let rng = &mut *rng;
-        for pv in [PvRegion::Seated, PvRegion::Open, PvRegion::AtStop] {
-            for mv in [
-                MvRegion::PulledIn,
-                MvRegion::ExhaustOpening,
-                MvRegion::BothOpen,
-                MvRegion::InletClosing,
-                MvRegion::Released,
-            ] {
-                let mode = Mode { pv, mv };
-                for _ in 0..24 {
-                    let (x, inputs) = sample(rng, p, mode);
-                    let xd = Dual::<NK>::vars(&x, 0);
-                    let dd = Dual::<NK>::vars(&inputs.d, NQ);
-                    let e = evaluate(p, &xd, &dd, Dual::var(inputs.u, NQ + ND), mode);
-                    acc = union(&acc, &e.map(|s| s.d.map(|d| d != 0.0)));
-                }
-            }
+    for &mode in modes {
+        for _ in 0..per_mode {
+            let (x, inputs) = sample(rng, p, mode);
+            let xd = Dual::<NK>::vars(&x, 0);
+            let dd = Dual::<NK>::vars(&inputs.d, NQ);
+            let e = evaluate(p, &xd, &dd, Dual::var(inputs.u, NQ + ND), mode);
+            acc = union(&acc, &e.map(|s| s.d.map(|d| d != 0.0)));
         }
     }
     acc
