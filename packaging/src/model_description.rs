@@ -96,15 +96,38 @@ fn s(x: &str) -> String {
     x.to_string()
 }
 
-/// The XML text for the given table and GUID; `directional`: `providesDirectionalDerivative`;
-/// `exchange`: the model-exchange sizes of a model that offers it.
+/// What an FMU offers beyond values: `providesDirectionalDerivative`,
+/// `maxOutputDerivativeOrder="1"`, and the model-exchange sizes of a model that offers it.
+#[derive(Clone, Copy, Debug)]
+pub struct Offers {
+    pub directional: bool,
+    pub output_derivatives: bool,
+    pub exchange: Option<Exchange>,
+}
+
+impl Offers {
+    /// What the model `M` offers.
+    pub fn of<M: fmi2_shell::Model>() -> Self {
+        Offers {
+            directional: M::DIRECTIONAL_DERIVATIVES,
+            output_derivatives: M::OUTPUT_DERIVATIVES,
+            exchange: M::MODEL_EXCHANGE,
+        }
+    }
+}
+
+/// The XML text for the given table and GUID and what the FMU offers.
 pub fn generate<B>(
     info: &Info,
     vars: &[Variable<B>],
     guid: &str,
-    directional: bool,
-    exchange: Option<Exchange>,
+    offers: Offers,
 ) -> Result<String, String> {
+    let Offers {
+        directional,
+        output_derivatives,
+        exchange,
+    } = offers;
     let mut x = Xml(Writer::new_with_indent(Vec::new(), b' ', 2));
     x.0.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
         .map_err(|e| e.to_string())?;
@@ -145,7 +168,10 @@ pub fn generate<B>(
     let cosimulation_own = [
         ("canHandleVariableCommunicationStepSize", s("true")),
         ("canInterpolateInputs", s("false")),
-        ("maxOutputDerivativeOrder", s("0")),
+        (
+            "maxOutputDerivativeOrder",
+            s(if output_derivatives { "1" } else { "0" }),
+        ),
         ("canRunAsynchronuously", s("false")),
     ];
     let interfaces = [

@@ -24,10 +24,8 @@ pub struct Product<'a, B> {
     pub about: &'a str,
     /// a longer description in Markdown, relative to the workspace root
     pub model_text: Option<&'a str>,
-    /// `providesDirectionalDerivative`
-    pub directional: bool,
-    /// model exchange's sizes, if the model offers it
-    pub exchange: Option<fmi2_shell::Exchange>,
+    /// directional and output derivatives, model exchange
+    pub offers: model_description::Offers,
 }
 
 /// Package `product` as the command line asks; the error says what is wrong.
@@ -71,13 +69,7 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
         ));
     }
     let guid = fmi2_shell::variable::guid(vars);
-    let md = model_description::generate(
-        product.info,
-        vars,
-        &guid,
-        product.directional,
-        product.exchange,
-    )?;
+    let md = model_description::generate(product.info, vars, &guid, product.offers)?;
     let committed = root.join(product.model_description);
     if write_md {
         std::fs::write(&committed, &md).map_err(|e| format!("{}: {e}", committed.display()))?;
@@ -218,8 +210,7 @@ pub fn main<M: fmi2_shell::Model>(
         model_description,
         about,
         model_text,
-        directional: M::DIRECTIONAL_DERIVATIVES,
-        exchange: M::MODEL_EXCHANGE,
+        offers: model_description::Offers::of::<M>(),
     };
     if let Err(e) = run(&product) {
         eprintln!("packaging {}: {e}", M::INFO.identifier);

@@ -14,8 +14,7 @@ fn committed_model_description_matches_the_table() {
         &Valve::INFO,
         &vars,
         &variables::guid(&vars),
-        Valve::DIRECTIONAL_DERIVATIVES,
-        Valve::MODEL_EXCHANGE,
+        model_description::Offers::of::<Valve>(),
     );
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");

@@ -210,9 +210,15 @@ fn null_pointers_and_zero_lengths_are_handled() {
         on_fresh(Error, |c| {
             fmi2SetRealInputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &1.0)
         });
-        on_fresh(Error, |c| {
+        // Output derivatives of the output, where the model offers them (order 1).
+        let derivatives = <fmu::Model as fmi2_shell::Model>::OUTPUT_DERIVATIVES;
+        on_fresh(if derivatives { fmi2Status::OK } else { Error }, |c| {
             let mut v = 0.0;
             fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &mut v)
+        });
+        assert!(derivatives || logged("maxOutputDerivativeOrder"));
+        on_fresh(Error, |c| {
+            fmi2GetRealOutputDerivatives(c, std::ptr::null(), 1, std::ptr::null(), null)
         });
         // Status queries the FMU cannot answer are a Discard, and leave it usable.
         let c = ready("status");

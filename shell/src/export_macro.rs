@@ -231,7 +231,7 @@ macro_rules! export_fmi2 {
         }
 
         /// # Safety
-        /// `c` is NULL or an instance of this FMU; the arrays are not touched.
+        /// `c` is NULL or an instance of this FMU; the arrays are NULL or hold `nvr` elements.
         #[no_mangle]
         pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
             c: fmi2Component,
@@ -240,9 +240,8 @@ macro_rules! export_fmi2 {
             order: *const fmi2Integer,
             value: *mut fmi2Real,
         ) -> fmi2Status {
-            let _ = (vr, order, value);
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::derivatives::<$model>(c, __Call::GetRealOutputDerivatives, nvr) }
+            unsafe { __x::output_derivatives::<$model>(c, vr, nvr, order, value) }
         }
 
         /// # Safety

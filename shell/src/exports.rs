@@ -835,6 +835,36 @@ pub unsafe fn fmi2CompletedIntegratorStep<M: Model>(
 // ---------------------------------------------------------------------------------------------
 // Co-simulation
 
+/// `fmi2GetRealOutputDerivatives`: the first time derivatives of Real outputs at the FMU's
+/// clock (`maxOutputDerivativeOrder="1"`), where the model gives them; fine for no variables
+/// where it does not.
+pub unsafe fn output_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    if !M::OUTPUT_DERIVATIVES {
+        // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+        return unsafe { derivatives::<M>(c, Call::GetRealOutputDerivatives, nvr) };
+    }
+    let f = |inst: &mut Instance<M>| {
+        inst.require(Call::GetRealOutputDerivatives)?;
+        // SAFETY: the arrays are NULL or hold nvr elements (the FMI contract).
+        let (vrs, orders, out) = unsafe {
+            (
+                slice(vr, nvr, "vr")?,
+                slice(order, nvr, "order")?,
+                slice_mut(value, nvr, "value")?,
+            )
+        };
+        inst.get_output_derivatives(vrs, orders, out)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::GetRealOutputDerivatives, f) }
+}
+
 /// `fmi2SetRealInputDerivatives` and `fmi2GetRealOutputDerivatives`: fine for no variables.
 pub unsafe fn derivatives<M: Model>(c: fmi2Component, which: Call, nvr: usize) -> fmi2Status {
     let f = |inst: &mut Instance<M>| {

@@ -414,6 +414,49 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::OK)
     }
 
+    /// `fmi2GetRealOutputDerivatives`: Real outputs, order 1; everything is checked before
+    /// anything is written.
+    pub fn get_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Outcome<M> {
+        for (vr, order) in vrs.iter().zip(orders) {
+            let v = self.lookup(*vr, VarType::Real)?;
+            if v.causality != Causality::Output {
+                return Err(CallError::Argument(format!(
+                    "{} is not an output: only outputs have output derivatives",
+                    v.name
+                ))
+                .into());
+            }
+            if *order != 1 {
+                return Err(CallError::Argument(format!(
+                    "order {order} of {}: expected 1 (maxOutputDerivativeOrder=\"1\")",
+                    v.name
+                ))
+                .into());
+            }
+        }
+        let mut cache = M::Cache::default();
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.lookup(*vr, VarType::Real)?;
+            let d = self.core.model.output_derivative(v.binding, &mut cache);
+            *slot = match d {
+                Some(d) if d.is_finite() => d,
+                _ => {
+                    return Err(CallError::Argument(format!(
+                        "the derivative of {} is not finite here",
+                        v.name
+                    ))
+                    .into())
+                }
+            };
+        }
+        Ok(fmi2Status::OK)
+    }
+
     /// `fmi2GetDirectionalDerivative`: unknowns must be outputs or state derivatives, knowns
     /// inputs or continuous states (the states the derivatives name), as `ModelStructure`
     /// lists them; everything is checked before anything is written.

@@ -292,6 +292,17 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     /// `providesDirectionalDerivative`: whether [`Model::directional_derivative`] is given.
     const DIRECTIONAL_DERIVATIVES: bool = false;
 
+    /// `maxOutputDerivativeOrder="1"`: whether [`Model::output_derivative`] is given.
+    const OUTPUT_DERIVATIVES: bool = false;
+
+    /// The first time derivative of the Real output `b` at the FMU's clock, with the inputs
+    /// held (co-simulation: after a step, at its end). Called only when
+    /// [`Model::OUTPUT_DERIVATIVES`] is true; `None` for a binding that is no output.
+    fn output_derivative(&self, b: Self::Binding, cache: &mut Self::Cache) -> Option<f64> {
+        let _ = (b, cache);
+        None
+    }
+
     /// `fmi2GetDirectionalDerivative` at the current point: `out[i] = sum_j d unknowns[i] /
     /// d knowns[j] * seed[j]`, exact. The shell has checked that every unknown is an output or
     /// a state derivative and every known an input or a continuous state, and that the seed

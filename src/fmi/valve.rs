@@ -621,6 +621,28 @@ impl Model for Valve {
         mode_at_event(&self.x, self.mode, &self.params) != self.mode
     }
 
+    const OUTPUT_DERIVATIVES: bool = true;
+
+    /// With the inputs held, as over the next step: a state's is its right-hand side, a
+    /// port mass's its flow, an algebraic output's its gradient along the right-hand side (one
+    /// dual-number evaluation); the circuit port's step outputs hold over the step (0).
+    fn output_derivative(&self, b: Binding, cache: &mut Self::Cache) -> Option<f64> {
+        let e = self.evaluated(cache);
+        match b {
+            Binding::State(k) => e.dq.get(k).copied(),
+            Binding::Port(p) => port_flows(e, &self.inputs).get(p as usize).copied(),
+            Binding::CircuitStep | Binding::CircuitNext => Some(0.0),
+            Binding::Output(k) => {
+                let (x, mode) = self.current();
+                let dq = e.dq;
+                let held = [0.0; NI];
+                let along = linear::directional(&self.params, &x, &self.inputs, mode, &dq, &held);
+                outputs::OUTPUTS.get(k).map(|o| (o.get)(&along))
+            }
+            _ => None,
+        }
+    }
+
     const DIRECTIONAL_DERIVATIVES: bool = true;
 
     /// Exact, by one dual-number evaluation along the seed at the current state, inputs and
