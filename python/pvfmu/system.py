@@ -12,6 +12,9 @@ Parameter bindings of the `.ssd` are start values, set in initialisation mode. T
 k * h, never sums of steps, so that sample instants land on communication points exactly.
 A component of the `.ssd` can be replaced by a model written in Python (`components=`), with
 the interface of `FmuComponent`: a user's own circuit, coupled as an FMU would be.
+With `extrapolate=True` the master uses FMI 2.0's output derivatives where an FMU offers them
+(`maxOutputDerivativeOrder` >= 1): it hands the input the output extrapolated to the middle
+of the step, `y + dy/dt * h/2`, held over the step as every FMU here holds its inputs.
 """
 
 import shutil
@@ -91,6 +94,8 @@ class FmuComponent:
         self.fmu = Fmu(path)
         self.slave = self.fmu.slave(name, Log())
         self._started = False
+        cs = self.fmu.md.coSimulation
+        self.has_rates = cs is not None and (cs.maxOutputDerivativeOrder or 0) >= 1
 
     def setup(self, starts):
         """Set up, set the start values in initialisation mode, initialise."""
@@ -113,6 +118,13 @@ class FmuComponent:
     def set(self, var, value):
         self.slave.setReal([self.fmu.vr[var]], [value])
 
+    def rate(self, var):
+        """d var/dt from the FMU's output derivatives, or None where it gives none."""
+        v = self.fmu.vars[var]
+        if not self.has_rates or v.causality != "output" or v.type != "Real":
+            return None
+        return self.slave.getRealOutputDerivatives([v.valueReference], [1])[0]
+
     def do_step(self, t, h):
         self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
@@ -134,7 +146,8 @@ class FmuComponent:
 MASTERS = ("jacobi", "gauss-seidel")
 
 
-def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=None, components=None):
+def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=None, components=None,
+             extrapolate=False):
     """Run the system with communication step `step` until `stop` (the DefaultExperiment's
     by default), by the `master` ("jacobi" or "gauss-seidel"; the latter steps the components
     in `order`, by default the `.ssd`'s element order). `components` maps names of the
@@ -158,6 +171,12 @@ def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=
         links = [(parts[a], av, b, bv) for a, av, b, bv in sys_.connections]
         into = {name: [(a, av, bv) for a, av, b, bv in links if b == name] for name in names}
         rec = [(key, _reader(parts, key)) for key in record]
+
+        def value(a, av):
+            """What the master hands on of output `av` of `a`."""
+            y = a.get(av)
+            rate = getattr(a, "rate", lambda _: None)(av) if extrapolate else None
+            return y if rate is None else y + rate * step / 2
         n = int(round(stop / step))
         keep = max(1, int(round(every / step)))
         times, rows = [], []
@@ -169,7 +188,7 @@ def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=
             if k == n:
                 break
             if master == "jacobi":
-                values = [(parts[b], bv, a.get(av)) for a, av, b, bv in links]
+                values = [(parts[b], bv, value(a, av)) for a, av, b, bv in links]
                 for b, bv, v in values:
                     b.set(bv, v)
                 for name in order:
@@ -177,7 +196,7 @@ def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=
             else:
                 for name in order:
                     for a, av, bv in into[name]:
-                        parts[name].set(bv, a.get(av))
+                        parts[name].set(bv, value(a, av))
                     parts[name].do_step(t, step)
             t = (k + 1) * step
         data = np.array(rows)

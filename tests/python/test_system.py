@@ -270,3 +270,19 @@ def test_the_system_carries_omsimulators_annotation():
     assert master is not None and float(master.get("stepSize")) == 0.01
     # Annotations come last in an ssd:System (SSP 1.0), after the connections.
     assert [c.tag.split("}")[1] for c in sys_][-1] == "Annotations"
+
+
+def test_output_derivatives_extrapolate_p1_for_the_compressor(ssp, runs):
+    """With `extrapolate=True` the master hands the compressor the valve's p1 extrapolated by
+    its output derivative to the middle of the step. The valve is the only FMU here that
+    gives output derivatives, so only that coupling changes: p1 comes closer to the run at
+    1 ms (its median difference from 2.4 to 1.5 mbar), the circuit pressure does not move."""
+    t, out, _ = system.simulate(ssp, 0.01, record=RECORD, every=0.01, extrapolate=True)
+    ref, held = runs["J1"][1], runs["J10"][1]
+    for key in COMPARED:
+        diff, before = np.abs(out[key] - ref[key]), np.abs(held[key] - ref[key])
+        print(f"extrapolated, {key}: {diff.max() / 100:.1f} mbar at most, median {np.median(diff) / 100:.1f} "
+              f"(held: {before.max() / 100:.1f}, median {np.median(before) / 100:.1f})")
+        assert diff.max() < 100e2
+    p1 = [np.median(np.abs(r["valve.p1"] - ref["valve.p1"])) for r in (out, held)]
+    assert p1[0] < 0.8 * p1[1], p1
