@@ -32,7 +32,7 @@ def test_archive_layout(fmu_path):
 
 def test_every_variable_has_a_description_and_reals_have_units(fmu_path):
     md = read_model_description(str(fmu_path))
-    dimensionless = {"alphaMV", "alphaPV", "alphaS", "kappa", "N"}
+    dimensionless = {"alphaMV", "alphaPV", "alphaS", "alphaLine", "circuitPort", "kappa", "N"}
     for v in md.modelVariables:
         assert v.description, v.name
         if v.type == "Real" and v.name not in dimensionless:
@@ -42,6 +42,7 @@ def test_every_variable_has_a_description_and_reals_have_units(fmu_path):
     assert flags.canHandleVariableCommunicationStepSize
     assert flags.canNotUseMemoryManagementFunctions
     assert not flags.canInterpolateInputs and flags.providesDirectionalDerivative
+    assert flags.maxOutputDerivativeOrder == 1
     assert md.defaultExperiment.stopTime == "20" and md.defaultExperiment.stepSize == "1e-3"
     cats = [c.name for c in md.logCategories]
     assert cats == ["logEvents", "logSolver", "logStatusWarning", "logStatusDiscard",
