@@ -8,7 +8,6 @@ mod common;
 
 use common::master::{vr, Master};
 use common::sample::{mode_of, near_tracked_surface, random_sample, Rng};
-use protection_valve::fmi::exports::fmi2GetDirectionalDerivative;
 use protection_valve::fmi::types::fmi2Status;
 use protection_valve::model::mode::{HybridReport, N_HYBRID_STATES};
 use protection_valve::model::state::{q, INPUTS};
@@ -32,28 +31,6 @@ fn at(x: &[f64; NQ], inputs: &Inputs, p: &Params) -> Master {
         values.push((vr(spec.name), inputs.get(k).unwrap_or(f64::NAN)));
     }
     Master::start("dd", 1e-6, 1.0, &values)
-}
-
-fn directional(
-    m: &Master,
-    unknowns: &[u32],
-    knowns: &[u32],
-    seed: &[f64],
-) -> (fmi2Status, Vec<f64>) {
-    let mut out = vec![f64::NAN; unknowns.len()];
-    // SAFETY: arrays of the announced lengths, a live instance.
-    let s = unsafe {
-        fmi2GetDirectionalDerivative(
-            m.component(),
-            unknowns.as_ptr(),
-            unknowns.len(),
-            knowns.as_ptr(),
-            knowns.len(),
-            seed.as_ptr(),
-            out.as_mut_ptr(),
-        )
-    };
-    (s, out)
 }
 
 /// The unknowns (every output and state derivative) and the knowns (states, then inputs).
@@ -131,7 +108,7 @@ fn directional_derivatives_equal_central_differences_over_every_hybrid_state() {
         };
         let (coarse, fine) = (central(h), central(h / 2.0));
         let base = at(&x, &inputs, &p);
-        let (status, dd) = directional(&base, &unknowns, &knowns, &seed);
+        let (status, dd) = base.directional(&unknowns, &knowns, &seed);
         assert_eq!(status, fmi2Status::OK, "{}", base.log());
         let y0 = base.get(&unknowns);
         for (j, vr) in unknowns.iter().enumerate() {
@@ -168,7 +145,7 @@ fn unknowns_must_be_outputs_or_derivatives_and_knowns_inputs_or_states() {
     let m = Master::start("dd", 1e-6, 1.0, &[]);
     let (p1, u, der_i) = (vr("p1"), vr("U"), vr("der(I)"));
     // der(I) along U: the paper's (43), R_sum/N^2, with nothing else moving.
-    let (s, out) = directional(&m, &[der_i, p1], &[u], &[1.0]);
+    let (s, out) = m.directional(&[der_i, p1], &[u], &[1.0]);
     assert_eq!(s, fmi2Status::OK);
     assert!(out[0] > 0.0 && out[1] == 0.0, "{out:?}");
     // A parameter is not a known, a local not an unknown, a seed must be finite; each
@@ -195,7 +172,7 @@ fn unknowns_must_be_outputs_or_derivatives_and_knowns_inputs_or_states() {
         (vec![9999], vec![u], vec![1.0], "9999"),
     ] {
         let m = Master::start("dd", 1e-6, 1.0, &[]);
-        let (s, _) = directional(&m, &unknowns, &knowns, &seed);
+        let (s, _) = m.directional(&unknowns, &knowns, &seed);
         assert_eq!(s, fmi2Status::Error, "{needle}");
         assert!(m.logged(needle), "{needle}: {}", m.log());
     }

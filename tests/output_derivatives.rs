@@ -10,21 +10,6 @@ use protection_valve::fmi::exports::*;
 use protection_valve::fmi::types::*;
 use protection_valve::model::variables::{table, Causality, VarType};
 
-fn output_derivatives(m: &Master, vrs: &[u32], orders: &[i32]) -> (fmi2Status, Vec<f64>) {
-    let mut out = vec![f64::NAN; vrs.len()];
-    // SAFETY: arrays of the announced lengths, a live instance.
-    let s = unsafe {
-        fmi2GetRealOutputDerivatives(
-            m.component(),
-            vrs.as_ptr(),
-            vrs.len(),
-            orders.as_ptr(),
-            out.as_mut_ptr(),
-        )
-    };
-    (s, out)
-}
-
 /// The outputs after a step of `h` from the saved state `s`, which is restored after.
 fn after(m: &mut Master, s: fmi2FMUstate, vrs: &[u32], h: f64) -> Vec<f64> {
     let t = m.t;
@@ -76,7 +61,7 @@ fn output_derivatives_are_the_outputs_rates_at_the_end_of_a_step() {
     for (case, start, t) in cases {
         let mut m = Master::start(case, 1e-11, 10.0, &start);
         assert_eq!(m.step(t), fmi2Status::OK, "{}", m.log());
-        let (status, d) = output_derivatives(&m, &vrs, &orders);
+        let (status, d) = m.output_derivatives(&vrs, &orders);
         assert_eq!(status, fmi2Status::OK, "{}", m.log());
         let y0 = m.get(&vrs);
         let mut s: fmi2FMUstate = std::ptr::null_mut();
@@ -117,13 +102,13 @@ fn bad_output_derivative_requests_are_refused_with_the_reason() {
         (vec![123_456], vec![1], "unknown"),
     ] {
         let m2 = Master::start("bad-od-each", 1e-6, 1.0, &[]);
-        let (status, _) = output_derivatives(&m2, &vrs, &orders);
+        let (status, _) = m2.output_derivatives(&vrs, &orders);
         assert_eq!(status, fmi2Status::Error, "{needle}");
         assert!(m2.logged(needle), "{needle}: {}", m2.log());
     }
     // Before initialisation: not allowed.
     let (m3, _) = Master::initialising("od-init", 1e-6);
-    let (status, _) = output_derivatives(&m3, &[vr("p2")], &[1]);
+    let (status, _) = m3.output_derivatives(&[vr("p2")], &[1]);
     assert_eq!(status, fmi2Status::Error);
     drop(m);
 }

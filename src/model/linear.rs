@@ -57,10 +57,8 @@ pub fn pattern() -> &'static Evaluation<[bool; NK]> {
             pv: PvRegion::Open,
             mv: MvRegion::BothOpen,
         };
-        let (x0, i0) = sample(&mut rng, &by_flow, none);
-        let mut acc = evaluate(&by_flow, &x0, &i0.d, i0.u, none).map(|_| [false; NK]);
-        acc = union(&acc, &pattern_of(&by_flow, &mut rng, &modes(), 24));
-        union(&acc, &pattern_of(&by_pressure, &mut rng, &[none], 48))
+        let flow = pattern_of(&by_flow, &mut rng, &modes(), 24);
+        union(&flow, &pattern_of(&by_pressure, &mut rng, &[none], 48))
     })
 }
 

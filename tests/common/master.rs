@@ -189,6 +189,45 @@ impl Master {
         unsafe { fmi2ExitInitializationMode(self.c) }
     }
 
+    /// `fmi2GetDirectionalDerivative` of `unknowns` along `seed` of `knowns`, as it answers.
+    pub fn directional(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> (fmi2Status, Vec<f64>) {
+        let mut out = vec![f64::NAN; unknowns.len()];
+        // SAFETY: arrays of the announced lengths, a live instance.
+        let s = unsafe {
+            fmi2GetDirectionalDerivative(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out)
+    }
+
+    /// `fmi2GetRealOutputDerivatives` of `vrs` at `orders`, as it answers.
+    pub fn output_derivatives(&self, vrs: &[u32], orders: &[i32]) -> (fmi2Status, Vec<f64>) {
+        let mut out = vec![f64::NAN; vrs.len()];
+        // SAFETY: arrays of the announced lengths, a live instance.
+        let s = unsafe {
+            fmi2GetRealOutputDerivatives(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out)
+    }
+
     /// `fmi2GetReal` as it answers, whatever the status.
     pub fn try_get(&self, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
         let mut out = vec![f64::NAN; vrs.len()];
