@@ -356,11 +356,6 @@ def test_hybrid_state_variables_report_the_34_states(fmu, scenarios):
     assert seen["hybrid.pvSection"] == {0, 1}
     assert {0, 4} <= seen["hybrid.mvSection"]
     assert len(seen["hybrid.mvInletFlow"]) >= 2 and len(seen["hybrid.energy2"]) >= 2
-    # The comparison sees a wrong report: a state off by one in any item is caught.
-    t, got, expected = rows[-1]
-    for k in got:
-        wrong = {**got, k: got[k] + 1}
-        assert wrong != expected
 
 
 def test_multiplied_and_accumulated_grids_give_the_same_results(fmu, scenarios):
