@@ -47,6 +47,26 @@ def compare_reuse(study, n):
           f"instance ({(b - a) * 1e3:.2f} ms more); results identical: {same}")
 
 
+def summarise_c1(table, study):
+    """The share of samples that meet C1, and the standardised regression coefficients of the
+    figures of merit on the varied values."""
+    from pvfmu.study import sensitivities
+
+    ok = table[table["status"] == "ok"]
+    held = int((ok["c1_held"] == 1.0).sum())
+    print(f"  C1 (the circuit pressure within {study.c1_tolerance / 1e5 * 1e3:.0f} mbar of "
+          f"{study.target / 1e5:g} bar once reached) held in {held} of {len(ok)} samples that ran "
+          f"({held / max(len(ok), 1):.1%}); {len(table) - len(ok)} samples failed")
+    names = list(study.parameters)
+    print("  standardised regression coefficients:")
+    print("  | figure | " + " | ".join(names) + " |")
+    print("  " + "|---" * (len(names) + 1) + "|")
+    for fig in study.figures:
+        src = sensitivities(table, study, fig)
+        if src:
+            print(f"  | {fig} | " + " | ".join(f"{src[k]:+.2f}" for k in names) + " |")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("study")
@@ -66,18 +86,25 @@ def main(argv=None):
         return 2
     if a.samples:
         study.samples = a.samples
-    if not FMU.exists():
-        print(f"study: {FMU} is missing; run ./run build", file=sys.stderr)
+    target = ROOT / study.system if study.system else FMU
+    if not target.exists():
+        print(f"study: {target} is missing; run ./run build", file=sys.stderr)
+        return 2
+    if a.compare_reuse and study.system:
+        print("study: --compare-reuse measures the valve FMU's instances, not a system's", file=sys.stderr)
         return 2
     if a.compare_reuse:
         compare_reuse(study, a.compare_reuse)
         return 0
     out = Path(a.out) if a.out else ROOT / "results" / "studies" / study.name
-    table, stats = run_study(study, FMU, out, scheduler=a.scheduler, workers=a.workers,
+    table, stats = run_study(study, target, out, scheduler=a.scheduler, workers=a.workers,
                              fresh=a.fresh_instances)
     print(f"{study.name}: {stats['samples']} samples, {stats['skipped']} already done, "
           f"{stats['run']} run now")
-    if stats["run"]:
+    if stats["run"] and study.system:
+        print(f"  {stats['wall_seconds']:.1f} s on {stats['cores']} cores: "
+              f"{stats['seconds_per_run']:.2f} s per run of the system in a worker")
+    elif stats["run"]:
         fmu_ms = stats["fmu_seconds_per_run"] * 1e3
         run_ms = stats["seconds_per_run"] * 1e3
         print(f"  {stats['wall_seconds']:.1f} s on {stats['cores']} cores: "
@@ -102,6 +129,8 @@ def main(argv=None):
         if rel:
             print(f"  opening pressure against MODEL.md's static formula: largest difference "
                   f"{max(rel) * 100:.3f} %, mean {sum(rel) / len(rel) * 100:.3f} %")
+    if study.system:
+        summarise_c1(table, study)
     for p in plot(table, study, out):
         print(f"  wrote {p}")
     print(f"  wrote {out / 'table.parquet'}")

@@ -10,21 +10,31 @@ A specification (JSON) names
   parameters    the parameters or start values to fit, each with its bounds [lo, hi];
   noise         each measured output's noise standard deviation, in its unit;
 and optionally `start` (the first guess of each fitted value; by default the scenario's or
-the FMU's value), `tolerance` (the FMU's relative tolerance, default 1e-8), `fixed` (further
-parameters), `max_relative_stderr` (default 0.1, below) and `name` (the result folder's, by
-default the file's stem).
+the FMU's value), `tolerance` (the FMU's relative tolerance, default 1e-6), `fixed` (further
+parameters), `max_relative_stderr` (default 0.1, below), `starts`, `batches`, `spread`,
+`seed` and `max_evaluations` (the search, below), and `name` (the result folder's, by default
+the file's stem).
 
 The FMU is stepped from one measurement time to the next; an input measured at a time is
 held until the next (the way a bench logs what it applied), an input not measured is the
-scenario's. The residual of an output at a time is (model - measured) / noise. The fit is
-scipy's trust-region reflective least squares within the bounds, in variables scaled by each
-parameter's first guess. Sensitivities are forward differences, each at a relative step of
-1e-4 of the value (of the bounds' width for a value of 0), the runs of one Jacobian in
-parallel on Dask, each worker holding one FMU instance (`fmi2Reset` between runs). Forward
-rather than central: half the runs, and the step's truncation error (relative 1e-4) is far
-below the standard errors it feeds; the step is far above the solver's noise (at rtol 1e-8 a
-pressure carries less than 0.05 Pa of numerical error, and a step of 1e-4 moves it by tens of
-Pa or more for any parameter the data can see).
+scenario's. The residual of an output at a time is (model - measured) / noise. Each fit is
+scipy's trust-region reflective least squares within the bounds, in variables scaled by its
+start. Sensitivities are forward differences, each at a relative step of 1e-4 of the value
+(of the bounds' width for a value of 0), the runs of one Jacobian in parallel on Dask, each
+worker holding one FMU instance (`fmi2Reset` between runs). Forward rather than central:
+half the runs, and the step's truncation error (relative 1e-4) is far below the standard
+errors it feeds. At rtol 1e-6 a pressure of the paper's cases carries at most 1.4 Pa of
+numerical error (3e-3 of a 5 mbar noise), smooth in the parameters: a step of 1e-4 moves it
+by tens of Pa for anything the data can see. Every result reports the numerical error at its
+optimum against a run at a hundredth of the tolerance.
+
+The search: a hybrid model's least squares has local optima near the truth (the pressure
+limiting's steps move with the spring and the magnet). So a batch of `starts` (default 4)
+fits begins from the first guess and from points drawn within +-`spread` (default 20 %) of
+it; after every ROUND evaluations the worse half is dropped, until as many fits are left
+as there are workers, which run to convergence. A batch's best is accepted when its
+chi-square is what the stated noise gives (at most dof + 3 sqrt(2 dof)); otherwise another
+batch of new starts runs, up to `batches` (default 3), and the best of all is taken.
 
 At the optimum, the standard errors are those of the linearised model: the covariance
 s^2 (J^T J)^-1, with J the Jacobian of the residuals and s^2 the residual variance
@@ -33,7 +43,8 @@ sensitivity matrix is J with each column multiplied by its parameter's value: it
 values say how well the data fix relative changes of the parameters. A combination (a right
 singular vector) whose relative standard error s / singular value exceeds
 `max_relative_stderr` is one the data cannot determine: the set is refused with that
-combination, at the first guess before fitting and at the optimum, instead of numbers.
+combination, at the first guess (with s = 1, the stated noise) before fitting and at the
+optimum, instead of numbers.
 """
 
 import csv
@@ -51,10 +62,10 @@ from .scenario import INPUTS, START, Scenario
 ROOT = Path(__file__).resolve().parents[2]
 RESULTS = ROOT / "results" / "identify"
 REL_STEP = 1e-4
-DEFAULT_TOLERANCE = 1e-8
+DEFAULT_TOLERANCE = 1e-6
 DEFAULT_MAX_REL_STDERR = 0.1
 DEFAULT_STARTS = 4
-ROUND = 12
+ROUND = 10
 
 
 class IdentifyError(Exception):
@@ -169,7 +180,7 @@ class Spec:
             raise IdentifyError("specification: expected a JSON object")
         known = {"name", "measurements", "scenario", "parameters", "noise", "start", "tolerance",
                  "fixed", "max_relative_stderr", "description", "starts", "spread", "seed",
-                 "max_evaluations"}
+                 "max_evaluations", "batches"}
         extra = sorted(set(data) - known)
         if extra:
             raise IdentifyError(f"specification: unknown key(s) {', '.join(extra)}; expected {', '.join(sorted(known))}")
@@ -199,6 +210,9 @@ class Spec:
         self.max_evaluations = data.get("max_evaluations", 60)
         if not (isinstance(self.max_evaluations, int) and self.max_evaluations >= 1):
             raise IdentifyError(f"max_evaluations {self.max_evaluations!r}: expected a whole number >= 1")
+        self.max_batches = data.get("batches", 3)
+        if not (isinstance(self.max_batches, int) and 1 <= self.max_batches <= 16):
+            raise IdentifyError(f"batches {self.max_batches!r}: expected a whole number from 1 to 16")
         self.max_rel_stderr = float(data.get("max_relative_stderr", DEFAULT_MAX_REL_STDERR))
         if not self.max_rel_stderr > 0:
             raise IdentifyError(f"max_relative_stderr {self.max_rel_stderr!r}: expected > 0")
@@ -484,21 +498,28 @@ def describe(combo):
     return f"{what}: its relative standard error would be {combo['relative_stderr']:.3g}"
 
 
-def first_guesses(spec):
-    """The starts of the local fits: the first guess, and `starts` - 1 more drawn (a Latin
-    hypercube, seeded) within +-`spread` of it, inside the bounds."""
+def first_guesses(spec, batch=0):
+    """The starts of a batch of local fits: in the first, the first guess and `starts` - 1
+    more; in a later one, `starts` more; drawn (a Latin hypercube, seeded by the batch)
+    within +-`spread` of the first guess, inside the bounds."""
     x0 = np.array(spec.x0)
-    out = [x0]
-    n = spec.n_starts - 1
+    out = [x0] if batch == 0 else []
+    n = spec.n_starts - len(out)
     if n <= 0:
         return out
-    rng = np.random.default_rng(spec.seed)
+    rng = np.random.default_rng([spec.seed, batch])
     width = np.array([abs(v) if v != 0 else hi - lo for v, (lo, hi) in zip(x0, spec.bounds)]) * spec.spread
     lo = np.maximum(x0 - width, [b[0] for b in spec.bounds])
     hi = np.minimum(x0 + width, [b[1] for b in spec.bounds])
     cells = np.column_stack([rng.permutation(n) for _ in x0])
     u = (cells + rng.uniform(size=cells.shape)) / n
     return out + [lo + ui * (hi - lo) for ui in u]
+
+
+def consistent_with_noise(chi2, dof):
+    """Whether a chi-square is what the stated noise gives at an optimum: at most three of
+    its standard deviations, sqrt(2 dof), above dof."""
+    return chi2 <= dof + 3.0 * math.sqrt(2.0 * dof)
 
 
 def local_fit(fit, x0, max_evaluations):
@@ -519,12 +540,13 @@ def local_fit(fit, x0, max_evaluations):
             "jacobians": int(sol.njev or 0), "converged": sol.status > 0, "message": sol.message}
 
 
-def multistart(spec, fitters, starts):
+def multistart(spec, fitters, starts, workers):
     """Successive halving over the starts: every start takes ROUND evaluations; the better
-    half (by chi-square, converged or not) goes on for another ROUND, and so on until one is
-    left, which runs to convergence or `max_evaluations` in all. A start's later rounds go on
-    from where its last stopped. The fits of a round run at once, each in a thread of this
-    process sending its runs to the Dask workers."""
+    half (by chi-square, converged or not) goes on for another ROUND, and so on until as many
+    are left as there are workers (no fewer: a single fit leaves workers idle while it waits
+    for one run), which run to convergence or `max_evaluations` in all. A start's later
+    rounds go on from where its last stopped. The fits of a round run at once, each in a
+    thread of this process sending its runs to the Dask workers."""
     from concurrent.futures import ThreadPoolExecutor
 
     fits = [{"start": list(map(float, x)), "x": list(map(float, x)), "chi2": math.inf, "evaluations": 0,
@@ -532,7 +554,7 @@ def multistart(spec, fitters, starts):
     alive = list(range(len(fits)))
     with ThreadPoolExecutor(max_workers=len(fits)) as pool:
         while True:
-            last = len(alive) == 1
+            last = len(alive) <= max(1, workers)
             todo = [i for i in alive if not fits[i]["converged"]]
             budget = {i: (spec.max_evaluations - fits[i]["evaluations"]) if last
                       else min(ROUND, spec.max_evaluations - fits[i]["evaluations"]) for i in todo}
@@ -544,7 +566,7 @@ def multistart(spec, fitters, starts):
                 f["rounds"] += 1
                 f.update({k: out[k] for k in ("x", "chi2", "converged", "message")})
             if last:
-                return fits, alive[0]
+                return fits, min(alive, key=lambda i: fits[i]["chi2"])
             alive = sorted(alive, key=lambda i: fits[i]["chi2"])[: (len(alive) + 1) // 2]
 
 
@@ -568,7 +590,7 @@ def identify(spec, fmu_path, out_dir=None, workers=None, progress=True):
         [str(ROOT / "python"), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep)
     n_workers = workers or os.cpu_count()
     cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None)
+                           dashboard_address=":0")
     client = Client(cluster)
     t0 = time.perf_counter()
     try:
@@ -581,14 +603,30 @@ def identify(spec, fmu_path, out_dir=None, workers=None, progress=True):
             report = _undetermined(spec, first, "at the first guess")
             _write(out_dir, report, None, spec)
             raise Undetermined(report["reason"], report)
-        fitters = [fit] + [Fitter(spec, client, digest, blob, prob) for _ in range(spec.n_starts - 1)]
-        fits, best = multistart(spec, fitters, first_guesses(spec))
+        dof = len(spec.measurements.time) * len(spec.outputs) - len(spec.names)
+        # Batches of starts until the best optimum is what the stated noise gives, or
+        # `batches` of them: a local optimum of a hybrid model can lie close to the truth.
+        fits, best, batches, all_fitters = [], None, 0, []
+        while batches < spec.max_batches:
+            starts = first_guesses(spec, batches)
+            fitters = ([fit] if batches == 0 else []) + [Fitter(spec, client, digest, blob, prob)
+                                                         for _ in range(len(starts) - (batches == 0))]
+            all_fitters += fitters
+            new, i = multistart(spec, fitters, starts, n_workers)
+            for f in new:
+                f["batch"] = batches
+            batches += 1
+            if best is None or new[i]["chi2"] < fits[best]["chi2"]:
+                best = len(fits) + i
+            fits += new
+            if consistent_with_noise(fits[best]["chi2"], dof):
+                break
         x = np.array(fits[best]["x"])
         r = fit.residuals(x)
         final = analyse(spec, x, r, fit.jacobian(x))
         y = fit.outputs([x])[0]
         numerical = _numerical_error(fit, x, y)
-        runs = sum(f.runs for f in fitters)
+        runs = sum(f.runs for f in all_fitters)
         wall = time.perf_counter() - t0
     finally:
         client.close()
@@ -600,7 +638,9 @@ def identify(spec, fmu_path, out_dir=None, workers=None, progress=True):
         "noise": dict(zip(spec.outputs, spec.noise)), "tolerance": spec.tolerance,
         "finite_difference": {"scheme": "forward", "relative_step": REL_STEP},
         "optimizer": {"method": "trf", "starts": spec.n_starts, "spread": spec.spread,
-                      "best_start": best, "message": fits[best]["message"],
+                      "batches": batches, "best_start": best, "message": fits[best]["message"],
+                      "chi2": fits[best]["chi2"], "degrees_of_freedom": dof,
+                      "consistent_with_noise": consistent_with_noise(fits[best]["chi2"], dof),
                       "evaluations": fits[best]["evaluations"], "jacobians": fits[best]["jacobians"],
                       "fits": fits},
         "runs": runs, "wall_seconds": wall, "workers": n_workers,

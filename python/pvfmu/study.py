@@ -17,6 +17,17 @@ Figures of merit (all in SI units):
   limiting_error    p2 at the stop time minus the study's `target` (default 12.6 bar)
   p1_end, p2_end    the pressures at the stop time
 Crossings are interpolated linearly between communication points.
+
+A study of a coupled system (`"system": an SSP package, e.g. target/ssp/PressureLimiting.ssp)
+varies start values of its components, named `component.variable` (or one value set into
+several, `"set": ["compressor.TSuction", "valve.Tenv"]`), runs each sample with the project's
+Jacobi master (python/pvfmu/system.py) at the study's `step` until its `stop_time`, and has
+the figures of merit of the control aim C1 on the circuit pressure (`circuit.pReservoir`):
+  time_to_target         the first time it reaches the study's `target`
+  max_deviation          its largest distance from the target from then on
+  switchings_per_minute  the limiter's changes of U from then on, per minute
+  c1_held                1 if the target was reached and max_deviation <= `c1_tolerance`
+                         (default 500 mbar), else 0
 """
 
 import hashlib
@@ -38,7 +49,9 @@ ROOT = Path(__file__).resolve().parents[2]
 STUDY_DIR = ROOT / "studies"
 FIGURES = ["opening_pressure", "time_to_open", "closing_pressure", "time_to_close",
            "fill_time", "limiting_error", "p1_end", "p2_end"]
-UNITS = {"opening_pressure": "Pa", "closing_pressure": "Pa", "time_to_open": "s",
+SYSTEM_FIGURES = ["time_to_target", "max_deviation", "switchings_per_minute", "c1_held"]
+UNITS = {"time_to_target": "s", "max_deviation": "Pa", "switchings_per_minute": "1/min", "c1_held": "",
+         "opening_pressure": "Pa", "closing_pressure": "Pa", "time_to_open": "s",
          "time_to_close": "s", "fill_time": "s", "limiting_error": "Pa", "p1_end": "Pa",
          "p2_end": "Pa"}
 
@@ -53,24 +66,38 @@ class Study:
     def __init__(self, data, path=None):
         self.data = data
         self.path = path
+        self.system = data.get("system")
         try:
             self.name = data["name"]
-            self.scenario = Scenario.load(data["scenario"])
+            self.scenario = None if self.system else Scenario.load(data["scenario"])
             self.parameters = dict(data["parameters"])
+            if self.system:
+                self.stop_time = float(data["stop_time"])
         except KeyError as e:
             raise StudyError(f"study file lacks {e}") from None
         self.title = data.get("title", self.name)
-        self.stop_time = float(data.get("stop_time", self.scenario.stop_time))
+        if not self.system:
+            self.stop_time = float(data.get("stop_time", self.scenario.stop_time))
         self.step = float(data.get("step", 1e-3))
         self.tolerance = data.get("tolerance")
         self.seed = int(data.get("seed", 1))
         self.fill_level = float(data.get("fill_level", 9e5))
         self.target = float(data.get("target", 12.6e5))
-        self.figures = list(data.get("figures", FIGURES))
-        self.start = {**self.scenario.start, **data.get("start", {})}
+        known = SYSTEM_FIGURES if self.system else FIGURES
+        self.figures = list(data.get("figures", known))
+        self.start = {**self.scenario.start, **data.get("start", {})} if self.scenario else {}
         for f in self.figures:
-            if f not in FIGURES:
-                raise StudyError(f"unknown figure of merit {f!r}; one of {FIGURES}")
+            if f not in known:
+                raise StudyError(f"unknown figure of merit {f!r}; one of {known}")
+        if self.system:
+            self.c1_tolerance = float(data.get("c1_tolerance", 5e4))
+            self.targets = {}
+            for k, spec in self.parameters.items():
+                keys = spec.get("set", [k])
+                if not keys or not all(isinstance(x, str) and "." in x for x in keys):
+                    raise StudyError(f"{k}: a system study varies component.variable "
+                                     f"(or gives \"set\": [component.variable, ...])")
+                self.targets[k] = list(keys)
         grids = {k: v for k, v in self.parameters.items() if "grid" in v}
         if grids and len(grids) != len(self.parameters):
             raise StudyError("either every parameter has a grid (a full factorial) or none")
@@ -116,6 +143,9 @@ class Study:
 
     def experiment(self):
         """What a worker needs to run a sample: plain data, sent with each task."""
+        if self.system:
+            return {"targets": self.targets, "stop_time": self.stop_time, "step": self.step,
+                    "target": self.target, "c1_tolerance": self.c1_tolerance}
         scn = self.scenario
         return {
             "parameters": dict(scn.parameters),
@@ -279,6 +309,54 @@ def run_sample(fmu_bytes, digest, experiment, sample, fresh=False):
     return row
 
 
+def c1_figures(t, p, u, target, tolerance):
+    """The figures of merit of aim C1 from the circuit pressure `p` and the limiter's `u`."""
+    f = {k: math.nan for k in SYSTEM_FIGURES}
+    reached = np.nonzero(p >= target)[0]
+    if not len(reached):
+        f["c1_held"] = 0.0
+        return f
+    i = int(reached[0])
+    f["time_to_target"] = float(t[i])
+    f["max_deviation"] = float(np.max(np.abs(p[i:] - target)))
+    minutes = (t[-1] - t[i]) / 60.0
+    f["switchings_per_minute"] = float(np.count_nonzero(np.diff(u[i:]))) / minutes if minutes > 0 else math.nan
+    f["c1_held"] = 1.0 if f["max_deviation"] <= tolerance else 0.0
+    return f
+
+
+_SYSTEMS = {}
+
+
+def run_system_sample(ssp_bytes, digest, experiment, sample):
+    """A system study's task: one run of the coupled system, its table row. Never raises for
+    a sample an FMU refuses: the row records the status and the error."""
+    from . import system
+
+    t0 = time.perf_counter()
+    values = {k: v for k, v in sample.items() if k != "id"}
+    row = {"id": sample["id"], **values, "status": "ok", "error": "", "worker": os.getpid()}
+    path = _SYSTEMS.get(digest)
+    if path is None:
+        path = Path(tempfile.mkdtemp(prefix="pvfmu-system-")) / "system.ssp"
+        path.write_bytes(ssp_bytes)
+        _SYSTEMS[digest] = path
+    starts = {key: v for k, v in values.items() for key in experiment["targets"][k]}
+    try:
+        t, out, _ = system.simulate(path, experiment["step"], stop=experiment["stop_time"],
+                                    record=["circuit.pReservoir", "limiter.U"], every=experiment["step"],
+                                    starts=starts)
+        row.update(c1_figures(t, out["circuit.pReservoir"], out["limiter.U"], experiment["target"],
+                              experiment["c1_tolerance"]))
+    except Exception as e:  # an FMU refused a value or a step: the row says which and why
+        row["status"] = {2: "discard", 3: "error", 4: "fatal"}.get(getattr(e, "status", None), "error")
+        row["error"] = str(e)[:2000]
+        row.update({k: math.nan for k in SYSTEM_FIGURES})
+    row["seconds"] = time.perf_counter() - t0
+    row["fmu_seconds"] = math.nan
+    return row
+
+
 # --- on the client -------------------------------------------------------------------------
 
 def _package_zip():
@@ -344,7 +422,7 @@ def run_study(study, fmu_path, out_dir, scheduler=None, workers=None, progress=T
             os.environ["PYTHONPATH"] = os.pathsep.join(
                 [str(ROOT / "python"), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep)
             cluster = LocalCluster(n_workers=workers or os.cpu_count(), threads_per_worker=1,
-                                   processes=True, dashboard_address=None)
+                                   processes=True, dashboard_address=":0")
             client = Client(cluster)
         try:
             cores = sum(client.nthreads().values())
@@ -352,8 +430,12 @@ def run_study(study, fmu_path, out_dir, scheduler=None, workers=None, progress=T
             blob = client.scatter(fmu_bytes, broadcast=True)
             experiment = study.experiment()
             t0 = time.perf_counter()
-            futures = [client.submit(run_sample, blob, digest, experiment, s, fresh, pure=False)
-                       for s in todo]
+            if study.system:
+                futures = [client.submit(run_system_sample, blob, digest, experiment, s, pure=False)
+                           for s in todo]
+            else:
+                futures = [client.submit(run_sample, blob, digest, experiment, s, fresh, pure=False)
+                           for s in todo]
             rows, part, failed, shown = [], 0, 0, 0.0
             for fut in as_completed(futures):
                 row = fut.result()
@@ -378,7 +460,7 @@ def run_study(study, fmu_path, out_dir, scheduler=None, workers=None, progress=T
                 "failed": failed,
                 "wall_seconds": wall,
                 "runs_per_second_per_core": len(rows) / wall / cores,
-                "fmu_seconds_per_run": float(np.mean([r["fmu_seconds"] for r in ok])) if ok else math.nan,
+                "fmu_seconds_per_run": float(np.mean([r["fmu_seconds"] for r in ok])) if ok and not study.system else math.nan,
                 "seconds_per_run": float(np.mean([r["seconds"] for r in ok])) if ok else math.nan,
             })
         finally:
@@ -426,7 +508,14 @@ def plot(table, study, out_dir, figures=None):
         if len(col) == 0:
             continue
         scale, unit = (1e5, "bar") if UNITS[fig_name] == "Pa" else (1.0, UNITS[fig_name])
-        fig, axes = plt.subplots(1, len(names) + 2, figsize=(4 * (len(names) + 2), 3.6))
+        panels = len(names) + 2
+        cols = min(panels, 5)
+        rows = -(-panels // cols)
+        fig, grid = plt.subplots(rows, cols, figsize=(4 * cols, 3.6 * rows), squeeze=False)
+        axes = [ax for row in grid for ax in row]
+        for ax in axes[panels:]:
+            ax.set_visible(False)
+        axes = axes[:panels]
         axes[0].hist(col / scale, bins=40, color="tab:blue")
         axes[0].set_xlabel(f"{fig_name} [{unit}]")
         axes[0].set_ylabel("samples")

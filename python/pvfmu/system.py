@@ -104,6 +104,8 @@ class FmuComponent:
         s.enterInitializationMode()
         self._started = True
         for var, value in starts.items():
+            if var not in self.fmu.vr:
+                raise ValueError(f"{self.slave.instanceName}: no variable {var!r}")
             s.setReal([self.fmu.vr[var]], [value])
         s.exitInitializationMode()
 
@@ -147,13 +149,15 @@ MASTERS = ("jacobi", "gauss-seidel")
 
 
 def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=None, components=None,
-             extrapolate=False):
+             extrapolate=False, starts=None):
     """Run the system with communication step `step` until `stop` (the DefaultExperiment's
     by default), by the `master` ("jacobi" or "gauss-seidel"; the latter steps the components
     in `order`, by default the `.ssd`'s element order). `components` maps names of the
     `.ssd` to Python models that replace its FMUs there (the interface of FmuComponent).
-    Returns (time, {"component.variable": array}) sampled every `every` seconds, and the
-    final Real values of every component as `final[component][variable]`."""
+    `starts` ({"component.variable": value}) sets start values beyond (or instead of) the
+    `.ssd`'s parameter bindings. Returns (time, {"component.variable": array}) sampled every
+    `every` seconds, and the final Real values of every component as
+    `final[component][variable]`."""
     if master not in MASTERS:
         raise ValueError(f"master {master!r}: expected one of {MASTERS}")
     sys_ = load(ssp)
@@ -162,6 +166,11 @@ def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=
     order = names if order is None else list(order)
     if sorted(order) != sorted(names):
         raise ValueError(f"order {order}: expected each of {names} once")
+    for key, value in (starts or {}).items():
+        comp, _, var = key.partition(".")
+        if comp not in sys_.starts or not var:
+            raise ValueError(f"start {key!r}: expected component.variable, a component of {names}")
+        sys_.starts[comp][var] = float(value)
     parts = {}
     try:
         for name, path in sys_.components.items():
