@@ -30,12 +30,17 @@ def main():
     for name in names:
         case = identify_cases.cases()[name]
         truth = case["truth"]
-        est, se, walls, best = [], [], [], []
+        est, se, walls, best, refused = [], [], [], [], 0
         for seed in range(1, seeds + 1):
             with tempfile.TemporaryDirectory() as d:
                 spec_path = identify_cases.prepare(FMU, name, seed, d)
                 spec = ident.Spec.load(spec_path, variables)
-                rep = ident.identify(spec, FMU, out / f"{name}-seed{seed}", progress=False)
+                try:
+                    rep = ident.identify(spec, FMU, out / f"{name}-seed{seed}", progress=False)
+                except ident.Undetermined as e:
+                    print(f"{name} seed {seed}: refused: {e}", flush=True)
+                    refused += 1
+                    continue
             p = rep["parameters"]
             est.append([p[k]["estimate"] for k in truth])
             se.append([p[k]["stderr"] for k in truth])
@@ -46,7 +51,7 @@ def main():
                   f"(estimate - truth)/stderr: {', '.join(f'{k} {v:+.2f}' for k, v in zip(truth, z))}",
                   flush=True)
         est, se = np.array(est), np.array(se)
-        print(f"\n{name}: {seeds} seeds; each fit {min(walls):.1f}-{max(walls):.1f} s (median "
+        print(f"\n{name}: {seeds} seeds, {refused} refused; each fit {min(walls):.1f}-{max(walls):.1f} s (median "
               f"{np.median(walls):.1f}) on 2 Dask workers")
         print("| parameter | truth | mean estimate | spread of the estimates (sd) | mean reported stderr "
               "| spread / stderr | within 3 stderr |")

@@ -10,7 +10,8 @@ A specification (JSON) names
   parameters    the parameters or start values to fit, each with its bounds [lo, hi];
   noise         each measured output's noise standard deviation, in its unit;
 and optionally `start` (the first guess of each fitted value; by default the scenario's or
-the FMU's value), `tolerance` (the FMU's relative tolerance, default 1e-6), `fixed` (further
+the FMU's value), `tolerance` and `final_tolerance` (the FMU's relative tolerance in the
+search and in the final estimates, default 1e-6 and 1e-8), `fixed` (further
 parameters), `max_relative_stderr` (default 0.1, below), `starts`, `batches`, `spread`,
 `seed` and `max_evaluations` (the search, below), and `name` (the result folder's, by default
 the file's stem).
@@ -33,8 +34,10 @@ limiting's steps move with the spring and the magnet). So a batch of `starts` (d
 fits begins from the first guess and from points drawn within +-`spread` (default 20 %) of
 it; after every ROUND evaluations the worse half is dropped, until as many fits are left
 as there are workers, which run to convergence. A batch's best is accepted when its
-chi-square is what the stated noise gives (at most dof + 3 sqrt(2 dof)); otherwise another
-batch of new starts runs, up to `batches` (default 3), and the best of all is taken.
+chi-square is what the stated noise gives (at most dof + 2 sqrt(2 dof)); otherwise another
+batch of new starts runs, up to `batches` (default 3), and the best of all is taken. From the
+best, at most 15 evaluations at `final_tolerance` polish it, and the estimates and
+standard errors are taken there.
 
 At the optimum, the standard errors are those of the linearised model: the covariance
 s^2 (J^T J)^-1, with J the Jacobian of the residuals and s^2 the residual variance
@@ -63,6 +66,8 @@ ROOT = Path(__file__).resolve().parents[2]
 RESULTS = ROOT / "results" / "identify"
 REL_STEP = 1e-4
 DEFAULT_TOLERANCE = 1e-6
+DEFAULT_FINAL_TOLERANCE = 1e-8
+POLISH = 15
 DEFAULT_MAX_REL_STDERR = 0.1
 DEFAULT_STARTS = 4
 ROUND = 10
@@ -180,7 +185,7 @@ class Spec:
             raise IdentifyError("specification: expected a JSON object")
         known = {"name", "measurements", "scenario", "parameters", "noise", "start", "tolerance",
                  "fixed", "max_relative_stderr", "description", "starts", "spread", "seed",
-                 "max_evaluations", "batches"}
+                 "max_evaluations", "batches", "final_tolerance"}
         extra = sorted(set(data) - known)
         if extra:
             raise IdentifyError(f"specification: unknown key(s) {', '.join(extra)}; expected {', '.join(sorted(known))}")
@@ -213,6 +218,9 @@ class Spec:
         self.max_batches = data.get("batches", 3)
         if not (isinstance(self.max_batches, int) and 1 <= self.max_batches <= 16):
             raise IdentifyError(f"batches {self.max_batches!r}: expected a whole number from 1 to 16")
+        self.final_tolerance = float(data.get("final_tolerance", min(self.tolerance, DEFAULT_FINAL_TOLERANCE)))
+        if not 0 < self.final_tolerance <= self.tolerance:
+            raise IdentifyError(f"final_tolerance {self.final_tolerance!r}: expected 0 < it <= tolerance")
         self.max_rel_stderr = float(data.get("max_relative_stderr", DEFAULT_MAX_REL_STDERR))
         if not self.max_rel_stderr > 0:
             raise IdentifyError(f"max_relative_stderr {self.max_rel_stderr!r}: expected > 0")
@@ -415,9 +423,12 @@ class Fitter:
         self.runs = 0
         self._cache = {}
 
+    tolerance = None  # the FMU's tolerance of this fitter's runs, if not the problem's
+
     def _submit(self, x):
         values = dict(zip(self.spec.names, map(float, x)))
-        return self.client.submit(run_model, self.blob, self.digest, self.prob, values, pure=False)
+        return self.client.submit(run_model, self.blob, self.digest, self.prob, values, self.tolerance,
+                                  pure=False)
 
     def residuals_of(self, y):
         return ((y - self.measured) / self.noise).ravel(order="F")
@@ -517,9 +528,12 @@ def first_guesses(spec, batch=0):
 
 
 def consistent_with_noise(chi2, dof):
-    """Whether a chi-square is what the stated noise gives at an optimum: at most three of
-    its standard deviations, sqrt(2 dof), above dof."""
-    return chi2 <= dof + 3.0 * math.sqrt(2.0 * dof)
+    """Whether a chi-square is what the stated noise gives at an optimum: at most two of its
+    standard deviations, sqrt(2 dof), above dof. Two, not three: a local optimum of the
+    pressure limiting lies 2.6 of them above the true one (chi-square 1115 against 1000 at
+    dof 998), and a true optimum refused (one in 40) only costs another batch, since the best
+    of all batches is taken."""
+    return chi2 <= dof + 2.0 * math.sqrt(2.0 * dof)
 
 
 def local_fit(fit, x0, max_evaluations):
@@ -621,11 +635,20 @@ def identify(spec, fmu_path, out_dir=None, workers=None, progress=True):
             fits += new
             if consistent_with_noise(fits[best]["chi2"], dof):
                 break
-        x = np.array(fits[best]["x"])
-        r = fit.residuals(x)
-        final = analyse(spec, x, r, fit.jacobian(x))
-        y = fit.outputs([x])[0]
-        numerical = _numerical_error(fit, x, y)
+        # The polish: from the best, a few evaluations at the final tolerance, where the
+        # estimates and standard errors are taken. The search's tolerance is fast and its
+        # error far below the noise, but its numerical noise in a forward difference along
+        # the weakest direction inflates J^T J there: measured, the pressure limiting's
+        # standard errors came out 20-30 % small against the spread over 20 seeds.
+        polish = Fitter(spec, client, digest, blob, prob)
+        polish.tolerance = spec.final_tolerance
+        all_fitters.append(polish)
+        out = local_fit(polish, fits[best]["x"], POLISH)
+        x = np.array(out["x"])
+        r = polish.residuals(x)
+        final = analyse(spec, x, r, polish.jacobian(x))
+        y = polish.outputs([x])[0]
+        numerical = _numerical_error(polish, x, y)
         runs = sum(f.runs for f in all_fitters)
         wall = time.perf_counter() - t0
     finally:
@@ -636,13 +659,16 @@ def identify(spec, fmu_path, out_dir=None, workers=None, progress=True):
         "name": spec.name, "scenario": spec.scenario.name,
         "measurements": str(spec.measurements.path.name), "outputs": spec.outputs,
         "noise": dict(zip(spec.outputs, spec.noise)), "tolerance": spec.tolerance,
+        "final_tolerance": spec.final_tolerance,
         "finite_difference": {"scheme": "forward", "relative_step": REL_STEP},
         "optimizer": {"method": "trf", "starts": spec.n_starts, "spread": spec.spread,
                       "batches": batches, "best_start": best, "message": fits[best]["message"],
                       "chi2": fits[best]["chi2"], "degrees_of_freedom": dof,
                       "consistent_with_noise": consistent_with_noise(fits[best]["chi2"], dof),
                       "evaluations": fits[best]["evaluations"], "jacobians": fits[best]["jacobians"],
-                      "fits": fits},
+                      "fits": fits,
+                      "polish": {"tolerance": spec.final_tolerance, "evaluations": out["evaluations"],
+                                 "chi2": out["chi2"], "message": out["message"]}},
         "runs": runs, "wall_seconds": wall, "workers": n_workers,
         "residual_sd_over_noise": math.sqrt(final["residual_variance"]),
         "singular_values": final["singular_values"],
@@ -666,11 +692,15 @@ def identify(spec, fmu_path, out_dir=None, workers=None, progress=True):
 
 def _numerical_error(fit, x, y):
     """The largest difference, per output and in noise standard deviations, between the run at
-    the fit's tolerance and one at a hundredth of it, at the optimum: the model's numerical
-    error must stay well below the noise."""
+    the search's tolerance (`y` is at the final one) and one at a hundredth of the final one,
+    at the optimum: the model's numerical error must stay well below the noise."""
     values = dict(zip(fit.spec.names, map(float, x)))
     fine = fit.client.submit(run_model, fit.blob, fit.digest, fit.prob, values,
-                             fit.spec.tolerance / 100, pure=False).result()
+                             fit.spec.final_tolerance / 100, pure=False).result()
+    coarse = fit.client.submit(run_model, fit.blob, fit.digest, fit.prob, values,
+                               fit.spec.tolerance, pure=False).result()
+    fit.runs += 1
+    y = coarse
     fit.runs += 1
     return {k: float(np.max(np.abs(y[:, i] - fine[:, i])) / sd)
             for i, (k, sd) in enumerate(zip(fit.spec.outputs, fit.spec.noise))}
@@ -717,10 +747,12 @@ def _report_text(rep, spec):
     lines += ["",
               f"- residual standard deviation over the stated noise: {rep['residual_sd_over_noise']:.4f}",
               "- scaled sensitivity singular values: " + ", ".join(f"{v:.4g}" for v in rep["singular_values"]),
-              f"- the model's numerical error (tolerance {rep['tolerance']:g} against a hundredth of it), "
+              f"- the model's numerical error (the search's tolerance {rep['tolerance']:g} against "
+              f"{rep['final_tolerance'] / 100:g}; the estimates are taken at {rep['final_tolerance']:g}), "
               f"in noise standard deviations: {num}",
-              f"- {rep['optimizer']['evaluations']} residual evaluations, {rep['optimizer']['jacobians']} "
-              f"Jacobians, {rep['runs']} runs of the FMU on {rep['workers']} Dask workers, "
+              f"- {len(rep['optimizer']['fits'])} starts in {rep['optimizer']['batches']} batch(es); the best: "
+              f"{rep['optimizer']['evaluations']} residual evaluations, {rep['optimizer']['jacobians']} "
+              f"Jacobians, and {rep['optimizer']['polish']['evaluations']} to polish it; {rep['runs']} runs of the FMU on {rep['workers']} Dask workers, "
               f"{rep['wall_seconds']:.1f} s; {rep['optimizer']['message']}", ""]
     return "\n".join(lines)
 
