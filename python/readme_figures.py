@@ -85,6 +85,8 @@ FIGURES = [
      "tests/model.rs", "fn declared_dependencies_are_what_the_equations_give() {"),
     ("give a switched input as duplicated time stamps (fmpy interpolates linearly otherwise); see\n`tests/python/test_scenarios.py`",
      "tests/python/test_scenarios.py", "assert band_failures(scn, res) == []"),
+    ("asserts two noise seeds of each, every estimate within 3 standard errors of the truth",
+     "tests/python/test_identify.py", 'assert abs(z) <= 3.0, f"{k}: {z:+.2f} standard errors from the truth"'),
 ]
 
 HEADER = """# What the tests assert
