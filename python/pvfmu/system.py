@@ -92,7 +92,8 @@ class FmuComponent:
 
     def __init__(self, name, path):
         self.fmu = Fmu(path)
-        self.slave = self.fmu.slave(name, Log())
+        self.log = Log()
+        self.slave = self.fmu.slave(name, self.log)
         self._started = False
         cs = self.fmu.md.coSimulation
         self.has_rates = cs is not None and (cs.maxOutputDerivativeOrder or 0) >= 1
@@ -212,6 +213,15 @@ def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=
         out = {key: data[:, i] for i, (key, _) in enumerate(rec)}
         final = {name: part.final() for name, part in parts.items()}
         return np.array(times), out, final
+    except Exception as e:
+        # fmpy's exception names the call; the FMU's logged error says why
+        said = [f"{name}: {m}" for name, part in parts.items() for _, st, _, m in getattr(part, "log", Log()).messages
+                if st >= 2]
+        if not said:
+            raise
+        err = RuntimeError(f"{e}; {'; '.join(said[-3:])}")
+        err.status = getattr(e, "status", None)
+        raise err from e
     finally:
         for part in parts.values():
             part.close()
