@@ -36,7 +36,7 @@ def main():
                 spec_path = identify_cases.prepare(FMU, name, seed, d)
                 spec = ident.Spec.load(spec_path, variables)
                 try:
-                    rep = ident.identify(spec, FMU, out / f"{name}-seed{seed}", progress=False)
+                    rep = ident.identify(spec, FMU, out / f"{name}-seed{seed}")
                 except ident.Undetermined as e:
                     print(f"{name} seed {seed}: refused: {e}", flush=True)
                     refused += 1

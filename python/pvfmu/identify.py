@@ -359,16 +359,19 @@ def run_model(fmu_bytes, digest, problem, values, tolerance=None):
         s.terminate()
         return y
     except Exception as e:
-        errors = [m for _, st, _, m in log.messages if st >= 2]
-        entry["used"] = True
-        try:
-            s.reset()
-            entry["used"] = False
-        except Exception:
-            entry["slave"] = fmu.slave(entry["name"], log)
-            entry["used"] = False
-        detail = errors[-1] if errors else str(e)
-        raise IdentifyError(f"the FMU refused the run with {values}: {detail}") from None
+        raise IdentifyError(f"the FMU refused the run with {values}: {_refused(entry, e)}") from None
+
+
+def _refused(entry, e):
+    """After a refused call on the worker's instance: its last logged error (or the call's),
+    with the instance reset, or made anew where it cannot be reset."""
+    errors = [m for _, st, _, m in entry["log"].messages if st >= 2]
+    try:
+        entry["slave"].reset()
+    except Exception:
+        entry["slave"] = entry["fmu"].slave(entry["name"], entry["log"])
+    entry["used"] = False
+    return errors[-1] if errors else str(e)
 
 
 def check_bounds(spec, fmu_bytes, digest):
@@ -394,14 +397,8 @@ def check_bounds(spec, fmu_bytes, digest):
                 s.exitInitializationMode()
                 s.terminate()
             except Exception as e:
-                errors = [m for _, st, _, m in log.messages if st >= 2]
-                try:
-                    s.reset()
-                except Exception:
-                    entry["slave"] = fmu.slave(entry["name"], log)
-                entry["used"] = False
                 raise IdentifyError(f"parameter {k!r}: the bound {bound!r} breaks the FMU's rules: "
-                                    f"{errors[-1] if errors else e}") from None
+                                    f"{_refused(entry, e)}") from None
 
 
 # --- the fit -------------------------------------------------------------------------------
@@ -584,7 +581,7 @@ def multistart(spec, fitters, starts, workers):
             alive = sorted(alive, key=lambda i: fits[i]["chi2"])[: (len(alive) + 1) // 2]
 
 
-def identify(spec, fmu_path, out_dir=None, workers=None, progress=True):
+def identify(spec, fmu_path, out_dir=None, workers=None):
     """Fit `spec` with the FMU at `fmu_path`; write the results folder and return its
     result dictionary. Raises IdentifyError before writing anything for unusable input, and
     Undetermined (after writing the report of why) for a set the data cannot determine.
@@ -648,7 +645,7 @@ def identify(spec, fmu_path, out_dir=None, workers=None, progress=True):
         r = polish.residuals(x)
         final = analyse(spec, x, r, polish.jacobian(x))
         y = polish.outputs([x])[0]
-        numerical = _numerical_error(polish, x, y)
+        numerical = _numerical_error(polish, x)
         runs = sum(f.runs for f in all_fitters)
         wall = time.perf_counter() - t0
     finally:
@@ -690,19 +687,16 @@ def identify(spec, fmu_path, out_dir=None, workers=None, progress=True):
     return report
 
 
-def _numerical_error(fit, x, y):
+def _numerical_error(fit, x):
     """The largest difference, per output and in noise standard deviations, between the run at
-    the search's tolerance (`y` is at the final one) and one at a hundredth of the final one,
-    at the optimum: the model's numerical error must stay well below the noise."""
+    the search's tolerance and one at a hundredth of the final one, at the optimum: the
+    model's numerical error must stay well below the noise."""
     values = dict(zip(fit.spec.names, map(float, x)))
-    fine = fit.client.submit(run_model, fit.blob, fit.digest, fit.prob, values,
-                             fit.spec.final_tolerance / 100, pure=False).result()
-    coarse = fit.client.submit(run_model, fit.blob, fit.digest, fit.prob, values,
-                               fit.spec.tolerance, pure=False).result()
-    fit.runs += 1
-    y = coarse
-    fit.runs += 1
-    return {k: float(np.max(np.abs(y[:, i] - fine[:, i])) / sd)
+    fine, coarse = (fit.client.submit(run_model, fit.blob, fit.digest, fit.prob, values, tol, pure=False)
+                    for tol in (fit.spec.final_tolerance / 100, fit.spec.tolerance))
+    fine, coarse = fine.result(), coarse.result()
+    fit.runs += 2
+    return {k: float(np.max(np.abs(coarse[:, i] - fine[:, i])) / sd)
             for i, (k, sd) in enumerate(zip(fit.spec.outputs, fit.spec.noise))}
 
 

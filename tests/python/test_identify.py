@@ -6,7 +6,6 @@ refused with an error that names the problem, writing nothing."""
 
 import json
 import math
-import shutil
 import sys
 
 import numpy as np
@@ -70,8 +69,8 @@ def test_a_parameter_the_case_never_excites_is_refused_with_the_reason(fmu_path,
 
 
 def test_a_combination_the_data_cannot_separate_is_named(fmu_path, variables, tmp_path):
-    """The fill-up sees the spring's preload cPV*x0PV through the opening pressure; from 20 s
-    of 1 kHz data it can tell the two apart only to about 6 %: more than a required 1 %."""
+    """The fill-up sees the spring's preload cPV*x0PV through the opening pressure, and their
+    ratio less well: not to a required 1 %."""
     spec_path = identify_cases.prepare(fmu_path, "fill-up", 1, tmp_path)
     data = json.loads(spec_path.read_text())
     data["parameters"] = {"cPV": [10000.0, 20000.0], "x0PV": [0.01, 0.015]}
@@ -149,4 +148,3 @@ def test_the_standard_errors_come_from_the_jacobian_and_the_residual_variance():
 def test_cli_usage_errors_are_clear(tmp_path, capsys):
     assert cli.main([str(tmp_path / "missing.json")]) == 2
     assert "missing.json" in capsys.readouterr().err
-    shutil.rmtree(tmp_path, ignore_errors=True)
