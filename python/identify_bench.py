@@ -21,7 +21,9 @@ FMU = ROOT / "target" / "fmu" / "ProtectionValve.fmu"
 
 
 def main():
-    seeds = int(sys.argv[1]) if len(sys.argv) > 1 else 20
+    arg = sys.argv[1] if len(sys.argv) > 1 else "20"
+    seed_list = [int(v) for v in arg.split(",")] if "," in arg else list(range(1, int(arg) + 1))
+    seeds = len(seed_list)
     names = sys.argv[2:] or list(identify_cases.cases())
     fmu = Fmu(FMU)
     variables = ident.Variables(fmu.md)
@@ -31,7 +33,7 @@ def main():
         case = identify_cases.cases()[name]
         truth = case["truth"]
         est, se, walls, best, refused = [], [], [], [], 0
-        for seed in range(1, seeds + 1):
+        for seed in seed_list:
             with tempfile.TemporaryDirectory() as d:
                 spec_path = identify_cases.prepare(FMU, name, seed, d)
                 spec = ident.Spec.load(spec_path, variables)

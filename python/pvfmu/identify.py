@@ -13,7 +13,7 @@ and optionally `start` (the first guess of each fitted value; by default the sce
 the FMU's value), `tolerance` and `final_tolerance` (the FMU's relative tolerance in the
 search and in the final estimates, default 1e-6 and 1e-8), `fixed` (further
 parameters), `max_relative_stderr` (default 0.1, below), `starts`, `batches`, `spread`,
-`seed` and `max_evaluations` (the search, below), and `name` (the result folder's, by default
+`hop`, `seed` and `max_evaluations` (the search, below), and `name` (the result folder's, by default
 the file's stem).
 
 The FMU is stepped from one measurement time to the next; an input measured at a time is
@@ -35,7 +35,11 @@ fits begins from the first guess and from points drawn within +-`spread` (defaul
 it; after every ROUND evaluations the worse half is dropped, until as many fits are left
 as there are workers, which run to convergence. A batch's best is accepted when its
 chi-square is what the stated noise gives (at most dof + 2 sqrt(2 dof)); otherwise another
-batch of new starts runs, up to `batches` (default 3), and the best of all is taken. From the
+batch runs, up to `batches` (default 3), from `starts` points within +-`hop` (default 5 %)
+of the best so far, and the best of all is taken. Near, not anew: a local optimum of the
+pressure limiting lies a few per cent from the true one, behind a jump of the chi-square
+(an event that appears or vanishes) that a local fit does not cross, and a start drawn
+within 5 % lands beyond it far more often than one within 20 % of the first guess. From the
 best, at most 15 evaluations at `final_tolerance` polish it, and the estimates and
 standard errors are taken there.
 
@@ -71,6 +75,7 @@ POLISH = 15
 DEFAULT_MAX_REL_STDERR = 0.1
 DEFAULT_STARTS = 4
 ROUND = 10
+DEFAULT_HOP = 0.05
 
 
 class IdentifyError(Exception):
@@ -185,7 +190,7 @@ class Spec:
             raise IdentifyError("specification: expected a JSON object")
         known = {"name", "measurements", "scenario", "parameters", "noise", "start", "tolerance",
                  "fixed", "max_relative_stderr", "description", "starts", "spread", "seed",
-                 "max_evaluations", "batches", "final_tolerance"}
+                 "max_evaluations", "batches", "final_tolerance", "hop"}
         extra = sorted(set(data) - known)
         if extra:
             raise IdentifyError(f"specification: unknown key(s) {', '.join(extra)}; expected {', '.join(sorted(known))}")
@@ -209,6 +214,9 @@ class Spec:
         self.spread = float(data.get("spread", 0.2))
         if not 0 < self.spread < 1:
             raise IdentifyError(f"spread {self.spread!r}: expected 0 < spread < 1")
+        self.hop = float(data.get("hop", DEFAULT_HOP))
+        if not 0 < self.hop < 1:
+            raise IdentifyError(f"hop {self.hop!r}: expected 0 < hop < 1")
         self.seed = data.get("seed", 1)
         if not isinstance(self.seed, int):
             raise IdentifyError(f"seed {self.seed!r}: expected a whole number")
@@ -506,17 +514,19 @@ def describe(combo):
     return f"{what}: its relative standard error would be {combo['relative_stderr']:.3g}"
 
 
-def first_guesses(spec, batch=0):
+def first_guesses(spec, batch=0, around=None):
     """The starts of a batch of local fits: in the first, the first guess and `starts` - 1
-    more; in a later one, `starts` more; drawn (a Latin hypercube, seeded by the batch)
-    within +-`spread` of the first guess, inside the bounds."""
-    x0 = np.array(spec.x0)
+    more drawn within +-`spread` of it; in a later one, `starts` drawn within +-`hop` of
+    `around` (the best optimum so far). Drawn as a Latin hypercube seeded by the batch,
+    inside the bounds."""
+    x0 = np.array(spec.x0 if around is None else around, float)
     out = [x0] if batch == 0 else []
     n = spec.n_starts - len(out)
     if n <= 0:
         return out
     rng = np.random.default_rng([spec.seed, batch])
-    width = np.array([abs(v) if v != 0 else hi - lo for v, (lo, hi) in zip(x0, spec.bounds)]) * spec.spread
+    frac = spec.spread if batch == 0 else spec.hop
+    width = np.array([abs(v) if v != 0 else hi - lo for v, (lo, hi) in zip(x0, spec.bounds)]) * frac
     lo = np.maximum(x0 - width, [b[0] for b in spec.bounds])
     hi = np.minimum(x0 + width, [b[1] for b in spec.bounds])
     cells = np.column_stack([rng.permutation(n) for _ in x0])
@@ -619,7 +629,7 @@ def identify(spec, fmu_path, out_dir=None, workers=None):
         # `batches` of them: a local optimum of a hybrid model can lie close to the truth.
         fits, best, batches, all_fitters = [], None, 0, []
         while batches < spec.max_batches:
-            starts = first_guesses(spec, batches)
+            starts = first_guesses(spec, batches, None if best is None else fits[best]["x"])
             fitters = ([fit] if batches == 0 else []) + [Fitter(spec, client, digest, blob, prob)
                                                          for _ in range(len(starts) - (batches == 0))]
             all_fitters += fitters
@@ -658,7 +668,7 @@ def identify(spec, fmu_path, out_dir=None, workers=None):
         "noise": dict(zip(spec.outputs, spec.noise)), "tolerance": spec.tolerance,
         "final_tolerance": spec.final_tolerance,
         "finite_difference": {"scheme": "forward", "relative_step": REL_STEP},
-        "optimizer": {"method": "trf", "starts": spec.n_starts, "spread": spec.spread,
+        "optimizer": {"method": "trf", "starts": spec.n_starts, "spread": spec.spread, "hop": spec.hop,
                       "batches": batches, "best_start": best, "message": fits[best]["message"],
                       "chi2": fits[best]["chi2"], "degrees_of_freedom": dof,
                       "consistent_with_noise": consistent_with_noise(fits[best]["chi2"], dof),
