@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{6c4bc95c-17dc-fea5-9b19-30c4140fe8f0}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{6c4bc95c-17dc-fea5-9b19-30c4140fe8f0}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="ProtectionValve" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ProtectionValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -80,10 +80,10 @@
   <LogCategories>
     <Category name="logEvents" description="each hybrid-state change by name, with its time"/>
     <Category name="logSolver" description="solver statistics per fmi2DoStep"/>
-    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
-    <Category name="logStatusDiscard" description="calls that returned fmi2Discard"/>
-    <Category name="logStatusError" description="calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logStatusWarning" description="calls that returned Warning"/>
+    <Category name="logStatusDiscard" description="calls that returned Discard"/>
+    <Category name="logStatusError" description="calls that returned Error"/>
+    <Category name="logStatusFatal" description="calls that returned Fatal"/>
     <Category name="logAll" description="everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="20" tolerance="1e-6" stepSize="1e-3"/>

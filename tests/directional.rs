@@ -9,9 +9,9 @@ mod common;
 use common::master::{vr, Master};
 use common::sample::{mode_of, near_tracked_surface, random_sample, Rng};
 use protection_valve::fmi::types::fmi2Status;
+use protection_valve::fmi::variables::{table, Causality, VarType};
 use protection_valve::model::mode::{HybridReport, N_HYBRID_STATES};
 use protection_valve::model::state::{q, INPUTS};
-use protection_valve::model::variables::{table, Causality, VarType};
 use protection_valve::model::{Inputs, Params, NQ};
 
 /// The FMU at state `x` with `inputs`: start values and the start temperatures that give the

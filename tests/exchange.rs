@@ -8,9 +8,9 @@ mod common;
 use common::master::{vr, Master};
 use protection_valve::fmi::exports::*;
 use protection_valve::fmi::types::*;
+use protection_valve::fmi::variables::table;
 use protection_valve::model::state::q;
 use protection_valve::model::surfaces::N_LOCATED;
-use protection_valve::model::variables::table;
 
 const NX: usize = 15;
 
@@ -117,7 +117,7 @@ fn an_event_switches_the_hybrid_mode_where_the_state_has_crossed() {
         assert_eq!((s, enter, stop), (fmi2Status::OK, FMI2_TRUE, FMI2_FALSE));
         let seated = m.get_integers(&[common::master::vr_of(
             "hybrid.pvSection",
-            protection_valve::model::variables::VarType::Integer,
+            protection_valve::fmi::variables::VarType::Integer,
         )]);
         assert_eq!(fmi2EnterEventMode(m.component()), fmi2Status::OK);
         let _ = event_update(&m);

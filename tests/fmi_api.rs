@@ -5,7 +5,8 @@
 mod fmu {
     pub use protection_valve::fmi::exports;
     pub use protection_valve::fmi::valve::Valve as Model;
-    use protection_valve::model::{state::q, variables::VR_STATE};
+    use protection_valve::fmi::variables::VR_STATE;
+    use protection_valve::model::state::q;
 
     /// `p1`, which the fill-up (the default) raises.
     pub const OUTPUT: u32 = VR_STATE + q::P1 as u32;

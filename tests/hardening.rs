@@ -128,8 +128,8 @@ fn volumes_no_real_valve_has_are_refused_at_initialisation() {
 
 /// An instance with no logger, for the calls made here directly.
 fn unsafe_instance() -> fmi2Component {
-    let guid = std::ffi::CString::new(protection_valve::model::variables::guid(
-        &protection_valve::model::variables::table(),
+    let guid = std::ffi::CString::new(protection_valve::fmi::variables::guid(
+        &protection_valve::fmi::variables::table(),
     ))
     .unwrap_or_default();
     let cb = fmi2CallbackFunctions {
@@ -385,8 +385,8 @@ fn a_logger_may_call_back_into_the_instance() {
         fmi2String,
         ...
     );
-    let guid = std::ffi::CString::new(protection_valve::model::variables::guid(
-        &protection_valve::model::variables::table(),
+    let guid = std::ffi::CString::new(protection_valve::fmi::variables::guid(
+        &protection_valve::fmi::variables::table(),
     ))
     .unwrap_or_default();
     let cell = Box::new(std::cell::Cell::new(

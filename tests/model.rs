@@ -424,9 +424,9 @@ fn every_parameter_violation_is_reported_by_name() {
 /// from dual numbers: two ways to the same answer).
 #[test]
 fn declared_dependencies_are_what_the_equations_give() {
+    use protection_valve::fmi::variables::{table, Causality};
     use protection_valve::model::outputs::OUTPUTS;
     use protection_valve::model::state::INPUTS;
-    use protection_valve::model::variables::{table, Causality};
     use std::collections::BTreeSet;
     // With a leak, as in the circuit-defect case: the default has none; the circuit port by
     // flow and by pressure (ModelStructure lists what either kind may depend on).
@@ -495,4 +495,25 @@ fn declared_dependencies_are_what_the_equations_give() {
         missing.is_empty() && extra.is_empty(),
         "not declared: {missing:?}; declared, not found: {extra:?}"
     );
+}
+
+/// The model of record knows no FMI type: no file of `src/model/` names the FMI shell (the
+/// variable table, the FMU's, lives in `src/fmi/`).
+#[test]
+fn the_model_of_record_names_no_fmi_shell() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/model");
+    let mut files = 0;
+    for entry in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
+        let path = entry.path();
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        files += 1;
+        for needle in ["fmi_shell", "crate::fmi"] {
+            assert!(
+                !text.contains(needle),
+                "{} names {needle:?}: the model of record knows no FMI layer",
+                path.display()
+            );
+        }
+    }
+    assert!(files >= 9, "read {files} files of {}", dir.display());
 }

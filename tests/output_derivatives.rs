@@ -8,7 +8,7 @@ mod common;
 use common::master::{vr, Master};
 use protection_valve::fmi::exports::*;
 use protection_valve::fmi::types::*;
-use protection_valve::model::variables::{table, Causality, VarType};
+use protection_valve::fmi::variables::{table, Causality, VarType};
 
 /// The outputs after a step of `h` from the saved state `s`, which is restored after.
 fn after(m: &mut Master, s: fmi2FMUstate, vrs: &[u32], h: f64) -> Vec<f64> {

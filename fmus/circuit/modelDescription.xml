@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{25374e5d-96e8-f266-a106-4fbe81337bdc}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{25374e5d-96e8-f266-a106-4fbe81337bdc}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BrakeCircuit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -29,10 +29,10 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
-    <Category name="logStatusDiscard" description="calls that returned fmi2Discard"/>
-    <Category name="logStatusError" description="calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logStatusWarning" description="calls that returned Warning"/>
+    <Category name="logStatusDiscard" description="calls that returned Discard"/>
+    <Category name="logStatusError" description="calls that returned Error"/>
+    <Category name="logStatusFatal" description="calls that returned Fatal"/>
     <Category name="logAll" description="everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-6" stepSize="1e-2"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Compressor" guid="{24441fcf-bfc8-d265-3b63-e55d24aa200b}" description="Lumped single-cylinder reciprocating air compressor of a truck air-brake system, with clearance re-expansion, polytropic compression and a governor with unloader" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Compressor" guid="{24441fcf-bfc8-d265-3b63-e55d24aa200b}" description="Lumped single-cylinder reciprocating air compressor of a truck air-brake system, with clearance re-expansion, polytropic compression and a governor with unloader" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Compressor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -25,10 +25,10 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
-    <Category name="logStatusDiscard" description="calls that returned fmi2Discard"/>
-    <Category name="logStatusError" description="calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logStatusWarning" description="calls that returned Warning"/>
+    <Category name="logStatusDiscard" description="calls that returned Discard"/>
+    <Category name="logStatusError" description="calls that returned Error"/>
+    <Category name="logStatusFatal" description="calls that returned Fatal"/>
     <Category name="logAll" description="everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-6" stepSize="1e-2"/>

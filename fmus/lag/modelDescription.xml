@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FirstOrderLag" guid="{c129ebf8-c602-fc25-5688-3c63278d0008}" description="First-order lag T dy/dt = K u - y, exact over each communication step" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FirstOrderLag" guid="{c129ebf8-c602-fc25-5688-3c63278d0008}" description="First-order lag T dy/dt = K u - y, exact over each communication step" author="FMI shell developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FirstOrderLag" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -8,10 +8,10 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStep" description="each step&apos;s input and output"/>
-    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
-    <Category name="logStatusDiscard" description="calls that returned fmi2Discard"/>
-    <Category name="logStatusError" description="calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logStatusWarning" description="calls that returned Warning"/>
+    <Category name="logStatusDiscard" description="calls that returned Discard"/>
+    <Category name="logStatusError" description="calls that returned Error"/>
+    <Category name="logStatusFatal" description="calls that returned Fatal"/>
     <Category name="logAll" description="everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="1e-6" stepSize="1e-2"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PressureLimiter" guid="{a53b715a-4bb4-a0fe-fa53-07bf3ab45ed3}" description="Electronic pressure limiter: a sampled on/off controller of the magnet valve voltage holding the circuit pressure within target +- band" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="protection_valve packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PressureLimiter" guid="{a53b715a-4bb4-a0fe-fa53-07bf3ab45ed3}" description="Electronic pressure limiter: a sampled on/off controller of the magnet valve voltage holding the circuit pressure within target +- band" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PressureLimiter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -16,10 +16,10 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logSamples" description="each sample that switches U, with the pressure it read"/>
-    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
-    <Category name="logStatusDiscard" description="calls that returned fmi2Discard"/>
-    <Category name="logStatusError" description="calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="calls that returned fmi2Fatal"/>
+    <Category name="logStatusWarning" description="calls that returned Warning"/>
+    <Category name="logStatusDiscard" description="calls that returned Discard"/>
+    <Category name="logStatusError" description="calls that returned Error"/>
+    <Category name="logStatusFatal" description="calls that returned Fatal"/>
     <Category name="logAll" description="everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="150" tolerance="1e-6" stepSize="1e-2"/>

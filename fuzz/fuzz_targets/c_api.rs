@@ -5,7 +5,7 @@
 use libfuzzer_sys::fuzz_target;
 use protection_valve::fmi::exports::*;
 use protection_valve::fmi::types::*;
-use protection_valve::model::variables;
+use protection_valve::fmi::variables;
 use std::ffi::{c_char, c_int, CString};
 use std::sync::OnceLock;
 

@@ -7,7 +7,7 @@
 use libfuzzer_sys::fuzz_target;
 use protection_valve::fmi::fmustate::{deserialize, reseal, serialize};
 use protection_valve::fmi::instance::{logger, Instance};
-use protection_valve::model::variables;
+use protection_valve::fmi::variables;
 use std::sync::OnceLock;
 
 fn base() -> &'static (Vec<u8>, String) {

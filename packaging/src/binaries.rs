@@ -1,11 +1,11 @@
 //! The platforms the FMU ships for, and the checks every built binary must pass before it goes
-//! into the archive: it exports exactly the 44 `fmi2*` functions, imports only what every
+//! into the archive: it exports exactly the functions of its standard (the 44 `fmi2*` or the
+//! 75 `fmi3*` ones), imports only what every
 //! system of its platform has (the glibc floor and no compiler runtime on Linux, only system
 //! DLLs on Windows), is stripped, and on Linux finds its neighbours through `RUNPATH=$ORIGIN`.
 //! Each problem is returned with the binary it concerns. The tables are read with binutils
 //! (`readelf`, and MinGW's `objdump` for the DLL), which handle every target from this host.
 
-use fmi2_shell::exports::EXPORTS;
 use std::collections::BTreeSet;
 use std::path::Path;
 use std::process::Command;
@@ -27,6 +27,8 @@ pub struct Platform {
     /// the folder under `binaries/` (FMI 2.0.4: the 2.0.3 names where they exist, the FMI 3.0
     /// platform tuple otherwise)
     pub dir: &'static str,
+    /// the folder under `binaries/` in an FMI 3.0 FMU (the platform tuple of FMI 3.0)
+    pub dir3: &'static str,
     /// the file name ending of the binary in the FMU
     pub ext: &'static str,
     /// the Rust target the binary is built for
@@ -39,6 +41,7 @@ pub struct Platform {
 pub const PLATFORMS: [Platform; 3] = [
     Platform {
         dir: "linux64",
+        dir3: "x86_64-linux",
         ext: "so",
         triple: "x86_64-unknown-linux-gnu",
         format: Format::Elf {
@@ -49,6 +52,7 @@ pub const PLATFORMS: [Platform; 3] = [
     },
     Platform {
         dir: "win64",
+        dir3: "x86_64-windows",
         ext: "dll",
         triple: "x86_64-pc-windows-gnu",
         format: Format::Pe,
@@ -56,6 +60,7 @@ pub const PLATFORMS: [Platform; 3] = [
     },
     Platform {
         dir: "aarch64-linux",
+        dir3: "aarch64-linux",
         ext: "so",
         triple: "aarch64-unknown-linux-gnu",
         format: Format::Elf {
@@ -124,14 +129,15 @@ fn tool(program: &str, args: &[&str], path: &Path) -> Result<String, String> {
     Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-/// Every problem of the binary at `path` for `platform`; empty when it may ship.
-pub fn check(platform: &Platform, path: &Path) -> Vec<String> {
+/// Every problem of the binary at `path` for `platform`, which must export exactly
+/// `exports`; empty when it may ship.
+pub fn check(platform: &Platform, path: &Path, exports: &[&str]) -> Vec<String> {
     let found = match platform.format {
         Format::Elf {
             machine,
             glibc_floor,
-        } => check_elf(path, machine, glibc_floor),
-        Format::Pe => check_pe(path),
+        } => check_elf(path, machine, glibc_floor, exports),
+        Format::Pe => check_pe(path, exports),
     };
     let at = format!("binaries/{} ({})", platform.dir, path.display());
     match found {
@@ -140,15 +146,16 @@ pub fn check(platform: &Platform, path: &Path) -> Vec<String> {
     }
 }
 
-fn exports_problems(exported: &BTreeSet<String>) -> Vec<String> {
-    let wanted: BTreeSet<String> = EXPORTS.iter().map(|s| s.to_string()).collect();
+fn exports_problems(exported: &BTreeSet<String>, exports: &[&str]) -> Vec<String> {
+    let wanted: BTreeSet<String> = exports.iter().map(|s| s.to_string()).collect();
     let mut problems = Vec::new();
     let extra: Vec<&String> = exported.difference(&wanted).collect();
     let missing: Vec<&String> = wanted.difference(exported).collect();
     if !extra.is_empty() {
         problems.push(format!(
-            "exports {} symbols beyond the 44 fmi2 functions, for example {:?}",
+            "exports {} symbols beyond the {} functions of its standard, for example {:?}",
             extra.len(),
+            exports.len(),
             extra.iter().take(5).collect::<Vec<_>>()
         ));
     }
@@ -158,7 +165,12 @@ fn exports_problems(exported: &BTreeSet<String>) -> Vec<String> {
     problems
 }
 
-fn check_elf(path: &Path, machine: &str, floor: (u32, u32)) -> Result<Vec<String>, String> {
+fn check_elf(
+    path: &Path,
+    machine: &str,
+    floor: (u32, u32),
+    exports: &[&str],
+) -> Result<Vec<String>, String> {
     let mut problems = Vec::new();
     let header = tool("readelf", &["-h", "-W"], path)?;
     if !header
@@ -189,7 +201,7 @@ fn check_elf(path: &Path, machine: &str, floor: (u32, u32)) -> Result<Vec<String
             }
         }
     }
-    problems.extend(exports_problems(&exported));
+    problems.extend(exports_problems(&exported, exports));
     if let Some((v, sym)) = newest {
         if v > floor {
             problems.push(format!(
@@ -228,7 +240,7 @@ fn check_elf(path: &Path, machine: &str, floor: (u32, u32)) -> Result<Vec<String
     Ok(problems)
 }
 
-fn check_pe(path: &Path) -> Result<Vec<String>, String> {
+fn check_pe(path: &Path, exports: &[&str]) -> Result<Vec<String>, String> {
     let objdump = "x86_64-w64-mingw32-objdump";
     let mut problems = Vec::new();
     let header = tool(objdump, &["-f"], path)?;
@@ -264,6 +276,6 @@ fn check_pe(path: &Path) -> Result<Vec<String>, String> {
             }
         }
     }
-    problems.extend(exports_problems(&exported));
+    problems.extend(exports_problems(&exported, exports));
     Ok(problems)
 }

@@ -1,7 +1,7 @@
 //! `documentation/index.html` of the FMU, generated from the variable table.
 
-use fmi2_shell::variable::{Causality, Variable};
-use fmi2_shell::Info;
+use fmi_shell::variable::{Causality, Variable};
+use fmi_shell::Info;
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")

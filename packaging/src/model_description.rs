@@ -1,11 +1,17 @@
-//! `modelDescription.xml` from the variable table.
+//! `modelDescription.xml` of FMI 2.0 ([`generate`]) and FMI 3.0 ([`generate3`]) from the
+//! variable table; what the two standards write alike is written once.
 
 use crate::units;
-use fmi2_shell::logger::all_categories;
-use fmi2_shell::model::{Exchange, Info};
-use fmi2_shell::variable::{Causality, Initial, VarType, Variability, Variable};
+use fmi_shell::logger::all_categories;
+use fmi_shell::model::{Exchange, Info};
+use fmi_shell::variable::{
+    indicator_name, Causality, Initial, VarType, Variability, Variable, INDICATOR_VR0, TIME_VR,
+};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
+
+/// `generationTool`: the packaging that writes the description, not the model's crate.
+const GENERATION_TOOL: &str = concat!("fmi-shell packaging ", env!("CARGO_PKG_VERSION"));
 
 /// `<ModelStructure>` as 1-based variable indices.
 pub struct Structure {
@@ -65,6 +71,26 @@ fn real(x: f64) -> String {
     format!("{x:?}")
 }
 
+/// A Real's unit, display unit, range, nominal and start: alike in both standards.
+fn real_attributes<B>(v: &Variable<B>) -> Vec<(&'static str, String)> {
+    let mut ta = Vec::new();
+    if !v.unit.is_empty() {
+        ta.push(("unit", s(v.unit)));
+        if let Some(d) = v.display_unit {
+            ta.push(("displayUnit", s(d)));
+        }
+    }
+    for (name, value) in [("min", v.min), ("max", v.max), ("nominal", v.nominal)] {
+        if let Some(value) = value {
+            ta.push((name, real(value)));
+        }
+    }
+    if let Some(st) = v.start {
+        ta.push(("start", real(st)));
+    }
+    ta
+}
+
 struct Xml(Writer<Vec<u8>>);
 
 impl Xml {
@@ -107,7 +133,7 @@ pub struct Offers {
 
 impl Offers {
     /// What the model `M` offers.
-    pub fn of<M: fmi2_shell::Model>() -> Self {
+    pub fn of<M: fmi_shell::Model>() -> Self {
         Offers {
             directional: M::DIRECTIONAL_DERIVATIVES,
             output_derivatives: M::OUTPUT_DERIVATIVES,
@@ -116,83 +142,41 @@ impl Offers {
     }
 }
 
-/// The XML text for the given table and GUID and what the FMU offers.
-pub fn generate<B>(
+/// The declaration and the opened `<fmiModelDescription>`: the standard's version, its
+/// identity attribute (`guid` or `instantiationToken`) and value, and what only it has.
+fn root(
     info: &Info,
-    vars: &[Variable<B>],
-    guid: &str,
-    offers: Offers,
-) -> Result<String, String> {
-    let Offers {
-        directional,
-        output_derivatives,
-        exchange,
-    } = offers;
+    (version, identity, value): (&str, &str, &str),
+    extra: &[(&str, String)],
+) -> Result<Xml, String> {
     let mut x = Xml(Writer::new_with_indent(Vec::new(), b' ', 2));
     x.0.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
         .map_err(|e| e.to_string())?;
-    x.open(
-        "fmiModelDescription",
-        &[
-            ("fmiVersion", s("2.0")),
-            ("modelName", s(info.identifier)),
-            ("guid", s(guid)),
-            ("description", s(info.description)),
-            ("author", s("Protection valve FMU developers")),
-            ("version", s(env!("CARGO_PKG_VERSION"))),
-            ("license", s("MIT")),
-            (
-                "generationTool",
-                s(concat!(
-                    "protection_valve packaging ",
-                    env!("CARGO_PKG_VERSION")
-                )),
-            ),
-            ("variableNamingConvention", s("structured")),
-            (
-                "numberOfEventIndicators",
-                exchange.map_or(0, |e| e.indicators).to_string(),
-            ),
-        ],
-    )?;
-    let flag = |b: bool| s(if b { "true" } else { "false" });
-    // What the two interfaces say alike, around what each says of its own.
-    let tail = [
-        ("canBeInstantiatedOnlyOncePerProcess", s("false")),
-        ("canNotUseMemoryManagementFunctions", s("true")),
-        ("canGetAndSetFMUstate", s("true")),
-        ("canSerializeFMUstate", s("true")),
-        ("providesDirectionalDerivative", flag(directional)),
+    let mut attrs = vec![
+        ("fmiVersion", s(version)),
+        ("modelName", s(info.identifier)),
+        (identity, s(value)),
+        ("description", s(info.description)),
+        ("author", s(info.author)),
+        ("version", s(info.version)),
+        ("license", s(info.license)),
+        ("generationTool", s(GENERATION_TOOL)),
+        ("variableNamingConvention", s("structured")),
     ];
-    let exchange_own = [("completedIntegratorStepNotNeeded", s("false"))];
-    let cosimulation_own = [
-        ("canHandleVariableCommunicationStepSize", s("true")),
-        ("canInterpolateInputs", s("false")),
-        (
-            "maxOutputDerivativeOrder",
-            s(if output_derivatives { "1" } else { "0" }),
-        ),
-        ("canRunAsynchronuously", s("false")),
-    ];
-    let interfaces = [
-        ("ModelExchange", exchange.is_some(), &exchange_own[..]),
-        ("CoSimulation", true, &cosimulation_own[..]),
-    ];
-    for (element, offered, own) in interfaces {
-        if !offered {
-            continue;
-        }
-        let mut attrs = vec![
-            ("modelIdentifier", s(info.identifier)),
-            ("needsExecutionTool", s("false")),
-        ];
-        attrs.extend(own.iter().cloned());
-        attrs.extend(tail.iter().cloned());
-        x.empty(element, &attrs)?;
-    }
+    attrs.extend(extra.iter().cloned());
+    x.open("fmiModelDescription", &attrs)?;
+    Ok(x)
+}
 
+/// `<UnitDefinitions>`, `<LogCategories>` and `<DefaultExperiment>`: alike in both standards.
+fn common_parts<B>(
+    x: &mut Xml,
+    info: &Info,
+    vars: &[Variable<B>],
+    extra_units: &[&'static str],
+) -> Result<(), String> {
     // Units: every one the table uses, in table order of first use.
-    let mut used: Vec<&str> = Vec::new();
+    let mut used: Vec<&str> = extra_units.to_vec();
     for v in vars {
         if !v.unit.is_empty() && !used.contains(&v.unit) {
             used.push(v.unit);
@@ -255,6 +239,65 @@ pub fn generate<B>(
         ],
     )?;
 
+    Ok(())
+}
+
+/// The FMI 2.0 XML text for the given table and GUID and what the FMU offers.
+pub fn generate<B>(
+    info: &Info,
+    vars: &[Variable<B>],
+    guid: &str,
+    offers: Offers,
+) -> Result<String, String> {
+    let Offers {
+        directional,
+        output_derivatives,
+        exchange,
+    } = offers;
+    let indicators = exchange.map_or(0, |e| e.indicators).to_string();
+    let mut x = root(
+        info,
+        ("2.0", "guid", guid),
+        &[("numberOfEventIndicators", indicators)],
+    )?;
+    let flag = |b: bool| s(if b { "true" } else { "false" });
+    // What the two interfaces say alike, around what each says of its own.
+    let tail = [
+        ("canBeInstantiatedOnlyOncePerProcess", s("false")),
+        ("canNotUseMemoryManagementFunctions", s("true")),
+        ("canGetAndSetFMUstate", s("true")),
+        ("canSerializeFMUstate", s("true")),
+        ("providesDirectionalDerivative", flag(directional)),
+    ];
+    let exchange_own = [("completedIntegratorStepNotNeeded", s("false"))];
+    let cosimulation_own = [
+        ("canHandleVariableCommunicationStepSize", s("true")),
+        ("canInterpolateInputs", s("false")),
+        (
+            "maxOutputDerivativeOrder",
+            s(if output_derivatives { "1" } else { "0" }),
+        ),
+        ("canRunAsynchronuously", s("false")),
+    ];
+    let interfaces = [
+        ("ModelExchange", exchange.is_some(), &exchange_own[..]),
+        ("CoSimulation", true, &cosimulation_own[..]),
+    ];
+    for (element, offered, own) in interfaces {
+        if !offered {
+            continue;
+        }
+        let mut attrs = vec![
+            ("modelIdentifier", s(info.identifier)),
+            ("needsExecutionTool", s("false")),
+        ];
+        attrs.extend(own.iter().cloned());
+        attrs.extend(tail.iter().cloned());
+        x.empty(element, &attrs)?;
+    }
+
+    common_parts(&mut x, info, vars, &[])?;
+
     x.open("ModelVariables", &[])?;
     for (i, v) in vars.iter().enumerate() {
         x.0.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
@@ -278,20 +321,7 @@ pub fn generate<B>(
         let mut ta = Vec::new();
         match v.ty {
             VarType::Real => {
-                if !v.unit.is_empty() {
-                    ta.push(("unit", s(v.unit)));
-                    if let Some(d) = v.display_unit {
-                        ta.push(("displayUnit", s(d)));
-                    }
-                }
-                for (name, value) in [("min", v.min), ("max", v.max), ("nominal", v.nominal)] {
-                    if let Some(value) = value {
-                        ta.push((name, real(value)));
-                    }
-                }
-                if let Some(st) = v.start {
-                    ta.push(("start", real(st)));
-                }
+                ta.extend(real_attributes(v));
                 if let Some(state) = v.derivative_of {
                     let i = vars
                         .iter()
@@ -351,6 +381,178 @@ pub fn generate<B>(
             x.empty("Unknown", &[("index", index.to_string())])?;
         }
         x.close("InitialUnknowns")?;
+    }
+    x.close("ModelStructure")?;
+    x.close("fmiModelDescription")?;
+    let mut text = String::from_utf8(x.0.into_inner()).map_err(|e| e.to_string())?;
+    text.push('\n');
+    Ok(text)
+}
+
+/// The FMI 3.0 XML text for the given table and instantiation token and what the FMU offers:
+/// typed variables (`Float64`, `Int32`), the independent variable `time`, `ModelStructure` by
+/// value reference, model exchange with its event indicators as variables, and the
+/// co-simulation capabilities of FMI 3.0 (no Event Mode, no early return: events are handled
+/// inside `fmi3DoStep`).
+pub fn generate3<B>(
+    info: &Info,
+    vars: &[Variable<B>],
+    token: &str,
+    offers: Offers,
+) -> Result<String, String> {
+    let mut x = root(info, ("3.0", "instantiationToken", token), &[])?;
+    let flag = |b: bool| s(if b { "true" } else { "false" });
+    // What the two interfaces say alike, after what each says first.
+    let shared = [
+        ("modelIdentifier", s(info.identifier)),
+        ("needsExecutionTool", s("false")),
+        ("canBeInstantiatedOnlyOncePerProcess", s("false")),
+        ("canGetAndSetFMUState", s("true")),
+        ("canSerializeFMUState", s("true")),
+        ("providesDirectionalDerivatives", flag(offers.directional)),
+        ("providesAdjointDerivatives", flag(offers.directional)),
+        ("providesPerElementDependencies", s("false")),
+    ];
+    let indicators = offers.exchange.map_or(0, |e| e.indicators);
+    if offers.exchange.is_some() {
+        let mut attrs = shared.to_vec();
+        attrs.extend([
+            ("needsCompletedIntegratorStep", s("true")),
+            ("providesEvaluateDiscreteStates", s("false")),
+        ]);
+        x.empty("ModelExchange", &attrs)?;
+    }
+    let mut cosimulation = shared.to_vec();
+    cosimulation.extend([
+        ("canHandleVariableCommunicationStepSize", s("true")),
+        (
+            "maxOutputDerivativeOrder",
+            s(if offers.output_derivatives { "1" } else { "0" }),
+        ),
+        ("providesIntermediateUpdate", s("false")),
+        ("mightReturnEarlyFromDoStep", s("false")),
+        ("canReturnEarlyAfterIntermediateUpdate", s("false")),
+        ("hasEventMode", s("false")),
+        ("providesEvaluateDiscreteStates", s("false")),
+    ]);
+    x.empty("CoSimulation", &cosimulation)?;
+    // `time` (FMI 3.0's independent variable) is in seconds.
+    common_parts(&mut x, info, vars, &["s"])?;
+
+    let vr_of = |name: &str| vars.iter().find(|w| w.name == name).map(|w| w.vr);
+    x.open("ModelVariables", &[])?;
+    let reserved =
+        |vr: u32| vr == TIME_VR || (INDICATOR_VR0..INDICATOR_VR0 + indicators as u32).contains(&vr);
+    if let Some(v) = vars
+        .iter()
+        .find(|v| reserved(v.vr) || v.name == "time" || v.name.starts_with("eventIndicator"))
+    {
+        return Err(format!(
+            "{} (value reference {}) takes a name or value reference FMI 3.0's time or event indicators have",
+            v.name, v.vr
+        ));
+    }
+    x.empty(
+        "Float64",
+        &[
+            ("name", s("time")),
+            ("valueReference", TIME_VR.to_string()),
+            ("description", s("Simulation time: the FMU's clock")),
+            ("causality", s("independent")),
+            ("variability", s("continuous")),
+            ("unit", s("s")),
+        ],
+    )?;
+    for v in vars {
+        let mut attrs = vec![
+            ("name", s(v.name)),
+            ("valueReference", v.vr.to_string()),
+            ("description", v.description.clone()),
+            ("causality", s(causality(v.causality))),
+            ("variability", s(variability(v.variability))),
+        ];
+        match v.initial {
+            Initial::Unset => {}
+            Initial::Exact => attrs.push(("initial", s("exact"))),
+            Initial::Calculated => attrs.push(("initial", s("calculated"))),
+        }
+        match v.ty {
+            VarType::Real => {
+                attrs.extend(real_attributes(v));
+                if let Some(state) = v.derivative_of {
+                    let vr =
+                        vr_of(state).ok_or_else(|| format!("{}: no state {state:?}", v.name))?;
+                    attrs.push(("derivative", vr.to_string()));
+                }
+                x.empty("Float64", &attrs)?;
+            }
+            VarType::Integer => {
+                if let Some(st) = v.start {
+                    attrs.push(("start", format!("{}", st as i64)));
+                }
+                x.empty("Int32", &attrs)?;
+            }
+        }
+    }
+    for k in 0..indicators {
+        x.empty(
+            "Float64",
+            &[
+                ("name", indicator_name(k)),
+                ("valueReference", (INDICATOR_VR0 + k as u32).to_string()),
+                (
+                    "description",
+                    format!(
+                        "model exchange's event indicator {} of {indicators}: its sign changes where the hybrid mode changes",
+                        k + 1
+                    ),
+                ),
+                ("causality", s("local")),
+                ("variability", s("continuous")),
+            ],
+        )?;
+    }
+    x.close("ModelVariables")?;
+
+    // The structure by value reference (FMI 2.0 writes indices).
+    let vr_at = |index: usize| vars.get(index - 1).map(|v| v.vr);
+    let st = structure(vars);
+    x.open("ModelStructure", &[])?;
+    for (element, unknowns) in [
+        ("Output", &st.outputs),
+        ("ContinuousStateDerivative", &st.derivatives),
+    ] {
+        for (index, deps) in unknowns {
+            let vr = vr_at(*index).ok_or("an unknown outside the table")?;
+            let deps: Vec<String> = deps
+                .iter()
+                .filter_map(|d| vr_at(*d))
+                .map(|d| d.to_string())
+                .collect();
+            let mut attrs = vec![
+                ("valueReference", vr.to_string()),
+                ("dependencies", deps.join(" ")),
+            ];
+            if !deps.is_empty() {
+                attrs.push((
+                    "dependenciesKind",
+                    deps.iter()
+                        .map(|_| "dependent")
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ));
+            }
+            x.empty(element, &attrs)?;
+        }
+    }
+    for index in &st.initial_unknowns {
+        let vr = vr_at(*index).ok_or("an unknown outside the table")?;
+        // No dependencies attribute: "may depend on all knowns", never a wrong list.
+        x.empty("InitialUnknown", &[("valueReference", vr.to_string())])?;
+    }
+    for k in 0..indicators {
+        let vr = INDICATOR_VR0 + k as u32;
+        x.empty("EventIndicator", &[("valueReference", vr.to_string())])?;
     }
     x.close("ModelStructure")?;
     x.close("fmiModelDescription")?;

@@ -1,13 +1,16 @@
 //! Writing one FMU: its `modelDescription.xml` (checked against the committed copy), its
 //! binaries (each checked before it is packed), its documentation page and extra files.
 //!
-//! Usage of the `package-*` programs: `[--binary PLATFORM=PATH]... [--out PATH]
+//! Usage of the `package-*` programs: `[--fmi3] [--binary PLATFORM=PATH]... [--out PATH]
 //! [--write-model-description] [--extra DIR]`; a platform without `--binary` is taken from
-//! where `./run build` leaves it. With `--write-model-description` alone it only rewrites the
-//! committed model description.
+//! where `./run build` leaves it (the FMI 3.0 binary, with `--fmi3`, from the crate of the
+//! same name with `_fmi3` appended). With `--write-model-description` alone it only rewrites
+//! the committed model descriptions. Both standards' descriptions are checked against the
+//! committed copies whichever FMU is written: the FMI 3.0 one lies in the `fmi3/` folder
+//! beside the FMI 2.0 one.
 
 use crate::{archive, binaries, docs, model_description, validation};
-use fmi2_shell::{Info, Variable};
+use fmi_shell::{Info, Variable};
 use std::path::{Path, PathBuf};
 
 /// What one FMU is made of.
@@ -35,9 +38,10 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
         .ok_or("no workspace root")?
         .to_path_buf();
     let mut given: Vec<(String, PathBuf)> = Vec::new();
-    let mut out = root.join(format!("target/fmu/{}.fmu", product.info.identifier));
+    let mut out: Option<PathBuf> = None;
     let mut extra: Option<PathBuf> = None;
     let mut write_md = false;
+    let mut fmi3 = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -54,7 +58,8 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
                 }
                 given.push((p.to_string(), path.into()));
             }
-            "--out" => out = args.next().ok_or("--out needs a path")?.into(),
+            "--out" => out = Some(args.next().ok_or("--out needs a path")?.into()),
+            "--fmi3" => fmi3 = true,
             "--extra" => extra = Some(args.next().ok_or("--extra needs a folder")?.into()),
             "--write-model-description" => write_md = true,
             other => return Err(format!("unknown argument {other:?}")),
@@ -68,21 +73,46 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
             problems.join("\n")
         ));
     }
-    let guid = fmi2_shell::variable::guid(vars);
-    let md = model_description::generate(product.info, vars, &guid, product.offers)?;
-    let committed = root.join(product.model_description);
-    if write_md {
-        std::fs::write(&committed, &md).map_err(|e| format!("{}: {e}", committed.display()))?;
-        println!("wrote {}", committed.display());
-    } else {
-        let old = std::fs::read_to_string(&committed).unwrap_or_default();
-        if old != md {
-            return Err(format!(
-                "{} differs from what the variable table generates; review and run with --write-model-description",
-                committed.display()
-            ));
+    // The GUID is FMI 3.0's instantiation token too: one table, one identity.
+    let guid = fmi_shell::variable::guid(vars);
+    let md2 = model_description::generate(product.info, vars, &guid, product.offers)?;
+    let md3 = model_description::generate3(product.info, vars, &guid, product.offers)?;
+    let committed2 = root.join(product.model_description);
+    let committed3 = fmi3_description(&committed2)?;
+    for (committed, md) in [(&committed2, &md2), (&committed3, &md3)] {
+        if write_md {
+            if let Some(dir) = committed.parent() {
+                std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            }
+            std::fs::write(committed, md).map_err(|e| format!("{}: {e}", committed.display()))?;
+            println!("wrote {}", committed.display());
+        } else {
+            let old = std::fs::read_to_string(committed).unwrap_or_default();
+            if old != *md {
+                return Err(format!(
+                    "{} differs from what the variable table generates; review and run with --write-model-description",
+                    committed.display()
+                ));
+            }
         }
     }
+    let (md, lib, exports, out) = if fmi3 {
+        (
+            md3,
+            format!("{}_fmi3", product.lib),
+            &fmi_shell::fmi3::exports::EXPORTS[..],
+            out.unwrap_or_else(|| {
+                root.join(format!("target/fmu/fmi3/{}.fmu", product.info.identifier))
+            }),
+        )
+    } else {
+        (
+            md2,
+            product.lib.to_string(),
+            &fmi_shell::fmi2::exports::EXPORTS[..],
+            out.unwrap_or_else(|| root.join(format!("target/fmu/{}.fmu", product.info.identifier))),
+        )
+    };
     if write_md && given.is_empty() {
         return Ok(());
     }
@@ -93,10 +123,7 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
             .iter()
             .rev()
             .find(|(p, _)| p == platform.dir)
-            .map_or_else(
-                || root.join(platform.built(product.lib)),
-                |(_, path)| path.clone(),
-            );
+            .map_or_else(|| root.join(platform.built(&lib)), |(_, path)| path.clone());
         let bytes = match std::fs::read(&path) {
             Ok(b) => b,
             Err(e) => {
@@ -108,11 +135,12 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
                 continue;
             }
         };
-        problems.extend(binaries::check(platform, &path));
+        problems.extend(binaries::check(platform, &path, exports));
+        let dir = if fmi3 { platform.dir3 } else { platform.dir };
         entries.push((
             format!(
-                "binaries/{}/{}.{}",
-                platform.dir, product.info.identifier, platform.ext
+                "binaries/{dir}/{}.{}",
+                product.info.identifier, platform.ext
             ),
             bytes,
         ));
@@ -149,6 +177,14 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
         vars.len()
     );
     Ok(())
+}
+
+/// Where the FMI 3.0 model description is committed: in `fmi3/` beside the FMI 2.0 one.
+pub fn fmi3_description(fmi2: &Path) -> Result<PathBuf, String> {
+    let dir = fmi2
+        .parent()
+        .ok_or_else(|| format!("{}: no folder", fmi2.display()))?;
+    Ok(dir.join("fmi3").join("modelDescription.xml"))
 }
 
 /// Files below `dir`, as archive entries under `prefix`; links are refused.
@@ -192,7 +228,7 @@ fn collect(
 /// The `main` of a `package-*` program: package model `M` from crate library `lib` for the
 /// platforms named (`binaries::PLATFORMS`' folder names), with its committed model
 /// description, its part of the documentation page, and a longer text in Markdown.
-pub fn main<M: fmi2_shell::Model>(
+pub fn main<M: fmi_shell::Model>(
     lib: &str,
     platforms: &[&str],
     model_description: &str,

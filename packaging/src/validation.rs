@@ -4,7 +4,7 @@
 
 use crate::model_description::structure;
 use crate::units;
-use fmi2_shell::variable::{Causality, Initial, VarType, Variability, Variable};
+use fmi_shell::variable::{Causality, Initial, VarType, Variability, Variable};
 
 /// Whether (causality, variability, initial) is a legal combination, by the table of 2.2.7.
 fn combination_ok(c: Causality, v: Variability, i: Initial) -> bool {
@@ -181,7 +181,7 @@ pub fn validate<B>(vars: &[Variable<B>]) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use protection_valve::model::variables::{table, Binding, Counter};
+    use protection_valve::fmi::variables::{table, Binding, Counter};
 
     #[test]
     fn the_table_passes_every_rule() {

@@ -1,31 +1,37 @@
-//! The committed `modelDescription/modelDescription.xml` is what the variable table generates,
+//! The committed model descriptions (FMI 2.0 and 3.0) are what the variable table generates,
 //! and the archive is reproducible.
 
-use fmi2_shell::Model;
+use fmi_shell::Model;
 use packaging::{archive, model_description};
 use protection_valve::fmi::valve::Valve;
-use protection_valve::model::variables;
+use protection_valve::fmi::variables;
 use std::path::Path;
 
 #[test]
-fn committed_model_description_matches_the_table() {
+fn committed_model_descriptions_match_the_table() {
     let vars = variables::table();
-    let generated = model_description::generate(
-        &Valve::INFO,
-        &vars,
-        &variables::guid(&vars),
-        model_description::Offers::of::<Valve>(),
-    );
-    let path =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
-    let committed = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(generated.is_ok(), "{generated:?}");
-    let generated = generated.unwrap_or_default();
-    assert!(
-        committed == generated,
-        "{} differs from what the variable table generates: run `cargo run --release -p packaging -- --write-model-description` and review the diff",
-        path.display()
-    );
+    let guid = variables::guid(&vars);
+    let offers = model_description::Offers::of::<Valve>();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription");
+    for (generated, path) in [
+        (
+            model_description::generate(&Valve::INFO, &vars, &guid, offers),
+            root.join("modelDescription.xml"),
+        ),
+        (
+            model_description::generate3(&Valve::INFO, &vars, &guid, offers),
+            root.join("fmi3/modelDescription.xml"),
+        ),
+    ] {
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(generated.is_ok(), "{generated:?}");
+        let generated = generated.unwrap_or_default();
+        assert!(
+            committed == generated,
+            "{} differs from what the variable table generates: run `cargo run --release -p packaging -- --write-model-description` and review the diff",
+            path.display()
+        );
+    }
     // The GUID changes exactly when the table does.
     let mut changed = vars.clone();
     changed[0].description.push('!');

@@ -1,4 +1,5 @@
-"""Run the FMU as a co-simulation master would, with fmpy's FMU2Slave."""
+"""Run the FMU as a co-simulation master would, with fmpy's FMU2Slave, or its FMU3Slave for
+an FMI 3.0 FMU (behind the same calls, so that one runner drives both standards)."""
 
 import ctypes
 import shutil
@@ -91,8 +92,59 @@ class FMU2RecordingSlave(FMU2Slave):
         return res
 
 
+class Fmi3Slave:
+    """An FMI 3.0 co-simulation instance (fmpy's FMU3Slave) behind FMU2Slave's calls: the
+    experiment set up by `setupExperiment` goes to `fmi3EnterInitializationMode`, Reals are
+    Float64s, Integers Int32s. Its log messages go to `log` (FMI 3.0's callback is the
+    instance's own, with no process-wide proxy to route through)."""
+
+    def __init__(self, fmu, name, log, logging_on=False):
+        from fmpy.fmi3 import FMU3Slave
+
+        self.instanceName = name
+        self.log = log
+        self._s = FMU3Slave(guid=fmu.md.guid, unzipDirectory=fmu.dir,
+                            modelIdentifier=fmu.md.coSimulation.modelIdentifier, instanceName=name)
+
+        def message(env, status, category, text):
+            log.messages.append((name, int(status), category.decode() if category else "",
+                                 text.decode() if text else ""))
+
+        self._s.instantiate(loggingOn=logging_on, logMessage=message)
+        self.dll, self.component = self._s.dll, self._s.component
+        self._experiment = {"tolerance": None, "startTime": 0.0, "stopTime": None}
+
+    def setupExperiment(self, tolerance=None, startTime=0.0, stopTime=None):
+        self._experiment = {"tolerance": tolerance, "startTime": startTime, "stopTime": stopTime}
+
+    def enterInitializationMode(self):
+        return self._s.enterInitializationMode(**self._experiment)
+
+    def exitInitializationMode(self):
+        return self._s.exitInitializationMode()
+
+    def setReal(self, vr, value):
+        return self._s.setFloat64(vr, value)
+
+    def getReal(self, vr):
+        return self._s.getFloat64(vr)
+
+    def getInteger(self, vr):
+        return self._s.getInt32(vr)
+
+    def getRealOutputDerivatives(self, vr, order):
+        return self._s.getOutputDerivatives(vr, order)
+
+    def doStep(self, currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint=True):
+        return self._s.doStep(currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint)
+
+    def __getattr__(self, name):
+        # terminate, reset, freeInstance, the FMU-state and derivative calls: FMU3Slave's own
+        return getattr(self._s, name)
+
+
 class Fmu:
-    """An extracted FMU and its variables."""
+    """An extracted FMU (FMI 2.0 or 3.0) and its variables."""
 
     def __init__(self, path):
         self.path = str(path)
@@ -101,8 +153,14 @@ class Fmu:
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
 
+    @property
+    def fmi3(self):
+        return self.md.fmiVersion.startswith("3")
+
     def slave(self, name="pv", log=None, logging_on=False):
         log = log or Log()
+        if self.fmi3:
+            return Fmi3Slave(self, name, log, logging_on)
         log.attach(name)
         s = FMU2RecordingSlave(
             guid=self.md.guid,

@@ -87,6 +87,10 @@ def load(ssp):
     return System(root, components, starts, connections, stop, doc.get("name", ""), tmp)
 
 
+# fmpy's type names of a Real: FMI 2.0's and FMI 3.0's
+REAL = ("Real", "Float64")
+
+
 class FmuComponent:
     """An FMU of the system through fmpy: what the master asks of every component."""
 
@@ -112,7 +116,7 @@ class FmuComponent:
 
     def get(self, var):
         v = self.fmu.vars[var]
-        if v.type == "Real":
+        if v.type in REAL:
             return self.slave.getReal([v.valueReference])[0]
         if v.type == "Boolean":
             return float(self.slave.getBoolean([v.valueReference])[0])
@@ -124,7 +128,7 @@ class FmuComponent:
     def rate(self, var):
         """d var/dt from the FMU's output derivatives, or None where it gives none."""
         v = self.fmu.vars[var]
-        if not self.has_rates or v.causality != "output" or v.type != "Real":
+        if not self.has_rates or v.causality != "output" or v.type not in REAL:
             return None
         return self.slave.getRealOutputDerivatives([v.valueReference], [1])[0]
 
@@ -134,7 +138,7 @@ class FmuComponent:
     def final(self):
         """Every Real variable's value."""
         return {v.name: self.slave.getReal([v.valueReference])[0]
-                for v in self.fmu.md.modelVariables if v.type == "Real"}
+                for v in self.fmu.md.modelVariables if v.type in REAL and v.causality != "independent"}
 
     def close(self):
         try:

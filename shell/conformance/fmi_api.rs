@@ -5,8 +5,8 @@
 // fmi2Instantiate, FMU states, random call sequences and (with the `panic-injection`
 // feature) a panic inside a call.
 
-use fmi2_shell::types::*;
-use fmi2_shell::Model;
+use fmi_shell::fmi2::types::*;
+use fmi_shell::Model;
 use fmu::exports::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
@@ -65,7 +65,7 @@ fn logged_by(name: &str, needle: &str) -> bool {
 }
 
 fn guid() -> CString {
-    CString::new(fmi2_shell::variable::guid(&fmu::Model::variables())).unwrap_or_default()
+    CString::new(fmi_shell::variable::guid(&fmu::Model::variables())).unwrap_or_default()
 }
 
 /// Initialise `c` with the FMU's defaults and the inputs `fmu::DRIVE` sets.
@@ -196,7 +196,7 @@ fn null_pointers_and_zero_lengths_are_handled() {
         on_fresh(Error, |c| fmi2SetDebugLogging(c, 1, 3, std::ptr::null()));
         on_fresh(Error, |c| fmi2CancelStep(c));
         // Directional derivatives: along a known the FMU has, or refused with the reason.
-        let directional = <fmu::Model as fmi2_shell::Model>::DIRECTIONAL_DERIVATIVES;
+        let directional = <fmu::Model as fmi_shell::Model>::DIRECTIONAL_DERIVATIVES;
         on_fresh(if directional { fmi2Status::OK } else { Error }, |c| {
             // The output moves with itself: the valve's is a state, a known of its own.
             let mut v = 0.0;
@@ -211,7 +211,7 @@ fn null_pointers_and_zero_lengths_are_handled() {
             fmi2SetRealInputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &1.0)
         });
         // Output derivatives of the output, where the model offers them (order 1).
-        let derivatives = <fmu::Model as fmi2_shell::Model>::OUTPUT_DERIVATIVES;
+        let derivatives = <fmu::Model as fmi_shell::Model>::OUTPUT_DERIVATIVES;
         on_fresh(if derivatives { fmi2Status::OK } else { Error }, |c| {
             let mut v = 0.0;
             fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), &mut v)
@@ -332,7 +332,7 @@ fn a_panic_becomes_error_and_poisons_only_its_instance() {
         }
         let mut saved: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(a, &mut saved), fmi2Status::OK);
-        let vr = [fmi2_shell::exports::PANIC_VR];
+        let vr = [fmi_shell::ffi::PANIC_VR];
         let v = [1.0];
         assert_eq!(
             fmi2SetReal(a, vr.as_ptr(), 1, v.as_ptr()),
@@ -534,7 +534,7 @@ fn fmu_states_belong_to_their_instance_and_go_with_it() {
 
 #[test]
 fn model_exchange_is_offered_exactly_when_the_model_has_it() {
-    let exchange = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE.is_some();
+    let exchange = <fmu::Model as fmi_shell::Model>::MODEL_EXCHANGE.is_some();
     let (cname, g, cb) = (c"me".to_owned(), guid(), callbacks());
     // SAFETY: every pointer is live for the call.
     let c = unsafe { fmi2Instantiate(cname.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
@@ -629,7 +629,7 @@ fn accepted(statuses: &[(&'static str, fmi2Status)]) -> Vec<&'static str> {
 
 #[test]
 fn a_co_simulation_instance_refuses_every_model_exchange_call() {
-    let sizes = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE;
+    let sizes = <fmu::Model as fmi_shell::Model>::MODEL_EXCHANGE;
     let (n, ni) = sizes.map_or((4, 2), |s| (s.states, s.indicators.max(1)));
     // SAFETY: live instances; arrays of the announced lengths.
     unsafe {
@@ -687,7 +687,7 @@ fn a_co_simulation_instance_refuses_every_model_exchange_call() {
 fn random_model_exchange_sequences_never_panic() {
     // A co-simulation-only model gets the same random calls on a co-simulation instance, and
     // must refuse every model-exchange call among them.
-    let sizes = <fmu::Model as fmi2_shell::Model>::MODEL_EXCHANGE;
+    let sizes = <fmu::Model as fmi_shell::Model>::MODEL_EXCHANGE;
     let refuse = sizes.is_none();
     let (cname, g, cb) = (c"random-me".to_owned(), guid(), callbacks());
     let vars = fmu::Model::variables();

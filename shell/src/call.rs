@@ -1,20 +1,26 @@
-//! The state machines of co-simulation (FMI 2.0.5, section 4.2.4) and model exchange
-//! (section 3.2.3): the phases of an instance and, in one table, the phases each function is
-//! allowed in. The two share their first and last phases; an instance lives in the phases of
-//! the interface it was instantiated for.
+//! The state machines of co-simulation and model exchange (FMI 2.0.5, sections 4.2.4 and
+//! 3.2.3; FMI 3.0, sections 3.2 and 4.2): the phases of an instance and, in one table per
+//! standard, the phases each function is allowed in. The interfaces share their first and
+//! last phases; an instance lives in the phases of the interface it was instantiated for.
+//! The functions are the standards' operations, named in each standard's spelling.
 
-/// The states of both state machines (codes as in serialised FMU states).
+use crate::status::Standard;
+
+/// The states of both state machines, in both standards (the codes are those of serialised
+/// FMU states: fixed, whatever the order of the variants).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Phase {
     Instantiated = 0,
     InitializationMode = 1,
-    /// co-simulation
+    /// co-simulation (FMI 3.0: Step Mode)
     StepComplete = 2,
+    /// co-simulation, after a step that did not reach its end (FMI 3.0: a discarded step)
     StepFailed = 3,
     Terminated = 4,
     Error = 5,
-    /// model exchange
+    /// model exchange; co-simulation of FMI 3.0 with Event Mode
     EventMode = 6,
+    /// model exchange
     ContinuousTimeMode = 7,
 }
 
@@ -30,30 +36,45 @@ impl Phase {
         Phase::ContinuousTimeMode,
     ];
 
-    /// Whether an instance of model exchange (`me`) or co-simulation can be in this phase.
-    pub fn of_interface(self, me: bool) -> bool {
+    /// Whether an instance of model exchange (`me`) or co-simulation of `standard` can be
+    /// in this phase.
+    pub fn of_interface(self, me: bool, standard: Standard) -> bool {
         match self {
             Phase::StepComplete | Phase::StepFailed => !me,
-            Phase::EventMode | Phase::ContinuousTimeMode => me,
+            Phase::EventMode => me || standard == Standard::Fmi3,
+            Phase::ContinuousTimeMode => me,
             _ => true,
         }
     }
 
-    pub fn from_code(c: u8) -> Option<Self> {
-        Self::ALL.get(usize::from(c)).copied()
+    /// The code of the phase in serialised FMU states.
+    pub fn code(self) -> u8 {
+        self as u8
     }
 
-    pub fn name(self) -> &'static str {
-        match self {
-            Phase::Instantiated => "instantiated",
-            Phase::InitializationMode => "initializationMode",
-            Phase::StepComplete => "stepComplete",
-            Phase::StepFailed => "stepFailed",
-            Phase::Terminated => "terminated",
-            Phase::Error => "error",
-            Phase::EventMode => "eventMode",
-            Phase::ContinuousTimeMode => "continuousTimeMode",
+    pub fn from_code(c: u8) -> Option<Self> {
+        Self::ALL.iter().copied().find(|p| p.code() == c)
+    }
+
+    /// The phase's name in the standard's state machine.
+    pub fn name(self, standard: Standard) -> &'static str {
+        match (self, standard) {
+            (Phase::Instantiated, _) => "instantiated",
+            (Phase::InitializationMode, _) => "initializationMode",
+            (Phase::StepComplete, Standard::Fmi2) => "stepComplete",
+            (Phase::StepComplete, Standard::Fmi3) => "stepMode",
+            (Phase::StepFailed, Standard::Fmi2) => "stepFailed",
+            (Phase::StepFailed, Standard::Fmi3) => "stepDiscarded",
+            (Phase::Terminated, _) => "terminated",
+            (Phase::Error, _) => "error",
+            (Phase::EventMode, _) => "eventMode",
+            (Phase::ContinuousTimeMode, _) => "continuousTimeMode",
         }
+    }
+
+    #[inline]
+    const fn bit(self) -> u32 {
+        1 << (self as u32)
     }
 }
 
@@ -100,6 +121,18 @@ pub enum Call {
     GetEventIndicators,
     GetContinuousStates,
     GetNominalsOfContinuousStates,
+    // FMI 3.0 only
+    EnterStepMode,
+    GetAdjointDerivative,
+    GetNumberOfEventIndicators,
+    GetNumberOfContinuousStates,
+    /// a getter of a type the FMU has no variables of, by its name (`fmi3GetFloat32`, ...)
+    GetOther(&'static str),
+    /// a setter of a type the FMU has no variables of, by its name
+    SetOther(&'static str),
+    /// a function of a capability the FMU does not have (clocks, configuration, dependency
+    /// information), by its name
+    Unavailable(&'static str),
 }
 
 use Phase::*;
@@ -128,8 +161,65 @@ const ME_TIME: &[Phase] = &[EventMode, ContinuousTimeMode];
 const STATUS: &[Phase] = &[StepComplete, StepFailed, Terminated];
 
 impl Call {
-    /// The function's name in the C API.
-    pub fn name(self) -> &'static str {
+    /// The function's name in the C API of `standard`.
+    pub fn name(self, standard: Standard) -> &'static str {
+        match standard {
+            Standard::Fmi2 => self.fmi2_name(),
+            Standard::Fmi3 => self.fmi3_name(),
+        }
+    }
+
+    fn fmi3_name(self) -> &'static str {
+        match self {
+            Call::SetDebugLogging => "fmi3SetDebugLogging",
+            Call::SetupExperiment | Call::EnterInitializationMode => "fmi3EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi3ExitInitializationMode",
+            Call::Terminate => "fmi3Terminate",
+            Call::Reset => "fmi3Reset",
+            Call::GetReal => "fmi3GetFloat64",
+            Call::GetInteger => "fmi3GetInt32",
+            Call::GetBoolean => "fmi3GetBoolean",
+            Call::GetString => "fmi3GetString",
+            Call::SetReal => "fmi3SetFloat64",
+            Call::SetInteger => "fmi3SetInt32",
+            Call::SetBoolean => "fmi3SetBoolean",
+            Call::SetString => "fmi3SetString",
+            Call::GetFMUstate => "fmi3GetFMUState",
+            Call::SetFMUstate => "fmi3SetFMUState",
+            Call::FreeFMUstate => "fmi3FreeFMUState",
+            Call::SerializedFMUstateSize => "fmi3SerializedFMUStateSize",
+            Call::SerializeFMUstate => "fmi3SerializeFMUState",
+            Call::DeSerializeFMUstate => "fmi3DeserializeFMUState",
+            Call::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            Call::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            Call::DoStep => "fmi3DoStep",
+            Call::SetTime => "fmi3SetTime",
+            Call::SetContinuousStates => "fmi3SetContinuousStates",
+            Call::EnterEventMode => "fmi3EnterEventMode",
+            Call::NewDiscreteStates => "fmi3UpdateDiscreteStates",
+            Call::EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
+            Call::CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+            Call::GetDerivatives => "fmi3GetContinuousStateDerivatives",
+            Call::GetEventIndicators => "fmi3GetEventIndicators",
+            Call::GetContinuousStates => "fmi3GetContinuousStates",
+            Call::GetNominalsOfContinuousStates => "fmi3GetNominalsOfContinuousStates",
+            Call::EnterStepMode => "fmi3EnterStepMode",
+            Call::GetAdjointDerivative => "fmi3GetAdjointDerivative",
+            Call::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
+            Call::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
+            Call::GetOther(name) | Call::SetOther(name) | Call::Unavailable(name) => name,
+            // FMI 2.0 only: never called through FMI 3.0
+            Call::SetRealInputDerivatives
+            | Call::CancelStep
+            | Call::GetStatus
+            | Call::GetRealStatus
+            | Call::GetIntegerStatus
+            | Call::GetBooleanStatus
+            | Call::GetStringStatus => self.fmi2_name(),
+        }
+    }
+
+    fn fmi2_name(self) -> &'static str {
         match self {
             Call::SetDebugLogging => "fmi2SetDebugLogging",
             Call::SetupExperiment => "fmi2SetupExperiment",
@@ -171,19 +261,30 @@ impl Call {
             Call::GetEventIndicators => "fmi2GetEventIndicators",
             Call::GetContinuousStates => "fmi2GetContinuousStates",
             Call::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+            Call::GetOther(name) | Call::SetOther(name) | Call::Unavailable(name) => name,
+            // FMI 3.0 only: never called through FMI 2.0
+            Call::EnterStepMode => "fmi3EnterStepMode",
+            Call::GetAdjointDerivative => "fmi3GetAdjointDerivative",
+            Call::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
+            Call::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
         }
     }
 
-    /// The interface the function belongs to: `Some(true)` model exchange only,
-    /// `Some(false)` co-simulation only, `None` both. A phase both share (error, terminated)
-    /// does not make a function of one interface callable on an instance of the other.
+    /// The interface the function belongs to in `standard`: `Some(true)` model exchange
+    /// only, `Some(false)` co-simulation only, `None` both. A phase both share (error,
+    /// terminated) does not make a function of one interface callable on an instance of the
+    /// other.
     #[inline]
-    pub fn interface(self) -> Option<bool> {
+    pub fn interface(self, standard: Standard) -> Option<bool> {
         match self {
+            // FMI 3.0: co-simulation with Event Mode has them too
+            Call::EnterEventMode | Call::NewDiscreteStates if standard == Standard::Fmi3 => None,
             Call::SetTime
             | Call::SetContinuousStates
             | Call::EnterEventMode
             | Call::NewDiscreteStates
+            | Call::GetNumberOfEventIndicators
+            | Call::GetNumberOfContinuousStates
             | Call::EnterContinuousTimeMode
             | Call::CompletedIntegratorStep
             | Call::GetDerivatives
@@ -198,33 +299,55 @@ impl Call {
             | Call::GetRealStatus
             | Call::GetIntegerStatus
             | Call::GetBooleanStatus
-            | Call::GetStringStatus => Some(false),
+            | Call::GetStringStatus
+            | Call::EnterStepMode => Some(false),
             _ => None,
         }
     }
 
     /// Whether the function may be called on an instance of model exchange (`me`) or
-    /// co-simulation.
+    /// co-simulation of `standard`.
     #[inline]
-    pub fn of_interface(self, me: bool) -> bool {
-        self.interface().is_none_or(|i| i == me)
+    pub fn of_interface(self, me: bool, standard: Standard) -> bool {
+        self.interface(standard).is_none_or(|i| i == me)
     }
 
     /// Whether the function may be called in `phase` (by [`Call::allowed`]).
     #[inline]
-    pub fn allows(self, phase: Phase) -> bool {
+    pub fn allows(self, phase: Phase, standard: Standard) -> bool {
         // One bit per phase, from the table below; the compiler folds the table into a
         // constant per function.
-        let mut mask = 0u8;
-        for p in self.allowed() {
-            mask |= 1 << (*p as u8);
+        let mut mask = 0u32;
+        for p in self.allowed(standard) {
+            mask |= p.bit();
         }
-        mask & (1 << (phase as u8)) != 0
+        mask & phase.bit() != 0
     }
 
-    /// The phases the function may be called in: the one table of the state machine.
+    /// The phases the function may be called in, in `standard`: the state machine's table.
     #[inline]
-    pub fn allowed(self) -> &'static [Phase] {
+    pub fn allowed(self, standard: Standard) -> &'static [Phase] {
+        match standard {
+            Standard::Fmi2 => self.allowed_fmi2(),
+            Standard::Fmi3 => self.allowed_fmi3(),
+        }
+    }
+
+    /// FMI 3.0 (the table of section 2.3 and the Reference FMUs' masks): where it differs
+    /// from FMI 2.0, and its own functions.
+    fn allowed_fmi3(self) -> &'static [Phase] {
+        match self {
+            Call::EnterEventMode => &[ContinuousTimeMode, StepComplete],
+            Call::EnterStepMode => &[EventMode],
+            Call::GetAdjointDerivative => GET,
+            Call::GetNumberOfEventIndicators | Call::GetNumberOfContinuousStates => ANY,
+            Call::GetOther(_) => GET,
+            Call::SetOther(_) => SET,
+            _ => self.allowed_fmi2(),
+        }
+    }
+
+    fn allowed_fmi2(self) -> &'static [Phase] {
         match self {
             Call::SetDebugLogging | Call::Reset => ANY,
             Call::SetupExperiment | Call::EnterInitializationMode => SETUP,
@@ -261,6 +384,14 @@ impl Call {
                 Terminated,
                 Error,
             ],
+            Call::Unavailable(_) => ANY,
+            // FMI 3.0 only
+            Call::EnterStepMode
+            | Call::GetAdjointDerivative
+            | Call::GetNumberOfEventIndicators
+            | Call::GetNumberOfContinuousStates
+            | Call::GetOther(_)
+            | Call::SetOther(_) => &[],
         }
     }
 }

@@ -1,17 +1,17 @@
-//! Why a call did not return fmi2OK: typed all the way to the C boundary, where the export
+//! Why a call did not return OK: typed all the way to the C boundary, where the export
 //! layer turns it into a status and one log line.
 
 use crate::call::Phase;
-use crate::types::fmi2Status;
+use crate::status::{Standard, Status};
 use crate::variable::{Causality, VarType};
 use std::fmt;
 
 /// An error of the model: its own type, with the status it calls for.
 pub trait ModelError: fmt::Display + fmt::Debug {
-    /// fmi2Error, or fmi2Discard for what a smaller step or another input may mend
-    fn status(&self) -> fmi2Status;
+    /// Error, or Discard for what a smaller step or another input may mend
+    fn status(&self) -> Status;
     /// after a failed step: the simulation cannot go on whatever the importer does (reported
-    /// as `fmi2Terminated` by `fmi2GetBooleanStatus`)
+    /// as `fmi2Terminated` by `fmi2GetBooleanStatus`, as `terminateSimulation` by `fmi3DoStep`)
     fn terminal(&self) -> bool {
         false
     }
@@ -20,11 +20,12 @@ pub trait ModelError: fmt::Display + fmt::Debug {
 /// Why a call was not carried out as asked.
 #[derive(Debug)]
 pub enum CallError<E> {
-    /// a panic was caught in an earlier call
-    Poisoned,
+    /// a panic was caught in an earlier call (of an instance of this standard)
+    Poisoned(Standard),
     WrongState {
         phase: Phase,
         allowed: &'static [Phase],
+        standard: Standard,
     },
     /// an array pointer is NULL although elements were announced
     NullArray {
@@ -54,6 +55,7 @@ pub enum CallError<E> {
         name: &'static str,
         causality: Causality,
         phase: Phase,
+        standard: Standard,
     },
     NotFinite {
         name: &'static str,
@@ -65,7 +67,7 @@ pub enum CallError<E> {
     Unsupported(&'static str),
     /// a call done in part or not at all, with the status it calls for
     Refused {
-        status: fmi2Status,
+        status: Status,
         reason: String,
     },
     BufferTooSmall {
@@ -84,12 +86,12 @@ pub enum CallError<E> {
 }
 
 impl<E: ModelError> CallError<E> {
-    pub fn status(&self) -> fmi2Status {
+    pub fn status(&self) -> Status {
         match self {
             CallError::Refused { status, .. } => *status,
-            CallError::StepFailed { .. } => fmi2Status::Discard,
+            CallError::StepFailed { .. } => Status::Discard,
             CallError::Model(e) => e.status(),
-            _ => fmi2Status::Error,
+            _ => Status::Error,
         }
     }
 }
@@ -116,16 +118,23 @@ where
 impl<E: fmt::Display> fmt::Display for CallError<E> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CallError::Poisoned => write!(
-                f,
-                "a panic was caught in an earlier call; only fmi2Reset and fmi2FreeInstance are accepted"
-            ),
-            CallError::WrongState { phase, allowed } => {
-                let names: Vec<&str> = allowed.iter().map(|p| p.name()).collect();
+            CallError::Poisoned(std) => {
+                let p = std.prefix();
+                write!(
+                    f,
+                    "a panic was caught in an earlier call; only {p}Reset and {p}FreeInstance are accepted"
+                )
+            }
+            CallError::WrongState {
+                phase,
+                allowed,
+                standard,
+            } => {
+                let names: Vec<&str> = allowed.iter().map(|p| p.name(*standard)).collect();
                 write!(
                     f,
                     "not allowed in state {}; expected one of: {}",
-                    phase.name(),
+                    phase.name(*standard),
                     names.join(", ")
                 )
             }
@@ -137,7 +146,9 @@ impl<E: fmt::Display> fmt::Display for CallError<E> {
                 f,
                 "{n} elements announced for {what}; at most {max} are accepted"
             ),
-            CallError::UnknownReference { ty, vr } => write!(f, "unknown {ty:?} value reference {vr}"),
+            CallError::UnknownReference { ty, vr } => {
+                write!(f, "unknown {ty:?} value reference {vr}")
+            }
             CallError::NoSuchVariables { vr } => write!(
                 f,
                 "unknown value reference {vr}: the FMU has no such variables"
@@ -149,10 +160,11 @@ impl<E: fmt::Display> fmt::Display for CallError<E> {
                 name,
                 causality,
                 phase,
+                standard,
             } => write!(
                 f,
                 "{name} ({causality:?}) cannot be set in state {}",
-                phase.name()
+                phase.name(*standard)
             ),
             CallError::NotFinite { name, value } => write!(f, "{name} = {value} is not finite"),
             CallError::Argument(why) | CallError::Refused { reason: why, .. } => f.write_str(why),
@@ -218,8 +230,8 @@ impl fmt::Display for Violations {
 }
 
 impl ModelError for Violations {
-    fn status(&self) -> fmi2Status {
-        fmi2Status::Error
+    fn status(&self) -> Status {
+        Status::Error
     }
 }
 

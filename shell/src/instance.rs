@@ -5,7 +5,7 @@ use crate::call::{Call, Phase};
 use crate::error::{CallError, Fail, ModelError};
 use crate::logger::Logger;
 use crate::model::{EventUpdate, Experiment, Log, Model, Pending, StepRequest};
-use crate::types::{fmi2Status, FMI2_LAST_SUCCESSFUL_TIME, FMI2_TERMINATED};
+use crate::status::{Standard, Status};
 use crate::variable::{self, Causality, Initial, VarType, Variable, VrIndex};
 
 /// Everything an FMU state holds: the instance less its name, callbacks and log memory.
@@ -38,8 +38,15 @@ impl<M: Model> Core<M> {
     }
 }
 
+/// A value FMI 3.0 reads beyond the variable table.
+#[derive(Clone, Copy)]
+enum Extra {
+    Time,
+    Indicator(usize),
+}
+
 /// The outcome of a call: a status (OK or a Warning already logged), or why not.
-pub type Outcome<M> = Result<fmi2Status, Fail<<M as Model>::Error>>;
+pub type Outcome<M> = Result<Status, Fail<<M as Model>::Error>>;
 
 /// An FMU instance.
 pub struct Instance<M: Model> {
@@ -55,8 +62,11 @@ pub struct Instance<M: Model> {
     vars: Vec<Variable<M::Binding>>,
     index: VrIndex,
     guid: String,
-    /// instantiated for model exchange (`fmi2ModelExchange`), not co-simulation
+    /// instantiated for model exchange, not co-simulation
     pub exchange: bool,
+    /// the standard the instance was made through: the names in its messages and the
+    /// phases its functions are allowed in
+    pub standard: Standard,
 }
 
 impl<M: Model> Instance<M> {
@@ -74,6 +84,7 @@ impl<M: Model> Instance<M> {
             vars,
             guid,
             exchange: false,
+            standard: Standard::Fmi2,
         }
     }
 
@@ -84,7 +95,10 @@ impl<M: Model> Instance<M> {
     /// Reject a call in a phase the state machine does not allow it in.
     #[inline]
     pub fn require(&self, call: Call) -> Result<(), Fail<M::Error>> {
-        if !self.poisoned && call.allows(self.core.phase) && call.of_interface(self.exchange) {
+        if !self.poisoned
+            && call.allows(self.core.phase, self.standard)
+            && call.of_interface(self.exchange, self.standard)
+        {
             Ok(())
         } else {
             Err(self.refusal(call))
@@ -94,8 +108,8 @@ impl<M: Model> Instance<M> {
     #[cold]
     fn refusal(&self, call: Call) -> Fail<M::Error> {
         if self.poisoned {
-            CallError::Poisoned.into()
-        } else if !call.of_interface(self.exchange) {
+            CallError::Poisoned(self.standard).into()
+        } else if !call.of_interface(self.exchange, self.standard) {
             let (of, this) = if self.exchange {
                 ("co-simulation", "model exchange")
             } else {
@@ -108,7 +122,8 @@ impl<M: Model> Instance<M> {
         } else {
             CallError::WrongState {
                 phase: self.core.phase,
-                allowed: call.allowed(),
+                allowed: call.allowed(self.standard),
+                standard: self.standard,
             }
             .into()
         }
@@ -119,7 +134,7 @@ impl<M: Model> Instance<M> {
     /// state, where values can still be read, and only fmi2SetFMUstate, fmi2Reset and
     /// fmi2FreeInstance lead on.
     #[inline]
-    pub fn finish(&mut self, call: Call, r: Outcome<M>) -> fmi2Status {
+    pub fn finish(&mut self, call: Call, r: Outcome<M>) -> Status {
         match r {
             Ok(s) => s,
             Err(e) => self.failed(call, *e),
@@ -127,10 +142,11 @@ impl<M: Model> Instance<M> {
     }
 
     #[cold]
-    fn failed(&mut self, call: Call, e: CallError<M::Error>) -> fmi2Status {
+    fn failed(&mut self, call: Call, e: CallError<M::Error>) -> Status {
         let status = e.status();
-        self.logger.status(status, &format!("{}: {e}", call.name()));
-        if status == fmi2Status::Error {
+        let name = call.name(self.standard);
+        self.logger.status(status, &format!("{name}: {e}"));
+        if status == Status::Error {
             self.core.phase = Phase::Error;
         }
         status
@@ -157,8 +173,9 @@ impl<M: Model> Instance<M> {
         if !start.is_finite() {
             return Err(CallError::Argument(format!("startTime = {start} is not finite")).into());
         }
-        let mut status = fmi2Status::OK;
+        let mut status = Status::Ok;
         let (lo, hi) = M::INFO.tolerance_range;
+        let call = Call::SetupExperiment.name(self.standard);
         let tolerance = match tolerance {
             Some(tol) if !(tol.is_finite() && tol > 0.0 && tol < 1.0) => {
                 return Err(
@@ -168,12 +185,12 @@ impl<M: Model> Instance<M> {
             Some(tol) if !(lo..=hi).contains(&tol) => {
                 let taken = tol.clamp(lo, hi);
                 self.logger.status(
-                    fmi2Status::Warning,
+                    Status::Warning,
                     &format!(
-                        "fmi2SetupExperiment: tolerance = {tol:e} is outside [{lo:e}, {hi:e}], the range the solver works in; taken as {taken:e}"
+                        "{call}: tolerance = {tol:e} is outside [{lo:e}, {hi:e}], the range the solver works in; taken as {taken:e}"
                     ),
                 );
-                status = fmi2Status::Warning;
+                status = Status::Warning;
                 Some(taken)
             }
             other => other,
@@ -198,7 +215,7 @@ impl<M: Model> Instance<M> {
     pub fn enter_initialization_mode(&mut self) -> Outcome<M> {
         self.require(Call::EnterInitializationMode)?;
         self.core.phase = Phase::InitializationMode;
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     pub fn exit_initialization_mode(&mut self) -> Outcome<M> {
@@ -218,7 +235,7 @@ impl<M: Model> Instance<M> {
         } else {
             Phase::StepComplete
         };
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     // -----------------------------------------------------------------------------------------
@@ -251,7 +268,7 @@ impl<M: Model> Instance<M> {
         }
         self.core.time = t;
         self.core.model.exchange_set_time(t);
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome<M> {
@@ -263,19 +280,19 @@ impl<M: Model> Instance<M> {
             .into());
         }
         self.core.model.exchange_set_states(x);
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Outcome<M> {
         self.exchange_call(Call::GetContinuousStates, out.len(), false)?;
         self.core.model.exchange_states(out);
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     pub fn get_nominals(&mut self, out: &mut [f64]) -> Outcome<M> {
         self.exchange_call(Call::GetNominalsOfContinuousStates, out.len(), false)?;
         self.core.model.exchange_nominals(out);
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     /// `fmi2GetDerivatives` and `fmi2GetEventIndicators`: a point the model cannot evaluate is
@@ -294,14 +311,14 @@ impl<M: Model> Instance<M> {
             m.exchange_derivatives(out)
         };
         match r {
-            Ok(()) if out.iter().all(|v| v.is_finite()) => Ok(fmi2Status::OK),
+            Ok(()) if out.iter().all(|v| v.is_finite()) => Ok(Status::Ok),
             Ok(()) => Err(CallError::Refused {
-                status: fmi2Status::Discard,
+                status: Status::Discard,
                 reason: format!("not finite at t = {} s here: {out:?}", self.core.time),
             }
             .into()),
             Err(reason) => Err(CallError::Refused {
-                status: fmi2Status::Discard,
+                status: Status::Discard,
                 reason: format!("at t = {} s: {reason}", self.core.time),
             }
             .into()),
@@ -309,20 +326,35 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_event_mode(&mut self) -> Outcome<M> {
+        if !self.exchange {
+            // FMI 3.0 lets co-simulation have an Event Mode, which this FMU does not offer
+            self.require(Call::EnterEventMode)?;
+            return Err(CallError::Unsupported(
+                "hasEventMode=\"false\": co-simulation handles its events inside the step",
+            )
+            .into());
+        }
         self.exchange_call(
             Call::EnterEventMode,
             M::MODEL_EXCHANGE.map_or(0, |e| e.states),
             false,
         )?;
         self.core.phase = Phase::EventMode;
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
+    }
+
+    /// FMI 3.0: from Event Mode of co-simulation, which this FMU's instances never enter.
+    pub fn enter_step_mode(&mut self) -> Outcome<M> {
+        self.require(Call::EnterStepMode)?;
+        self.core.phase = Phase::StepComplete;
+        Ok(Status::Ok)
     }
 
     pub fn enter_continuous_time_mode(&mut self) -> Outcome<M> {
         let n = M::MODEL_EXCHANGE.map_or(0, |e| e.states);
         self.exchange_call(Call::EnterContinuousTimeMode, n, false)?;
         self.core.phase = Phase::ContinuousTimeMode;
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     pub fn new_discrete_states(&mut self) -> Result<EventUpdate, Fail<M::Error>> {
@@ -350,17 +382,17 @@ impl<M: Model> Instance<M> {
     pub fn terminate(&mut self) -> Outcome<M> {
         self.require(Call::Terminate)?;
         self.core.phase = Phase::Terminated;
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     /// `fmi2SetFMUstate`: the saved core, with no log lines pending from the abandoned run. A
     /// state of the other interface (a co-simulation step for a model-exchange instance, or
     /// the reverse) is refused.
     pub fn set_core(&mut self, core: Core<M>) -> Result<(), Fail<M::Error>> {
-        if !core.phase.of_interface(self.exchange) {
+        if !core.phase.of_interface(self.exchange, self.standard) {
             return Err(CallError::Argument(format!(
                 "the FMU state is in phase {}, which a {} instance does not have",
-                core.phase.name(),
+                core.phase.name(self.standard),
                 if self.exchange {
                     "model-exchange"
                 } else {
@@ -382,7 +414,7 @@ impl<M: Model> Instance<M> {
         self.poisoned = false;
         self.pending.clear();
         self.memo = M::Memo::default();
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     fn lookup(&self, vr: u32, ty: VarType) -> Result<&Variable<M::Binding>, Fail<M::Error>> {
@@ -392,26 +424,90 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| CallError::UnknownReference { ty, vr }.into())
     }
 
+    /// FMI 3.0's variables beyond the table: `time`, and the event indicators of a
+    /// model-exchange FMU (by their position).
+    fn fmi3_extra(&self, vr: u32) -> Option<Extra> {
+        if self.standard != Standard::Fmi3 {
+            return None;
+        }
+        if vr == variable::TIME_VR {
+            return Some(Extra::Time);
+        }
+        let n = M::MODEL_EXCHANGE.map_or(0, |e| e.indicators);
+        let k = vr.checked_sub(variable::INDICATOR_VR0)? as usize;
+        (k < n).then_some(Extra::Indicator(k))
+    }
+
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome<M> {
         self.require(Call::GetReal)?;
         // Every reference is checked before any value is written.
+        let mut indicators = false;
         for vr in vrs {
-            self.lookup(*vr, VarType::Real)?;
+            match self.fmi3_extra(*vr) {
+                Some(Extra::Time) => {}
+                Some(Extra::Indicator(k)) => {
+                    // of the state at the FMU's clock: once there is one
+                    let readable = if self.exchange {
+                        Call::GetEventIndicators.allows(self.core.phase, self.standard)
+                    } else {
+                        !matches!(
+                            self.core.phase,
+                            Phase::Instantiated | Phase::InitializationMode
+                        )
+                    };
+                    if !readable {
+                        return Err(CallError::Argument(format!(
+                            "{} is a function of the state, which is there once initialisation is done (state {})",
+                            variable::indicator_name(k),
+                            self.core.phase.name(self.standard)
+                        ))
+                        .into());
+                    }
+                    indicators = true;
+                }
+                None => {
+                    self.lookup(*vr, VarType::Real)?;
+                }
+            }
         }
+        let z = if indicators {
+            let mut z = vec![0.0; M::MODEL_EXCHANGE.map_or(0, |e| e.indicators)];
+            if let Err(why) = self.core.model.exchange_indicators(&mut z) {
+                return Err(CallError::Refused {
+                    status: Status::Discard,
+                    reason: format!("the event indicators at t = {} s: {why}", self.core.time),
+                }
+                .into());
+            }
+            z
+        } else {
+            Vec::new()
+        };
         let mut cache = M::Cache::default();
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            match self.fmi3_extra(*vr) {
+                Some(Extra::Time) => {
+                    *slot = self.core.time;
+                    continue;
+                }
+                Some(Extra::Indicator(k)) => {
+                    *slot = z.get(k).copied().unwrap_or(f64::NAN);
+                    continue;
+                }
+                None => {}
+            }
             let v = self.lookup(*vr, VarType::Real)?;
             *slot = self.core.model.real(v.binding, &mut cache);
             if !slot.is_finite() {
                 // Never a NaN or infinity with fmi2OK: the state or the parameters set so far
                 // (before initialisation checks them) do not give this value.
                 return Err(CallError::Argument(format!(
-                    "{} is {} here (the parameters or start values set so far do not give a finite value; fmi2ExitInitializationMode names what is wrong)",
-                    v.name, slot
+                    "{} is {} here (the parameters or start values set so far do not give a finite value; {} names what is wrong)",
+                    v.name, slot, Call::ExitInitializationMode.name(self.standard)
                 )).into());
             }
         }
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     /// `fmi2GetRealOutputDerivatives`: Real outputs, order 1; everything is checked before
@@ -454,30 +550,26 @@ impl<M: Model> Instance<M> {
                 }
             };
         }
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
-    /// `fmi2GetDirectionalDerivative`: unknowns must be outputs or state derivatives, knowns
-    /// inputs or continuous states (the states the derivatives name), as `ModelStructure`
-    /// lists them; everything is checked before anything is written.
-    pub fn get_directional_derivative(
-        &mut self,
+    /// The bindings of a partial-derivative call: unknowns must be outputs or state
+    /// derivatives, knowns inputs or continuous states (the states the derivatives name), as
+    /// `ModelStructure` lists them, and the seed finite.
+    #[allow(clippy::type_complexity)]
+    fn partials(
+        &self,
         unknowns: &[u32],
         knowns: &[u32],
         seed: &[f64],
-        out: &mut [f64],
-    ) -> Outcome<M> {
-        self.require(Call::GetDirectionalDerivative)?;
-        if !M::DIRECTIONAL_DERIVATIVES {
-            return Err(CallError::Unsupported("providesDirectionalDerivative=\"false\"").into());
-        }
+    ) -> Result<(Vec<M::Binding>, Vec<M::Binding>), Fail<M::Error>> {
         let is_state = |name: &str| self.vars.iter().any(|v| v.derivative_of == Some(name));
         let mut u = Vec::with_capacity(unknowns.len());
         for vr in unknowns {
             let v = self.lookup(*vr, VarType::Real)?;
             if v.causality != Causality::Output && v.derivative_of.is_none() {
                 return Err(CallError::Argument(format!(
-                    "vUnknown_ref {vr} ({}) is neither an output nor a state derivative: expected one of ModelStructure's Outputs or Derivatives",
+                    "unknown {vr} ({}) is neither an output nor a state derivative: expected one of ModelStructure's outputs or derivatives",
                     v.name
                 ))
                 .into());
@@ -485,36 +577,80 @@ impl<M: Model> Instance<M> {
             u.push(v.binding);
         }
         let mut k = Vec::with_capacity(knowns.len());
-        for (vr, s) in knowns.iter().zip(seed) {
+        for vr in knowns {
             let v = self.lookup(*vr, VarType::Real)?;
             if v.causality != Causality::Input && !is_state(v.name) {
                 return Err(CallError::Argument(format!(
-                    "vKnown_ref {vr} ({}) is neither an input nor a continuous state: expected a known of ModelStructure",
-                    v.name
-                ))
-                .into());
-            }
-            if !s.is_finite() {
-                return Err(CallError::Argument(format!(
-                    "dvKnown for {} is {s}: expected a finite seed",
+                    "known {vr} ({}) is neither an input nor a continuous state: expected a known of ModelStructure",
                     v.name
                 ))
                 .into());
             }
             k.push(v.binding);
         }
-        self.core.model.directional_derivative(&u, &k, seed, out);
-        if let Some((vr, x)) = unknowns
-            .iter()
-            .zip(out.iter())
-            .find(|(_, x)| !x.is_finite())
-        {
+        if let Some((i, s)) = seed.iter().enumerate().find(|(_, s)| !s.is_finite()) {
+            return Err(
+                CallError::Argument(format!("seed[{i}] = {s}: expected a finite seed")).into(),
+            );
+        }
+        Ok((u, k))
+    }
+
+    /// Refuse derivatives that are not finite at this point, naming the first.
+    fn finite_partials(&self, refs: &[u32], out: &[f64]) -> Outcome<M> {
+        if let Some((vr, x)) = refs.iter().zip(out.iter()).find(|(_, x)| !x.is_finite()) {
             return Err(CallError::Argument(format!(
                 "the derivative of value reference {vr} is {x} here (the parameters or start values set so far do not give a finite value)"
             ))
             .into());
         }
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
+    }
+
+    /// Directional derivatives `out = J seed` (`adjoint` false), or FMI 3.0's adjoint ones
+    /// `out = J^T seed` (seed over the unknowns, out over the knowns), J the exact Jacobian of
+    /// the unknowns by the knowns; everything is checked before anything is written. The
+    /// adjoint takes J column by column, one directional derivative per known.
+    pub fn get_partial_derivatives(
+        &mut self,
+        adjoint: bool,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Outcome<M> {
+        let (call, flag) = if adjoint {
+            (
+                Call::GetAdjointDerivative,
+                "providesAdjointDerivatives=\"false\"",
+            )
+        } else {
+            (
+                Call::GetDirectionalDerivative,
+                "providesDirectionalDerivative=\"false\"",
+            )
+        };
+        self.require(call)?;
+        if !M::DIRECTIONAL_DERIVATIVES {
+            return Err(CallError::Unsupported(flag).into());
+        }
+        let (u, k) = self.partials(unknowns, knowns, seed)?;
+        if !adjoint {
+            self.core.model.directional_derivative(&u, &k, seed, out);
+            return self.finite_partials(unknowns, out);
+        }
+        let mut column = vec![0.0; u.len()];
+        for (j, kj) in k.iter().enumerate() {
+            let one = std::slice::from_ref(kj);
+            self.core
+                .model
+                .directional_derivative(&u, one, &[1.0], &mut column);
+            self.finite_partials(unknowns, &column)?;
+            if let Some(o) = out.get_mut(j) {
+                *o = column.iter().zip(seed).map(|(d, s)| d * s).sum();
+            }
+        }
+        Ok(Status::Ok)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome<M> {
@@ -527,7 +663,7 @@ impl<M: Model> Instance<M> {
             let v = self.lookup(*vr, VarType::Integer)?;
             *slot = self.core.model.integer(v.binding, &mut cache);
         }
-        Ok(fmi2Status::OK)
+        Ok(Status::Ok)
     }
 
     /// Whether `v` may be set now (FMI 2.0.5 table of section 4.2.4; inputs also before
@@ -551,6 +687,7 @@ impl<M: Model> Instance<M> {
                 name: v.name,
                 causality: v.causality,
                 phase,
+                standard: self.standard,
             }
             .into())
         }
@@ -581,10 +718,10 @@ impl<M: Model> Instance<M> {
             }
         }
         if refused.is_empty() {
-            Ok(fmi2Status::OK)
+            Ok(Status::Ok)
         } else {
             Err(CallError::Refused {
-                status: fmi2Status::Discard,
+                status: Status::Discard,
                 reason: refused.join("; "),
             }
             .into())
@@ -596,7 +733,7 @@ impl<M: Model> Instance<M> {
     pub fn set_other(&mut self, call: Call, vrs: &[u32]) -> Outcome<M> {
         self.require(call)?;
         match vrs.first() {
-            None => Ok(fmi2Status::OK),
+            None => Ok(Status::Ok),
             Some(vr) => match self.vars.iter().find(|v| v.vr == *vr) {
                 Some(v) if v.ty == VarType::Integer => {
                     Err(CallError::Calculated { name: v.name }.into())
@@ -610,7 +747,7 @@ impl<M: Model> Instance<M> {
     pub fn get_other(&mut self, call: Call, vrs: &[u32]) -> Outcome<M> {
         self.require(call)?;
         match vrs.first() {
-            None => Ok(fmi2Status::OK),
+            None => Ok(Status::Ok),
             Some(vr) => Err(CallError::NoSuchVariables { vr: *vr }.into()),
         }
     }
@@ -666,7 +803,7 @@ impl<M: Model> Instance<M> {
                 log.send_due(req.to);
                 self.core.time = req.to;
                 self.core.last_successful_time = req.to;
-                Ok(fmi2Status::OK)
+                Ok(Status::Ok)
             }
             Err(e) => {
                 let c = &mut self.core;
@@ -683,8 +820,9 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// A status the FMU answers: `value` for the one `kind` it knows, Discard for the rest.
-    fn status<T>(
+    /// A status the FMU answers (FMI 2.0's `fmi2GetXStatus`): `value` for the one `kind` it
+    /// knows, Discard for the rest.
+    pub fn status_kind<T>(
         &self,
         call: Call,
         kind: i32,
@@ -696,7 +834,7 @@ impl<M: Model> Instance<M> {
             Ok(value)
         } else {
             Err(CallError::Refused {
-                status: fmi2Status::Discard,
+                status: Status::Discard,
                 reason: format!(
                     "status kind {kind} is not available; only {} ({})",
                     known.1, known.0
@@ -706,25 +844,10 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub fn status_real(&self, kind: i32) -> Result<f64, Fail<M::Error>> {
-        let known = (FMI2_LAST_SUCCESSFUL_TIME, "fmi2LastSuccessfulTime");
-        self.status(
-            Call::GetRealStatus,
-            kind,
-            known,
-            self.core.last_successful_time,
-        )
-    }
-
-    pub fn status_boolean(&self, kind: i32) -> Result<bool, Fail<M::Error>> {
-        let known = (FMI2_TERMINATED, "fmi2Terminated");
-        self.status(Call::GetBooleanStatus, kind, known, self.core.terminated)
-    }
-
     pub fn status_other(&self, call: Call, kind: i32) -> Outcome<M> {
         self.require(call)?;
         Err(CallError::Refused {
-            status: fmi2Status::Discard,
+            status: Status::Discard,
             reason: format!("status kind {kind} is not available (the FMU runs synchronously)"),
         }
         .into())

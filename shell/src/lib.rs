@@ -1,7 +1,9 @@
-//! An FMI 2.0 co-simulation shell for any model: the C types, the state machine with one table
-//! of allowed phases per function, typed errors turned into a status and a log line at the C
-//! boundary, logging by category, FMU states, and the 44 exported functions written once.
-//! A model implements [`model::Model`]; its `cdylib` crate invokes [`export_fmi2!`].
+//! An FMI shell for any model: a standard-neutral core (the instance and its state machine
+//! with one table of allowed phases per function and standard, typed errors turned into a
+//! status and a log line at the C boundary, logging by category, FMU states, the variable
+//! table) under one face per standard ([`fmi2`], [`fmi3`]: the C types and the functions,
+//! written once). A model implements [`model::Model`]; its `cdylib` crate invokes
+//! [`export_fmi2!`] or [`export_fmi3!`].
 #![deny(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -12,13 +14,14 @@
 
 pub mod call;
 pub mod error;
-mod export_macro;
-pub mod exports;
+pub mod ffi;
+pub mod fmi2;
+pub mod fmi3;
 pub mod instance;
 pub mod logger;
 pub mod model;
 pub mod state;
-pub mod types;
+pub mod status;
 pub mod variable;
 
 pub use call::{Call, Phase};
@@ -28,4 +31,5 @@ pub use model::{
     clock_slack, DefaultExperiment, EventUpdate, Exchange, Experiment, Info, Log, Model, Restore,
     StepRequest,
 };
+pub use status::{Standard, Status};
 pub use variable::{Causality, Initial, VarType, Variability, Variable};

@@ -1,9 +1,27 @@
 //! Logging through the importer's callback, by category: the model's own debug categories,
 //! then the standard's status categories and `logAll`.
 
-use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use crate::status::Status;
 use std::cell::{Cell, RefCell};
-use std::ffi::{CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+
+/// FMI 2.0's logger: variadic in C; always called as `logger(env, name, status, category,
+/// "%s", message)`, so that a `%` in a message is never read as a format.
+pub type Fmi2Logger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
+
+/// FMI 3.0's `fmi3LogMessageCallback`: the message as it is, no instance name (the
+/// environment tells the importer which instance).
+pub type Fmi3Logger = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
+
+/// The importer's logging function, of the standard the instance was made through, with
+/// its environment pointer (kept by value, as passed).
+#[derive(Clone, Copy, Debug)]
+pub enum Callback {
+    None,
+    Fmi2(Fmi2Logger, *mut c_void),
+    Fmi3(Fmi3Logger, *mut c_void),
+}
 
 /// A log category as `modelDescription.xml` lists it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -20,19 +38,19 @@ pub struct Category(pub usize);
 pub const STATUS_CATEGORIES: [LogCategory; 5] = [
     LogCategory {
         name: c"logStatusWarning",
-        description: "calls that returned fmi2Warning",
+        description: "calls that returned Warning",
     },
     LogCategory {
         name: c"logStatusDiscard",
-        description: "calls that returned fmi2Discard",
+        description: "calls that returned Discard",
     },
     LogCategory {
         name: c"logStatusError",
-        description: "calls that returned fmi2Error",
+        description: "calls that returned Error",
     },
     LogCategory {
         name: c"logStatusFatal",
-        description: "calls that returned fmi2Fatal",
+        description: "calls that returned Fatal",
     },
     LogCategory {
         name: c"logAll",
@@ -45,11 +63,9 @@ pub fn all_categories(own: &'static [LogCategory]) -> impl Iterator<Item = &'sta
     own.iter().chain(STATUS_CATEGORIES.iter())
 }
 
-/// The importer's logger, its environment pointer (kept by value, as passed) and the
-/// instance name (copied).
+/// The importer's logger and the instance name (copied).
 pub struct Logger {
-    callback: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
+    callback: Callback,
     name: CString,
     own: &'static [LogCategory],
     /// debug logging on, per category (the model's, then the four status ones; not logAll)
@@ -66,7 +82,7 @@ pub struct Logger {
 
 /// A message waiting for the importer's logger.
 pub struct Message {
-    status: fmi2Status,
+    status: Status,
     category: &'static CStr,
     text: CString,
 }
@@ -74,8 +90,7 @@ pub struct Message {
 /// Where messages go: copied out of the instance, so that sending needs no borrow of it.
 #[derive(Clone)]
 pub struct Target {
-    callback: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
+    callback: Callback,
     name: CString,
 }
 
@@ -88,32 +103,32 @@ impl Target {
 }
 
 fn send(t: &Target, m: &Message) {
-    let Some(cb) = t.callback else { return };
-    // SAFETY: the callback was given by the importer for exactly this use; all strings are
-    // NUL-terminated and outlive the call; "%s" keeps a '%' in the message literal.
-    unsafe {
-        cb(
-            t.env,
-            t.name.as_ptr(),
-            m.status as std::ffi::c_int,
-            m.category.as_ptr(),
-            c"%s".as_ptr(),
-            m.text.as_ptr(),
-        );
+    match t.callback {
+        Callback::None => {}
+        // SAFETY: the callback was given by the importer for exactly this use; all strings
+        // are NUL-terminated and outlive the call; "%s" keeps a '%' in the message literal.
+        Callback::Fmi2(cb, env) => unsafe {
+            cb(
+                env,
+                t.name.as_ptr(),
+                m.status as c_int,
+                m.category.as_ptr(),
+                c"%s".as_ptr(),
+                m.text.as_ptr(),
+            );
+        },
+        // SAFETY: as above; FMI 3.0 passes the message as it is.
+        Callback::Fmi3(cb, env) => unsafe {
+            cb(env, m.status as c_int, m.category.as_ptr(), m.text.as_ptr());
+        },
     }
 }
 
 impl Logger {
-    pub fn new(
-        callback: fmi2CallbackLogger,
-        env: fmi2ComponentEnvironment,
-        name: CString,
-        own: &'static [LogCategory],
-    ) -> Self {
+    pub fn new(callback: Callback, name: CString, own: &'static [LogCategory]) -> Self {
         let n = own.len() + STATUS_CATEGORIES.len() - 1;
         Logger {
             callback,
-            env,
             name,
             own,
             enabled: vec![false; n],
@@ -141,7 +156,6 @@ impl Logger {
         Some((
             Target {
                 callback: self.callback,
-                env: self.env,
                 name: self.name.clone(),
             },
             self.queued.take(),
@@ -197,25 +211,25 @@ impl Logger {
     pub fn debug(&self, c: Category, msg: &str) {
         if self.enabled(c) {
             if let Some(cat) = self.own.get(c.0) {
-                self.emit(fmi2Status::OK, cat.name, msg);
+                self.emit(Status::Ok, cat.name, msg);
             }
         }
     }
 
     /// Log the reason for a non-OK status: always, since the importer needs to know why.
-    pub fn status(&self, status: fmi2Status, msg: &str) {
+    pub fn status(&self, status: Status, msg: &str) {
         let k = match status {
-            fmi2Status::Warning => 0,
-            fmi2Status::Discard => 1,
-            fmi2Status::Fatal => 3,
+            Status::Warning => 0,
+            Status::Discard => 1,
+            Status::Fatal => 3,
             _ => 2,
         };
         let name = STATUS_CATEGORIES.get(k).map_or(c"logAll", |c| c.name);
         self.emit(status, name, msg);
     }
 
-    fn emit(&self, status: fmi2Status, category: &'static CStr, msg: &str) {
-        if self.callback.is_none() {
+    fn emit(&self, status: Status, category: &'static CStr, msg: &str) {
+        if matches!(self.callback, Callback::None) {
             return;
         }
         let Ok(text) = CString::new(msg.replace('\0', " ")) else {
@@ -232,7 +246,6 @@ impl Logger {
         } else {
             let t = Target {
                 callback: self.callback,
-                env: self.env,
                 name: self.name.clone(),
             };
             send(&t, &m);

@@ -12,6 +12,11 @@ pub struct Info {
     /// `modelIdentifier`: the binary's name and the model's name
     pub identifier: &'static str,
     pub description: &'static str,
+    /// the model crate's own Cargo metadata, for the model description: written as
+    /// `env!("CARGO_PKG_AUTHORS")` (`_VERSION`, `_LICENSE`) in the model's crate
+    pub author: &'static str,
+    pub version: &'static str,
+    pub license: &'static str,
     /// the model's own debug log categories; the status categories follow
     pub log_categories: &'static [LogCategory],
     pub default_experiment: DefaultExperiment,

@@ -196,7 +196,7 @@ fn fnv1a(data: &[u8]) -> u64 {
 }
 
 fn write_payload<M: Model>(c: &Core<M>, w: &mut Writer) {
-    w.b(c.phase as u8);
+    w.b(c.phase.code());
     w.f(c.experiment.tolerance);
     w.f(c.experiment.start_time);
     w.b(u8::from(c.experiment.stop_time.is_some()));
@@ -208,7 +208,11 @@ fn write_payload<M: Model>(c: &Core<M>, w: &mut Writer) {
 }
 
 fn read_payload<M: Model>(r: &mut Reader<'_>) -> R<Core<M>> {
-    let phase = r.code("phase code", &Phase::ALL)?;
+    let code = r.b()?;
+    let phase = Phase::from_code(code).ok_or(StateError::OutOfRange {
+        what: "phase code",
+        value: u64::from(code),
+    })?;
     let tolerance = r.finite("tolerance")?;
     let (lo, hi) = M::INFO.tolerance_range;
     if !(lo..=hi).contains(&tolerance) {

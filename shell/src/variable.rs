@@ -232,6 +232,21 @@ pub fn guid<B>(vars: &[Variable<B>]) -> String {
     )
 }
 
+/// FMI 3.0's independent variable `time` (exactly one is required): the FMU's clock, read
+/// with `fmi3GetFloat64` at this value reference, which no variable table may use. FMI 2.0
+/// descriptions do not list it.
+pub const TIME_VR: u32 = 1_000_000_000;
+
+/// FMI 3.0's event indicators are variables of the description: the `k`-th (from 0) of a
+/// model-exchange FMU is `eventIndicator{k+1}` at value reference `INDICATOR_VR0 + k`, read
+/// with `fmi3GetFloat64` where `fmi3GetEventIndicators` may be called.
+pub const INDICATOR_VR0: u32 = 1_000_000_001;
+
+/// The name of FMI 3.0's `k`-th event indicator (from 0).
+pub fn indicator_name(k: usize) -> String {
+    format!("eventIndicator{}", k + 1)
+}
+
 /// Positions in the variable table by value reference, one dense table per type: every get
 /// and set looks up through it (the references are small and dense, so a table beats hashing).
 pub struct VrIndex {

@@ -1,6 +1,7 @@
 //! The valve as a model of the FMI shell: what its variables are bound to, how it starts and
 //! steps, and what it logs. The state machine, argument checks and C functions are the shell's.
 
+use crate::fmi::variables::{self, Binding, Variable};
 use crate::model::mode::{HybridReport, Mode, HYBRID_ITEMS, LOCATED_ITEMS};
 use crate::model::params::{Params, Violation};
 use crate::model::state::{
@@ -9,16 +10,15 @@ use crate::model::state::{
 use crate::model::surfaces::{
     located_indicators, mode_after_crossing, mode_side, N_LOCATED, SURFACES,
 };
-use crate::model::variables::{self, Binding, Variable};
 use crate::model::{evaluate, linear, outputs, Evaluation};
 use crate::simulation::valve::{Port, NZ};
 use crate::simulation::ValveSystem;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
-use fmi2_shell::logger::{Category, LogCategory};
-use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
-use fmi2_shell::state::{Reader, StateError, Writer};
-use fmi2_shell::types::fmi2Status;
-use fmi2_shell::{CallError, EventUpdate, Exchange, Experiment, Fail, Model, ModelError};
+use fmi_shell::logger::{Category, LogCategory};
+use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::state::{Reader, StateError, Writer};
+use fmi_shell::Status;
+use fmi_shell::{CallError, EventUpdate, Exchange, Experiment, Fail, Model, ModelError};
 use std::fmt;
 
 /// The running simulation: the valve with held inputs and its integrator.
@@ -100,10 +100,10 @@ impl fmt::Display for ValveError {
 }
 
 impl ModelError for ValveError {
-    fn status(&self) -> fmi2Status {
+    fn status(&self) -> Status {
         match self {
-            ValveError::Solver(_) => fmi2Status::Discard,
-            _ => fmi2Status::Error,
+            ValveError::Solver(_) => Status::Discard,
+            _ => Status::Error,
         }
     }
 
@@ -282,6 +282,9 @@ impl Model for Valve {
     const INFO: Info = Info {
         identifier: "ProtectionValve",
         description: "Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events",
+        author: env!("CARGO_PKG_AUTHORS"),
+        version: env!("CARGO_PKG_VERSION"),
+        license: env!("CARGO_PKG_LICENSE"),
         log_categories: &LOG_CATEGORIES,
         default_experiment: DefaultExperiment {
             start: 0.0,

@@ -10,8 +10,8 @@ use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
 use crate::solver::integrator::{Controller, MODE_MEMORY};
 use crate::solver::{Config, Integrator, IntegratorState, Method, Segment, Stats, StepControl};
-use fmi2_shell::state::{Reader, StateError, Writer, R};
-use fmi2_shell::{Phase, Restore};
+use fmi_shell::state::{Reader, StateError, Writer, R};
+use fmi_shell::{Phase, Restore};
 
 fn write_mode(w: &mut Writer, m: Mode) {
     w.b(m.pv.index() as u8);

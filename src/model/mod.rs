@@ -1,4 +1,5 @@
-//! The protection valve model of record (`shared/MODEL.md`), free of FFI and solver concerns.
+//! The protection valve model of record (`shared/MODEL.md`), free of FFI and solver concerns:
+//! it knows no FMI type (its variable table, the FMU's, is the FMI layer's: `src/fmi/variables.rs`).
 //!
 //! | MODEL.md section | module |
 //! |---|---|
@@ -8,7 +9,6 @@
 //! | Hybrid items and their switching surfaces | [`mode`], [`surfaces`] |
 //! | exact Jacobian | [`jacobian`] (dual numbers from [`scalar`]) |
 //! | directional derivatives, `ModelStructure` dependencies | [`linear`] |
-//! | the variable table of INTERFACE.md | [`variables`] |
 
 /// Compressible orifice flow and dual numbers: shared with the other FMUs of the workspace.
 pub use pneumatics::{orifice, scalar};
@@ -21,7 +21,6 @@ pub mod outputs;
 pub mod params;
 pub mod state;
 pub mod surfaces;
-pub mod variables;
 
 pub use equations::{evaluate, rhs, Evaluation};
 pub use jacobian::{input_jacobians, rhs_and_jacobian};

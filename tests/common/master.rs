@@ -6,7 +6,7 @@
 
 use protection_valve::fmi::exports::*;
 use protection_valve::fmi::types::*;
-use protection_valve::model::variables::{self, VarType};
+use protection_valve::fmi::variables::{self, VarType};
 use std::ffi::{c_char, c_int, CStr, CString};
 
 /// The messages one instance logged: `(status, category, text)`.

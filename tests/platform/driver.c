@@ -1,6 +1,6 @@
-/* A small FMI 2.0 co-simulation master in C, compiled for each platform the FMU ships for and
- * run there (natively, under Wine, under qemu-aarch64), so that the binary inside the FMU is
- * exercised the way an importer on that platform calls it.
+/* A small FMI 2.0 co-simulation master in C (FMI 3.0 compiled with -DFMI3), compiled for each
+ * platform the FMU ships for and run there (natively, under Wine, under qemu-aarch64), so that
+ * the binary inside the FMU is exercised the way an importer on that platform calls it.
  *
  *   driver LIBRARY EXPERIMENT
  *
@@ -15,10 +15,11 @@
  *   count VR                     an Integer (a solver counter) printed at the end
  * Writes one line per communication point: the time and each output as the 16 hex digits of
  * its IEEE-754 bits (so that platforms can be compared bit for bit), and the counters at the
- * end. Exits non-zero on any status but fmi2OK. */
+ * end. Exits non-zero on any status but OK. */
 
 #include <inttypes.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -38,6 +39,31 @@ static void *symbol(Library lib, const char *name) { return dlsym(lib, name); }
 typedef void *fmi2Component;
 typedef unsigned int fmi2ValueReference;
 typedef int fmi2Status;
+typedef fmi2Status (*Plain)(fmi2Component);
+typedef void (*FreeInstance)(fmi2Component);
+
+#ifdef FMI3
+/* FMI 3.0: the same calls under its names; the experiment comes with initialisation mode,
+ * arrays carry their number of values, the step answers four flags. */
+#define PREFIX "fmi3"
+typedef void (*Logger)(void *, int, const char *, const char *);
+typedef fmi2Component (*Instantiate)(const char *, const char *, const char *, bool, bool, bool,
+                                     bool, const fmi2ValueReference *, size_t, void *, Logger,
+                                     void *);
+typedef fmi2Status (*Enter)(fmi2Component, bool, double, double, bool, double);
+typedef fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference *, size_t, const double *,
+                              size_t);
+typedef fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, double *, size_t);
+typedef fmi2Status (*GetInteger)(fmi2Component, const fmi2ValueReference *, size_t, int *, size_t);
+typedef fmi2Status (*DoStep)(fmi2Component, double, double, bool, bool *, bool *, bool *, double *);
+
+static void logger(void *env, int status, const char *category, const char *message) {
+    (void)env;
+    fprintf(stderr, "[%d %s] %s\n", status, category, message);
+}
+#define N_VALUES(n) , (n)
+#else
+#define PREFIX "fmi2"
 typedef void (*Logger)(void *, const char *, int, const char *, const char *, ...);
 typedef struct {
     Logger logger;
@@ -50,12 +76,10 @@ typedef struct {
 typedef fmi2Component (*Instantiate)(const char *, int, const char *, const char *,
                                      const Callbacks *, int, int);
 typedef fmi2Status (*Setup)(fmi2Component, int, double, double, int, double);
-typedef fmi2Status (*Plain)(fmi2Component);
 typedef fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference *, size_t, const double *);
 typedef fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, double *);
 typedef fmi2Status (*GetInteger)(fmi2Component, const fmi2ValueReference *, size_t, int *);
 typedef fmi2Status (*DoStep)(fmi2Component, double, double, int);
-typedef void (*FreeInstance)(fmi2Component);
 
 static void logger(void *env, const char *name, int status, const char *category,
                    const char *message, ...) {
@@ -67,6 +91,8 @@ static void logger(void *env, const char *name, int status, const char *category
     va_end(ap);
     fputc('\n', stderr);
 }
+#define N_VALUES(n)
+#endif
 
 #define MAX_ITEMS 4096
 
@@ -101,7 +127,9 @@ int main(int argc, char **argv) {
     size_t n_set = 0, n_at = 0, n_out = 0, n_cnt = 0, next_at = 0;
     FILE *f;
     Library lib;
+#ifndef FMI3
     Callbacks cb = {logger, calloc, free, NULL, NULL};
+#endif
     fmi2Component c;
     double t = 0.0;
     long k, n;
@@ -143,45 +171,72 @@ int main(int argc, char **argv) {
         return 2;
     }
     {
+#ifdef FMI3
+        Instantiate instantiate = (Instantiate)need(lib, "fmi3InstantiateCoSimulation");
+        Enter enter = (Enter)need(lib, "fmi3EnterInitializationMode");
+        SetReal set_real = (SetReal)need(lib, "fmi3SetFloat64");
+        GetReal get_real = (GetReal)need(lib, "fmi3GetFloat64");
+        GetInteger get_integer = (GetInteger)need(lib, "fmi3GetInt32");
+        bool event, stop_now, early;
+        double last;
+#else
         Instantiate instantiate = (Instantiate)need(lib, "fmi2Instantiate");
         Setup setup = (Setup)need(lib, "fmi2SetupExperiment");
         Plain enter = (Plain)need(lib, "fmi2EnterInitializationMode");
-        Plain exit_init = (Plain)need(lib, "fmi2ExitInitializationMode");
-        Plain terminate = (Plain)need(lib, "fmi2Terminate");
         SetReal set_real = (SetReal)need(lib, "fmi2SetReal");
         GetReal get_real = (GetReal)need(lib, "fmi2GetReal");
         GetInteger get_integer = (GetInteger)need(lib, "fmi2GetInteger");
-        DoStep do_step = (DoStep)need(lib, "fmi2DoStep");
-        FreeInstance free_instance = (FreeInstance)need(lib, "fmi2FreeInstance");
+#endif
+        Plain exit_init = (Plain)need(lib, PREFIX "ExitInitializationMode");
+        Plain terminate = (Plain)need(lib, PREFIX "Terminate");
+        DoStep do_step = (DoStep)need(lib, PREFIX "DoStep");
+        FreeInstance free_instance = (FreeInstance)need(lib, PREFIX "FreeInstance");
 
+#ifdef FMI3
+        c = instantiate("driver", guid, "", false, false, false, false, NULL, 0, NULL, logger, NULL);
+#else
         c = instantiate("driver", 1, guid, "", &cb, 0, 0);
+#endif
         if (!c) {
-            fprintf(stderr, "driver: fmi2Instantiate failed\n");
+            fprintf(stderr, "driver: the instantiation failed\n");
             return 3;
         }
+#ifdef FMI3
+        check(enter(c, true, tolerance, 0.0, true, stop), "fmi3EnterInitializationMode", t);
+#else
         check(setup(c, 1, tolerance, 0.0, 1, stop), "fmi2SetupExperiment", t);
         check(enter(c), "fmi2EnterInitializationMode", t);
-        check(set_real(c, set_vr, n_set, set_val), "fmi2SetReal", t);
-        check(exit_init(c), "fmi2ExitInitializationMode", t);
+#endif
+        check(set_real(c, set_vr, n_set, set_val N_VALUES(n_set)), "SetReal", t);
+        check(exit_init(c), "ExitInitializationMode", t);
         n = (long)(stop / step + 0.5);
         for (k = 0; k <= n; k++) {
             t = k * step;
-            check(get_real(c, out_vr, n_out, out_val), "fmi2GetReal", t);
+            check(get_real(c, out_vr, n_out, out_val N_VALUES(n_out)), "GetReal", t);
             hex(t);
             for (size_t i = 0; i < n_out; i++) hex(out_val[i]);
             putchar('\n');
             if (k == n) break;
             while (next_at < n_at && at_t[next_at] <= t + 0.5 * step) {
-                check(set_real(c, &at_vr[next_at], 1, &at_val[next_at]), "fmi2SetReal", t);
+                check(set_real(c, &at_vr[next_at], 1, &at_val[next_at] N_VALUES(1)), "SetReal", t);
                 next_at++;
             }
+#ifdef FMI3
+            check(do_step(c, t, step, true, &event, &stop_now, &early, &last), "fmi3DoStep", t);
+            if (event || stop_now || early || last < t + 0.5 * step || last > t + 1.5 * step) {
+                fprintf(stderr, "driver: fmi3DoStep flags %d %d %d, last %.17g at t = %.17g\n",
+                        event, stop_now, early, last, t);
+                return 3;
+            }
+#else
             check(do_step(c, t, step, 1), "fmi2DoStep", t);
+#endif
         }
-        check(get_integer(c, cnt_vr, n_cnt, cnt_val), "fmi2GetInteger", t);
+        check(get_integer(c, cnt_vr, n_cnt, cnt_val N_VALUES(n_cnt)), "GetInteger", t);
         printf("counters");
         for (size_t i = 0; i < n_cnt; i++) printf(" %d", cnt_val[i]);
         putchar('\n');
-        check(terminate(c), "fmi2Terminate", t);
+        check(terminate(c), "Terminate", t);
         free_instance(c);
     }
     return 0;

@@ -3,7 +3,8 @@ a small C master (tests/platform/driver.c) compiled for each target and run nati
 Wine (win64) and under qemu-aarch64 (aarch64-linux) on the paper's three cases, compared with
 the native x86-64 build (target/release). The Linux binaries give the same bits; the Windows
 DLL stays within the bound the README states (msvcrt's pow differs from glibc's in the last
-bit, and the adaptive solver carries that on)."""
+bit, and the adaptive solver carries that on). The FMI 3.0 binaries, driven by the same master
+compiled with -DFMI3, give on each platform the bits of that platform's FMI 2.0 binary."""
 
 import os
 import shutil
@@ -30,10 +31,14 @@ COUNTERS = ["solverSteps", "solverRejected", "solverEvents"]
 WIN64_BOUND = 5e-6
 
 
-def compile_driver(out, compiler):
-    subprocess.run([*compiler, "-O2", "-std=c99", "-o", str(out), str(DRIVER)],
+def compile_driver(out, compiler, fmi3=False):
+    flags = ["-DFMI3"] if fmi3 else []
+    subprocess.run([*compiler, *flags, "-O2", "-std=c99", "-o", str(out), str(DRIVER)],
                    check=True, capture_output=True, text=True)
     return out
+
+
+ZIG_AARCH64 = [sys.executable, "-m", "ziglang", "cc", "-target", "aarch64-linux-gnu.2.17"]
 
 
 @pytest.fixture(scope="session")
@@ -47,8 +52,7 @@ def work(tmp_path_factory, fmu, fmu_path):
     drivers = {
         "native": compile_driver(d / "driver", ["gcc", "-Wall"]),
         "win64": compile_driver(d / "driver.exe", ["x86_64-w64-mingw32-gcc"]),
-        "aarch64-linux": compile_driver(
-            d / "driver-aarch64", [sys.executable, "-m", "ziglang", "cc", "-target", "aarch64-linux-gnu.2.17"]),
+        "aarch64-linux": compile_driver(d / "driver-aarch64", ZIG_AARCH64),
     }
     shutil.copy(d / "binaries" / "win64" / "ProtectionValve.dll", d / "ProtectionValve.dll")
     for name in NAMES:
@@ -75,9 +79,21 @@ def parse(text):
     return np.array(rows), counters, text
 
 
-def run(work, platform, library, name):
-    d, drivers = work
-    exe = drivers[platform]
+_RUNS = {}
+
+
+def run(work, platform, library, name, drivers=None):
+    """The driver's output for one case (each run once per session: the FMI 3.0 tests compare
+    with the FMI 2.0 runs of the tests above)."""
+    key = (platform, str(library), name, drivers is None)
+    if key not in _RUNS:
+        _RUNS[key] = _run(work, platform, library, name, drivers)
+    return _RUNS[key]
+
+
+def _run(work, platform, library, name, drivers=None):
+    d, own = work
+    exe = (drivers or own)[platform]
     if platform == "win64":
         cmd = [str(WINE_RUNNER), exe.name, library, f"{name}.txt"]
     elif platform == "aarch64-linux":
@@ -186,3 +202,54 @@ def test_companion_binaries_agree_on_every_platform(work, companions, name):
         dev = np.max(np.abs(win[:, j] - linux[:, j])) / np.ptp(linux[:, j])
         print(f"{name}: win64 {k} differs from linux by {dev:.1e} of its range")
     assert win_text == text, f"{name}: the win64 binary's results differ from linux64's"
+
+
+# FMI 3.0: each platform's folder and binary, and the FMI 2.0 binary of the same platform.
+FMI3 = {"native": ("x86_64-linux", "linux64"), "aarch64-linux": ("aarch64-linux", "aarch64-linux"),
+        "win64": ("x86_64-windows", "win64")}
+
+
+@pytest.fixture(scope="session")
+def work3(work):
+    """The master compiled for FMI 3.0 on each platform, and the FMI 3.0 FMUs' binaries in
+    fmi3/ (the DLLs keep their names: Windows loads them by path)."""
+    from conftest import FMU_DIR
+
+    d, _ = work
+    drivers = {
+        "native": compile_driver(d / "driver3", ["gcc", "-Wall"], fmi3=True),
+        "win64": compile_driver(d / "driver3.exe", ["x86_64-w64-mingw32-gcc"], fmi3=True),
+        "aarch64-linux": compile_driver(d / "driver3-aarch64", ZIG_AARCH64, fmi3=True),
+    }
+    for name in ["ProtectionValve", *COMPANIONS]:
+        with zipfile.ZipFile(FMU_DIR / "fmi3" / f"{name}.fmu") as z:
+            for member in z.namelist():
+                if member.startswith("binaries/"):
+                    z.extract(member, d / "fmi3" / name)
+    return drivers
+
+
+def library3(platform, name):
+    """The path of FMU `name`'s FMI 3.0 binary for `platform` as the driver is given it
+    (relative to the work folder: Wine's paths are not the host's)."""
+    ext = "dll" if platform == "win64" else "so"
+    return f"fmi3/{name}/binaries/{FMI3[platform][0]}/{name}.{ext}"
+
+
+@pytest.mark.parametrize("platform", list(FMI3))
+def test_fmi3_binaries_give_the_fmi2_binaries_bits_on_every_platform(work, work3, companions, platform):
+    """The valve's three cases and each companion's run: the FMI 3.0 binary of each platform
+    (natively, under qemu-aarch64, under Wine) gives the bits of the FMI 2.0 binary of the same
+    platform."""
+    for name in NAMES:
+        two = ("ProtectionValve.dll" if platform == "win64"
+               else work[0] / "binaries" / FMI3[platform][1] / "ProtectionValve.so")
+        _, _, text2 = run(work, platform, two, name)
+        rows, counters, text3 = run(work, platform, library3(platform, "ProtectionValve"), name, work3)
+        assert len(rows) > 100 and counters[0] > 100
+        assert text3 == text2, f"{platform} {name}: FMI 3.0 differs from FMI 2.0"
+    for name in COMPANIONS:
+        two = f"{name}.dll" if platform == "win64" else companions[name] / FMI3[platform][1] / f"{name}.so"
+        _, _, text2 = run(work, platform, two, name)
+        _, _, text3 = run(work, platform, library3(platform, name), name, work3)
+        assert text3 == text2, f"{platform} {name}: FMI 3.0 differs from FMI 2.0"

@@ -22,10 +22,10 @@
     clippy::undocumented_unsafe_blocks
 )]
 
-use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
-use fmi2_shell::state::{Reader, StateError, Writer};
-use fmi2_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
-use fmi2_shell::{CallError, Experiment, Fail, Model, ModelError};
+use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::state::{Reader, StateError, Writer};
+use fmi_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
+use fmi_shell::{CallError, Experiment, Fail, Model, ModelError};
 use hybrid_solver::{Config, Integrator, SolverError, System};
 use pneumatics::orifice::{orifice, Gas, Side};
 use pneumatics::scalar::{Dual, Scalar};
@@ -183,7 +183,7 @@ impl CircuitSystem {
     /// 5 s as 4.999999999999 s.
     pub fn scheduled(&self, t: f64) -> bool {
         let (period, duration, first) = (self.p(11), self.p(12), self.p(13));
-        let since = t - first + fmi2_shell::clock_slack(t);
+        let since = t - first + fmi_shell::clock_slack(t);
         period > 0.0 && since >= 0.0 && since % period < duration
     }
 
@@ -362,10 +362,10 @@ impl std::fmt::Display for CircuitError {
 }
 
 impl ModelError for CircuitError {
-    fn status(&self) -> fmi2_shell::types::fmi2Status {
+    fn status(&self) -> fmi_shell::Status {
         match self {
-            CircuitError::Parameters(_) => fmi2_shell::types::fmi2Status::Error,
-            CircuitError::Solver(_) => fmi2_shell::types::fmi2Status::Discard,
+            CircuitError::Parameters(_) => fmi_shell::Status::Error,
+            CircuitError::Solver(_) => fmi_shell::Status::Discard,
         }
     }
 }
@@ -456,6 +456,9 @@ impl Model for Circuit {
     const INFO: Info = Info {
         identifier: "BrakeCircuit",
         description: "Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver",
+        author: env!("CARGO_PKG_AUTHORS"),
+        version: env!("CARGO_PKG_VERSION"),
+        license: env!("CARGO_PKG_LICENSE"),
         log_categories: &[],
         default_experiment: DefaultExperiment { start: 0.0, stop: 150.0, tolerance: 1e-6, step: 1e-2 },
         tolerance_range: (1e-12, 1e-2),
@@ -710,6 +713,7 @@ impl Model for Circuit {
 }
 
 /// The C functions of the binary.
+#[cfg(feature = "fmi2")]
 pub mod exports {
-    fmi2_shell::export_fmi2!(super::Circuit);
+    fmi_shell::export_fmi2!(super::Circuit);
 }

@@ -2,15 +2,15 @@
 //! balance holds to round-off.
 
 use brake_circuit::Circuit;
-use fmi2_shell::logger::Logger;
-use fmi2_shell::Instance;
+use fmi_shell::logger::Logger;
+use fmi_shell::Instance;
 
 const P2: u32 = 0;
 const DEMAND: u32 = 2;
 const OUT: [u32; 5] = [5, 6, 7, 8, 3]; // pReservoir, pBrake, mTaken, mVented, sigmaS
 
 fn instance() -> Instance<Circuit> {
-    let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
+    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
     let mut i = Instance::<Circuit>::new(logger);
     let ok = i
         .setup_experiment(None, 0.0, None)
@@ -72,7 +72,7 @@ fn the_reservoir_fills_the_brake_chamber_follows_and_the_mass_balance_holds() {
 fn coupled(v_port: f64, h: f64, secs: f64) -> (Vec<(f64, f64)>, f64, f64) {
     const V: f64 = 0.001;
     const C: f64 = 1.4 * 287.0 * 293.0 / V; // Pa per kg of an adiabatic 1 L chamber
-    let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
+    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
     let mut i = Instance::<Circuit>::new(logger);
     assert!(i.setup_experiment(None, 0.0, None).is_ok());
     assert!(i.enter_initialization_mode().is_ok());
@@ -122,7 +122,7 @@ fn at_10_ms_the_coupling_to_the_valves_chamber_settles_without_ringing() {
 
 #[test]
 fn the_brake_schedule_takes_a_time_a_rounding_short_of_a_switch_as_the_switch() {
-    let mut c = <Circuit as fmi2_shell::Model>::new();
+    let mut c = <Circuit as fmi_shell::Model>::new();
     // Every 10 s from 5 s, for 1 s.
     c.system.params[11..14].copy_from_slice(&[10.0, 1.0, 5.0]);
     let s = &c.system;
@@ -138,7 +138,7 @@ fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
     const SIGMA_VALVE: u32 = 26;
     // An instance with valvePort set, and whether it initialised.
     let with_port = |port: f64| {
-        let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
+        let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
         let mut i = Instance::<Circuit>::new(logger);
         let ok = i
             .setup_experiment(None, 0.0, None)

@@ -12,11 +12,11 @@
     clippy::undocumented_unsafe_blocks
 )]
 
-use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
-use fmi2_shell::state::{Reader, StateError, Writer};
-use fmi2_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
-use fmi2_shell::{Causality as C, Initial as I, VarType, Variability as V};
-use fmi2_shell::{Experiment, Fail, Model, Violations};
+use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::state::{Reader, StateError, Writer};
+use fmi_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
+use fmi_shell::{Causality as C, Initial as I, VarType, Variability as V};
+use fmi_shell::{Experiment, Fail, Model, Violations};
 
 /// Gas constant of air, J/(kg K).
 const R_AIR: f64 = 287.0;
@@ -160,6 +160,9 @@ impl Model for Compressor {
     const INFO: Info = Info {
         identifier: "Compressor",
         description: "Lumped single-cylinder reciprocating air compressor of a truck air-brake system, with clearance re-expansion, polytropic compression and a governor with unloader",
+        author: env!("CARGO_PKG_AUTHORS"),
+        version: env!("CARGO_PKG_VERSION"),
+        license: env!("CARGO_PKG_LICENSE"),
         log_categories: &[],
         default_experiment: DefaultExperiment { start: 0.0, stop: 150.0, tolerance: 1e-6, step: 1e-2 },
         tolerance_range: (1e-12, 1e-2),
@@ -325,6 +328,7 @@ impl Model for Compressor {
 }
 
 /// The C functions of the binary.
+#[cfg(feature = "fmi2")]
 pub mod exports {
-    fmi2_shell::export_fmi2!(super::Compressor);
+    fmi_shell::export_fmi2!(super::Compressor);
 }

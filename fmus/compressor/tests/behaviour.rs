@@ -2,11 +2,11 @@
 //! docs/compressor.md worked by hand.
 
 use air_compressor::Compressor;
-use fmi2_shell::logger::Logger;
-use fmi2_shell::Instance;
+use fmi_shell::logger::Logger;
+use fmi_shell::Instance;
 
 fn instance() -> Instance<Compressor> {
-    let logger = Logger::new(None, std::ptr::null_mut(), c"t".to_owned(), &[]);
+    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
     let mut i = Instance::<Compressor>::new(logger);
     let ok = i
         .setup_experiment(None, 0.0, None)

@@ -7,12 +7,12 @@
     clippy::undocumented_unsafe_blocks
 )]
 
-use fmi2_shell::logger::{Category, LogCategory};
-use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
-use fmi2_shell::state::{Reader, StateError, Writer};
-use fmi2_shell::types::fmi2Status;
-use fmi2_shell::variable::{Kind::*, Variable};
-use fmi2_shell::{Experiment, Fail, Model, ModelError};
+use fmi_shell::logger::{Category, LogCategory};
+use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::state::{Reader, StateError, Writer};
+use fmi_shell::variable::{Kind::*, Variable};
+use fmi_shell::Status;
+use fmi_shell::{Experiment, Fail, Model, ModelError};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Binding {
@@ -44,8 +44,8 @@ impl std::fmt::Display for BadTimeConstant {
 }
 
 impl ModelError for BadTimeConstant {
-    fn status(&self) -> fmi2Status {
-        fmi2Status::Error
+    fn status(&self) -> Status {
+        Status::Error
     }
 }
 
@@ -66,6 +66,9 @@ impl Model for Lag {
     const INFO: Info = Info {
         identifier: "FirstOrderLag",
         description: "First-order lag T dy/dt = K u - y, exact over each communication step",
+        author: env!("CARGO_PKG_AUTHORS"),
+        version: env!("CARGO_PKG_VERSION"),
+        license: env!("CARGO_PKG_LICENSE"),
         log_categories: &CATEGORIES,
         default_experiment: DefaultExperiment {
             start: 0.0,
@@ -157,6 +160,7 @@ impl Model for Lag {
 }
 
 /// The C functions of the binary.
+#[cfg(feature = "fmi2")]
 pub mod exports {
-    fmi2_shell::export_fmi2!(super::Lag);
+    fmi_shell::export_fmi2!(super::Lag);
 }

@@ -17,12 +17,12 @@
     clippy::undocumented_unsafe_blocks
 )]
 
-use fmi2_shell::logger::{Category, LogCategory};
-use fmi2_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
-use fmi2_shell::state::{Reader, StateError, Writer};
-use fmi2_shell::variable::{Kind::*, Variable};
-use fmi2_shell::{at_least, Causality, Initial, VarType, Variability};
-use fmi2_shell::{Experiment, Fail, Model, Violations};
+use fmi_shell::logger::{Category, LogCategory};
+use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::state::{Reader, StateError, Writer};
+use fmi_shell::variable::{Kind::*, Variable};
+use fmi_shell::{at_least, Causality, Initial, VarType, Variability};
+use fmi_shell::{Experiment, Fail, Model, Violations};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Binding {
@@ -72,7 +72,7 @@ impl Limiter {
 
     /// The number of sample instants before `t` (`strictly`) or at or before it.
     fn instants(&self, t: f64, strictly: bool) -> u64 {
-        let slack = fmi2_shell::clock_slack(t);
+        let slack = fmi_shell::clock_slack(t);
         let edge = if strictly { t - slack } else { t + slack };
         let n = ((edge - self.t0) / self.sample_period).floor() + 1.0;
         if n.is_finite() && n > 0.0 {
@@ -104,6 +104,9 @@ impl Model for Limiter {
     const INFO: Info = Info {
         identifier: "PressureLimiter",
         description: "Electronic pressure limiter: a sampled on/off controller of the magnet valve voltage holding the circuit pressure within target +- band",
+        author: env!("CARGO_PKG_AUTHORS"),
+        version: env!("CARGO_PKG_VERSION"),
+        license: env!("CARGO_PKG_LICENSE"),
         log_categories: &CATEGORIES,
         default_experiment: DefaultExperiment {
             start: 0.0,
@@ -330,6 +333,7 @@ impl Model for Limiter {
 }
 
 /// The C functions of the binary.
+#[cfg(feature = "fmi2")]
 pub mod exports {
-    fmi2_shell::export_fmi2!(super::Limiter);
+    fmi_shell::export_fmi2!(super::Limiter);
 }

@@ -1,14 +1,13 @@
 //! The limiter decides at its sample instants only, whatever the communication step, with its
 //! hysteresis band.
 
-use fmi2_shell::logger::Logger;
-use fmi2_shell::{Instance, Model};
+use fmi_shell::logger::Logger;
+use fmi_shell::{Instance, Model};
 use pressure_limiter::Limiter;
 
 fn instance() -> Instance<Limiter> {
     let logger = Logger::new(
-        None,
-        std::ptr::null_mut(),
+        fmi_shell::logger::Callback::None,
         c"t".to_owned(),
         Limiter::INFO.log_categories,
     );

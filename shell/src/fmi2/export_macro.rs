@@ -9,8 +9,9 @@
 macro_rules! export_fmi2 {
     ($model:ty) => {
         use $crate::call::Call as __Call;
-        use $crate::exports as __x;
-        use $crate::types::*;
+        use $crate::ffi as __f;
+        use $crate::fmi2::exports as __x;
+        use $crate::fmi2::types::*;
 
         #[no_mangle]
         pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
@@ -48,7 +49,7 @@ macro_rules! export_fmi2 {
         #[no_mangle]
         pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2FreeInstance::<$model>(c) }
+            unsafe { __f::free_instance::<$model>(c) }
         }
 
         /// # Safety
@@ -62,7 +63,10 @@ macro_rules! export_fmi2 {
             categories: *const fmi2String,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2SetDebugLogging::<$model>(c, loggingOn, nCategories, categories) }
+            unsafe {
+                __f::set_debug_logging::<$model>(c, loggingOn != FMI2_FALSE, nCategories, categories)
+            }
+            .into()
         }
 
         /// # Safety
@@ -96,13 +100,13 @@ macro_rules! export_fmi2 {
         $crate::export_fmi2!(@simple $model, fmi2Reset, Reset);
         $crate::export_fmi2!(@simple $model, fmi2CancelStep, CancelStep);
 
-        $crate::export_fmi2!(@array fmi2GetReal, *mut fmi2Real, fmi2GetReal::<$model>());
-        $crate::export_fmi2!(@array fmi2GetInteger, *mut fmi2Integer, fmi2GetInteger::<$model>());
+        $crate::export_fmi2!(@array fmi2GetReal, *mut fmi2Real, get_real::<$model>());
+        $crate::export_fmi2!(@array fmi2GetInteger, *mut fmi2Integer, get_integer::<$model>());
         $crate::export_fmi2!(@array fmi2GetBoolean, *mut fmi2Boolean,
             get_none::<$model, fmi2Boolean>(__Call::GetBoolean));
         $crate::export_fmi2!(@array fmi2GetString, *mut fmi2String,
             get_none::<$model, fmi2String>(__Call::GetString));
-        $crate::export_fmi2!(@array fmi2SetReal, *const fmi2Real, fmi2SetReal::<$model>());
+        $crate::export_fmi2!(@array fmi2SetReal, *const fmi2Real, set_real::<$model>());
         $crate::export_fmi2!(@array fmi2SetInteger, *const fmi2Integer,
             set_none::<$model, fmi2Integer>(__Call::SetInteger));
         $crate::export_fmi2!(@array fmi2SetBoolean, *const fmi2Boolean,
@@ -119,7 +123,7 @@ macro_rules! export_fmi2 {
             FMUstate: *mut fmi2FMUstate,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2GetFMUstate::<$model>(c, FMUstate) }
+            unsafe { __f::get_fmu_state::<$model>(c, FMUstate) }.into()
         }
 
         /// # Safety
@@ -131,7 +135,7 @@ macro_rules! export_fmi2 {
             FMUstate: fmi2FMUstate,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2SetFMUstate::<$model>(c, FMUstate) }
+            unsafe { __f::set_fmu_state::<$model>(c, FMUstate) }.into()
         }
 
         /// # Safety
@@ -143,7 +147,7 @@ macro_rules! export_fmi2 {
             FMUstate: *mut fmi2FMUstate,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2FreeFMUstate::<$model>(c, FMUstate) }
+            unsafe { __f::free_fmu_state::<$model>(c, FMUstate) }.into()
         }
 
         /// # Safety
@@ -156,7 +160,7 @@ macro_rules! export_fmi2 {
             size: *mut usize,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2SerializedFMUstateSize::<$model>(c, FMUstate, size) }
+            unsafe { __f::serialized_size::<$model>(c, FMUstate, size) }.into()
         }
 
         /// # Safety
@@ -170,7 +174,7 @@ macro_rules! export_fmi2 {
             size: usize,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2SerializeFMUstate::<$model>(c, FMUstate, serializedState, size) }
+            unsafe { __f::serialize::<$model>(c, FMUstate, serializedState.cast(), size) }.into()
         }
 
         /// # Safety
@@ -184,7 +188,7 @@ macro_rules! export_fmi2 {
             FMUstate: *mut fmi2FMUstate,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2DeSerializeFMUstate::<$model>(c, serializedState, size, FMUstate) }
+            unsafe { __f::deserialize::<$model>(c, serializedState.cast(), size, FMUstate) }.into()
         }
 
         /// # Safety
@@ -203,16 +207,20 @@ macro_rules! export_fmi2 {
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
             unsafe {
-                __x::fmi2GetDirectionalDerivative::<$model>(
+                __f::partial_derivatives::<$model>(
                     c,
+                    false,
                     vUnknown_ref,
                     nUnknown,
                     vKnown_ref,
                     nKnown,
                     dvKnown,
+                    nKnown,
                     dvUnknown,
+                    nUnknown,
                 )
             }
+            .into()
         }
 
         /// # Safety
@@ -227,7 +235,7 @@ macro_rules! export_fmi2 {
         ) -> fmi2Status {
             let _ = (vr, order, value);
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::derivatives::<$model>(c, __Call::SetRealInputDerivatives, nvr) }
+            unsafe { __x::input_derivatives::<$model>(c, nvr) }
         }
 
         /// # Safety
@@ -241,7 +249,7 @@ macro_rules! export_fmi2 {
             value: *mut fmi2Real,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::output_derivatives::<$model>(c, vr, nvr, order, value) }
+            unsafe { __f::output_derivatives::<$model>(c, vr, nvr, order, value) }.into()
         }
 
         /// # Safety
@@ -267,7 +275,7 @@ macro_rules! export_fmi2 {
         #[no_mangle]
         pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2SetTime::<$model>(c, time) }
+            unsafe { __f::set_time::<$model>(c, time) }.into()
         }
 
         /// # Safety
@@ -279,7 +287,7 @@ macro_rules! export_fmi2 {
             nx: usize,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::fmi2SetContinuousStates::<$model>(c, x, nx) }
+            unsafe { __f::set_continuous_states::<$model>(c, x, nx) }.into()
         }
 
         $crate::export_fmi2!(@exchange_array $model, fmi2GetContinuousStates, GetContinuousStates);
@@ -292,7 +300,7 @@ macro_rules! export_fmi2 {
         #[no_mangle]
         pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::exchange_mode::<$model>(c, __Call::EnterEventMode) }
+            unsafe { __f::simple::<$model>(c, __Call::EnterEventMode) }.into()
         }
 
         /// # Safety
@@ -300,7 +308,7 @@ macro_rules! export_fmi2 {
         #[no_mangle]
         pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::exchange_mode::<$model>(c, __Call::EnterContinuousTimeMode) }
+            unsafe { __f::simple::<$model>(c, __Call::EnterContinuousTimeMode) }.into()
         }
 
         /// # Safety
@@ -344,7 +352,7 @@ macro_rules! export_fmi2 {
         #[no_mangle]
         pub unsafe extern "C" fn $name(c: fmi2Component, out: *mut fmi2Real, n: usize) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::exchange_array::<$model>(c, __Call::$call, out, n) }
+            unsafe { __f::exchange_array::<$model>(c, __Call::$call, out, n) }.into()
         }
     };
     (@simple $model:ty, $name:ident, $call:ident) => {
@@ -353,7 +361,7 @@ macro_rules! export_fmi2 {
         #[no_mangle]
         pub unsafe extern "C" fn $name(c: fmi2Component) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::simple::<$model>(c, __Call::$call) }
+            unsafe { __f::simple::<$model>(c, __Call::$call) }.into()
         }
     };
     // A function of an instance and an array of values: `$f::<..>(args)` names the generic
@@ -369,7 +377,7 @@ macro_rules! export_fmi2 {
             value: $value,
         ) -> fmi2Status {
             // SAFETY: the caller keeps this function's contract, which is the generic one's.
-            unsafe { __x::$f::<$($g),+>(c, $($arg,)* vr, nvr, value) }
+            unsafe { __f::$f::<$($g),+>(c, $($arg,)* vr, nvr, value, nvr) }.into()
         }
     };
     (@status_none $model:ty, $name:ident, $t:ty, $call:ident) => {

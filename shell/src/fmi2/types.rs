@@ -18,7 +18,7 @@ pub type fmi2Byte = c_char;
 pub const FMI2_TRUE: fmi2Boolean = 1;
 pub const FMI2_FALSE: fmi2Boolean = 0;
 
-/// `fmi2Status`, received and returned as a C int.
+/// `fmi2Status`, returned as a C int.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum fmi2Status {
@@ -28,6 +28,20 @@ pub enum fmi2Status {
     Error = 3,
     Fatal = 4,
     Pending = 5,
+}
+
+impl From<crate::status::Status> for fmi2Status {
+    #[inline]
+    fn from(s: crate::status::Status) -> Self {
+        use crate::status::Status;
+        match s {
+            Status::Ok => fmi2Status::OK,
+            Status::Warning => fmi2Status::Warning,
+            Status::Discard => fmi2Status::Discard,
+            Status::Error => fmi2Status::Error,
+            Status::Fatal => fmi2Status::Fatal,
+        }
+    }
 }
 
 /// `fmi2Type`: `fmi2ModelExchange = 0`, `fmi2CoSimulation = 1` (received as int and checked).
@@ -55,11 +69,8 @@ pub const FMI2_PENDING_STATUS: fmi2StatusKind = 1;
 pub const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
 pub const FMI2_TERMINATED: fmi2StatusKind = 3;
 
-/// The logger is variadic in C; we always call it as `logger(env, name, status, category,
-/// "%s", message)` so that a `%` in a message is never read as a format.
-pub type fmi2CallbackLogger = Option<
-    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, c_int, fmi2String, fmi2String, ...),
->;
+/// The logger (variadic in C; see [`crate::logger::Fmi2Logger`]).
+pub type fmi2CallbackLogger = Option<crate::logger::Fmi2Logger>;
 pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
 pub type fmi2StepFinished = Option<unsafe extern "C" fn(fmi2ComponentEnvironment, c_int)>;

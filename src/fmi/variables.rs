@@ -3,16 +3,16 @@
 //! shell serves values from it and `modelDescription.xml` is generated from it; the GUID is a
 //! hash of its text.
 
-use super::linear;
-use super::outputs::{LOCALS, OUTPUTS};
-use super::params::{Params, PARAMETERS};
-use super::state::{d, q, INPUTS};
+use crate::model::linear;
+use crate::model::outputs::{LOCALS, OUTPUTS};
+use crate::model::params::{Params, PARAMETERS};
+use crate::model::state::{d, q, INPUTS};
 use crate::simulation::valve::Port;
 
-pub use fmi2_shell::variable::{Causality, Initial, VarType, Variability};
+pub use fmi_shell::variable::{Causality, Initial, VarType, Variability};
 
 /// A row of the valve's table.
-pub type Variable = fmi2_shell::Variable<Binding>;
+pub type Variable = fmi_shell::Variable<Binding>;
 
 /// Where a variable's value lives.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -113,7 +113,7 @@ fn knowns(deps: &[bool; linear::NK]) -> Vec<&'static str> {
 }
 
 /// A quantity read off an evaluation.
-type Getter = fn(&super::Evaluation<f64>) -> f64;
+type Getter = fn(&crate::model::Evaluation<f64>) -> f64;
 
 /// The dependency pattern of output `get`: a getter reads one field, so it reads the
 /// pattern's field too.
@@ -191,7 +191,7 @@ fn derivative_row(
 
 /// The whole table, in `ModelVariables` order.
 pub fn table() -> Vec<Variable> {
-    use fmi2_shell::variable::Kind;
+    use fmi_shell::variable::Kind;
     let defaults = Params::default();
     let start_values = start_defaults(&defaults);
     let mut v = Vec::new();
@@ -251,7 +251,7 @@ pub fn table() -> Vec<Variable> {
             deps,
         ));
     }
-    let algebraic = |o: &super::outputs::OutputSpec, vr: u32, causality, binding| {
+    let algebraic = |o: &crate::model::outputs::OutputSpec, vr: u32, causality, binding| {
         let (ty, var, init) = (VarType::Real, Variability::Continuous, Initial::Calculated);
         Variable::new(
             o.name,
@@ -364,7 +364,7 @@ pub fn table() -> Vec<Variable> {
             "kg/s",
             text,
             state,
-            super::state::NQ + k,
+            crate::model::state::NQ + k,
             deps,
         ));
     }
@@ -423,8 +423,12 @@ pub fn table() -> Vec<Variable> {
             Binding::Counter(c),
         ));
     }
-    let items = super::mode::HYBRID_ITEMS.iter();
-    for (k, (name, (item, states))) in super::mode::HYBRID_VARIABLES.iter().zip(items).enumerate() {
+    let items = crate::model::mode::HYBRID_ITEMS.iter();
+    for (k, (name, (item, states))) in crate::model::mode::HYBRID_VARIABLES
+        .iter()
+        .zip(items)
+        .enumerate()
+    {
         let listed: Vec<String> = states
             .iter()
             .enumerate()
@@ -448,12 +452,12 @@ pub fn table() -> Vec<Variable> {
 
 /// Default start state of the FMU: the paper's fill-up case (58), masses from temperature.
 pub fn start_defaults(p: &Params) -> [f64; 11] {
-    super::state::start_with(p, |_| None)
+    crate::model::state::start_with(p, |_| None)
 }
 
 /// The GUID: a hash of the table's text (the shell's rule).
 pub fn guid(vars: &[Variable]) -> String {
-    fmi2_shell::variable::guid(vars)
+    fmi_shell::variable::guid(vars)
 }
 
 #[cfg(test)]
