@@ -252,3 +252,58 @@ def test_the_event_indicators_are_read_as_variables(valve3):
     s.doStep(0.0, 1e-3)
     assert s.getReal([vr + 1])[0] != 0.0
     s.freeInstance()
+
+
+# The inputs that make each FMU move, for the runs of the second importer.
+MOVING = {"ProtectionValve": {"sigmaC": 0.01}, "FirstOrderLag": {"u": 1.0},
+          "PressureLimiter": {"pMeasured": 9e5}, "Compressor": {"pDelivery": 8e5},
+          "BrakeCircuit": {"p2": 9e5}}
+
+
+def ecos_run(path, inputs, steps, h, outputs):
+    """Ecos (ecospy, the Ecos platform's co-simulation engine: an FMI 3.0 importer nobody here
+    wrote) runs the FMU alone for `steps` steps of `h`, the inputs set before initialisation."""
+    from ecospy import EcosSimulation, EcosSimulationStructure
+
+    with EcosSimulationStructure() as structure:
+        structure.add_model("m", str(path))
+        structure.add_parameter_set("inputs", {f"m::{k}": v for k, v in inputs.items()})
+        with EcosSimulation(structure=structure, step_size=h) as sim:
+            sim.init(parameter_set="inputs")
+            sim.step(steps)
+            values = {k: sim.get_real(f"m::{k}") for k in outputs}
+            sim.terminate()
+    return values
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_a_second_fmi3_importer_runs_every_fmu_to_fmpys_results(name):
+    """Ecos and fmpy's FMU3Slave, making the same calls (the inputs in initialisation mode, no
+    stop time, 1000 steps of 1 ms), give every Float64 output bit for bit; fmpy's simulate_fmu,
+    which also passes the stop time (the valve then looks ahead past the last point), agrees on
+    the valve's pressures within its tolerance."""
+    p = path3(name)
+    f = Fmu(p)
+    outputs = [v.name for v in f.md.modelVariables if v.causality == "output" and v.type == "Float64"]
+    inputs = MOVING[name]
+    ecos = ecos_run(p, inputs, 1000, 1e-3, outputs)
+    s = f.slave("fmpy", Log())
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setReal([f.vr[k] for k in inputs], list(inputs.values()))
+    s.exitInitializationMode()
+    t = 0.0
+    for _ in range(1000):
+        s.doStep(t, 1e-3)
+        t += 1e-3
+    mine = dict(zip(outputs, s.getReal([f.vr[k] for k in outputs])))
+    s.freeInstance()
+    f.close()
+    assert mine == ecos
+    assert any(abs(v) > 0 for v in ecos.values())
+    if name == "ProtectionValve":
+        r = simulate_fmu(str(p), stop_time=1.0, output_interval=1e-3, start_values=inputs,
+                         output=["p1", "p2"])
+        for k in ["p1", "p2"]:
+            assert ecos[k] == pytest.approx(r[k][-1], rel=1e-6), k
+        assert ecos["p2"] > 3e5
