@@ -129,6 +129,8 @@ pub struct Offers {
     pub directional: bool,
     pub output_derivatives: bool,
     pub exchange: Option<Exchange>,
+    /// FMI 3.0 co-simulation with Event Mode, a step ending early at an event
+    pub event_mode: bool,
 }
 
 impl Offers {
@@ -138,6 +140,7 @@ impl Offers {
             directional: M::DIRECTIONAL_DERIVATIVES,
             output_derivatives: M::OUTPUT_DERIVATIVES,
             exchange: M::MODEL_EXCHANGE,
+            event_mode: M::EVENT_MODE,
         }
     }
 }
@@ -253,6 +256,7 @@ pub fn generate<B>(
         directional,
         output_derivatives,
         exchange,
+        ..
     } = offers;
     let indicators = exchange.map_or(0, |e| e.indicators).to_string();
     let mut x = root(
@@ -392,8 +396,8 @@ pub fn generate<B>(
 /// The FMI 3.0 XML text for the given table and instantiation token and what the FMU offers:
 /// typed variables (`Float64`, `Int32`), the independent variable `time`, `ModelStructure` by
 /// value reference, model exchange with its event indicators as variables, and the
-/// co-simulation capabilities of FMI 3.0 (no Event Mode, no early return: events are handled
-/// inside `fmi3DoStep`).
+/// co-simulation capabilities of FMI 3.0 (Event Mode and early return at events where the
+/// model offers them).
 pub fn generate3<B>(
     info: &Info,
     vars: &[Variable<B>],
@@ -430,9 +434,9 @@ pub fn generate3<B>(
             s(if offers.output_derivatives { "1" } else { "0" }),
         ),
         ("providesIntermediateUpdate", s("false")),
-        ("mightReturnEarlyFromDoStep", s("false")),
+        ("mightReturnEarlyFromDoStep", flag(offers.event_mode)),
         ("canReturnEarlyAfterIntermediateUpdate", s("false")),
-        ("hasEventMode", s("false")),
+        ("hasEventMode", flag(offers.event_mode)),
         ("providesEvaluateDiscreteStates", s("false")),
     ]);
     x.empty("CoSimulation", &cosimulation)?;

@@ -222,6 +222,9 @@ pub struct Instantiation {
     /// the interface asked for: `Ok(true)` model exchange, or why it cannot be served
     pub exchange: Result<bool, String>,
     pub logging_on: bool,
+    /// FMI 3.0 co-simulation: `eventModeUsed` and `earlyReturnAllowed`
+    pub event_mode: bool,
+    pub early_return: bool,
 }
 
 /// A new instance for the face, or NULL with the reason logged.
@@ -250,6 +253,8 @@ pub fn instantiate<M: Model>(req: Instantiation) -> *mut c_void {
         let mut inst = Instance::<M>::new(Logger::new(req.callback, name, categories));
         inst.exchange = exchange;
         inst.standard = req.standard;
+        inst.event_mode = req.event_mode;
+        inst.early_return = req.early_return;
         let token = req
             .token
             .map(|g| g.to_string_lossy().into_owned())

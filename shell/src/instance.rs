@@ -67,6 +67,12 @@ pub struct Instance<M: Model> {
     /// the standard the instance was made through: the names in its messages and the
     /// phases its functions are allowed in
     pub standard: Standard,
+    /// FMI 3.0 co-simulation: the importer uses Event Mode (`eventModeUsed`), and allows a
+    /// step to end early at an event (`earlyReturnAllowed`)
+    pub event_mode: bool,
+    pub early_return: bool,
+    /// the last step ended early, at an event the importer is to handle in Event Mode
+    pub returned_early: bool,
 }
 
 impl<M: Model> Instance<M> {
@@ -85,6 +91,9 @@ impl<M: Model> Instance<M> {
             guid,
             exchange: false,
             standard: Standard::Fmi2,
+            event_mode: false,
+            early_return: false,
+            returned_early: false,
         }
     }
 
@@ -230,7 +239,7 @@ impl<M: Model> Instance<M> {
         }
         self.core.time = exp.start_time;
         self.core.last_successful_time = exp.start_time;
-        self.core.phase = if exchange {
+        self.core.phase = if exchange || self.event_mode {
             Phase::EventMode
         } else {
             Phase::StepComplete
@@ -327,12 +336,17 @@ impl<M: Model> Instance<M> {
 
     pub fn enter_event_mode(&mut self) -> Outcome<M> {
         if !self.exchange {
-            // FMI 3.0 lets co-simulation have an Event Mode, which this FMU does not offer
+            // FMI 3.0's co-simulation with Event Mode, where the importer asked for it
             self.require(Call::EnterEventMode)?;
-            return Err(CallError::Unsupported(
-                "hasEventMode=\"false\": co-simulation handles its events inside the step",
-            )
-            .into());
+            if !self.event_mode {
+                return Err(CallError::Argument(
+                    "Event Mode was not asked for at instantiation (eventModeUsed = false): the step handles its events"
+                        .into(),
+                )
+                .into());
+            }
+            self.core.phase = Phase::EventMode;
+            return Ok(Status::Ok);
         }
         self.exchange_call(
             Call::EnterEventMode,
@@ -343,7 +357,7 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// FMI 3.0: from Event Mode of co-simulation, which this FMU's instances never enter.
+    /// FMI 3.0: from Event Mode of co-simulation back to stepping.
     pub fn enter_step_mode(&mut self) -> Outcome<M> {
         self.require(Call::EnterStepMode)?;
         self.core.phase = Phase::StepComplete;
@@ -358,6 +372,11 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn new_discrete_states(&mut self) -> Result<EventUpdate, Fail<M::Error>> {
+        if !self.exchange {
+            // co-simulation with Event Mode: the step has already settled the event
+            self.require(Call::NewDiscreteStates)?;
+            return Ok(EventUpdate::default());
+        }
         let n = M::MODEL_EXCHANGE.map_or(0, |e| e.states);
         self.exchange_call(Call::NewDiscreteStates, n, false)?;
         let t = self.core.time;
@@ -389,7 +408,10 @@ impl<M: Model> Instance<M> {
     /// state of the other interface (a co-simulation step for a model-exchange instance, or
     /// the reverse) is refused.
     pub fn set_core(&mut self, core: Core<M>) -> Result<(), Fail<M::Error>> {
-        if !core.phase.of_interface(self.exchange, self.standard) {
+        let event_mode_state = core.phase == Phase::EventMode && !self.exchange;
+        if !core.phase.of_interface(self.exchange, self.standard)
+            || (event_mode_state && !self.event_mode)
+        {
             return Err(CallError::Argument(format!(
                 "the FMU state is in phase {}, which a {} instance does not have",
                 core.phase.name(self.standard),
@@ -409,6 +431,7 @@ impl<M: Model> Instance<M> {
 
     pub fn reset(&mut self) -> Outcome<M> {
         self.core = Core::new();
+        self.returned_early = false;
         // As after fmi2Instantiate: the logging set there, not what was set since.
         self.logger.restore_initial();
         self.poisoned = false;
@@ -797,12 +820,21 @@ impl<M: Model> Instance<M> {
     pub fn do_step(&mut self, tc: f64, h: f64) -> Outcome<M> {
         self.require(Call::DoStep)?;
         let req = self.target(tc, h)?;
+        self.returned_early = false;
+        let early = M::EVENT_MODE && self.event_mode && self.early_return;
         let (model, memo, mut log) = self.log();
-        match model.step(&req, memo, &mut log) {
-            Ok(()) => {
-                log.send_due(req.to);
-                self.core.time = req.to;
-                self.core.last_successful_time = req.to;
+        let r = if early {
+            model.step_until_event(&req, memo, &mut log)
+        } else {
+            model.step(&req, memo, &mut log).map(|()| None)
+        };
+        match r {
+            Ok(at) => {
+                let end = at.unwrap_or(req.to);
+                log.send_due(end);
+                self.core.time = end;
+                self.core.last_successful_time = end;
+                self.returned_early = at.is_some();
                 Ok(Status::Ok)
             }
             Err(e) => {

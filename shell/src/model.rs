@@ -294,6 +294,23 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
         false
     }
 
+    /// FMI 3.0 co-simulation with Event Mode (`hasEventMode`, `mightReturnEarlyFromDoStep`):
+    /// whether [`Model::step_until_event`] ends a step at its first located event.
+    const EVENT_MODE: bool = false;
+
+    /// [`Model::step`], ending at the first event located after `req.from` and before
+    /// `req.to` instead: `Some` of its time, where the model then stands, or `None` when the
+    /// step reached `req.to`. Called only when [`Model::EVENT_MODE`] is true and the importer
+    /// uses Event Mode and allows early returns.
+    fn step_until_event(
+        &mut self,
+        req: &StepRequest,
+        memo: &mut Self::Memo,
+        log: &mut Log<'_>,
+    ) -> Result<Option<f64>, Fail<Self::Error>> {
+        self.step(req, memo, log).map(|()| None)
+    }
+
     /// `providesDirectionalDerivative`: whether [`Model::directional_derivative`] is given.
     const DIRECTIONAL_DERIVATIVES: bool = false;
 

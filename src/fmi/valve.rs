@@ -646,6 +646,52 @@ impl Model for Valve {
         }
     }
 
+    const EVENT_MODE: bool = true;
+
+    /// The step ends at its first located event. A probe (the same step on a copy of the
+    /// solver) finds the events inside the step; the solver may also have located one already,
+    /// in the look-ahead past the last communication point, where its last step then ends.
+    /// The step is then taken to the first of them: with the same `stop`, it takes the probe's
+    /// steps, so it ends on the event, and the results are those of a run without Event Mode.
+    /// An event within the clock's slack of `from` is the one just handled, not a new one.
+    fn step_until_event(
+        &mut self,
+        req: &StepRequest,
+        memo: &mut Memo,
+        log: &mut Log<'_>,
+    ) -> Result<Option<f64>, Fail<ValveError>> {
+        let inputs = self.inputs.used_by(&self.params);
+        let Some(run) = self.running.as_ref() else {
+            return Err(CallError::Model(ValveError::NotInitialised).into());
+        };
+        let after = req.from + fmi_shell::clock_slack(req.from);
+        let before = req.to - fmi_shell::clock_slack(req.to);
+        let inside = |t: f64| t > after && t < before;
+        let ahead = run.integrator.state.last_event_t;
+        let mut first = (inside(ahead) && ahead <= run.integrator.state.t).then_some(ahead);
+        if first.is_none() {
+            let mut probe = run.clone();
+            let probed = probe.step(&inputs, req.from, req.to, req.stop, |o| match o {
+                Observed::Event(e) if inside(e.t) && first.is_none_or(|f| e.t < f) => {
+                    first = Some(e.t);
+                }
+                Observed::RolledBack(t) if first.is_some_and(|f| f > t) => first = None,
+                _ => {}
+            });
+            // A probe that failed: the step as without Event Mode reports the failure.
+            if probed.is_err() {
+                first = None;
+            }
+        }
+        match first {
+            Some(te) => {
+                self.step(&StepRequest { to: te, ..*req }, memo, log)?;
+                Ok(Some(te))
+            }
+            None => self.step(req, memo, log).map(|()| None),
+        }
+    }
+
     const DIRECTIONAL_DERIVATIVES: bool = true;
 
     /// Exact, by one dual-number evaluation along the seed at the current state, inputs and

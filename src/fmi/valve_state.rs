@@ -263,7 +263,9 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
 fn check_contents(c: &Valve, at: &Restore) -> Result<(), String> {
     check_inputs(&c.inputs).map_err(|e| e.0)?;
     let initialised = at.initialised();
-    let me = matches!(at.phase, Phase::EventMode | Phase::ContinuousTimeMode);
+    // Event Mode is co-simulation's too (FMI 3.0's, where the importer asked for it: the
+    // shell checks that against the instance); Continuous-Time Mode only model exchange's.
+    let me = at.phase == Phase::ContinuousTimeMode;
     if c.exchange && c.running.is_some() {
         return Err("a model-exchange state with a co-simulation solver".into());
     }

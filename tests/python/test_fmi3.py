@@ -14,7 +14,7 @@ from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
 from fmpy.validation import validate_fmu
 
 from conftest import FMU_DIR
-from pvfmu.runner import Fmu, Log, run
+from pvfmu.runner import Fmu, Log, run, start_slave
 
 FMUS = ["ProtectionValve", "FirstOrderLag", "PressureLimiter", "Compressor", "BrakeCircuit"]
 TIME_VR = 1_000_000_000
@@ -141,17 +141,20 @@ def test_what_the_fmu_does_not_offer_is_refused_with_the_reason(valve3):
     s.freeInstance()
 
 
-def test_event_mode_and_scheduled_execution_are_refused_at_instantiation(valve3):
+def test_event_mode_of_a_companion_and_scheduled_execution_are_refused_at_instantiation(valve3):
     said = []
 
     def message(env, status, category, text):
         said.append(text.decode())
 
-    for kwargs in [{"eventModeUsed": True}, {"requiredIntermediateVariables": [valve3.vr["p1"]]}]:
-        s = FMU3Slave(guid=valve3.md.guid, unzipDirectory=valve3.dir,
-                      modelIdentifier="ProtectionValve", instanceName="refused")
+    limiter = Fmu(path3("PressureLimiter"))
+    for f, kwargs in [(limiter, {"eventModeUsed": True}),
+                      (valve3, {"requiredIntermediateVariables": [valve3.vr["p1"]]})]:
+        s = FMU3Slave(guid=f.md.guid, unzipDirectory=f.dir,
+                      modelIdentifier=f.md.coSimulation.modelIdentifier, instanceName="refused")
         with pytest.raises(Exception, match="Failed to instantiate"):
             s.instantiate(logMessage=message, **kwargs)
+    limiter.close()
     assert "hasEventMode=\"false\"" in said[0]
     assert "no intermediate update" in said[1]
     callback = fmi3LogMessageCallback(message)
@@ -307,3 +310,184 @@ def test_a_second_fmi3_importer_runs_every_fmu_to_fmpys_results(name):
         for k in ["p1", "p2"]:
             assert ecos[k] == pytest.approx(r[k][-1], rel=1e-6), k
         assert ecos["p2"] > 3e5
+
+
+# Every function of fmi3Functions.h with its arguments after the instance, as ctypes types (p:
+# a pointer, z: size_t, d: double, b: bool, u: a value reference), for calls made with NULL
+# and zero everywhere. The instantiation functions and fmi3GetVersion take no instance.
+P, Z, D, B, U = ctypes.c_void_p, ctypes.c_size_t, ctypes.c_double, ctypes.c_bool, ctypes.c_uint32
+ARRAY_IO = [P, Z, P, Z]  # valueReferences, nValueReferences, values, nValues
+SIGNATURES = {
+    "fmi3SetDebugLogging": [B, Z, P], "fmi3FreeInstance": [],
+    "fmi3EnterInitializationMode": [B, D, D, B, D], "fmi3ExitInitializationMode": [],
+    "fmi3EnterEventMode": [], "fmi3Terminate": [], "fmi3Reset": [],
+    **{f"fmi3{io}{t}": ARRAY_IO for io in ("Get", "Set") for t in (
+        "Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64",
+        "UInt64", "Boolean", "String")},
+    "fmi3GetBinary": [P, Z, P, P, Z], "fmi3SetBinary": [P, Z, P, P, Z],
+    "fmi3GetClock": [P, Z, P], "fmi3SetClock": [P, Z, P],
+    "fmi3GetNumberOfVariableDependencies": [U, P], "fmi3GetVariableDependencies": [U, P, P, P, P, Z],
+    "fmi3GetFMUState": [P], "fmi3SetFMUState": [P], "fmi3FreeFMUState": [P],
+    "fmi3SerializedFMUStateSize": [P, P], "fmi3SerializeFMUState": [P, P, Z],
+    "fmi3DeserializeFMUState": [P, Z, P],
+    "fmi3GetDirectionalDerivative": [P, Z, P, Z, P, Z, P, Z],
+    "fmi3GetAdjointDerivative": [P, Z, P, Z, P, Z, P, Z],
+    "fmi3EnterConfigurationMode": [], "fmi3ExitConfigurationMode": [],
+    "fmi3GetIntervalDecimal": [P, Z, P, P], "fmi3GetIntervalFraction": [P, Z, P, P, P],
+    "fmi3GetShiftDecimal": [P, Z, P], "fmi3GetShiftFraction": [P, Z, P, P],
+    "fmi3SetIntervalDecimal": [P, Z, P], "fmi3SetIntervalFraction": [P, Z, P, P],
+    "fmi3SetShiftDecimal": [P, Z, P], "fmi3SetShiftFraction": [P, Z, P, P],
+    "fmi3EvaluateDiscreteStates": [], "fmi3UpdateDiscreteStates": [P, P, P, P, P, P],
+    "fmi3EnterContinuousTimeMode": [], "fmi3CompletedIntegratorStep": [B, P, P],
+    "fmi3SetTime": [D], "fmi3SetContinuousStates": [P, Z],
+    "fmi3GetContinuousStateDerivatives": [P, Z], "fmi3GetEventIndicators": [P, Z],
+    "fmi3GetContinuousStates": [P, Z], "fmi3GetNominalsOfContinuousStates": [P, Z],
+    "fmi3GetNumberOfEventIndicators": [P], "fmi3GetNumberOfContinuousStates": [P],
+    "fmi3EnterStepMode": [], "fmi3GetOutputDerivatives": [P, Z, P, P, Z],
+    "fmi3DoStep": [D, D, B, P, P, P, P], "fmi3ActivateModelPartition": [U, D],
+}
+NOT_ON_AN_INSTANCE = ["fmi3GetVersion", "fmi3InstantiateModelExchange", "fmi3InstantiateCoSimulation",
+                      "fmi3InstantiateScheduledExecution"]
+
+
+def own_handle(name):
+    """The FMU's binary under a ctypes handle of its own (fmpy's declares only what it calls)."""
+    f = Fmu(path3(name))
+    return f, ctypes.CDLL(str(Path(f.dir) / "binaries" / "x86_64-linux" / f"{name}.so"))
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_every_fmi3_function_refuses_a_null_or_foreign_instance(name):
+    """All 75 functions: with NULL for the instance (and NULL or zero for every other argument)
+    each answers fmi3Error or does nothing, and so with a pointer that is not an instance of
+    the FMU; nothing crashes. The table above covers the binary's exports exactly."""
+    import subprocess
+
+    f, dll = own_handle(name)
+    binary = Path(f.dir) / "binaries" / "x86_64-linux" / f"{name}.so"
+    nm = subprocess.run(["nm", "-D", "--defined-only", str(binary)], capture_output=True, text=True,
+                        check=True).stdout
+    exported = sorted(line.split()[-1] for line in nm.splitlines() if line.strip())
+    assert sorted([*SIGNATURES, *NOT_ON_AN_INSTANCE]) == exported
+    foreign = ctypes.create_string_buffer(256)
+    for fn, args in SIGNATURES.items():
+        func = getattr(dll, fn)
+        func.argtypes = [P, *args]
+        func.restype = None if fn == "fmi3FreeInstance" else ctypes.c_int
+        for instance in (None, ctypes.addressof(foreign)):
+            status = func(instance, *[t() for t in args])
+            assert status in (None, 3), f"{fn}: {status}"
+    f.close()
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_fmi3_arrays_announced_but_null_are_refused_with_the_reason(name):
+    """On a live instance: every array function given NULL for an array of one element answers
+    fmi3Error and names the array, and the instance is then in the error state."""
+    f, dll = own_handle(name)
+    said = []
+    callback = fmi3LogMessageCallback(lambda env, st, cat, text: said.append(text.decode()))
+    inst_fn = dll.fmi3InstantiateCoSimulation
+    inst_fn.restype = P
+    inst_fn.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p, B, B, B, B, P, Z, P,
+                        fmi3LogMessageCallback, P]
+    for fn in ["fmi3GetFloat64", "fmi3SetFloat64", "fmi3GetInt32", "fmi3GetBoolean", "fmi3SetString"]:
+        c = inst_fn(b"nulls", f.md.guid.encode(), b"", False, False, False, False, None, 0, None,
+                    callback, None)
+        assert c
+        func = getattr(dll, fn)
+        func.argtypes = [P, *ARRAY_IO]
+        vr = (ctypes.c_uint32 * 1)(f.md.modelVariables[0].valueReference)
+        assert func(c, vr, 1, None, 1) == 3, fn
+        assert said[-1] == f"{fn}: value is NULL but 1 elements were announced", said[-1]
+        free = dll.fmi3FreeInstance
+        free.argtypes = [P]
+        free.restype = None
+        free(c)
+    f.close()
+
+
+def event_mode_run(f, scn, stop, early=True, outputs=("p1", "p2", "xPV", "xMV")):
+    """The scenario through fmpy's FMU3Slave with Event Mode, on the 1 ms grid: after a step
+    that ends early, Event Mode (enter, update, back to Step Mode) and the rest of the step.
+    Returns the outputs at the grid points and the times the steps ended early."""
+    m = FMU3Slave(guid=f.md.guid, unzipDirectory=f.dir, modelIdentifier="ProtectionValve",
+                  instanceName="event-mode")
+    m.instantiate(eventModeUsed=True, earlyReturnAllowed=early)
+    m.enterInitializationMode(startTime=0.0, stopTime=scn.stop_time)
+    for k, v in {**scn.parameters, **scn.start}.items():
+        m.setFloat64([f.vr[k]], [v])
+    u = scn.inputs_at(0.0)
+    m.setFloat64([f.vr[k] for k in u], list(u.values()))
+    m.exitInitializationMode()
+    m.updateDiscreteStates()
+    m.enterStepMode()
+    vrs = [f.vr[k] for k in outputs]
+    rows, early_at, t = [m.getFloat64(vrs)], [], 0.0
+    for k in range(1, int(round(stop / 1e-3)) + 1):
+        target = k * 1e-3
+        u = scn.inputs_at(t)
+        m.setFloat64([f.vr[k] for k in u], list(u.values()))
+        while True:
+            event, terminate, returned_early, last = m.doStep(t, target - t)
+            assert not terminate and event == returned_early
+            if not returned_early:
+                t = target
+                break
+            assert t < last < target
+            early_at.append(last)
+            t = last
+            m.enterEventMode()
+            m.updateDiscreteStates()
+            m.enterStepMode()
+        rows.append(m.getFloat64(vrs))
+    m.terminate()
+    m.freeInstance()
+    return np.array(rows), early_at
+
+
+def test_event_mode_returns_early_at_every_located_event_and_changes_no_result(fmu, valve3, scenarios):
+    """The pressure limiting's 0.5 s with Event Mode: fmi3DoStep ends at each event the FMI 2.0
+    run locates (its log's times, printed to 1e-9 s), 880 of them, and the outputs at the grid
+    points are those of the FMI 2.0 run bit for bit (the solver takes the same steps: the one
+    to an event ends on it); without early returns the steps reach their ends, alike."""
+    import re
+
+    scn = scenarios["pressure-limiting"]
+    outputs = ["p1", "p2", "xPV", "xMV"]
+    log = Log()
+    s = start_slave(fmu, scn, name="events2", log=log, logging_on=True)
+    vrs = [fmu.vr[k] for k in outputs]
+    reference, t = [s.getReal(vrs)], 0.0
+    for k in range(1, 501):
+        u = scn.inputs_at(t)
+        s.setReal([fmu.vr[k] for k in u], list(u.values()))
+        s.doStep(t, k * 1e-3 - t)
+        t = k * 1e-3
+        reference.append(s.getReal(vrs))
+    s.terminate()
+    s.freeInstance()
+    located = [float(m.group(1)) for _, _, _, text in log.messages
+               for m in [re.match(r"t = ([0-9.]+) s: .* crossed", text)] if m]
+    rows, early_at = event_mode_run(valve3, scn, 0.5)
+    assert len(early_at) == len(located) == 880
+    assert np.max(np.abs(np.array(early_at) - np.array(located))) <= 5e-10
+    assert np.array_equal(rows, np.array(reference))
+    rows_late, none = event_mode_run(valve3, scn, 0.5, early=False)
+    assert none == [] and np.array_equal(rows_late, np.array(reference))
+
+
+def test_an_event_mode_state_is_refused_by_an_instance_without_event_mode(valve3):
+    m = FMU3Slave(guid=valve3.md.guid, unzipDirectory=valve3.dir, modelIdentifier="ProtectionValve",
+                  instanceName="with")
+    m.instantiate(eventModeUsed=True, earlyReturnAllowed=True)
+    m.enterInitializationMode(startTime=0.0)
+    m.exitInitializationMode()
+    blob = m.serializeFMUState(m.getFMUState())
+    log = Log()
+    s = valve3.slave("without", log)
+    with pytest.raises(Exception):
+        s.setFMUState(s.deserializeFMUState(blob))
+    assert "in phase eventMode, which a co-simulation instance does not have" in log.messages[-1][3]
+    s.freeInstance()
+    m.freeInstance()

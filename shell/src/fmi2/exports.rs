@@ -113,6 +113,8 @@ pub unsafe fn fmi2Instantiate<M: Model>(
             .then(|| "the callback functions are NULL".into()),
         exchange,
         logging_on: loggingOn != FMI2_FALSE,
+        event_mode: false,
+        early_return: false,
     })
 }
 

@@ -125,6 +125,8 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
             Err("this FMU has no <ModelExchange>: instantiate it for co-simulation".into())
         },
         logging_on: loggingOn != FMI3_FALSE,
+        event_mode: false,
+        early_return: false,
     })
 }
 
@@ -139,10 +141,10 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    // Without Event Mode every event is handled inside fmi3DoStep, which never returns early:
-    // earlyReturnAllowed asks nothing of the FMU.
-    let _ = earlyReturnAllowed;
-    let refused = if eventModeUsed != FMI3_FALSE {
+    // With Event Mode and early returns allowed, fmi3DoStep ends at each located event; else
+    // every event is handled inside the step, which never returns early.
+    let event_mode = eventModeUsed != FMI3_FALSE;
+    let refused = if event_mode && !M::EVENT_MODE {
         Some("eventModeUsed = true, but hasEventMode=\"false\": this FMU handles its events inside fmi3DoStep".into())
     } else if nRequiredIntermediateVariables > 0 {
         Some(format!(
@@ -162,6 +164,8 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
         refused,
         exchange: Ok(false),
         logging_on: loggingOn != FMI3_FALSE,
+        event_mode,
+        early_return: earlyReturnAllowed != FMI3_FALSE,
     })
 }
 
@@ -180,6 +184,8 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
         refused: Some("the FMU has no <ScheduledExecution>".into()),
         exchange: Ok(false),
         logging_on: false,
+        event_mode: false,
+        early_return: false,
     })
 }
 
@@ -317,8 +323,10 @@ pub unsafe fn fmi3GetOutputDerivatives<M: Model>(
     .into()
 }
 
-/// `fmi3DoStep`: the step as FMI 2.0's, its outcome in the four flags. Without Event Mode the
-/// step never ends early and never asks for event handling; after a discarded step
+/// `fmi3DoStep`: the step as FMI 2.0's, its outcome in the four flags. With Event Mode and
+/// early returns allowed, a step that ends at a located event says so in both
+/// `eventHandlingNeeded` and `earlyReturn`, with the event's time in `lastSuccessfulTime`;
+/// otherwise the step handles its events and reaches its end. After a discarded step
 /// `lastSuccessfulTime` is where the FMU stays, and `terminateSimulation` says whether
 /// nothing can go on from there.
 #[allow(clippy::too_many_arguments)]
@@ -342,8 +350,8 @@ pub unsafe fn fmi3DoStep<M: Model>(
             )
         };
         let r = inst.do_step(currentCommunicationPoint, communicationStepSize);
-        *event = FMI3_FALSE;
-        *early = FMI3_FALSE;
+        *event = u8::from(inst.returned_early);
+        *early = u8::from(inst.returned_early);
         *stop = u8::from(inst.core.terminated);
         *last = inst.core.last_successful_time;
         r
