@@ -2,7 +2,8 @@
 
 python/asan_fmus.py build OUT_DIR NAME=SO [NAME=SO ...]
     the FMUs of target/fmu with their linux64 binary replaced by an AddressSanitizer build
-    (NAME: the FMU's model identifier)
+    (NAME: the FMU's model identifier; fmi3/NAME: its FMI 3.0 FMU, whose binary is
+    x86_64-linux's)
 python/asan_fmus.py check LOG
     fail on a sanitizer error, or on a leak report whose allocation passed through an FMU's
     binary (the Python interpreter's own leftovers at exit are not the FMUs')
@@ -14,7 +15,7 @@ import zipfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-FMU_BINARY = re.compile(r"binaries/linux64/(\w+)\.so")
+FMU_BINARY = re.compile(r"binaries/(?:linux64|x86_64-linux)/(\w+)\.so")
 
 
 def build(out, pairs):
@@ -22,7 +23,10 @@ def build(out, pairs):
     for arg in pairs:
         name, so = arg.split("=", 1)
         src = ROOT / "target" / "fmu" / f"{name}.fmu"
-        member = f"binaries/linux64/{name}.so"
+        folder, _, identifier = name.rpartition("/")
+        platform = "x86_64-linux" if folder == "fmi3" else "linux64"
+        member = f"binaries/{platform}/{identifier}.so"
+        (out / folder).mkdir(parents=True, exist_ok=True)
         with zipfile.ZipFile(src) as zin, zipfile.ZipFile(out / f"{name}.fmu", "w", zipfile.ZIP_DEFLATED) as zout:
             for item in zin.infolist():
                 data = Path(so).read_bytes() if item.filename == member else zin.read(item)

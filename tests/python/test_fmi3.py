@@ -367,7 +367,9 @@ def test_every_fmi3_function_refuses_a_null_or_foreign_instance(name):
     binary = Path(f.dir) / "binaries" / "x86_64-linux" / f"{name}.so"
     nm = subprocess.run(["nm", "-D", "--defined-only", str(binary)], capture_output=True, text=True,
                         check=True).stdout
-    exported = sorted(line.split()[-1] for line in nm.splitlines() if line.strip())
+    # (an AddressSanitizer build exports the sanitizer's symbols beside: only fmi3's count)
+    exported = sorted(w for w in (line.split()[-1] for line in nm.splitlines() if line.strip())
+                      if w.startswith("fmi3"))
     assert sorted([*SIGNATURES, *NOT_ON_AN_INSTANCE]) == exported
     foreign = ctypes.create_string_buffer(256)
     for fn, args in SIGNATURES.items():
