@@ -71,6 +71,24 @@ fn real(x: f64) -> String {
     format!("{x:?}")
 }
 
+/// A variable's name, value reference, description, causality, variability and initial:
+/// alike in both standards.
+fn variable_attributes<B>(v: &Variable<B>) -> Vec<(&'static str, String)> {
+    let mut attrs = vec![
+        ("name", s(v.name)),
+        ("valueReference", v.vr.to_string()),
+        ("description", v.description.clone()),
+        ("causality", s(causality(v.causality))),
+        ("variability", s(variability(v.variability))),
+    ];
+    match v.initial {
+        Initial::Unset => {}
+        Initial::Exact => attrs.push(("initial", s("exact"))),
+        Initial::Calculated => attrs.push(("initial", s("calculated"))),
+    }
+    attrs
+}
+
 /// A Real's unit, display unit, range, nominal and start: alike in both standards.
 fn real_attributes<B>(v: &Variable<B>) -> Vec<(&'static str, String)> {
     let mut ta = Vec::new();
@@ -309,19 +327,7 @@ pub fn generate<B>(
             i + 1
         ))))
         .map_err(|e| e.to_string())?;
-        let mut attrs = vec![
-            ("name", s(v.name)),
-            ("valueReference", v.vr.to_string()),
-            ("description", v.description.clone()),
-            ("causality", s(causality(v.causality))),
-            ("variability", s(variability(v.variability))),
-        ];
-        match v.initial {
-            Initial::Unset => {}
-            Initial::Exact => attrs.push(("initial", s("exact"))),
-            Initial::Calculated => attrs.push(("initial", s("calculated"))),
-        }
-        x.open("ScalarVariable", &attrs)?;
+        x.open("ScalarVariable", &variable_attributes(v))?;
         let mut ta = Vec::new();
         match v.ty {
             VarType::Real => {
@@ -468,18 +474,7 @@ pub fn generate3<B>(
         ],
     )?;
     for v in vars {
-        let mut attrs = vec![
-            ("name", s(v.name)),
-            ("valueReference", v.vr.to_string()),
-            ("description", v.description.clone()),
-            ("causality", s(causality(v.causality))),
-            ("variability", s(variability(v.variability))),
-        ];
-        match v.initial {
-            Initial::Unset => {}
-            Initial::Exact => attrs.push(("initial", s("exact"))),
-            Initial::Calculated => attrs.push(("initial", s("calculated"))),
-        }
+        let mut attrs = variable_attributes(v);
         match v.ty {
             VarType::Real => {
                 attrs.extend(real_attributes(v));
