@@ -450,9 +450,6 @@ impl<M: Model> Instance<M> {
     /// FMI 3.0's variables beyond the table: `time`, and the event indicators of a
     /// model-exchange FMU (by their position).
     fn fmi3_extra(&self, vr: u32) -> Option<Extra> {
-        if self.standard != Standard::Fmi3 {
-            return None;
-        }
         if vr == variable::TIME_VR {
             return Some(Extra::Time);
         }
@@ -463,10 +460,13 @@ impl<M: Model> Instance<M> {
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome<M> {
         self.require(Call::GetReal)?;
+        // FMI 2.0's calls look up the table only: the extra variables are FMI 3.0's.
+        let fmi3 = self.standard == Standard::Fmi3;
+        let extra = |vr: u32| if fmi3 { self.fmi3_extra(vr) } else { None };
         // Every reference is checked before any value is written.
         let mut indicators = false;
         for vr in vrs {
-            match self.fmi3_extra(*vr) {
+            match extra(*vr) {
                 Some(Extra::Time) => {}
                 Some(Extra::Indicator(k)) => {
                     // of the state at the FMU's clock: once there is one
@@ -508,7 +508,7 @@ impl<M: Model> Instance<M> {
         };
         let mut cache = M::Cache::default();
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            match self.fmi3_extra(*vr) {
+            match extra(*vr) {
                 Some(Extra::Time) => {
                     *slot = self.core.time;
                     continue;
