@@ -177,10 +177,11 @@ def test_a_wrong_instantiation_token_gives_no_instance_and_says_why(valve3):
                     f'expected "{valve3.md.guid}"']
 
 
-def test_the_coupled_system_of_the_fmi3_fmus_gives_the_fmi2_results_bit_for_bit(tmp_path):
+@pytest.mark.parametrize("master", ["jacobi", "gauss-seidel"])
+def test_the_coupled_system_of_the_fmi3_fmus_gives_the_fmi2_results_bit_for_bit(tmp_path, master):
     """The pressure-limiting system (compressor, valve, circuit, limiter) packed of the FMI 3.0
-    FMUs, by the project's Jacobi master at 10 ms with the output derivatives extrapolating,
-    over the .ssd's 150 s."""
+    FMUs, by the project's Jacobi and Gauss-Seidel (the .ssd's order) masters at 10 ms with the
+    output derivatives extrapolating, over the .ssd's 150 s."""
     from pvfmu import system
 
     ssd = system.SYSTEMS / "pressure-limiting" / "SystemStructure.ssd"
@@ -189,7 +190,8 @@ def test_the_coupled_system_of_the_fmi3_fmus_gives_the_fmi2_results_bit_for_bit(
     for folder in (FMU_DIR, FMU_DIR / "fmi3"):
         ssp = system.pack(ssd, [folder / f"{n}.fmu" for n in system.FMU_NAMES],
                           tmp_path / folder.name / "PressureLimiting.ssp")
-        runs.append(system.simulate(ssp, 0.01, record=record, every=0.01, extrapolate=True))
+        runs.append(system.simulate(ssp, 0.01, record=record, every=0.01, extrapolate=True,
+                                    master=master))
     (t2, out2, final2), (t3, out3, final3) = runs
     assert np.array_equal(t2, t3) and t2[-1] == pytest.approx(150.0)
     for k in record:
