@@ -34,7 +34,7 @@ FIGURES = [
     ("`fmi2Error` with a logged error naming it, never the NaN with OK",
      "tests/hardening.rs", 'assert_eq!(answers_not_finite(s, &errors, "T2"), Ok(()), "{}", out[0]);'),
     ("a model-exchange function on a co-simulation instance",
-     "shell/conformance/fmi_api.rs", 'assert_eq!(s, fmi2Status::Error, "{f} in phase {phase}");'),
+     "shell/conformance/tests.rs", 'assert_eq!(s, Status::Error, "{f} in phase {phase}");'),
     ("below 5e-11 of the air handled, asserted in `tests/mass.rs`",
      "tests/mass.rs", "const MASS_BOUND: f64 = 5e-11;"),
     ("the mass balance below 5e-11, `p1` at most 12.51 bar",

@@ -1,14 +1,41 @@
 //! Inputs, states and sequences that once hung, aborted or fooled the FMU: each gets a clear
-//! answer within a second, never fmi2OK with a wrong or non-finite value.
+//! answer within a second, never OK with a wrong or non-finite value. The cases through the
+//! C API run in both standards, over the faces of the shell's conformance tests.
 
-mod common;
+mod fmu {
+    pub use protection_valve::fmi::exports as fmi2;
+    pub use protection_valve::fmi::valve::Valve as Model;
+    use protection_valve::fmi::variables::VR_STATE;
+    use protection_valve::model::state::q;
+    pub use protection_valve_fmi3::exports as fmi3;
 
-use common::master::{vr, Master};
-use protection_valve::fmi::exports::*;
+    /// `p1`, which the fill-up (the default) raises.
+    pub const OUTPUT: u32 = VR_STATE + q::P1 as u32;
+    pub const DRIVE: &[(u32, f64)] = &[];
+}
+
+// What the conformance tests' faces need of their shared helpers is used here in part.
+#[macro_use]
+#[allow(dead_code)]
+#[path = "../shell/conformance/support.rs"]
+mod support;
+#[allow(dead_code)]
+#[path = "../shell/conformance/api.rs"]
+mod api;
+#[path = "../shell/conformance/fmi2.rs"]
+mod fmi2;
+#[path = "../shell/conformance/fmi3.rs"]
+mod fmi3;
+
+use api::{Api, Instance, Kind, LOG};
+use fmi2::Fmi2;
+use fmi3::Fmi3;
+use fmi_shell::Status;
 use protection_valve::fmi::fmustate::{deserialize, serialize};
 use protection_valve::fmi::instance::Core;
-use protection_valve::fmi::types::*;
+use protection_valve::fmi::variables::{self, Counter, VarType};
 use protection_valve::model::state::q;
+use std::marker::PhantomData;
 use std::time::{Duration, Instant};
 
 /// A running instance's core, as `fmi2GetFMUstate` copies it.
@@ -68,10 +95,6 @@ fn forged_states_with_a_valid_checksum_are_refused_with_the_reason() {
     }
 }
 
-fn fresh(name: &str, values: &[(u32, f64)]) -> Master {
-    Master::start(name, 1e-6, 20.0, values)
-}
-
 /// CPU time of the calling thread: what a call costs, whatever else the machine runs (the
 /// tests run side by side, and CI's machine may be busy).
 fn thread_cpu() -> Duration {
@@ -107,71 +130,175 @@ fn quick<T>(what: &str, f: impl FnOnce() -> T) -> T {
     r
 }
 
-#[test]
-fn volumes_no_real_valve_has_are_refused_at_initialisation() {
-    let c = unsafe_instance();
-    // SAFETY: c is live; arrays of the announced length.
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
-        let vrs = [vr("V1"), vr("V2"), vr("V3")];
-        let vals = [1e-12; 3];
-        assert_eq!(
-            fmi2SetReal(c, vrs.as_ptr(), 3, vals.as_ptr()),
-            fmi2Status::OK
-        );
-        let s = quick("exit", || fmi2ExitInitializationMode(c));
-        assert_eq!(s, fmi2Status::Error);
-        fmi2FreeInstance(c);
+/// The value reference of a variable by name and type.
+fn vr_of(name: &str, ty: VarType) -> u32 {
+    variables::table()
+        .iter()
+        .find(|v| v.name == name && v.ty == ty)
+        .map(|v| v.vr)
+        .unwrap_or_else(|| panic!("no {ty:?} variable {name}"))
+}
+
+fn vr(name: &str) -> u32 {
+    vr_of(name, VarType::Real)
+}
+
+/// One co-simulation instance of the standard `A`, driven through the C API as an importer
+/// does; its messages are the log's under its name.
+struct Run<A: Api> {
+    c: Instance,
+    name: String,
+    /// the importer's clock: the last communication point reached
+    t: f64,
+    face: PhantomData<A>,
+}
+
+impl<A: Api> Run<A> {
+    /// Instantiated with debug logging off, as most importers start.
+    fn instantiated(name: &str) -> Self {
+        let c = support::instantiate_logging::<A>(name, Kind::CoSimulation, 0);
+        assert!(!c.is_null(), "{name}: no instance");
+        Run {
+            c,
+            name: support::named::<A>(name),
+            t: 0.0,
+            face: PhantomData,
+        }
+    }
+
+    /// In Initialization Mode with `tolerance`, from 0, no stop time; the status of entering.
+    fn initialising(name: &str, tolerance: f64) -> (Self, Status) {
+        Self::initialising_from(name, tolerance, 0.0)
+    }
+
+    fn initialising_from(name: &str, tolerance: f64, start: f64) -> (Self, Status) {
+        let mut r = Self::instantiated(name);
+        // SAFETY: a live instance.
+        let s = unsafe { A::enter_initialization(r.c, Some(tolerance), start, None) };
+        r.t = start;
+        (r, s)
+    }
+
+    /// Initialised with `values` set in Initialization Mode.
+    fn start(name: &str, tolerance: f64, values: &[(u32, f64)]) -> Self {
+        let (r, s) = Self::initialising(name, tolerance);
+        assert_eq!(s, Status::Ok, "{}", r.log());
+        assert_eq!(r.set(values), Status::Ok, "{}", r.log());
+        assert_eq!(r.exit_initialization(), Status::Ok, "{}", r.log());
+        r
+    }
+
+    fn exit_initialization(&self) -> Status {
+        // SAFETY: a live instance.
+        unsafe { A::exit_initialization(self.c) }
+    }
+
+    fn set(&self, values: &[(u32, f64)]) -> Status {
+        let vrs: Vec<u32> = values.iter().map(|v| v.0).collect();
+        let vals: Vec<f64> = values.iter().map(|v| v.1).collect();
+        // SAFETY: arrays of the announced length.
+        unsafe { A::set_real(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+    }
+
+    fn try_get(&self, vrs: &[u32]) -> (Status, Vec<f64>) {
+        let mut out = vec![f64::NAN; vrs.len()];
+        // SAFETY: arrays of the announced length.
+        let s = unsafe { A::get_real(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        (s, out)
+    }
+
+    fn get(&self, vrs: &[u32]) -> Vec<f64> {
+        let (s, out) = self.try_get(vrs);
+        assert_eq!(s, Status::Ok, "{}", self.log());
+        out
+    }
+
+    /// A step of `h` from the importer's clock, which moves on when it succeeds.
+    fn step(&mut self, h: f64) -> Status {
+        // SAFETY: a live instance.
+        let s = unsafe { A::do_step(self.c, self.t, h, 1) };
+        if s == Status::Ok {
+            self.t += h;
+        }
+        s
+    }
+
+    /// The solver counters (Integer variables).
+    fn counters(&self) -> [i64; 5] {
+        let vrs = Counter::ALL.map(|c| vr_of(c.name(), VarType::Integer));
+        let mut v = [0i32; 5];
+        // SAFETY: arrays of five.
+        let s = unsafe { A::get_integer(self.c, vrs.as_ptr(), 5, v.as_mut_ptr()) };
+        assert_eq!(s, Status::Ok, "{}", self.log());
+        v.map(i64::from)
+    }
+
+    /// Debug logging on, every category.
+    fn log_all(&self) {
+        // SAFETY: a live instance; no category list.
+        let s = unsafe { A::set_debug_logging(self.c, 1, 0, std::ptr::null()) };
+        assert_eq!(s, Status::Ok);
+    }
+
+    /// The texts this instance logged with `status`, or every text.
+    fn messages(&self, status: Option<Status>) -> Vec<String> {
+        LOG.lock()
+            .map(|l| {
+                l.iter()
+                    .filter(|m| m.0 == self.name)
+                    .filter(|m| status.is_none_or(|s| api::status(m.1) == s))
+                    .map(|m| m.3.clone())
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+
+    fn logged_with(&self, status: Status) -> Vec<String> {
+        self.messages(Some(status))
+    }
+
+    fn log(&self) -> String {
+        self.messages(None).join("\n")
+    }
+
+    fn logged(&self, needle: &str) -> bool {
+        self.messages(None).iter().any(|m| m.contains(needle))
     }
 }
 
-/// An instance with no logger, for the calls made here directly.
-fn unsafe_instance() -> fmi2Component {
-    let guid = std::ffi::CString::new(protection_valve::fmi::variables::guid(
-        &protection_valve::fmi::variables::table(),
-    ))
-    .unwrap_or_default();
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    // SAFETY: valid strings and callbacks during the call.
-    let c = unsafe {
-        fmi2Instantiate(
-            c"hard".as_ptr(),
-            FMI2_COSIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        )
-    };
-    assert!(!c.is_null());
-    c
+impl<A: Api> Drop for Run<A> {
+    fn drop(&mut self) {
+        // SAFETY: the instance is live until here.
+        unsafe { A::free(self.c) }
+    }
+}
+
+both! {
+fn volumes_no_real_valve_has_are_refused_at_initialisation<A: Api>() {
+    let (r, s) = Run::<A>::initialising("volumes", 1e-6);
+    assert_eq!(s, Status::Ok);
+    let tiny = [(vr("V1"), 1e-12), (vr("V2"), 1e-12), (vr("V3"), 1e-12)];
+    assert_eq!(r.set(&tiny), Status::Ok);
+    let s = quick("exit", || r.exit_initialization());
+    assert_eq!(s, Status::Error);
+    assert!(r.logged("V1"), "{}", r.log());
+}
 }
 
 /// The README's bound on one call's work: step attempts, accepted and rejected, the
 /// look-ahead's retry included.
 const MAX_ATTEMPTS_PER_CALL: i64 = 50_000;
 
-#[test]
-fn a_huge_step_without_a_stop_time_answers_within_a_second_and_the_work_bound() {
+both! {
+fn a_huge_step_without_a_stop_time_answers_within_a_second_and_the_work_bound<A: Api>() {
     // From the fill-up's start (the defaults), no stop time: nothing limits the look-ahead.
-    let mut m = Master::start("huge", 1e-6, f64::INFINITY, &[]);
+    let mut m = Run::<A>::start("huge", 1e-6, &[]);
     let before = m.counters();
     let s = quick("doStep(0, 1e300)", || m.step(1e300));
     let after = m.counters();
     let attempts = (after[0] - before[0]) + (after[1] - before[1]);
-    println!(
-        "fmi2DoStep(0, 1e300): {attempts} step attempts; {}",
-        m.log()
-    );
-    assert_eq!(s, fmi2Status::Discard, "{}", m.log());
+    println!("{}DoStep(0, 1e300): {attempts} step attempts; {}", A::PREFIX, m.log());
+    assert_eq!(s, Status::Discard, "{}", m.log());
     assert!(
         attempts <= MAX_ATTEMPTS_PER_CALL,
         "{attempts} step attempts in one call, at most {MAX_ATTEMPTS_PER_CALL} allowed"
@@ -192,27 +319,29 @@ fn a_huge_step_without_a_stop_time_answers_within_a_second_and_the_work_bound() 
     // Where the budget ran out, not the start of a retry with nothing left.
     assert!(!line.contains("gave up at t = 0 s"), "{line}");
     // The FMU stays at the start of the step, with finite values.
-    assert_eq!(m.t, 0.0);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { A::time(m.c) }, Some(0.0));
     let values = m.get(&[vr("p1"), vr("p2"), vr("T2")]);
     assert!(values.iter().all(|v| v.is_finite()), "{values:?}");
 }
-
-/// The solver counters after `h` of the fill-up at `tolerance`, the status of
-/// `fmi2SetupExperiment` and its Warning messages.
-fn run_at_tolerance(tolerance: f64, h: f64) -> ([i64; 5], fmi2Status, Vec<String>) {
-    let (mut m, setup) = Master::initialising("tolerance", tolerance);
-    assert_eq!(m.exit_initialization(), fmi2Status::OK, "{}", m.log());
-    let s = quick("a step at the clamped tolerance", || m.step(h));
-    assert_eq!(s, fmi2Status::OK, "{}", m.log());
-    (m.counters(), setup, m.logged_with(fmi2Status::Warning))
 }
 
-#[test]
-fn an_absurd_tolerance_is_clamped_with_a_warning() {
+/// The solver counters after `h` of the fill-up at `tolerance`, the status of entering
+/// Initialization Mode with it and its Warning messages.
+fn run_at_tolerance<A: Api>(tolerance: f64, h: f64) -> ([i64; 5], Status, Vec<String>) {
+    let (mut m, setup) = Run::<A>::initialising(&format!("tolerance-{tolerance:e}"), tolerance);
+    assert_eq!(m.exit_initialization(), Status::Ok, "{}", m.log());
+    let s = quick("a step at the clamped tolerance", || m.step(h));
+    assert_eq!(s, Status::Ok, "{}", m.log());
+    (m.counters(), setup, m.logged_with(Status::Warning))
+}
+
+both! {
+fn an_absurd_tolerance_is_clamped_with_a_warning<A: Api>() {
     // (tolerance, the bound it is clamped to, the bound's neighbour, the step)
     for (absurd, bound, other, h) in [(1e-300, 1e-12, 1e-11, 1e-2), (0.5, 1e-2, 1e-3, 1.0)] {
-        let (clamped, status, warnings) = run_at_tolerance(absurd, h);
-        assert_eq!(status, fmi2Status::Warning, "tolerance {absurd}");
+        let (clamped, status, warnings) = run_at_tolerance::<A>(absurd, h);
+        assert_eq!(status, Status::Warning, "tolerance {absurd}");
         assert!(
             warnings
                 .iter()
@@ -220,19 +349,20 @@ fn an_absurd_tolerance_is_clamped_with_a_warning() {
             "tolerance {absurd}: {warnings:?}"
         );
         // Clamped means run at the bound: the same work to the last step...
-        let (at_bound, status, warnings) = run_at_tolerance(bound, h);
-        assert_eq!(status, fmi2Status::OK, "{warnings:?}");
+        let (at_bound, status, warnings) = run_at_tolerance::<A>(bound, h);
+        assert_eq!(status, Status::Ok, "{warnings:?}");
         assert_eq!(clamped, at_bound, "tolerance {absurd} against {bound}");
         // ...which a different tolerance does not give: the comparison sees a difference.
-        let (near, _, _) = run_at_tolerance(other, h);
+        let (near, _, _) = run_at_tolerance::<A>(other, h);
         assert_ne!(clamped, near, "tolerance {absurd} against {other}");
     }
 }
+}
 
-/// The answer the README promises for a value that is not finite: fmi2Error, a message with
-/// the error status naming the variable, and never the value with fmi2OK.
-fn answers_not_finite(status: fmi2Status, errors: &[String], name: &str) -> Result<(), String> {
-    if status != fmi2Status::Error {
+/// The answer the README promises for a value that is not finite: an error, a message with
+/// the error status naming the variable, and never the value with OK.
+fn answers_not_finite(status: Status, errors: &[String], name: &str) -> Result<(), String> {
+    if status != Status::Error {
         return Err(format!("{status:?} instead of Error"));
     }
     if !errors.iter().any(|e| e.contains(name)) {
@@ -241,215 +371,132 @@ fn answers_not_finite(status: fmi2Status, errors: &[String], name: &str) -> Resu
     Ok(())
 }
 
-#[test]
-fn a_value_that_is_not_finite_is_an_error_naming_it() {
-    let (m, setup) = Master::initialising("not-finite", 1e-6);
-    assert_eq!(setup, fmi2Status::OK);
+both! {
+fn a_value_that_is_not_finite_is_an_error_naming_it<A: Api>() {
+    let (m, setup) = Run::<A>::initialising("not-finite", 1e-6);
+    assert_eq!(setup, Status::Ok);
     // No output chamber: T2 = p2*V2/(m2*R) is 0/0 before initialisation.
-    assert_eq!(m.set(&[(vr("V2"), 0.0)]), fmi2Status::OK, "{}", m.log());
+    assert_eq!(m.set(&[(vr("V2"), 0.0)]), Status::Ok, "{}", m.log());
     let (s, out) = m.try_get(&[vr("T2")]);
-    let errors = m.logged_with(fmi2Status::Error);
+    let errors = m.logged_with(Status::Error);
     assert_eq!(answers_not_finite(s, &errors, "T2"), Ok(()), "{}", out[0]);
     // The check fails on the answers it exists to catch.
-    let nan_with_ok = answers_not_finite(fmi2Status::OK, &[], "T2");
-    let unnamed = answers_not_finite(fmi2Status::Error, &["internal error".into()], "T2");
+    let nan_with_ok = answers_not_finite(Status::Ok, &[], "T2");
+    let unnamed = answers_not_finite(Status::Error, &["internal error".into()], "T2");
     assert!(nan_with_ok.is_err() && unnamed.is_err());
     // An environment pressure that would give an infinite exhaust flow is refused.
-    let m = fresh("penv", &[]);
-    assert_eq!(m.set(&[(vr("penv"), 1e160)]), fmi2Status::Discard);
+    let m = Run::<A>::start("penv", 1e-6, &[]);
+    assert_eq!(m.set(&[(vr("penv"), 1e160)]), Status::Discard);
     assert!(m.get(&[vr("sigmaMVexh")])[0].is_finite());
 }
+}
 
-#[test]
-fn an_absurd_element_count_is_an_error_not_an_abort() {
-    let m = fresh("nvr", &[]);
-    let c = m.component();
+both! {
+fn an_absurd_element_count_is_an_error_not_an_abort<A: Api>() {
+    let m = Run::<A>::start("nvr", 1e-6, &[]);
     let vrs = [vr("p1")];
     let mut out = [0.0];
     // SAFETY: the count is refused before either array is read.
-    unsafe {
-        let n = 1usize << 40;
-        assert_eq!(
-            fmi2GetReal(c, vrs.as_ptr(), n, out.as_mut_ptr()),
-            fmi2Status::Error
-        );
-    }
+    let s = unsafe { A::get_real(m.c, vrs.as_ptr(), 1usize << 40, out.as_mut_ptr()) };
+    assert_eq!(s, Status::Error);
     assert!(m.logged("at most"), "{}", m.log());
 }
-
-#[test]
-fn a_step_that_does_not_move_the_clock_is_an_error() {
-    for (start, h) in [(1.7e308, 1.7e308), (1e17, 1.0)] {
-        let c = unsafe_instance();
-        // SAFETY: c is live.
-        unsafe {
-            assert_eq!(
-                fmi2SetupExperiment(c, 0, 0.0, start, 0, 0.0),
-                fmi2Status::OK
-            );
-            assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
-            assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
-            assert_eq!(
-                fmi2DoStep(c, start, h, 1),
-                fmi2Status::Error,
-                "t = {start}, h = {h}"
-            );
-            let mut t = 0.0;
-            fmi2FreeInstance(c);
-            let _ = &mut t;
-        }
-    }
 }
 
-#[test]
-fn an_unknown_log_category_is_a_warning_and_the_rest_are_set() {
-    let mut m = fresh("categories", &[]);
-    let c = m.component();
+both! {
+fn a_step_that_does_not_move_the_clock_is_an_error<A: Api>() {
+    for (start, h) in [(1.7e308, 1.7e308), (1e17, 1.0)] {
+        let (mut m, s) = Run::<A>::initialising_from(&format!("clock-{start:e}"), 1e-6, start);
+        assert_eq!(s, Status::Ok);
+        assert_eq!(m.exit_initialization(), Status::Ok);
+        assert_eq!(m.step(h), Status::Error, "t = {start}, h = {h}");
+    }
+}
+}
+
+both! {
+fn an_unknown_log_category_is_a_warning_and_the_rest_are_set<A: Api>() {
+    let mut m = Run::<A>::start("categories", 1e-6, &[]);
     let names = [c"logEvents".as_ptr(), c"logNoSuchThing".as_ptr()];
     // SAFETY: two valid C strings.
-    let s = unsafe { fmi2SetDebugLogging(c, 1, 2, names.as_ptr()) };
-    assert_eq!(s, fmi2Status::Warning);
+    let s = unsafe { A::set_debug_logging(m.c, 1, 2, names.as_ptr()) };
+    assert_eq!(s, Status::Warning);
     assert!(m.logged("logNoSuchThing"), "{}", m.log());
     // Not in the error state, and logEvents is on: the opening is logged.
-    assert_eq!(m.step(1.0), fmi2Status::OK, "{}", m.log());
+    assert_eq!(m.step(1.0), Status::Ok, "{}", m.log());
     assert!(m.logged("xPV = 0"), "{}", m.log());
 }
+}
 
-#[test]
-fn reset_restores_the_logging_of_instantiation() {
-    let mut m = fresh("reset-logging", &[]);
+both! {
+fn reset_restores_the_logging_of_instantiation<A: Api>() {
+    let mut m = Run::<A>::start("reset-logging", 1e-6, &[]);
     m.log_all();
-    let c = m.component();
-    // SAFETY: c is live.
+    // SAFETY: a live instance.
     unsafe {
-        assert_eq!(fmi2Reset(c), fmi2Status::OK);
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
+        assert_eq!(A::reset(m.c), Status::Ok);
+        assert_eq!(A::enter_initialization(m.c, None, 0.0, None), Status::Ok);
     }
+    assert_eq!(m.exit_initialization(), Status::Ok);
     let before = m.log().len();
     m.t = 0.0;
-    assert_eq!(m.step(1.0), fmi2Status::OK);
-    assert_eq!(
-        m.log().len(),
-        before,
-        "debug lines after fmi2Reset: {}",
-        m.log()
-    );
+    assert_eq!(m.step(1.0), Status::Ok);
+    assert_eq!(m.log().len(), before, "debug lines after the reset: {}", m.log());
+}
 }
 
-/// What the re-entrant logger saw: the status and value of its own fmi2GetReal.
-static REENTRANT: std::sync::Mutex<Vec<(fmi2Status, f64)>> = std::sync::Mutex::new(Vec::new());
+/// What the re-entrant logger saw: the status and value of its own read of `p1`.
+static REENTRANT: std::sync::Mutex<Vec<(&str, Status, f64)>> = std::sync::Mutex::new(Vec::new());
 
-/// A logger that calls back into the instance that logs, as an importer that reads values
-/// when a message arrives does. Its environment is a cell holding the instance, filled in
-/// after fmi2Instantiate. The FMU sends messages only after it has let go of the instance, so
-/// this is no aliasing.
-unsafe extern "C" fn reentrant_logger(
-    env: fmi2ComponentEnvironment,
-    _name: fmi2String,
-    _status: std::ffi::c_int,
-    _category: fmi2String,
-    _message: fmi2String,
-    _text: *const std::ffi::c_char,
-) {
-    // SAFETY: env is the cell made in the test, alive while the instance is.
-    let c = unsafe { (*env.cast::<std::cell::Cell<fmi2Component>>()).get() };
-    if c.is_null() {
-        return;
-    }
+/// The importer's answer to a message: it reads `p1` from the instance that logs. The FMU
+/// sends messages only after it has let go of the instance, so this is no aliasing.
+fn reenter<A: Api>(c: Instance) {
     let vrs = [vr("p1")];
     let mut out = [0.0];
-    // SAFETY: c is the live instance.
-    let s = unsafe { fmi2GetReal(c, vrs.as_ptr(), 1, out.as_mut_ptr()) };
+    // SAFETY: c is the live instance that logs.
+    let s = unsafe { A::get_real(c, vrs.as_ptr(), 1, out.as_mut_ptr()) };
     if let Ok(mut r) = REENTRANT.lock() {
-        r.push((s, out[0]));
+        r.push((A::PREFIX, s, out[0]));
     }
 }
 
-#[test]
-fn a_logger_may_call_back_into_the_instance() {
-    type Fixed = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        std::ffi::c_int,
-        fmi2String,
-        fmi2String,
-        *const std::ffi::c_char,
-    );
-    type Variadic = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        std::ffi::c_int,
-        fmi2String,
-        fmi2String,
-        ...
-    );
-    let guid = std::ffi::CString::new(protection_valve::fmi::variables::guid(
-        &protection_valve::fmi::variables::table(),
-    ))
-    .unwrap_or_default();
-    let cell = Box::new(std::cell::Cell::new(
-        std::ptr::null_mut::<std::ffi::c_void>(),
-    ));
-    // SAFETY: see the logger in tests/common/master.rs for the variadic/fixed ABI.
-    let logger = Some(unsafe { std::mem::transmute::<Fixed, Variadic>(reentrant_logger) });
-    let cb = fmi2CallbackFunctions {
-        logger,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: (&*cell as *const std::cell::Cell<fmi2Component>)
-            .cast_mut()
-            .cast(),
-    };
-    // SAFETY: valid strings and callbacks during the calls; c is live until freed.
+both! {
+fn a_logger_may_call_back_into_the_instance<A: Api>() {
+    let mut m = Run::<A>::instantiated("re");
+    api::on_message(m.name.clone(), m.c, reenter::<A>);
+    // SAFETY: a live instance; one valid C string.
     unsafe {
-        let c = fmi2Instantiate(
-            c"re".as_ptr(),
-            FMI2_COSIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        cell.set(c);
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK);
+        assert_eq!(A::enter_initialization(m.c, None, 0.0, None), Status::Ok);
+        assert_eq!(m.exit_initialization(), Status::Ok);
         // A call that logs (an unknown category: a Warning), and one with debug logging on.
         let names = [c"logNothing".as_ptr()];
-        assert_eq!(
-            fmi2SetDebugLogging(c, 1, 1, names.as_ptr()),
-            fmi2Status::Warning
-        );
-        assert_eq!(
-            fmi2SetDebugLogging(c, 1, 0, std::ptr::null()),
-            fmi2Status::OK
-        );
-        assert_eq!(fmi2DoStep(c, 0.0, 1.0, 1), fmi2Status::OK);
-        fmi2FreeInstance(c);
+        assert_eq!(A::set_debug_logging(m.c, 1, 1, names.as_ptr()), Status::Warning);
+        assert_eq!(A::set_debug_logging(m.c, 1, 0, std::ptr::null()), Status::Ok);
     }
-    let seen = REENTRANT.lock().map(|r| r.clone()).unwrap_or_default();
+    assert_eq!(m.step(1.0), Status::Ok);
+    let seen: Vec<_> = REENTRANT
+        .lock()
+        .map(|r| r.iter().filter(|e| e.0 == A::PREFIX).cloned().collect())
+        .unwrap_or_default();
     assert!(seen.len() >= 2, "{seen:?}");
     assert!(
-        seen.iter().all(|(s, p1)| *s == fmi2Status::OK && *p1 > 7e5),
+        seen.iter().all(|(_, s, p1)| *s == Status::Ok && *p1 > 7e5),
         "{seen:?}"
     );
 }
+}
 
-#[test]
-fn a_circuit_port_other_than_by_flow_or_by_pressure_is_refused_at_initialisation() {
-    let (m, _) = Master::initialising("port-kind", 1e-6);
-    assert_eq!(m.set(&[(vr("circuitPort"), 1.5)]), fmi2Status::OK);
-    assert_eq!(m.exit_initialization(), fmi2Status::Error);
-    let errors = m.logged_with(fmi2Status::Error);
+both! {
+fn a_circuit_port_other_than_by_flow_or_by_pressure_is_refused_at_initialisation<A: Api>() {
+    let (m, _) = Run::<A>::initialising("port-kind", 1e-6);
+    assert_eq!(m.set(&[(vr("circuitPort"), 1.5)]), Status::Ok);
+    assert_eq!(m.exit_initialization(), Status::Error);
+    let errors = m.logged_with(Status::Error);
     assert!(
         errors
             .iter()
             .any(|e| e.contains("circuitPort = 1.5") && e.contains("by pressure")),
         "{errors:?}"
     );
+}
 }

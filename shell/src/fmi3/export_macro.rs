@@ -2,8 +2,9 @@
 //! shell's generic function for the model.
 
 /// Export the 75 functions of the FMI 3.0 API for `$model` from the crate this is invoked in
-/// (a `cdylib`). Invoke it once per FMU binary, in a module of its own, and never beside
-/// [`export_fmi2!`](crate::export_fmi2) in the same binary. What the FMU does not offer
+/// (a `cdylib`). Invoke it once per FMU binary, in a module of its own. A packaged binary
+/// exports one standard's functions only; the conformance tests link both faces of an FMU
+/// into one test program (the names do not collide). What the FMU does not offer
 /// (scheduled execution, clocks, configuration, per-element dependencies, Event Mode in
 /// co-simulation) is refused with the reason.
 #[macro_export]
