@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Compressor" guid="{24441fcf-bfc8-d265-3b63-e55d24aa200b}" description="Lumped single-cylinder reciprocating air compressor of a truck air-brake system, with clearance re-expansion, polytropic compression and a governor with unloader" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Compressor" guid="{c258b3fa-e344-e051-3c10-315b313eb284}" description="Lumped single-cylinder reciprocating air compressor of a truck air-brake system, with clearance re-expansion, polytropic compression and a governor with unloader" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Compressor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -63,15 +63,15 @@
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="clearanceRatio" valueReference="11" description="clearance volume over swept volume" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.05"/>
+      <Real min="0.0" max="0.5" start="0.05"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="polytropicExponent" valueReference="12" description="exponent of compression and re-expansion" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1.0" start="1.3"/>
+      <Real min="1.0" max="1.4" start="1.3"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="fillFactor" valueReference="13" description="delivered over ideal mass per stroke: valve losses, suction heating, leakage" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" start="0.85"/>
+      <Real min="0.01" max="1.0" start="0.85"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="pSuction" valueReference="14" description="suction pressure (the air filter&apos;s outlet)" causality="parameter" variability="fixed" initial="exact">
@@ -83,7 +83,7 @@
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="lineCooling" valueReference="16" description="fraction of the compression&apos;s temperature rise the delivery line removes" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.7"/>
+      <Real min="0.0" max="1.0" start="0.7"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="pCutOut" valueReference="17" description="delivery pressure at which the governor unloads the compressor" causality="parameter" variability="fixed" initial="exact">

@@ -35,6 +35,11 @@ impl Writer {
     pub fn b(&mut self, x: u8) {
         self.0.push(x);
     }
+    /// A part with a format of its own (a solver's snapshot): its length, then its bytes.
+    pub fn part(&mut self, bytes: &[u8]) {
+        self.u(bytes.len() as u64);
+        self.0.extend_from_slice(bytes);
+    }
 }
 
 /// The byte reader of the payload: every read checks that the bytes are there.
@@ -77,6 +82,11 @@ pub enum StateError {
     LongPayload,
     /// well-formed, but not a state the API could have made: the reason
     Contents(String),
+    /// a part with a format of its own (see [`Writer::part`]) refused by its reader
+    Part {
+        part: &'static str,
+        why: String,
+    },
 }
 
 impl std::fmt::Display for StateError {
@@ -107,6 +117,7 @@ impl std::fmt::Display for StateError {
             }
             StateError::LongPayload => f.write_str("payload longer than its fields"),
             StateError::Contents(why) => f.write_str(why),
+            StateError::Part { part, why } => write!(f, "{part}: {why}"),
         }
     }
 }
@@ -171,6 +182,12 @@ impl<'a> Reader<'a> {
             1 => Ok(true),
             v => Err(StateError::BadFlag { what, value: v }),
         }
+    }
+    /// The bytes of a part written by [`Writer::part`].
+    pub fn part(&mut self, what: &'static str) -> R<&'a [u8]> {
+        let n = self.u()?;
+        let len = usize::try_from(n).map_err(|_| StateError::OutOfRange { what, value: n })?;
+        self.take(len)
     }
     /// A one-byte code: the entry of `table` it stands for.
     pub fn code<T: Copy>(&mut self, what: &'static str, table: &[T]) -> R<T> {

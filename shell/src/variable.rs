@@ -145,44 +145,28 @@ impl<B> Variable<B> {
     }
 }
 
-/// A model's parameters as a table: name, unit, default, lower bound, meaning.
-pub type ParamSpec = (&'static str, &'static str, f64, f64, &'static str);
-
-/// The rows of parameters `table`, with value references from `vr0` on and bindings by
-/// position; pressures show in bar.
-pub fn parameter_rows<B>(
-    table: &[ParamSpec],
-    vr0: u32,
+/// The rows of declared values `fields` (a [`model_fields::fields!`] struct's `FIELDS`), with
+/// the value references `vr` and the bindings `bind` of their positions.
+pub fn field_rows<B>(
+    fields: &[model_fields::Field],
+    vr: impl Fn(usize) -> u32,
     bind: impl Fn(usize) -> B,
 ) -> Vec<Variable<B>> {
-    table
+    fields
         .iter()
         .enumerate()
-        .map(|(k, (name, unit, start, min, text))| {
-            let mut row = Variable::real(
-                Kind::Parameter,
-                name,
-                vr0 + k as u32,
-                *start,
-                unit,
-                text,
-                bind(k),
-            );
-            row.min = Some(*min);
-            if *unit == "Pa" {
-                row.display_unit = Some("bar");
-            }
+        .map(|(k, f)| {
+            let kind = match f.role {
+                model_fields::Role::Input => Kind::Input,
+                model_fields::Role::Parameter => Kind::Parameter,
+                model_fields::Role::State => Kind::State,
+            };
+            let mut row =
+                Variable::real(kind, f.name, vr(k), f.start, f.unit, f.description, bind(k));
+            (row.min, row.max, row.nominal) = (f.min, f.max, f.nominal);
+            row.display_unit = f.display_unit;
             row
         })
-        .collect()
-}
-
-/// Every parameter of `table` below its lower bound, as a violation message.
-pub fn below_bounds(table: &[ParamSpec], values: &[f64]) -> Vec<String> {
-    table
-        .iter()
-        .zip(values)
-        .filter_map(|((name, unit, _, min, _), v)| crate::error::at_least(name, *v, *min, unit))
         .collect()
 }
 

@@ -16,6 +16,7 @@ pub mod events;
 pub mod integrator;
 pub mod lu;
 pub mod rodas;
+pub mod snapshot;
 
 pub use cosim::{CoSimulation, Driven, StepReport};
 pub use integrator::{

@@ -294,7 +294,8 @@ impl Model for Valve {
         },
         tolerance_range: TOLERANCE_RANGE,
         state_magic: *b"PVFMUst\0",
-        state_version: 5,
+        // 6: the solver's state is its own snapshot (hybrid_solver::snapshot)
+        state_version: 6,
     };
 
     fn variables() -> Vec<Variable> {

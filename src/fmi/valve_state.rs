@@ -8,32 +8,49 @@ use crate::model::params::{Params, NP};
 use crate::model::state::{check_inputs, check_state, Inputs, NQ};
 use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
-use crate::solver::integrator::{Controller, MODE_MEMORY};
-use crate::solver::{Config, Integrator, IntegratorState, Method, Segment, Stats, StepControl};
+use crate::solver::snapshot::{Code, Decoder, Encoder, SnapshotError};
+use crate::solver::Integrator;
 use fmi_shell::state::{Reader, StateError, Writer, R};
 use fmi_shell::{Phase, Restore};
 
+/// The hybrid mode as two codes, piston region then magnet valve region.
+fn mode_codes(m: Mode) -> [u8; 2] {
+    [m.pv.index() as u8, m.mv.index() as u8]
+}
+
+const PV_REGIONS: [PvRegion; 3] = [PvRegion::Seated, PvRegion::Open, PvRegion::AtStop];
+const MV_REGIONS: [MvRegion; 5] = [
+    MvRegion::PulledIn,
+    MvRegion::ExhaustOpening,
+    MvRegion::BothOpen,
+    MvRegion::InletClosing,
+    MvRegion::Released,
+];
+
 fn write_mode(w: &mut Writer, m: Mode) {
-    w.b(m.pv.index() as u8);
-    w.b(m.mv.index() as u8);
+    for c in mode_codes(m) {
+        w.b(c);
+    }
 }
 
 fn read_mode(r: &mut Reader<'_>) -> R<Mode> {
-    let pv = r.code(
-        "piston region code",
-        &[PvRegion::Seated, PvRegion::Open, PvRegion::AtStop],
-    )?;
-    let mv = r.code(
-        "magnet valve region code",
-        &[
-            MvRegion::PulledIn,
-            MvRegion::ExhaustOpening,
-            MvRegion::BothOpen,
-            MvRegion::InletClosing,
-            MvRegion::Released,
-        ],
-    )?;
+    let pv = r.code("piston region code", &PV_REGIONS)?;
+    let mv = r.code("magnet valve region code", &MV_REGIONS)?;
     Ok(Mode { pv, mv })
+}
+
+/// The mode in the solver's snapshot: the same two codes.
+impl Code for Mode {
+    fn write(&self, w: &mut Encoder) {
+        for c in mode_codes(*self) {
+            w.b(c);
+        }
+    }
+    fn read(r: &mut Decoder<'_>) -> Result<Self, SnapshotError> {
+        let pv = r.code("piston region code", &PV_REGIONS)?;
+        let mv = r.code("magnet valve region code", &MV_REGIONS)?;
+        Ok(Mode { pv, mv })
+    }
 }
 
 pub fn write(c: &Valve, w: &mut Writer) {
@@ -56,58 +73,7 @@ fn write_running(r: &Running, w: &mut Writer) {
     w.fs(&r.system.inputs.d);
     w.f(r.system.inputs.u);
     w.b(u8::from(r.changing));
-    let cfg = &r.integrator.config;
-    w.b(cfg.method.code());
-    w.fs(&[cfg.rtol, cfg.h_max, cfg.h_min_rel, cfg.chatter_dt_rel]);
-    w.u(cfg.max_steps_per_call);
-    w.u(u64::from(cfg.max_chatter_events));
-    w.b(cfg.step_control.code());
-    w.b(u8::from(cfg.mode_memory));
-    let s = &r.integrator.state;
-    w.f(s.t);
-    w.fs(&s.x);
-    w.fs(&s.z);
-    write_mode(w, s.mode);
-    w.f(s.h);
-    w.fs(&[s.controller.h_old, s.controller.err_old]);
-    w.b(u8::from(s.controller.first));
-    w.b(u8::from(s.controller.rejected_last));
-    w.b(u8::from(s.segment.is_some()));
-    if let Some(g) = &s.segment {
-        w.fs(&[g.t0, g.h, g.t_end]);
-        w.fs(&g.y0);
-        w.fs(&g.y1);
-        for d in &g.dense {
-            w.fs(d);
-        }
-        w.fs(&g.z0);
-        w.fs(&g.z1);
-        for d in &g.dense_z {
-            w.fs(d);
-        }
-        write_mode(w, g.mode);
-    }
-    let st = &s.stats;
-    for v in [
-        st.steps,
-        st.rejected,
-        st.rhs,
-        st.jacobians,
-        st.lu,
-        st.events,
-    ] {
-        w.u(v);
-    }
-    w.u(u64::from(s.chatter_count));
-    w.f(s.last_event_t);
-    w.u(u64::from(s.before_last_event.0));
-    w.f(s.before_last_event.1);
-    for entry in &s.mode_steps {
-        w.b(u8::from(entry.is_some()));
-        let (m, h) = entry.unwrap_or((s.mode, 0.0));
-        write_mode(w, m);
-        w.f(h);
-    }
+    w.part(&r.integrator.snapshot());
 }
 
 pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
@@ -154,105 +120,14 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
         u: r.finite("held U")?,
     };
     let changing = r.flag("inputs changing")?;
-    let method = r.code("solver method code", &Method::ALL)?;
-    let [rtol, h_max, h_min_rel, chatter_dt_rel] = [
-        r.finite("rtol")?,
-        r.f()?,
-        r.finite("h_min_rel")?,
-        r.finite("chatter_dt_rel")?,
-    ];
-    if !(rtol > 0.0 && rtol < 1.0) || h_max.is_nan() || h_max <= 0.0 {
-        return Err(StateError::Contents("solver settings out of range".into()));
-    }
-    let max_steps_per_call = r.u()?;
-    let max_chatter_events = r.u32("chatter limit")?;
-    let step_control = r.code("step control code", &StepControl::ALL)?;
-    let mode_memory = r.flag("mode memory")?;
-    let config = Config {
-        method,
-        rtol,
-        h_max,
-        h_min_rel,
-        max_steps_per_call,
-        max_chatter_events,
-        chatter_dt_rel,
-        step_control,
-        mode_memory,
-    };
-    let t = r.finite("solver time")?;
-    let sx: [f64; NQ] = r.fs("solver state")?;
-    let sz: [f64; NZ] = r.fs("solver quadrature")?;
-    let smode = read_mode(r)?;
-    let h = r.finite("step size")?;
-    let [h_old, err_old] = r.fs::<2>("controller")?;
-    let controller = Controller {
-        h_old,
-        err_old,
-        first: r.flag("controller first")?,
-        rejected_last: r.flag("controller rejected")?,
-    };
-    let segment = if r.flag("segment")? {
-        let [t0, sh, t_end] = r.fs::<3>("segment time")?;
-        Some(Segment {
-            t0,
-            h: sh,
-            t_end,
-            y0: r.fs("segment")?,
-            y1: r.fs("segment")?,
-            dense: [r.fs("segment")?, r.fs("segment")?, r.fs("segment")?],
-            z0: r.fs("segment quadrature")?,
-            z1: r.fs("segment quadrature")?,
-            dense_z: [
-                r.fs("segment quadrature")?,
-                r.fs("segment quadrature")?,
-                r.fs("segment quadrature")?,
-            ],
-            mode: read_mode(r)?,
-        })
-    } else {
-        None
-    };
-    let stats = Stats {
-        steps: r.u()?,
-        rejected: r.u()?,
-        rhs: r.u()?,
-        jacobians: r.u()?,
-        lu: r.u()?,
-        events: r.u()?,
-    };
-    let chatter_count = r.u32("chatter count")?;
-    let last_event_t = r.f()?;
-    let before_count = r.u32("chatter count")?;
-    let before_t = r.f()?;
-    if last_event_t.is_nan() || before_t.is_nan() {
-        return Err(StateError::Contents("last event time is NaN".into()));
-    }
-    let mut mode_steps = [None; MODE_MEMORY];
-    for slot in mode_steps.iter_mut() {
-        let used = r.flag("mode step")?;
-        let m = read_mode(r)?;
-        let h = r.finite("mode step size")?;
-        *slot = used.then_some((m, h));
-    }
+    let integrator =
+        Integrator::from_snapshot(r.part("solver state")?).map_err(|e| StateError::Part {
+            part: "solver state",
+            why: e.to_string(),
+        })?;
     Ok(Running {
         system: ValveSystem::new(params.clone(), sys_inputs),
-        integrator: Integrator {
-            config,
-            state: IntegratorState {
-                t,
-                x: sx,
-                z: sz,
-                mode: smode,
-                h,
-                controller,
-                segment,
-                stats,
-                chatter_count,
-                last_event_t,
-                before_last_event: (before_count, before_t),
-                mode_steps,
-            },
-        },
+        integrator,
         changing,
     })
 }
@@ -334,14 +209,7 @@ fn check_contents(c: &Valve, at: &Restore) -> Result<(), String> {
             s.t
         ));
     }
-    if let Some(g) = &s.segment {
-        if !(g.h > 0.0 && g.t0 <= g.t_end && g.t_end <= g.t0 + g.h * (1.0 + 1e-12)) {
-            return Err("solver segment inconsistent".into());
-        }
-    }
-    if s.h < 0.0 {
-        return Err(format!("solver step size {} is negative", s.h));
-    }
+    // The solver's snapshot checked its segment and step size itself.
     Ok(())
 }
 

@@ -162,7 +162,7 @@ parameters! {
 }
 
 /// Number of parameters.
-pub const NP: usize = 47;
+pub const NP: usize = PARAMETERS.len();
 
 /// Vacuum permeability, Vs/(Am) (a constant, not a parameter: MODEL.md errata).
 pub const MU0: f64 = 4.0 * std::f64::consts::PI * 1e-7;

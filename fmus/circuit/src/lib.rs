@@ -24,119 +24,74 @@
 
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
-use fmi_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
+use fmi_shell::variable::{field_rows, Variable};
 use fmi_shell::{CallError, Experiment, Fail, Model, ModelError};
 use hybrid_solver::{Config, Integrator, SolverError, System};
 use pneumatics::orifice::{orifice, Gas, Side};
 use pneumatics::scalar::{Dual, Scalar};
 
-/// Parameter names, units, defaults, lower bounds and meanings, in value-reference order.
-const PARAMS: [ParamSpec; 16] = [
-    ("VReservoir", "m3", 0.02, 1e-4, "circuit reservoir volume"),
-    ("VBrake", "m3", 0.001, 1e-5, "brake chamber volume"),
-    (
-        "dPipe",
-        "m",
-        0.008,
-        1e-4,
-        "diameter of the pipe orifice between the valve's output port and the reservoir",
-    ),
-    (
-        "dBrakeValve",
-        "m",
-        0.005,
-        1e-4,
-        "diameter of the brake valve's ports (apply and vent)",
-    ),
-    (
-        "dLeak",
-        "m",
-        0.0,
-        0.0,
-        "diameter of a leak from the reservoir to the environment (0 = none)",
-    ),
-    (
-        "alpha",
-        "",
-        0.8,
-        0.01,
-        "contraction coefficient of every orifice",
-    ),
-    (
-        "TCircuit",
-        "K",
-        293.0,
-        100.0,
-        "temperature of the air in the circuit",
-    ),
-    ("pEnv", "Pa", 1e5, 1e3, "environment pressure"),
-    (
-        "dpLam",
-        "Pa",
-        200.0,
-        1.0,
-        "pressure difference below which orifice flow blends to laminar",
-    ),
-    (
-        "pReservoirStart",
-        "Pa",
-        6e5,
-        1e4,
-        "reservoir pressure at the start",
-    ),
-    (
-        "pBrakeStart",
-        "Pa",
-        1e5,
-        1e4,
-        "brake chamber pressure at the start",
-    ),
-    (
-        "brakePeriod",
-        "s",
-        0.0,
-        0.0,
-        "period of scheduled brake applications (0 = none: brakeDemand alone)",
-    ),
-    (
-        "brakeDuration",
-        "s",
-        1.0,
-        0.0,
-        "length of each scheduled brake application",
-    ),
-    (
-        "brakeFirst",
-        "s",
-        5.0,
-        0.0,
-        "time of the first scheduled brake application",
-    ),
-    (
-        "VPort",
-        "m3",
-        0.001,
-        0.0,
-        "volume of the chamber that feeds the port (the valve's output chamber, its V2): over each communication step the circuit draws the pipe's flow from a chamber of this volume, as the valve's chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step; valvePort = 1 only)",
-    ),
-    (
-        "valvePort",
-        "",
-        1.0,
-        1.0,
-        "how the valve is connected (structural): 1 = by flow (input p2, output sigmaSStep; the circuit holds the pipe), 2 = by pressure (input sigmaValve, the valve's mean flow over the step, output pReservoir; the valve holds the line, its circuitPort = 2)",
-    ),
-];
-/// `valvePort`'s index in [`PARAMS`].
-const VALVE_PORT: usize = 15;
+model_fields::fields! {
+    /// The circuit's parameters.
+    pub struct Params {
+        v_reservoir: Parameter "VReservoir" "m3" = 0.02, min 1e-4
+            => "circuit reservoir volume";
+        v_brake: Parameter "VBrake" "m3" = 0.001, min 1e-5
+            => "brake chamber volume";
+        d_pipe: Parameter "dPipe" "m" = 0.008, min 1e-4
+            => "diameter of the pipe orifice between the valve's output port and the reservoir";
+        d_brake_valve: Parameter "dBrakeValve" "m" = 0.005, min 1e-4
+            => "diameter of the brake valve's ports (apply and vent)";
+        d_leak: Parameter "dLeak" "m" = 0.0, min 0.0
+            => "diameter of a leak from the reservoir to the environment (0 = none)";
+        alpha: Parameter "alpha" "" = 0.8, min 0.01
+            => "contraction coefficient of every orifice";
+        t_circuit: Parameter "TCircuit" "K" = 293.0, min 100.0
+            => "temperature of the air in the circuit";
+        p_env: Parameter "pEnv" "Pa" = 1e5, min 1e3, display "bar"
+            => "environment pressure";
+        dp_lam: Parameter "dpLam" "Pa" = 200.0, min 1.0, display "bar"
+            => "pressure difference below which orifice flow blends to laminar";
+        p_reservoir_start: Parameter "pReservoirStart" "Pa" = 6e5, min 1e4, display "bar"
+            => "reservoir pressure at the start";
+        p_brake_start: Parameter "pBrakeStart" "Pa" = 1e5, min 1e4, display "bar"
+            => "brake chamber pressure at the start";
+        brake_period: Parameter "brakePeriod" "s" = 0.0, min 0.0
+            => "period of scheduled brake applications (0 = none: brakeDemand alone)";
+        brake_duration: Parameter "brakeDuration" "s" = 1.0, min 0.0
+            => "length of each scheduled brake application";
+        brake_first: Parameter "brakeFirst" "s" = 5.0, min 0.0
+            => "time of the first scheduled brake application";
+        v_port: Parameter "VPort" "m3" = 0.001, min 0.0
+            => "volume of the chamber that feeds the port (the valve's output chamber, its V2): over each communication step the circuit draws the pipe's flow from a chamber of this volume, as the valve's chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step; valvePort = 1 only)";
+        valve_port: Parameter "valvePort" "" = 1.0, min 1.0
+            => "how the valve is connected (structural): 1 = by flow (input p2, output sigmaSStep; the circuit holds the pipe), 2 = by pressure (input sigmaValve, the valve's mean flow over the step, output pReservoir; the valve holds the line, its circuitPort = 2)";
+    }
+}
+
+model_fields::fields! {
+    /// What the circuit is driven by, held over each communication step.
+    pub struct Inputs {
+        p2: Input "p2" "Pa" = 6e5, min 0.0, nominal 1e5, display "bar"
+            => "pressure at the valve's output port (its p2)";
+        t2: Input "T2" "K" = 293.0, min 1.0, max 1e4, nominal 293.0
+            => "temperature of the air the valve delivers (its T2)";
+        demand: Input "brakeDemand" "" = 0.0, min 0.0, max 1.0, nominal 1.0
+            => "brake valve position: 1 applies (reservoir to brake chamber), 0 releases (brake chamber to environment)";
+        sigma_valve: Input "sigmaValve" "kg/s" = 0.0, nominal 0.01
+            => "with valvePort = 2: the flow the valve gives the circuit, as its mean over the step (connect the valve's sigmaCircuitStep: the circuit then receives exactly the air that left the valve); < 0: back-flow";
+    }
+}
+
+/// The value references of [`Inputs`], in its order.
+const INPUT_VRS: [u32; Inputs::N] = [0, 1, 2, 26];
+
 const KAPPA: f64 = 1.4;
 const R_AIR: f64 = 287.0;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Binding {
-    P2,
-    T2,
-    Demand,
+    /// input `k` of [`Inputs`]
+    Input(usize),
     SigmaS,
     TS,
     PReservoir,
@@ -144,7 +99,6 @@ pub enum Binding {
     Taken,
     Vented,
     SigmaSStep,
-    SigmaValve,
     Param(usize),
 }
 
@@ -152,29 +106,22 @@ pub enum Binding {
 /// held over a step; quadratures: mass taken from the valve, mass vented and leaked.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CircuitSystem {
-    pub params: [f64; 16],
-    pub p2: f64,
-    pub t2: f64,
-    pub demand: f64,
-    /// by pressure: the valve's mean flow over the step, into the reservoir
-    pub sigma_valve: f64,
+    pub params: Params,
+    /// by pressure, `sigma_valve` is the valve's mean flow over the step, into the reservoir
+    pub inputs: Inputs,
     /// the valve's own rate of change of the port pressure (from its inflow), estimated
     /// from the last step: Pa/s
     pub port_inflow: f64,
 }
 
 impl CircuitSystem {
-    fn p(&self, k: usize) -> f64 {
-        self.params.get(k).copied().unwrap_or(f64::NAN)
-    }
-
     /// The valve is connected by pressure (`valvePort = 2`): no pipe, no port chamber here.
     fn by_pressure(&self) -> bool {
-        self.p(VALVE_PORT) == 2.0
+        self.params.valve_port == 2.0
     }
 
-    fn area(&self, k: usize) -> f64 {
-        std::f64::consts::PI / 4.0 * self.p(k) * self.p(k)
+    fn area(d: f64) -> f64 {
+        std::f64::consts::PI / 4.0 * d * d
     }
 
     /// Whether a scheduled brake application is on at `t` (from `brakeFirst`, every
@@ -182,7 +129,8 @@ impl CircuitSystem {
     /// counts as the switch: an importer counting time in nanoseconds (libcosim) hands over
     /// 5 s as 4.999999999999 s.
     pub fn scheduled(&self, t: f64) -> bool {
-        let (period, duration, first) = (self.p(11), self.p(12), self.p(13));
+        let p = &self.params;
+        let (period, duration, first) = (p.brake_period, p.brake_duration, p.brake_first);
         let since = t - first + fmi_shell::clock_slack(t);
         period > 0.0 && since >= 0.0 && since % period < duration
     }
@@ -191,7 +139,7 @@ impl CircuitSystem {
     /// quadratures' integrands `[sigmaS, vented + leaked]`, over any scalar.
     pub fn flows<S: Scalar>(&self, x: &[S; 3]) -> ([S; 3], [S; 2]) {
         let g = Gas::new(KAPPA, R_AIR);
-        let (t, alpha, lam) = (self.p(6), self.p(5), self.p(8));
+        let (t, alpha, lam) = (self.params.t_circuit, self.params.alpha, self.params.dp_lam);
         let side = |mass: S, v: f64| {
             let rho = mass / v;
             Side {
@@ -201,30 +149,37 @@ impl CircuitSystem {
             }
         };
         let [mr, mb, pp] = *x;
-        let (res, brake) = (side(mr, self.p(0)), side(mb, self.p(1)));
+        let (res, brake) = (
+            side(mr, self.params.v_reservoir),
+            side(mb, self.params.v_brake),
+        );
         let port = Side {
             p: pp,
-            rho: pp / (R_AIR * self.t2),
-            t: S::cst(self.t2),
+            rho: pp / (R_AIR * self.inputs.t2),
+            t: S::cst(self.inputs.t2),
         };
         let env = Side {
-            p: S::cst(self.p(7)),
-            rho: S::cst(self.p(7) / (R_AIR * t)),
+            p: S::cst(self.params.p_env),
+            rho: S::cst(self.params.p_env / (R_AIR * t)),
             t: S::cst(t),
         };
         let flow = |area: f64, a: &Side<S>, b: &Side<S>| {
             let area = (area > 0.0).then_some(S::cst(area));
             orifice(&g, alpha, area, a, b, lam).flow
         };
-        let demand = self.demand.clamp(0.0, 1.0);
+        let demand = self.inputs.demand.clamp(0.0, 1.0);
         let sigma_s = if self.by_pressure() {
-            S::cst(self.sigma_valve)
+            S::cst(self.inputs.sigma_valve)
         } else {
-            flow(self.area(2), &port, &res)
+            flow(Self::area(self.params.d_pipe), &port, &res)
         };
-        let apply = flow(self.area(3) * demand, &res, &brake);
-        let vent = flow(self.area(3) * (1.0 - demand), &brake, &env);
-        let leak = flow(self.area(4), &res, &env);
+        let apply = flow(Self::area(self.params.d_brake_valve) * demand, &res, &brake);
+        let vent = flow(
+            Self::area(self.params.d_brake_valve) * (1.0 - demand),
+            &brake,
+            &env,
+        );
+        let leak = flow(Self::area(self.params.d_leak), &res, &env);
         (
             [
                 sigma_s - apply - leak,
@@ -239,21 +194,21 @@ impl CircuitSystem {
     /// an adiabatic volume `VPort`, like the valve's output chamber, gaining back-flow at the
     /// circuit's temperature. Zero for `VPort = 0`, a port held at its pressure.
     fn port_rate<S: Scalar>(&self, sigma_s: S) -> S {
-        let v = self.p(14);
+        let v = self.params.v_port;
         if v <= 0.0 {
             return S::cst(0.0);
         }
         let t_in = if sigma_s.v() >= 0.0 {
-            self.t2
+            self.inputs.t2
         } else {
-            self.p(6)
+            self.params.t_circuit
         };
         -(sigma_s * (KAPPA * R_AIR * t_in / v))
     }
 
     /// The port's `dp/dt`: the pipe's draw and the valve's inflow.
     fn port_derivative<S: Scalar>(&self, sigma_s: S) -> S {
-        if self.p(14) <= 0.0 || self.by_pressure() {
+        if self.params.v_port <= 0.0 || self.by_pressure() {
             return S::cst(0.0);
         }
         self.port_rate(sigma_s) + self.port_inflow
@@ -262,8 +217,8 @@ impl CircuitSystem {
     fn pressures(&self, m: &[f64; 2]) -> [f64; 2] {
         let [mr, mb] = *m;
         [
-            mr / self.p(0) * R_AIR * self.p(6),
-            mb / self.p(1) * R_AIR * self.p(6),
+            mr / self.params.v_reservoir * R_AIR * self.params.t_circuit,
+            mb / self.params.v_brake * R_AIR * self.params.t_circuit,
         ]
     }
 }
@@ -322,7 +277,8 @@ impl System<3, 0, 2> for CircuitSystem {
 
     fn atol(&self, rtol: f64) -> [f64; 3] {
         // Each volume's air at 1 bar: pressures to rtol bar.
-        let [mr, mb] = [0, 1].map(|k| rtol * 1e5 * self.p(k) / (R_AIR * self.p(6)));
+        let p = &self.params;
+        let [mr, mb] = [p.v_reservoir, p.v_brake].map(|v| rtol * 1e5 * v / (R_AIR * p.t_circuit));
         [mr, mb, rtol * 1e5]
     }
 }
@@ -372,13 +328,17 @@ impl ModelError for CircuitError {
 
 impl Circuit {
     fn start_masses(&self) -> [f64; 2] {
-        let s = &self.system;
-        [(0, 9), (1, 10)].map(|(v, p)| s.p(p) * s.p(v) / (R_AIR * s.p(6)))
+        let p = &self.system.params;
+        [
+            (p.v_reservoir, p.p_reservoir_start),
+            (p.v_brake, p.p_brake_start),
+        ]
+        .map(|(v, start)| start * v / (R_AIR * p.t_circuit))
     }
 
     fn broken(&self) -> Vec<String> {
-        let mut broken = below_bounds(&PARAMS, &self.system.params);
-        let port = self.system.p(VALVE_PORT);
+        let mut broken = self.system.params.violations();
+        let port = self.system.params.valve_port;
         if !(port == 1.0 || port == 2.0) {
             broken.push(format!(
                 "valvePort = {port} must be 1 (by flow) or 2 (by pressure)"
@@ -403,7 +363,7 @@ impl Circuit {
         let dt: f64 = steps.clone().map(|[_, h, _]| h).sum();
         let drained: f64 = steps.map(|[_, h, handed]| s.port_rate(*handed) * h).sum();
         if dt > 0.0 {
-            (s.p2 - oldest - drained) / dt
+            (s.inputs.p2 - oldest - drained) / dt
         } else {
             0.0
         }
@@ -441,7 +401,7 @@ impl Circuit {
     fn held_at(&self, t: f64) -> CircuitSystem {
         let mut held = self.system.clone();
         if held.scheduled(t) {
-            held.demand = 1.0;
+            held.inputs.demand = 1.0;
         }
         held
     }
@@ -472,28 +432,12 @@ impl Model for Circuit {
             v.display_unit = Some("bar");
             v
         };
-        let mut p2 = bar(Variable::real(
-            Input,
-            "p2",
-            0,
-            6e5,
-            "Pa",
-            "pressure at the valve's output port (its p2)",
-            Binding::P2,
-        ));
-        (p2.min, p2.nominal) = (Some(0.0), Some(1e5));
-        let mut t2 = Variable::real(
-            Input,
-            "T2",
-            1,
-            293.0,
-            "K",
-            "temperature of the air the valve delivers (its T2)",
-            Binding::T2,
+        let inputs = field_rows(
+            &Inputs::FIELDS,
+            |k| INPUT_VRS.get(k).copied().unwrap_or(u32::MAX),
+            Binding::Input,
         );
-        (t2.min, t2.max, t2.nominal) = (Some(1.0), Some(1e4), Some(293.0));
-        let mut d = Variable::real(Input, "brakeDemand", 2, 0.0, "", "brake valve position: 1 applies (reservoir to brake chamber), 0 releases (brake chamber to environment)", Binding::Demand);
-        (d.min, d.max, d.nominal) = (Some(0.0), Some(1.0), Some(1.0));
+        let (head, sigma_valve) = inputs.split_at(3);
         let mut sigma = out(
             "sigmaS",
             3,
@@ -502,10 +446,8 @@ impl Model for Circuit {
             Binding::SigmaS,
         );
         sigma.depends_on = vec!["p2", "T2"];
-        let mut v = vec![
-            p2,
-            t2,
-            d,
+        let mut v = head.to_vec();
+        v.extend([
             sigma,
             out("TS", 4, "K", "temperature of back-flow from the circuit into the valve", Binding::TS),
             bar(out("pReservoir", 5, "Pa", "reservoir pressure, where the limiter's sensor sits", Binding::PReservoir)),
@@ -513,29 +455,20 @@ impl Model for Circuit {
             out("mTaken", 7, "kg", "mass taken from the valve since the start (the integral of sigmaS)", Binding::Taken),
             out("mVented", 8, "kg", "mass vented by the brake valve and leaked since the start: the circuit's air changes by mTaken - mVented", Binding::Vented),
             out("sigmaSStep", 9, "kg/s", "the flow to hand the valve for the next communication step in an explicit coupling: what the circuit expects to take from the valve over it, plus the air it took and has not yet been given (with VPort = 0: the mean of sigmaS over the last step)", Binding::SigmaSStep),
-        ];
-        v.extend(parameter_rows(&PARAMS, 10, Binding::Param));
-        let mut sigma_valve = Variable::real(
-            Input,
-            "sigmaValve",
-            26,
-            0.0,
-            "kg/s",
-            "with valvePort = 2: the flow the valve gives the circuit, as its mean over the step (connect the valve's sigmaCircuitStep: the circuit then receives exactly the air that left the valve); < 0: back-flow",
-            Binding::SigmaValve,
-        );
-        sigma_valve.nominal = Some(0.01);
-        v.push(sigma_valve);
+        ]);
+        v.extend(field_rows(
+            &Params::FIELDS,
+            |k| 10 + k as u32,
+            Binding::Param,
+        ));
+        v.extend_from_slice(sigma_valve);
         v
     }
 
     fn new() -> Self {
         let system = CircuitSystem {
-            params: PARAMS.map(|p| p.2),
-            p2: 6e5,
-            t2: 293.0,
-            demand: 0.0,
-            sigma_valve: 0.0,
+            params: Params::start(),
+            inputs: Inputs::start(),
             port_inflow: 0.0,
         };
         let mut c = Circuit {
@@ -570,35 +503,29 @@ impl Model for Circuit {
         let s = &self.system;
         let [pr, pb] = s.pressures(&self.m);
         match b {
-            Binding::P2 => s.p2,
-            Binding::T2 => s.t2,
-            Binding::Demand => s.demand,
+            Binding::Input(k) => s.inputs.get(k).unwrap_or(f64::NAN),
             Binding::SigmaS => {
                 let [mr, mb] = self.m;
-                s.flows(&[mr, mb, s.p2]).1[0]
+                s.flows(&[mr, mb, s.inputs.p2]).1[0]
             }
-            Binding::TS => s.p(6),
+            Binding::TS => s.params.t_circuit,
             Binding::PReservoir => pr,
             Binding::PBrake => pb,
             Binding::Taken => self.z[0],
             Binding::SigmaSStep => self.sigma_s_step,
-            Binding::SigmaValve => s.sigma_valve,
             Binding::Vented => self.z[1],
-            Binding::Param(k) => s.p(k),
+            Binding::Param(k) => s.params.get(k).unwrap_or(f64::NAN),
         }
     }
 
     fn set_real(&mut self, b: Binding, value: f64) {
         let s = &mut self.system;
         match b {
-            Binding::P2 => s.p2 = value,
-            Binding::T2 => s.t2 = value,
-            Binding::Demand => s.demand = value,
-            Binding::SigmaValve => s.sigma_valve = value,
+            Binding::Input(k) => {
+                s.inputs.set(k, value);
+            }
             Binding::Param(k) => {
-                if let Some(slot) = s.params.get_mut(k) {
-                    *slot = value;
-                }
+                s.params.set(k, value);
                 self.m = self.start_masses();
             }
             _ => {}
@@ -626,8 +553,8 @@ impl Model for Circuit {
         _: &mut Log<'_>,
     ) -> Result<(), Fail<CircuitError>> {
         let h = r.to - r.from;
-        let p2 = self.system.p2;
-        if self.system.p(14) <= 0.0 || self.system.by_pressure() {
+        let p2 = self.system.inputs.p2;
+        if self.system.params.v_port <= 0.0 || self.system.by_pressure() {
             let held = self.held_at(r.from);
             let (m, _, z) = self.integrate(&held, self.m, p2, self.z, r.from, r.to)?;
             self.sigma_s_step = (z[0] - self.z[0]) / h;
@@ -654,8 +581,9 @@ impl Model for Circuit {
 
     fn write_state(&self, w: &mut Writer) {
         let s = &self.system;
-        w.fs(&s.params);
-        w.fs(&[s.p2, s.t2, s.demand, s.sigma_valve, self.tolerance]);
+        w.fs(&s.params.to_array());
+        w.fs(&s.inputs.to_array());
+        w.f(self.tolerance);
         w.fs(&self.m);
         w.fs(&self.z);
         w.f(self.sigma_s_step);
@@ -667,8 +595,9 @@ impl Model for Circuit {
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let params = r.fs::<16>("parameter")?;
-        let [p2, t2, demand, sigma_valve, tolerance] = r.fs::<5>("input")?;
+        let params = Params::from_array(r.fs("parameter")?);
+        let inputs = Inputs::from_array(r.fs("input")?);
+        let tolerance = r.finite("tolerance")?;
         let (m, z) = (r.fs::<2>("mass")?, r.fs::<2>("quadrature")?);
         let sigma_s_step = r.finite("mean flow")?;
         let handed = r.finite("air handed")?;
@@ -684,10 +613,7 @@ impl Model for Circuit {
             handed,
             system: CircuitSystem {
                 params,
-                p2,
-                t2,
-                demand,
-                sigma_valve,
+                inputs,
                 port_inflow: 0.0,
             },
             m,
@@ -700,7 +626,7 @@ impl Model for Circuit {
             }
             let [mr, mb] = m;
             c.system
-                .check(&[mr, mb, c.system.p2.max(f64::MIN_POSITIVE)])
+                .check(&[mr, mb, c.system.inputs.p2.max(f64::MIN_POSITIVE)])
                 .map_err(StateError::Contents)?;
             if tolerance != at.experiment.tolerance {
                 return Err(StateError::Contents(

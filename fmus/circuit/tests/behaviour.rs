@@ -124,7 +124,8 @@ fn at_10_ms_the_coupling_to_the_valves_chamber_settles_without_ringing() {
 fn the_brake_schedule_takes_a_time_a_rounding_short_of_a_switch_as_the_switch() {
     let mut c = <Circuit as fmi_shell::Model>::new();
     // Every 10 s from 5 s, for 1 s.
-    c.system.params[11..14].copy_from_slice(&[10.0, 1.0, 5.0]);
+    let p = &mut c.system.params;
+    (p.brake_period, p.brake_duration, p.brake_first) = (10.0, 1.0, 5.0);
     let s = &c.system;
     // 5 s and 6 s as an importer counting nanoseconds may hand them over.
     assert!(s.scheduled(5e9 * 1e-9 - 4e-15) && s.scheduled(5.0) && s.scheduled(5.99));

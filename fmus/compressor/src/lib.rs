@@ -14,7 +14,7 @@
 
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
-use fmi_shell::variable::{below_bounds, parameter_rows, Kind::*, ParamSpec, Variable};
+use fmi_shell::variable::{field_rows, Variable};
 use fmi_shell::{Causality as C, Initial as I, VarType, Variability as V};
 use fmi_shell::{Experiment, Fail, Model, Violations};
 
@@ -23,128 +23,89 @@ const R_AIR: f64 = 287.0;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Binding {
-    PDelivery,
-    Speed,
+    /// input `k` of [`Inputs`]
+    Input(usize),
     SigmaC,
     TC,
     Unloaded,
     Delivered,
-    /// parameter `k` of [`Compressor::params`]
+    /// parameter `k` of [`Params`]
     Param(usize),
 }
 
-/// Parameter names, units, defaults, lower bounds and meanings, in value-reference order.
-const PARAMS: [ParamSpec; 9] = [
-    (
-        "sweptVolume",
-        "m3",
-        360e-6,
-        1e-6,
-        "swept volume of the cylinder",
-    ),
-    (
-        "clearanceRatio",
-        "",
-        0.05,
-        0.0,
-        "clearance volume over swept volume",
-    ),
-    (
-        "polytropicExponent",
-        "",
-        1.3,
-        1.0,
-        "exponent of compression and re-expansion",
-    ),
-    (
-        "fillFactor",
-        "",
-        0.85,
-        0.01,
-        "delivered over ideal mass per stroke: valve losses, suction heating, leakage",
-    ),
-    (
-        "pSuction",
-        "Pa",
-        1e5,
-        1e3,
-        "suction pressure (the air filter's outlet)",
-    ),
-    ("TSuction", "K", 293.0, 100.0, "suction temperature"),
-    (
-        "lineCooling",
-        "",
-        0.7,
-        0.0,
-        "fraction of the compression's temperature rise the delivery line removes",
-    ),
-    (
-        "pCutOut",
-        "Pa",
-        12.5e5,
-        1e5,
-        "delivery pressure at which the governor unloads the compressor",
-    ),
-    (
-        "pCutIn",
-        "Pa",
-        11.0e5,
-        1e5,
-        "delivery pressure at which the governor loads it again",
-    ),
-];
+model_fields::fields! {
+    /// What the compressor is driven by, held over each communication step.
+    pub struct Inputs {
+        p_delivery: Input "pDelivery" "Pa" = 6e5, min 0.0, nominal 1e5, display "bar"
+            => "delivery pressure (the valve's input chamber, p1)";
+        speed: Input "speed" "rad/s" = 1500.0 / 9.549_296_585_513_72, min 0.0, nominal 100.0,
+            display "rpm" => "crankshaft speed (engine-driven)";
+    }
+}
+
+model_fields::fields! {
+    /// The compressor's parameters (`docs/compressor.md`).
+    pub struct Params {
+        swept_volume: Parameter "sweptVolume" "m3" = 360e-6, min 1e-6
+            => "swept volume of the cylinder";
+        clearance_ratio: Parameter "clearanceRatio" "" = 0.05, min 0.0, max 0.5
+            => "clearance volume over swept volume";
+        polytropic_exponent: Parameter "polytropicExponent" "" = 1.3, min 1.0, max 1.4
+            => "exponent of compression and re-expansion";
+        fill_factor: Parameter "fillFactor" "" = 0.85, min 0.01, max 1.0
+            => "delivered over ideal mass per stroke: valve losses, suction heating, leakage";
+        p_suction: Parameter "pSuction" "Pa" = 1e5, min 1e3, display "bar"
+            => "suction pressure (the air filter's outlet)";
+        t_suction: Parameter "TSuction" "K" = 293.0, min 100.0 => "suction temperature";
+        line_cooling: Parameter "lineCooling" "" = 0.7, min 0.0, max 1.0
+            => "fraction of the compression's temperature rise the delivery line removes";
+        p_cut_out: Parameter "pCutOut" "Pa" = 12.5e5, min 1e5, display "bar"
+            => "delivery pressure at which the governor unloads the compressor";
+        p_cut_in: Parameter "pCutIn" "Pa" = 11.0e5, min 1e5, display "bar"
+            => "delivery pressure at which the governor loads it again";
+    }
+}
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Compressor {
-    pub p_delivery: f64,
-    pub speed: f64,
-    pub params: [f64; 9],
+    pub inputs: Inputs,
+    pub params: Params,
     pub unloaded: bool,
     pub delivered: f64,
 }
 
 impl Compressor {
-    fn p(&self, k: usize) -> f64 {
-        self.params.get(k).copied().unwrap_or(f64::NAN)
-    }
-
     /// Delivered mass flow and temperature at the current delivery pressure and speed.
     pub fn delivery(&self) -> (f64, f64) {
-        let [vs, eps, n, fill, ps, ts, cool, _, _] = self.params;
-        let ratio = (self.p_delivery / ps).max(1.0);
-        let eta_v = (1.0 - eps * (ratio.powf(1.0 / n) - 1.0)).max(0.0);
+        let p = &self.params;
+        let (n, ps, ts) = (p.polytropic_exponent, p.p_suction, p.t_suction);
+        let ratio = (self.inputs.p_delivery / ps).max(1.0);
+        let eta_v = (1.0 - p.clearance_ratio * (ratio.powf(1.0 / n) - 1.0)).max(0.0);
         let td = ts * ratio.powf((n - 1.0) / n);
-        let flow =
-            fill * eta_v * vs * self.speed.max(0.0) / std::f64::consts::TAU * ps / (R_AIR * ts);
-        let t_c = ts + (td - ts) * (1.0 - cool);
+        let flow = p.fill_factor * eta_v * p.swept_volume * self.inputs.speed.max(0.0)
+            / std::f64::consts::TAU
+            * ps
+            / (R_AIR * ts);
+        let t_c = ts + (td - ts) * (1.0 - p.line_cooling);
         (if self.unloaded { 0.0 } else { flow }, t_c)
     }
 
     fn govern(&mut self) {
-        if self.p_delivery >= self.p(7) {
+        if self.inputs.p_delivery >= self.params.p_cut_out {
             self.unloaded = true;
-        } else if self.p_delivery <= self.p(8) {
+        } else if self.inputs.p_delivery <= self.params.p_cut_in {
             self.unloaded = false;
         }
     }
 
     fn broken(&self) -> Vec<String> {
-        let mut out = below_bounds(&PARAMS, &self.params);
-        for (k, max) in [(1, 0.5), (2, 1.4), (3, 1.0), (6, 1.0)] {
-            // NaN is caught by the lower bounds above.
-            if self.p(k) > max {
-                out.push(format!(
-                    "parameter {} = {} must be <= {max}",
-                    PARAMS.get(k).map_or("?", |p| p.0),
-                    self.p(k)
-                ));
-            }
-        }
-        if self.p(8) >= self.p(7) {
+        // NaN breaks the declared bounds, so the relation below sees numbers.
+        let mut out = self.params.violations();
+        let p = &self.params;
+        if p.p_cut_in >= p.p_cut_out {
             out.push(format!(
                 "parameter pCutIn = {} Pa must be below pCutOut = {} Pa",
-                self.p(8),
-                self.p(7)
+                p.p_cut_in, p.p_cut_out
             ));
         }
         out
@@ -167,31 +128,11 @@ impl Model for Compressor {
         default_experiment: DefaultExperiment { start: 0.0, stop: 150.0, tolerance: 1e-6, step: 1e-2 },
         tolerance_range: (1e-12, 1e-2),
         state_magic: *b"COMPst\0\0",
-        state_version: 1,
+        state_version: 2,
     };
 
     fn variables() -> Vec<Variable<Binding>> {
         let out = Variable::output;
-        let mut p = Variable::real(
-            Input,
-            "pDelivery",
-            0,
-            6e5,
-            "Pa",
-            "delivery pressure (the valve's input chamber, p1)",
-            Binding::PDelivery,
-        );
-        (p.min, p.nominal, p.display_unit) = (Some(0.0), Some(1e5), Some("bar"));
-        let mut w = Variable::real(
-            Input,
-            "speed",
-            1,
-            1500.0 / 9.549_296_585_513_72,
-            "rad/s",
-            "crankshaft speed (engine-driven)",
-            Binding::Speed,
-        );
-        (w.min, w.nominal, w.display_unit) = (Some(0.0), Some(100.0), Some("rpm"));
         let mut sigma = out(
             "sigmaC",
             2,
@@ -208,7 +149,8 @@ impl Model for Compressor {
             Binding::TC,
         );
         t.depends_on = vec!["pDelivery"];
-        let mut v = vec![p, w, sigma, t];
+        let mut v = field_rows(&Inputs::FIELDS, |k| k as u32, Binding::Input);
+        v.extend([sigma, t]);
         let unloaded_text = "governor state: 1 = unloaded (no delivery), 0 = loaded";
         v.push(Variable::new(
             "unloaded",
@@ -229,15 +171,18 @@ impl Model for Compressor {
             "mass delivered since the start",
             Binding::Delivered,
         ));
-        v.extend(parameter_rows(&PARAMS, 10, Binding::Param));
+        v.extend(field_rows(
+            &Params::FIELDS,
+            |k| 10 + k as u32,
+            Binding::Param,
+        ));
         v
     }
 
     fn new() -> Self {
         Compressor {
-            p_delivery: 6e5,
-            speed: 1500.0 / 9.549_296_585_513_72,
-            params: PARAMS.map(|p| p.2),
+            inputs: Inputs::start(),
+            params: Params::start(),
             unloaded: false,
             delivered: 0.0,
         }
@@ -258,12 +203,11 @@ impl Model for Compressor {
 
     fn real(&self, b: Binding, _: &mut ()) -> f64 {
         match b {
-            Binding::PDelivery => self.p_delivery,
-            Binding::Speed => self.speed,
+            Binding::Input(k) => self.inputs.get(k).unwrap_or(f64::NAN),
             Binding::SigmaC => self.delivery().0,
             Binding::TC => self.delivery().1,
             Binding::Delivered => self.delivered,
-            Binding::Param(k) => self.p(k),
+            Binding::Param(k) => self.params.get(k).unwrap_or(f64::NAN),
             Binding::Unloaded => {
                 debug_assert!(false, "unloaded is an Integer");
                 f64::NAN
@@ -278,12 +222,11 @@ impl Model for Compressor {
 
     fn set_real(&mut self, b: Binding, value: f64) {
         match b {
-            Binding::PDelivery => self.p_delivery = value,
-            Binding::Speed => self.speed = value,
+            Binding::Input(k) => {
+                self.inputs.set(k, value);
+            }
             Binding::Param(k) => {
-                if let Some(slot) = self.params.get_mut(k) {
-                    *slot = value;
-                }
+                self.params.set(k, value);
             }
             _ => {}
         }
@@ -302,21 +245,18 @@ impl Model for Compressor {
     }
 
     fn write_state(&self, w: &mut Writer) {
-        w.fs(&[self.p_delivery, self.speed, self.delivered]);
-        w.fs(&self.params);
+        w.fs(&self.inputs.to_array());
+        w.fs(&self.params.to_array());
+        w.f(self.delivered);
         w.b(u8::from(self.unloaded));
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let [p_delivery, speed, delivered] = r.fs::<3>("value")?;
-        let params = r.fs::<9>("parameter")?;
-        let unloaded = r.flag("unloaded")?;
         let c = Compressor {
-            p_delivery,
-            speed,
-            params,
-            unloaded,
-            delivered,
+            inputs: Inputs::from_array(r.fs("input")?),
+            params: Params::from_array(r.fs("parameter")?),
+            delivered: r.finite("mDelivered")?,
+            unloaded: r.flag("unloaded")?,
         };
         if at.running() {
             if let Some(why) = c.broken().first() {

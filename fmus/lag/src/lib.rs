@@ -10,24 +10,19 @@
 use fmi_shell::logger::{Category, LogCategory};
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
-use fmi_shell::variable::{Kind::*, Variable};
+use fmi_shell::variable::{field_rows, Variable};
 use fmi_shell::Status;
 use fmi_shell::{Experiment, Fail, Model, ModelError};
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Binding {
-    U,
-    Y,
-    K,
-    T,
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct Lag {
-    pub u: f64,
-    pub y: f64,
-    pub k: f64,
-    pub t: f64,
+model_fields::fields! {
+    /// The lag's values: its input, its state and its parameters, in value-reference order
+    /// (a variable's binding is its position here).
+    pub struct Lag {
+        u: Input "u" "" = 0.0 => "input";
+        y: State "y" "" = 0.0, nominal 1.0 => "output (state)";
+        k: Parameter "K" "" = 1.0 => "gain";
+        t: Parameter "T" "s" = 0.1, min T_MIN => "time constant";
+    }
 }
 
 #[derive(Debug)]
@@ -58,7 +53,7 @@ const CATEGORIES: [LogCategory; 1] = [LogCategory {
 }];
 
 impl Model for Lag {
-    type Binding = Binding;
+    type Binding = usize;
     type Cache = ();
     type Memo = ();
     type Error = BadTimeConstant;
@@ -81,23 +76,12 @@ impl Model for Lag {
         state_version: 1,
     };
 
-    fn variables() -> Vec<Variable<Binding>> {
-        vec![
-            Variable::real(Input, "u", 0, 0.0, "", "input", Binding::U),
-            Variable::real(State, "y", 1, 0.0, "", "output (state)", Binding::Y).with_nominal(1.0),
-            Variable::real(Parameter, "K", 2, 1.0, "", "gain", Binding::K),
-            Variable::real(Parameter, "T", 3, 0.1, "s", "time constant", Binding::T)
-                .with_min(T_MIN),
-        ]
+    fn variables() -> Vec<Variable<usize>> {
+        field_rows(&Lag::FIELDS, |k| k as u32, |k| k)
     }
 
     fn new() -> Self {
-        Lag {
-            u: 0.0,
-            y: 0.0,
-            k: 1.0,
-            t: 0.1,
-        }
+        Lag::start()
     }
 
     fn initialize(
@@ -113,22 +97,12 @@ impl Model for Lag {
         }
     }
 
-    fn real(&self, b: Binding, _: &mut ()) -> f64 {
-        match b {
-            Binding::U => self.u,
-            Binding::Y => self.y,
-            Binding::K => self.k,
-            Binding::T => self.t,
-        }
+    fn real(&self, b: usize, _: &mut ()) -> f64 {
+        self.get(b).unwrap_or(f64::NAN)
     }
 
-    fn set_real(&mut self, b: Binding, value: f64) {
-        match b {
-            Binding::U => self.u = value,
-            Binding::Y => self.y = value,
-            Binding::K => self.k = value,
-            Binding::T => self.t = value,
-        }
+    fn set_real(&mut self, b: usize, value: f64) {
+        self.set(b, value);
     }
 
     fn step(
@@ -147,15 +121,15 @@ impl Model for Lag {
     }
 
     fn write_state(&self, w: &mut Writer) {
-        w.fs(&[self.u, self.y, self.k, self.t]);
+        w.fs(&self.to_array());
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let [u, y, k, t] = r.fs::<4>("value")?;
-        if at.running() && t < T_MIN {
-            return Err(StateError::Contents(BadTimeConstant(t).to_string()));
+        let lag = Lag::from_array(r.fs("value")?);
+        if at.running() && lag.t < T_MIN {
+            return Err(StateError::Contents(BadTimeConstant(lag.t).to_string()));
         }
-        Ok(Lag { u, y, k, t })
+        Ok(lag)
     }
 }
 

@@ -20,28 +20,45 @@
 use fmi_shell::logger::{Category, LogCategory};
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
-use fmi_shell::variable::{Kind::*, Variable};
-use fmi_shell::{at_least, Causality, Initial, VarType, Variability};
+use fmi_shell::variable::{field_rows, Variable};
+use fmi_shell::{Causality, Initial, VarType, Variability};
 use fmi_shell::{Experiment, Fail, Model, Violations};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Binding {
-    Measured,
+    /// input `k` of [`Inputs`]
+    Input(usize),
     U,
-    SamplePeriod,
-    Target,
-    Band,
-    UOn,
+    /// parameter `k` of [`Params`]
+    Param(usize),
+}
+
+model_fields::fields! {
+    /// What the limiter reads.
+    pub struct Inputs {
+        measured: Input "pMeasured" "Pa" = 6e5, min 0.0, nominal 1e5, display "bar"
+            => "measured circuit pressure (the brake circuit reservoir), read at sample instants";
+    }
+}
+
+model_fields::fields! {
+    /// The controller's settings.
+    pub struct Params {
+        sample_period: Parameter "samplePeriod" "s" = 0.01, min 1e-6
+            => "sample period of the controller";
+        target: Parameter "target" "Pa" = 8.5e5, min 0.0, display "bar"
+            => "target circuit pressure";
+        band: Parameter "band" "Pa" = 0.1e5, min 0.0, display "bar"
+            => "half-width of the hysteresis band around the target";
+        u_on: Parameter "UOn" "V" = 24.0, min 0.0 => "voltage that energises the magnet valve";
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Limiter {
-    pub measured: f64,
+    pub inputs: Inputs,
+    pub params: Params,
     pub u: f64,
-    pub sample_period: f64,
-    pub target: f64,
-    pub band: f64,
-    pub u_on: f64,
     /// the start, and the number of sample instants since it at which the pressure was read
     /// (the first at the start) and at which a decision was applied (the first one period
     /// after it)
@@ -61,9 +78,10 @@ const CATEGORIES: [LogCategory; 1] = [LogCategory {
 impl Limiter {
     /// The decision of a sample on the pressure it reads, after the decision `last`.
     fn decide(&self, last: f64) -> f64 {
-        if self.measured > self.target + self.band {
-            self.u_on
-        } else if self.measured < self.target - self.band {
+        let (p, measured) = (&self.params, self.inputs.measured);
+        if measured > p.target + p.band {
+            p.u_on
+        } else if measured < p.target - p.band {
             0.0
         } else {
             last
@@ -74,7 +92,7 @@ impl Limiter {
     fn instants(&self, t: f64, strictly: bool) -> u64 {
         let slack = fmi_shell::clock_slack(t);
         let edge = if strictly { t - slack } else { t + slack };
-        let n = ((edge - self.t0) / self.sample_period).floor() + 1.0;
+        let n = ((edge - self.t0) / self.params.sample_period).floor() + 1.0;
         if n.is_finite() && n > 0.0 {
             n as u64
         } else {
@@ -83,15 +101,7 @@ impl Limiter {
     }
 
     fn broken(&self) -> Vec<String> {
-        [
-            at_least("samplePeriod", self.sample_period, 1e-6, "s"),
-            at_least("target", self.target, 0.0, "Pa"),
-            at_least("band", self.band, 0.0, "Pa"),
-            at_least("UOn", self.u_on, 0.0, "V"),
-        ]
-        .into_iter()
-        .flatten()
-        .collect()
+        self.params.violations()
     }
 }
 
@@ -116,7 +126,7 @@ impl Model for Limiter {
         },
         tolerance_range: (1e-12, 1e-2),
         state_magic: *b"PLIMst\0\0",
-        state_version: 2,
+        state_version: 3,
     };
 
     fn variables() -> Vec<Variable<Binding>> {
@@ -139,66 +149,21 @@ impl Model for Limiter {
             Binding::U,
         );
         u.depends_on = Vec::new();
-        let text =
-            "measured circuit pressure (the brake circuit reservoir), read at sample instants";
-        let mut p = Variable::real(Input, "pMeasured", 0, 6e5, "Pa", text, Binding::Measured);
-        (p.min, p.nominal, p.display_unit) = (Some(0.0), Some(1e5), Some("bar"));
-        let bar = |mut v: Variable<Binding>| {
-            v.display_unit = Some("bar");
-            v.with_min(0.0)
-        };
-        vec![
-            p,
-            u,
-            Variable::real(
-                Parameter,
-                "samplePeriod",
-                2,
-                0.01,
-                "s",
-                "sample period of the controller",
-                Binding::SamplePeriod,
-            )
-            .with_min(1e-6),
-            bar(Variable::real(
-                Parameter,
-                "target",
-                3,
-                8.5e5,
-                "Pa",
-                "target circuit pressure",
-                Binding::Target,
-            )),
-            bar(Variable::real(
-                Parameter,
-                "band",
-                4,
-                0.1e5,
-                "Pa",
-                "half-width of the hysteresis band around the target",
-                Binding::Band,
-            )),
-            Variable::real(
-                Parameter,
-                "UOn",
-                5,
-                24.0,
-                "V",
-                "voltage that energises the magnet valve",
-                Binding::UOn,
-            )
-            .with_min(0.0),
-        ]
+        let mut rows = field_rows(&Inputs::FIELDS, |k| k as u32, Binding::Input);
+        rows.push(u);
+        rows.extend(field_rows(
+            &Params::FIELDS,
+            |k| 2 + k as u32,
+            Binding::Param,
+        ));
+        rows
     }
 
     fn new() -> Self {
         Limiter {
-            measured: 6e5,
+            inputs: Inputs::start(),
+            params: Params::start(),
             u: 0.0,
-            sample_period: 0.01,
-            target: 8.5e5,
-            band: 0.1e5,
-            u_on: 24.0,
             t0: 0.0,
             samples: 0,
             applied: 0,
@@ -220,23 +185,21 @@ impl Model for Limiter {
 
     fn real(&self, b: Binding, _: &mut ()) -> f64 {
         match b {
-            Binding::Measured => self.measured,
+            Binding::Input(k) => self.inputs.get(k).unwrap_or(f64::NAN),
             Binding::U => self.u,
-            Binding::SamplePeriod => self.sample_period,
-            Binding::Target => self.target,
-            Binding::Band => self.band,
-            Binding::UOn => self.u_on,
+            Binding::Param(k) => self.params.get(k).unwrap_or(f64::NAN),
         }
     }
 
     fn set_real(&mut self, b: Binding, value: f64) {
         match b {
-            Binding::Measured => self.measured = value,
+            Binding::Input(k) => {
+                self.inputs.set(k, value);
+            }
             Binding::U => {}
-            Binding::SamplePeriod => self.sample_period = value,
-            Binding::Target => self.target = value,
-            Binding::Band => self.band = value,
-            Binding::UOn => self.u_on = value,
+            Binding::Param(k) => {
+                self.params.set(k, value);
+            }
         }
     }
 
@@ -270,12 +233,12 @@ impl Model for Limiter {
                 before
             };
             if u != self.u {
-                let t = self.t0 + apply as f64 * self.sample_period;
+                let t = self.t0 + apply as f64 * self.params.sample_period;
                 log.debug(
                     SAMPLES,
                     &format!(
                         "t = {t} s: U = {u} V, decided one period earlier on p = {} Pa",
-                        self.measured
+                        self.inputs.measured
                     ),
                 );
             }
@@ -285,30 +248,23 @@ impl Model for Limiter {
     }
 
     fn write_state(&self, w: &mut Writer) {
-        w.fs(&[
-            self.measured,
-            self.u,
-            self.sample_period,
-            self.target,
-            self.band,
-            self.u_on,
-            self.t0,
-            self.pending,
-        ]);
+        w.fs(&self.inputs.to_array());
+        w.fs(&self.params.to_array());
+        w.fs(&[self.u, self.t0, self.pending]);
         w.u(self.samples);
         w.u(self.applied);
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let [measured, u, sample_period, target, band, u_on, t0, pending] = r.fs::<8>("value")?;
+        let inputs = Inputs::from_array(r.fs("input")?);
+        let params = Params::from_array(r.fs("parameter")?);
+        let [u, t0, pending] = r.fs::<3>("value")?;
         let (samples, applied) = (r.u()?, r.u()?);
+        let u_on = params.u_on;
         let l = Limiter {
-            measured,
+            inputs,
+            params,
             u,
-            sample_period,
-            target,
-            band,
-            u_on,
             t0,
             samples,
             applied,

@@ -1,0 +1,249 @@
+//! A model's named values declared once. [`fields!`] takes one list (field, role, name, unit,
+//! start value, bounds, description) and makes the struct of named `f64` fields, its start
+//! values, its metadata table [`Field`] and the positional access that tables and saved states
+//! need (`get`, `set`, `to_array`, `from_array`): a model reads `self.params.p_cut_out` by
+//! name, and the variable table, the start values and the state layout all follow the one
+//! list, in its order. The crate knows nothing of FMI: the FMI layer makes variables of
+//! [`Field`]s.
+#![deny(clippy::unwrap_used, clippy::panic, clippy::indexing_slicing)]
+
+/// What a value is to the model's user.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// set from outside at any time
+    Input,
+    /// set before the run, fixed during it
+    Parameter,
+    /// a state of the model, with a start value that may be set before the run
+    State,
+}
+
+/// One declared value: what a variable table needs of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Field {
+    pub role: Role,
+    /// the name users see (in the model description)
+    pub name: &'static str,
+    /// SI unit as written in the model description ("" = dimensionless)
+    pub unit: &'static str,
+    pub start: f64,
+    /// declared bounds: the run refuses values outside them (see [`Field::violation`])
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
+    /// the unit tools show the value in
+    pub display_unit: Option<&'static str>,
+    pub description: &'static str,
+}
+
+impl Field {
+    pub const fn new(
+        role: Role,
+        name: &'static str,
+        unit: &'static str,
+        start: f64,
+        description: &'static str,
+    ) -> Self {
+        Field {
+            role,
+            name,
+            unit,
+            start,
+            min: None,
+            max: None,
+            nominal: None,
+            display_unit: None,
+            description,
+        }
+    }
+    pub const fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+    pub const fn max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+    pub const fn nominal(mut self, nominal: f64) -> Self {
+        self.nominal = Some(nominal);
+        self
+    }
+    pub const fn display(mut self, unit: &'static str) -> Self {
+        self.display_unit = Some(unit);
+        self
+    }
+
+    /// Why `value` breaks the declared bounds, or `None`: NaN breaks every bound.
+    pub fn violation(&self, value: f64) -> Option<String> {
+        let name = self.name;
+        // " Pa" after a number; nothing for a dimensionless value
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        let kind = match self.role {
+            Role::Parameter => "parameter",
+            Role::Input => "input",
+            Role::State => "start value",
+        };
+        if let Some(min) = self.min {
+            // NaN compares as neither: it breaks the bound
+            if value.partial_cmp(&min).is_none_or(|o| o.is_lt()) {
+                return Some(format!(
+                    "{kind} {name} = {value}{unit} must be >= {min}{unit}"
+                ));
+            }
+        }
+        if let Some(max) = self.max {
+            if value.partial_cmp(&max).is_none_or(|o| o.is_gt()) {
+                return Some(format!(
+                    "{kind} {name} = {value}{unit} must be <= {max}{unit}"
+                ));
+            }
+        }
+        None
+    }
+}
+
+/// Every value of `values` that breaks its field's bounds, as a message each.
+pub fn violations(fields: &[Field], values: &[f64]) -> Vec<String> {
+    fields
+        .iter()
+        .zip(values)
+        .filter_map(|(f, v)| f.violation(*v))
+        .collect()
+}
+
+/// Declare a struct of named `f64` values once:
+///
+/// ```
+/// model_fields::fields! {
+///     /// The governor's settings.
+///     pub struct Governor {
+///         cut_out: Parameter "pCutOut" "Pa" = 12.5e5, min 1e5, display "bar"
+///             => "delivery pressure at which the governor unloads the compressor";
+///         cut_in: Parameter "pCutIn" "Pa" = 11e5, min 1e5
+///             => "delivery pressure at which it loads it again";
+///     }
+/// }
+/// let g = Governor::start();
+/// assert_eq!(g.cut_out, 12.5e5);
+/// assert_eq!(Governor::FIELDS[1].name, "pCutIn");
+/// assert_eq!(g.to_array(), [12.5e5, 11e5]);
+/// ```
+///
+/// Each line: the field, its [`Role`], the name users see, the unit, `=` the start value,
+/// then any of `min`, `max`, `nominal`, `display` (a display unit), and `=>` the description.
+/// The order of the lines is the order of [`Field`]s, of `to_array` and of saved states.
+#[macro_export]
+macro_rules! fields {
+    (
+        $(#[$meta:meta])*
+        $vis:vis struct $ty:ident {
+            $(
+                $(#[$fmeta:meta])*
+                $field:ident : $role:ident $name:literal $unit:literal = $start:expr
+                    $(, $attr:ident $val:expr)* => $text:literal;
+            )+
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Debug, PartialEq)]
+        $vis struct $ty {
+            $( $(#[$fmeta])* pub $field: f64, )+
+        }
+
+        #[allow(dead_code)]
+        impl $ty {
+            /// How many values.
+            pub const N: usize = [$(stringify!($field)),+].len();
+
+            /// The declared values, in declaration order.
+            pub const FIELDS: [$crate::Field; Self::N] = [$(
+                $crate::Field::new($crate::Role::$role, $name, $unit, $start, $text)
+                    $(.$attr($val))*
+            ),+];
+
+            /// The values at their start values.
+            pub fn start() -> Self {
+                $ty { $( $field: $start, )+ }
+            }
+
+            /// The values in declaration order.
+            pub fn to_array(&self) -> [f64; Self::N] {
+                [$( self.$field ),+]
+            }
+
+            /// The struct of values in declaration order (a saved state's).
+            pub fn from_array(values: [f64; Self::N]) -> Self {
+                let [$( $field ),+] = values;
+                $ty { $( $field ),+ }
+            }
+
+            /// Value `k` in declaration order; `None` past the end.
+            pub fn get(&self, k: usize) -> Option<f64> {
+                self.to_array().get(k).copied()
+            }
+
+            /// Set value `k`; false past the end.
+            pub fn set(&mut self, k: usize, value: f64) -> bool {
+                let mut slots = [$( &mut self.$field ),+];
+                match slots.get_mut(k) {
+                    Some(slot) => {
+                        **slot = value;
+                        true
+                    }
+                    None => false,
+                }
+            }
+
+            /// Every value outside its declared bounds, as a message each.
+            pub fn violations(&self) -> Vec<String> {
+                $crate::violations(&Self::FIELDS, &self.to_array())
+            }
+        }
+
+        impl Default for $ty {
+            fn default() -> Self {
+                Self::start()
+            }
+        }
+    };
+}
+
+#[cfg(test)]
+mod tests {
+    crate::fields! {
+        /// Two values to test the declaration on.
+        struct Pair {
+            a: Input "alpha" "m" = 1.5, min 0.0, nominal 2.0 => "first";
+            b: Parameter "beta" "Pa" = 3e5, min 1e5, max 9e5, display "bar" => "second";
+        }
+    }
+
+    #[test]
+    fn the_declaration_gives_struct_table_and_order() {
+        let mut p = Pair::start();
+        assert_eq!((p.a, p.b), (1.5, 3e5));
+        assert_eq!(Pair::N, 2);
+        assert_eq!(Pair::FIELDS[0].nominal, Some(2.0));
+        assert_eq!(Pair::FIELDS[1].display_unit, Some("bar"));
+        assert_eq!(Pair::FIELDS[1].max, Some(9e5));
+        assert!(p.set(1, 4e5));
+        assert!(!p.set(2, 0.0));
+        assert_eq!(p.get(1), Some(4e5));
+        assert_eq!(p.get(2), None);
+        assert_eq!(Pair::from_array(p.to_array()), p);
+        assert!(p.violations().is_empty());
+        p.b = 1e6;
+        p.a = f64::NAN;
+        assert_eq!(
+            p.violations(),
+            [
+                "input alpha = NaN m must be >= 0 m",
+                "parameter beta = 1000000 Pa must be <= 900000 Pa"
+            ]
+        );
+    }
+}
