@@ -77,6 +77,7 @@ fn forged_states_with_a_valid_checksum_are_refused_with_the_reason() {
         (
             "negative mass",
             |c| {
+                c.model.settle();
                 c.model.x[q::M2] = -1e-3;
             },
             "m2",

@@ -4,6 +4,7 @@ an FMI 3.0 FMU (behind the same calls, so that one runner drives both standards)
 import ctypes
 import shutil
 import tempfile
+import threading
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -80,6 +81,12 @@ class Log:
 # this list (tests/python/conftest.py fails a test that got one it did not declare).
 WARNINGS = []
 
+# fmpy loads an FMU's library with the working directory changed to the library's folder and
+# changed back after: the process's one working directory, so two threads loading at once can
+# leave it in a library's folder (where every relative path then fails, and which is deleted
+# with the FMU's extraction). Loads go one at a time.
+LOAD_LOCK = threading.Lock()
+
 
 class FMU2RecordingSlave(FMU2Slave):
     """fmpy's FMU2Slave, recording the fmi2Warning statuses it otherwise hides (the name must
@@ -103,8 +110,10 @@ class Fmi3Slave:
 
         self.instanceName = name
         self.log = log
-        self._s = FMU3Slave(guid=fmu.md.guid, unzipDirectory=fmu.dir,
-                            modelIdentifier=fmu.md.coSimulation.modelIdentifier, instanceName=name)
+        with LOAD_LOCK:
+            self._s = FMU3Slave(guid=fmu.md.guid, unzipDirectory=fmu.dir,
+                                modelIdentifier=fmu.md.coSimulation.modelIdentifier,
+                                instanceName=name)
 
         def message(env, status, category, text):
             log.messages.append((name, int(status), category.decode() if category else "",
@@ -162,12 +171,13 @@ class Fmu:
         if self.fmi3:
             return Fmi3Slave(self, name, log, logging_on)
         log.attach(name)
-        s = FMU2RecordingSlave(
-            guid=self.md.guid,
-            unzipDirectory=self.dir,
-            modelIdentifier=self.md.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
+        with LOAD_LOCK:
+            s = FMU2RecordingSlave(
+                guid=self.md.guid,
+                unzipDirectory=self.dir,
+                modelIdentifier=self.md.coSimulation.modelIdentifier,
+                instanceName=name,
+            )
         s.instantiate(callbacks=log.callbacks, loggingOn=logging_on)
         return s
 

@@ -274,7 +274,10 @@ impl Call {
     /// only, `Some(false)` co-simulation only, `None` both. A phase both share (error,
     /// terminated) does not make a function of one interface callable on an instance of the
     /// other.
-    #[inline]
+    // inline(always) here and below: with the function a constant at each call site, the
+    // tables fold into a mask per function, and the check of every call costs a few
+    // instructions (callgrind: 70 a call before)
+    #[inline(always)]
     pub fn interface(self, standard: Standard) -> Option<bool> {
         match self {
             // FMI 3.0: co-simulation with Event Mode has them too
@@ -307,13 +310,13 @@ impl Call {
 
     /// Whether the function may be called on an instance of model exchange (`me`) or
     /// co-simulation of `standard`.
-    #[inline]
+    #[inline(always)]
     pub fn of_interface(self, me: bool, standard: Standard) -> bool {
         self.interface(standard).is_none_or(|i| i == me)
     }
 
     /// Whether the function may be called in `phase` (by [`Call::allowed`]).
-    #[inline]
+    #[inline(always)]
     pub fn allows(self, phase: Phase, standard: Standard) -> bool {
         // One bit per phase, from the table below; the compiler folds the table into a
         // constant per function.
@@ -325,7 +328,7 @@ impl Call {
     }
 
     /// The phases the function may be called in, in `standard`: the state machine's table.
-    #[inline]
+    #[inline(always)]
     pub fn allowed(self, standard: Standard) -> &'static [Phase] {
         match standard {
             Standard::Fmi2 => self.allowed_fmi2(),
@@ -335,6 +338,7 @@ impl Call {
 
     /// FMI 3.0 (the table of section 2.3 and the Reference FMUs' masks): where it differs
     /// from FMI 2.0, and its own functions.
+    #[inline(always)]
     fn allowed_fmi3(self) -> &'static [Phase] {
         match self {
             Call::EnterEventMode => &[ContinuousTimeMode, StepComplete],
@@ -347,6 +351,7 @@ impl Call {
         }
     }
 
+    #[inline(always)]
     fn allowed_fmi2(self) -> &'static [Phase] {
         match self {
             Call::SetDebugLogging | Call::Reset => ANY,

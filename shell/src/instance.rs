@@ -102,7 +102,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Reject a call in a phase the state machine does not allow it in.
-    #[inline]
+    #[inline(always)]
     pub fn require(&self, call: Call) -> Result<(), Fail<M::Error>> {
         if !self.poisoned
             && call.allows(self.core.phase, self.standard)

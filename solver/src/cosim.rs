@@ -66,8 +66,46 @@ where
         from: f64,
         target: f64,
         stop: f64,
-        mut observe: O,
+        observe: O,
     ) -> Result<([f64; N], S::Mode, StepReport), SolverError>
+    where
+        O: FnMut(Observed<'_, N, S::Mode, Q>),
+    {
+        self.advance(inputs, from, target, stop, observe, Self::at_target)
+            .map(|((x, m), report)| (x, m, report))
+    }
+
+    /// [`CoSimulation::step`] without the state at `target`: only the mode there is returned,
+    /// and the caller reads what it needs of the state from the integrator's dense output
+    /// when it needs it (`Integrator::state_at`, `Integrator::component_at`), and checks it
+    /// then. A communication point inside the last step then costs no interpolation.
+    pub fn advance_to<O>(
+        &mut self,
+        inputs: &S::Inputs,
+        from: f64,
+        target: f64,
+        stop: f64,
+        observe: O,
+    ) -> Result<(S::Mode, StepReport), SolverError>
+    where
+        O: FnMut(Observed<'_, N, S::Mode, Q>),
+    {
+        self.advance(inputs, from, target, stop, observe, |c, t| {
+            Ok(c.integrator.mode_at(t))
+        })
+    }
+
+    /// The step of [`CoSimulation::step`], ending in `finish` at the target: its failure
+    /// takes the step again without the look-ahead, as a failure of the step does.
+    fn advance<T, O>(
+        &mut self,
+        inputs: &S::Inputs,
+        from: f64,
+        target: f64,
+        stop: f64,
+        mut observe: O,
+        finish: impl Fn(&Self, f64) -> Result<T, SolverError>,
+    ) -> Result<(T, StepReport), SolverError>
     where
         O: FnMut(Observed<'_, N, S::Mode, Q>),
     {
@@ -90,7 +128,7 @@ where
         };
         self.changing = report.restarted;
         if self.integrator.state.t >= target {
-            return self.at_target(target).map(|(x, m)| (x, m, report));
+            return finish(self, target).map(|v| (v, report));
         }
         let saved = self.integrator.state.clone();
         // One budget for the whole call, the retry included: a call's work stays bounded by
@@ -99,7 +137,7 @@ where
         let first = self
             .integrator
             .advance_within(&self.system, target, limit, &mut attempts, &mut observe)
-            .and_then(|_| self.at_target(target));
+            .and_then(|_| finish(self, target));
         let outcome = match first {
             // A spent budget leaves nothing for a retry: the first failure says where it ran out.
             Err(e) if limit > target && !matches!(e, SolverError::TooManySteps { .. }) => {
@@ -109,14 +147,14 @@ where
                 report.retried = true;
                 self.integrator
                     .advance_within(&self.system, target, target, &mut attempts, &mut observe)
-                    .and_then(|_| self.at_target(target))
+                    .and_then(|_| finish(self, target))
             }
             other => other,
         };
         if outcome.is_err() {
             self.roll_back(&saved, &mut observe);
         }
-        outcome.map(|(x, m)| (x, m, report))
+        outcome.map(|v| (v, report))
     }
 
     /// The state at `target` (from the dense output when the solver stepped past it), checked.

@@ -183,6 +183,38 @@ impl<const N: usize, Mo, const Q: usize> Segment<N, Mo, Q> {
         rodas::dense(&v(&self.y0), &v(&self.y1), &d, self.s(t)).into()
     }
 
+    /// State component `k` at `t`: that component of [`Segment::at`], to the bit.
+    #[inline]
+    pub fn component_at(&self, t: f64, k: usize) -> Option<f64> {
+        let d = [
+            *self.dense[0].get(k)?,
+            *self.dense[1].get(k)?,
+            *self.dense[2].get(k)?,
+        ];
+        Some(rodas::dense_one(
+            *self.y0.get(k)?,
+            *self.y1.get(k)?,
+            d,
+            self.s(t),
+        ))
+    }
+
+    /// Quadrature `k` at `t`: that component of [`Segment::z_at`], to the bit.
+    #[inline]
+    pub fn quadrature_at(&self, t: f64, k: usize) -> Option<f64> {
+        let d = [
+            *self.dense_z[0].get(k)?,
+            *self.dense_z[1].get(k)?,
+            *self.dense_z[2].get(k)?,
+        ];
+        Some(rodas::dense_one(
+            *self.z0.get(k)?,
+            *self.z1.get(k)?,
+            d,
+            self.s(t),
+        ))
+    }
+
     /// The quadratures at `t` (clamped to the segment).
     pub fn z_at(&self, t: f64) -> [f64; Q] {
         let v = |a: &[f64; Q]| SVector::<f64, Q>::from_column_slice(a);
@@ -309,6 +341,40 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         match &s.segment {
             Some(seg) if t < s.t && t >= seg.t0 && t < seg.t_end => (seg.at(t), seg.mode),
             _ => (s.x, s.mode),
+        }
+    }
+
+    /// The segment that [`Integrator::state_at`] answers `t` from, if not the current state.
+    #[inline]
+    fn segment_for(&self, t: f64) -> Option<&Segment<N, Mo, Q>> {
+        let s = &self.state;
+        s.segment
+            .as_ref()
+            .filter(|seg| t < s.t && t >= seg.t0 && t < seg.t_end)
+    }
+
+    /// The mode at `t`: that of [`Integrator::state_at`], without the state.
+    #[inline]
+    pub fn mode_at(&self, t: f64) -> Mo {
+        self.segment_for(t).map_or(self.state.mode, |seg| seg.mode)
+    }
+
+    /// State component `k` at `t`: that component of [`Integrator::state_at`], to the bit,
+    /// for a reader that needs one (`None` past the state's length).
+    #[inline]
+    pub fn component_at(&self, t: f64, k: usize) -> Option<f64> {
+        match self.segment_for(t) {
+            Some(seg) => seg.component_at(t, k),
+            None => self.state.x.get(k).copied(),
+        }
+    }
+
+    /// Quadrature `k` at `t`: that component of [`Integrator::quadratures_at`], to the bit.
+    #[inline]
+    pub fn quadrature_at(&self, t: f64, k: usize) -> Option<f64> {
+        match self.segment_for(t) {
+            Some(seg) => seg.quadrature_at(t, k),
+            None => self.state.z.get(k).copied(),
         }
     }
 
@@ -778,4 +844,44 @@ where
         s_prev = s;
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_component_is_that_of_the_whole_state_to_the_bit() {
+        let mut i = Integrator::<3, u8, 2>::new(Config::default(), 1.0, [1.0, 2.0, 3.0], 7);
+        i.state.z = [0.5, -0.5];
+        i.state.segment = Some(Segment {
+            t0: 0.9,
+            h: 0.1,
+            t_end: 1.0,
+            y0: [0.3, 1.7, 2.9],
+            y1: [1.0, 2.0, 3.0],
+            dense: [[0.11, -0.23, 0.37], [0.05, 0.71, -0.13], [-0.3, 0.2, 0.01]],
+            z0: [0.4, -0.4],
+            z1: [0.5, -0.5],
+            dense_z: [[0.01, 0.02], [0.03, -0.04], [0.05, 0.06]],
+            mode: 3,
+        });
+        // inside the segment, at its end (the current state) and past it
+        for t in [0.9, 0.9123456789, 0.95, 0.99999, 1.0, 1.5] {
+            let (x, mode) = i.state_at(t);
+            let z = i.quadratures_at(t);
+            assert_eq!(i.mode_at(t), mode, "t = {t}");
+            for (k, v) in x.iter().enumerate() {
+                let one = i.component_at(t, k).map(f64::to_bits);
+                assert_eq!(one, Some(v.to_bits()), "x[{k}] at t = {t}");
+            }
+            for (k, v) in z.iter().enumerate() {
+                let one = i.quadrature_at(t, k).map(f64::to_bits);
+                assert_eq!(one, Some(v.to_bits()), "z[{k}] at t = {t}");
+            }
+            assert_eq!(i.component_at(t, 3), None);
+        }
+        assert_eq!(i.mode_at(0.95), 3);
+        assert_eq!(i.mode_at(1.0), 7);
+    }
 }

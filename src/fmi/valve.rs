@@ -48,7 +48,7 @@ pub const TOLERANCE_RANGE: (f64, f64) = (1e-12, 1e-2);
 
 /// The valve between calls: parameters, start values and inputs as set, and once
 /// initialised the state at the FMU's clock with the running integrator.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Valve {
     pub params: Params,
     /// start values of the states (masses are recomputed from pressure and temperature)
@@ -58,6 +58,10 @@ pub struct Valve {
     pub x: State,
     /// mass through each [`Port`] from the start to the FMU's clock
     pub ports: [f64; NZ],
+    /// `Some(t)`: `x` and `ports` are not written, they are the running solver's at `t` (the
+    /// FMU's clock), interpolated from its last step when a value is read. A communication
+    /// point inside the solver's last step so costs no interpolation of what nobody reads.
+    pub lazy: Option<f64>,
     /// the mean flow through the circuit port over the last communication step
     pub circuit_step: f64,
     /// `sigmaCircuitNext`, fixed at the end of the last step (so that setting the inputs
@@ -122,12 +126,68 @@ impl ModelError for ValveError {
     }
 }
 
+/// Equal as the API sees them: a state not yet interpolated ([`Valve::lazy`]) equals the one
+/// written.
+impl PartialEq for Valve {
+    fn eq(&self, o: &Self) -> bool {
+        self.params == o.params
+            && self.start == o.start
+            && self.inputs == o.inputs
+            && self.x_now() == o.x_now()
+            && self.ports_now() == o.ports_now()
+            && self.circuit_step == o.circuit_step
+            && self.circuit_next == o.circuit_next
+            && self.circuit_handed == o.circuit_handed
+            && self.mode == o.mode
+            && self.running == o.running
+            && self.exchange == o.exchange
+    }
+}
+
 impl Valve {
+    /// The state at the FMU's clock (see [`Valve::lazy`]).
+    pub fn x_now(&self) -> State {
+        match (self.lazy, &self.running) {
+            (Some(t), Some(r)) => r.integrator.state_at(t).0,
+            _ => self.x,
+        }
+    }
+
+    /// Write the state and the ports at the clock into `x` and `ports` (see [`Valve::lazy`]).
+    pub fn settle(&mut self) {
+        (self.x, self.ports) = (self.x_now(), self.ports_now());
+        self.lazy = None;
+    }
+
+    /// The mass through each port at the FMU's clock.
+    pub fn ports_now(&self) -> [f64; NZ] {
+        match (self.lazy, &self.running) {
+            (Some(t), Some(r)) => r.integrator.quadratures_at(t),
+            _ => self.ports,
+        }
+    }
+
+    /// State `k` at the FMU's clock, alone.
+    fn state_component(&self, k: usize) -> Option<f64> {
+        match (self.lazy, &self.running) {
+            (Some(t), Some(r)) => r.integrator.component_at(t, k),
+            _ => self.x.get(k).copied(),
+        }
+    }
+
+    /// The mass through port `p` at the FMU's clock, alone.
+    fn port_component(&self, p: Port) -> Option<f64> {
+        match (self.lazy, &self.running) {
+            (Some(t), Some(r)) => r.integrator.quadrature_at(t, p as usize),
+            _ => self.ports.get(p as usize).copied(),
+        }
+    }
+
     /// The state values are served from: the start state (masses from temperatures) before
     /// initialisation is done, the state at the communication point afterwards.
     fn current(&self) -> (State, Mode) {
         if self.running.is_some() || self.exchange {
-            (self.x, self.mode)
+            (self.x_now(), self.mode)
         } else {
             let x = self.start_state();
             (x, Mode::of_state(&x, &self.inputs, &self.params))
@@ -137,12 +197,7 @@ impl Valve {
     /// The algebraic outputs at the current state, evaluated once per get call.
     /// The port's flow at the FMU's clock with the inputs the solver holds, and the air the
     /// circuit was handed too little through `sigmaCircuitNext` so far, spread over `h`.
-    fn circuit_forecast(&self, inputs: &Inputs, h: f64) -> f64 {
-        let through = self
-            .ports
-            .get(Port::Circuit as usize)
-            .copied()
-            .unwrap_or(0.0);
+    fn circuit_forecast(&self, inputs: &Inputs, h: f64, through: f64) -> f64 {
         let owed = if h > 0.0 {
             (through - self.circuit_handed) / h
         } else {
@@ -186,7 +241,7 @@ impl Valve {
     /// Log the hybrid states that changed without a located event (flow direction, choking)
     /// since the last communication point `from`: their time is known to that interval.
     fn log_tracked_changes(&self, memo: &mut Memo, from: f64, to: f64, log: &Log<'_>) {
-        let now = HybridReport::of(&self.x, &self.inputs, &self.params);
+        let now = HybridReport::of(&self.x_now(), &self.inputs, &self.params);
         if let Some(before) = memo.last_report {
             let items = HYBRID_ITEMS.iter().zip(before.0.iter().zip(now.0.iter()));
             for (k, ((item, names), (a, b))) in items.enumerate() {
@@ -311,6 +366,7 @@ impl Model for Valve {
             params,
             x: start,
             ports: [0.0; NZ],
+            lazy: None,
             circuit_step: 0.0,
             circuit_next: 0.0,
             circuit_handed: 0.0,
@@ -339,8 +395,9 @@ impl Model for Valve {
         let mode = system.mode_of(&x0);
         self.x = x0;
         self.ports = [0.0; NZ];
+        self.lazy = None;
         (self.circuit_step, self.circuit_handed) = (0.0, 0.0);
-        self.circuit_next = self.circuit_forecast(&self.inputs.used_by(&self.params), 0.0);
+        self.circuit_next = self.circuit_forecast(&self.inputs.used_by(&self.params), 0.0, 0.0);
         self.mode = mode;
         self.exchange = false;
         self.running = Some(Running::new(
@@ -368,10 +425,10 @@ impl Model for Valve {
         let found = match b {
             Binding::Param(k) => self.params.to_array().get(k).copied(),
             Binding::Input(k) => self.inputs.get(k),
-            Binding::State(k) if self.running.is_some() || self.exchange => self.x.get(k).copied(),
+            Binding::State(k) if self.running.is_some() || self.exchange => self.state_component(k),
             Binding::State(k) => self.start_state().get(k).copied(),
             Binding::Start(k) => self.start.get(k).copied(),
-            Binding::Port(p) => self.ports.get(p as usize).copied(),
+            Binding::Port(p) => self.port_component(p),
             Binding::CircuitStep if self.exchange => Some(self.evaluated(cache).sigma_s),
             Binding::CircuitStep => Some(self.circuit_step),
             Binding::CircuitNext if self.exchange => Some(self.evaluated(cache).sigma_s),
@@ -454,12 +511,14 @@ impl Model for Valve {
     ) -> Result<(), Fail<ValveError>> {
         // The input the kind of circuit port does not use never moves the solver back.
         let inputs = self.inputs.used_by(&self.params);
+        // the circuit port's air at the clock, before the solver moves on
+        let through_before = self.port_component(Port::Circuit).unwrap_or(0.0);
         let Some(run) = self.running.as_mut() else {
             return Err(CallError::Model(ValveError::NotInitialised).into());
         };
         let before = run.integrator.state.stats;
         let log_events = log.enabled(EVENTS);
-        let res = run.step(&inputs, req.from, req.to, req.stop, |o| match o {
+        let res = run.advance_to(&inputs, req.from, req.to, req.stop, |o| match o {
             Observed::Event(e) if log_events => log.at(e.t, EVENTS, event_line(&e)),
             Observed::RolledBack(t) => log.pending.roll_back(t),
             _ => {}
@@ -470,8 +529,8 @@ impl Model for Valve {
         if log.enabled(SOLVER) {
             let after = run.integrator.state.stats;
             let how = match &res {
-                Ok((_, _, r)) if r.retried => "; the look-ahead failed, retaken up to the target",
-                Ok((_, _, r)) if r.restarted => "; inputs changed: restarted",
+                Ok((_, r)) if r.retried => "; the look-ahead failed, retaken up to the target",
+                Ok((_, r)) if r.restarted => "; inputs changed: restarted",
                 _ => "",
             };
             log.debug(
@@ -492,21 +551,19 @@ impl Model for Valve {
             );
         }
         match res {
-            Ok((x, mode, _)) => {
-                self.x = x;
-                let ports = run.integrator.quadratures_at(req.to);
-                let through = |z: &[f64; NZ]| {
-                    z.get(crate::simulation::valve::Port::Circuit as usize)
-                        .copied()
-                        .unwrap_or(0.0)
-                };
+            Ok((mode, _)) => {
+                // The state and the ports stay in the solver until a value is read.
+                let through = run
+                    .integrator
+                    .quadrature_at(req.to, Port::Circuit as usize)
+                    .unwrap_or(0.0);
                 let h = req.to - req.from;
-                self.circuit_step = (through(&ports) - through(&self.ports)) / h;
+                self.circuit_step = (through - through_before) / h;
                 // What sigmaCircuitNext handed the circuit for this step, as read at its start.
                 self.circuit_handed += self.circuit_next * h;
-                self.ports = ports;
+                self.lazy = Some(req.to);
                 self.mode = mode;
-                self.circuit_next = self.circuit_forecast(&inputs, h);
+                self.circuit_next = self.circuit_forecast(&inputs, h, through);
                 if log_events {
                     self.log_tracked_changes(memo, req.from, req.to, log);
                 }
@@ -549,6 +606,7 @@ impl Model for Valve {
     }
 
     fn exchange_set_states(&mut self, x: &[f64]) {
+        self.lazy = None;
         let (q, z) = x.split_at(NQ.min(x.len()));
         for (slot, v) in self.x.iter_mut().zip(q) {
             *slot = *v;
@@ -672,7 +730,7 @@ impl Model for Valve {
         let mut first = (inside(ahead) && ahead <= run.integrator.state.t).then_some(ahead);
         if first.is_none() {
             let mut probe = run.clone();
-            let probed = probe.step(&inputs, req.from, req.to, req.stop, |o| match o {
+            let probed = probe.advance_to(&inputs, req.from, req.to, req.stop, |o| match o {
                 Observed::Event(e) if inside(e.t) && first.is_none_or(|f| e.t < f) => {
                     first = Some(e.t);
                 }

@@ -58,8 +58,8 @@ pub fn write(c: &Valve, w: &mut Writer) {
     w.fs(&c.start);
     w.fs(&c.inputs.d);
     w.f(c.inputs.u);
-    w.fs(&c.x);
-    w.fs(&c.ports);
+    w.fs(&c.x_now());
+    w.fs(&c.ports_now());
     w.fs(&[c.circuit_step, c.circuit_next, c.circuit_handed]);
     write_mode(w, c.mode);
     w.b(u8::from(c.running.is_some()));
@@ -103,6 +103,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         inputs,
         x,
         ports,
+        lazy: None,
         circuit_step,
         circuit_next,
         circuit_handed,

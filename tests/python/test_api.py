@@ -3,6 +3,7 @@ its scenarios across instances and processes, threads, Discard, logging and hybr
 shell's behaviour common to every FMU is in test_shell.py."""
 
 import math
+import os
 import subprocess
 import sys
 import threading
@@ -202,11 +203,15 @@ def test_four_instances_in_four_threads_equal_serial_runs(fmu, scenarios):
         scn = scenarios[names[i]]
         results[i] = run(fmu, scn, step=1e-3, outputs=["p1", "p2", "xPV"], name=f"t{i}")
 
+    cwd = os.getcwd()
     threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
     for th in threads:
         th.start()
     for th in threads:
         th.join()
+    # fmpy loads a library with the working directory changed: pvfmu.runner loads one at a
+    # time, or threads loading at once could leave the process in a library's folder
+    assert os.getcwd() == cwd
     for a, b in zip(serial, results):
         for k in ("p1", "p2", "xPV"):
             assert np.array_equal(a[k], b[k])
