@@ -2,17 +2,8 @@
 //! answer within a second, never OK with a wrong or non-finite value. The cases through the
 //! C API run in both standards, over the faces of the shell's conformance tests.
 
-mod fmu {
-    pub use protection_valve::fmi::exports as fmi2;
-    pub use protection_valve::fmi::valve::Valve as Model;
-    use protection_valve::fmi::variables::VR_STATE;
-    use protection_valve::model::state::q;
-    pub use protection_valve_fmi3::exports as fmi3;
-
-    /// `p1`, which the fill-up (the default) raises.
-    pub const OUTPUT: u32 = VR_STATE + q::P1 as u32;
-    pub const DRIVE: &[(u32, f64)] = &[];
-}
+#[path = "common/valve_faces.rs"]
+mod fmu;
 
 // What the conformance tests' faces need of their shared helpers is used here in part.
 #[macro_use]

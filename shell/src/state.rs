@@ -17,57 +17,14 @@ pub struct FmuState<M> {
 
 pub const TAG: u64 = 0x5056_414c_5645_5354;
 
-/// The byte writer of the payload.
-pub struct Writer(Vec<u8>);
-
-impl Writer {
-    pub fn f(&mut self, x: f64) {
-        self.0.extend_from_slice(&x.to_le_bytes());
-    }
-    pub fn fs(&mut self, xs: &[f64]) {
-        for x in xs {
-            self.f(*x);
-        }
-    }
-    pub fn u(&mut self, x: u64) {
-        self.0.extend_from_slice(&x.to_le_bytes());
-    }
-    pub fn b(&mut self, x: u8) {
-        self.0.push(x);
-    }
-    /// A part with a format of its own (a solver's snapshot): its length, then its bytes.
-    pub fn part(&mut self, bytes: &[u8]) {
-        self.u(bytes.len() as u64);
-        self.0.extend_from_slice(bytes);
-    }
-}
-
-/// The byte reader of the payload: every read checks that the bytes are there.
-pub struct Reader<'a> {
-    buf: &'a [u8],
-    pos: usize,
-}
+/// The byte writer and the checked reader of the payload (the models' parts use them too).
+pub use state_bytes::{ReadError, Reader, Writer};
 
 /// Why a serialised state was refused.
 #[derive(Clone, Debug, PartialEq)]
 pub enum StateError {
-    Truncated {
-        at: usize,
-        needed: usize,
-    },
-    NotFinite {
-        what: &'static str,
-        value: f64,
-    },
-    /// a code or count that no field of that kind takes
-    OutOfRange {
-        what: &'static str,
-        value: u64,
-    },
-    BadFlag {
-        what: &'static str,
-        value: u8,
-    },
+    /// a field that is not there or not what its kind holds
+    Bytes(ReadError),
     BadMagic,
     Version {
         found: u32,
@@ -92,14 +49,7 @@ pub enum StateError {
 impl std::fmt::Display for StateError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            StateError::Truncated { at, needed } => {
-                write!(f, "truncated at byte {at} (needed {needed} more)")
-            }
-            StateError::NotFinite { what, value } => write!(f, "{what} = {value} is not finite"),
-            StateError::OutOfRange { what, value } => write!(f, "{what} {value} out of range"),
-            StateError::BadFlag { what, value } => {
-                write!(f, "{what} flag is {value}, expected 0 or 1")
-            }
+            StateError::Bytes(e) => e.fmt(f),
             StateError::BadMagic => f.write_str("not a serialised state of this FMU (bad magic)"),
             StateError::Version { found, expected } => write!(
                 f,
@@ -122,6 +72,12 @@ impl std::fmt::Display for StateError {
     }
 }
 
+impl From<ReadError> for StateError {
+    fn from(e: ReadError) -> Self {
+        StateError::Bytes(e)
+    }
+}
+
 impl From<String> for StateError {
     fn from(why: String) -> Self {
         StateError::Contents(why)
@@ -129,78 +85,6 @@ impl From<String> for StateError {
 }
 
 pub type R<T> = Result<T, StateError>;
-
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> R<&'a [u8]> {
-        let truncated = StateError::Truncated {
-            at: self.pos,
-            needed: n,
-        };
-        let end = self.pos.checked_add(n).ok_or(truncated.clone())?;
-        let s = self.buf.get(self.pos..end).ok_or(truncated)?;
-        self.pos = end;
-        Ok(s)
-    }
-    fn arr<const K: usize>(&mut self) -> R<[u8; K]> {
-        let s = self.take(K)?;
-        let mut a = [0u8; K];
-        a.copy_from_slice(s);
-        Ok(a)
-    }
-    pub fn f(&mut self) -> R<f64> {
-        Ok(f64::from_le_bytes(self.arr()?))
-    }
-    pub fn finite(&mut self, what: &'static str) -> R<f64> {
-        let x = self.f()?;
-        if x.is_finite() {
-            Ok(x)
-        } else {
-            Err(StateError::NotFinite { what, value: x })
-        }
-    }
-    pub fn fs<const K: usize>(&mut self, what: &'static str) -> R<[f64; K]> {
-        let mut a = [0.0; K];
-        for x in a.iter_mut() {
-            *x = self.finite(what)?;
-        }
-        Ok(a)
-    }
-    pub fn u(&mut self) -> R<u64> {
-        Ok(u64::from_le_bytes(self.arr()?))
-    }
-    pub fn u32(&mut self, what: &'static str) -> R<u32> {
-        let v = self.u()?;
-        u32::try_from(v).map_err(|_| StateError::OutOfRange { what, value: v })
-    }
-    pub fn b(&mut self) -> R<u8> {
-        let [b] = self.arr::<1>()?;
-        Ok(b)
-    }
-    pub fn flag(&mut self, what: &'static str) -> R<bool> {
-        match self.b()? {
-            0 => Ok(false),
-            1 => Ok(true),
-            v => Err(StateError::BadFlag { what, value: v }),
-        }
-    }
-    /// The bytes of a part written by [`Writer::part`].
-    pub fn part(&mut self, what: &'static str) -> R<&'a [u8]> {
-        let n = self.u()?;
-        let len = usize::try_from(n).map_err(|_| StateError::OutOfRange { what, value: n })?;
-        self.take(len)
-    }
-    /// A one-byte code: the entry of `table` it stands for.
-    pub fn code<T: Copy>(&mut self, what: &'static str, table: &[T]) -> R<T> {
-        let c = self.b()?;
-        table
-            .get(usize::from(c))
-            .copied()
-            .ok_or(StateError::OutOfRange {
-                what,
-                value: u64::from(c),
-            })
-    }
-}
 
 /// FNV-1a, 64 bit: a checksum against corrupted buffers (not a security measure).
 fn fnv1a(data: &[u8]) -> u64 {
@@ -226,7 +110,7 @@ fn write_payload<M: Model>(c: &Core<M>, w: &mut Writer) {
 
 fn read_payload<M: Model>(r: &mut Reader<'_>) -> R<Core<M>> {
     let code = r.b()?;
-    let phase = Phase::from_code(code).ok_or(StateError::OutOfRange {
+    let phase = Phase::from_code(code).ok_or(ReadError::OutOfRange {
         what: "phase code",
         value: u64::from(code),
     })?;
@@ -273,17 +157,17 @@ fn read_payload<M: Model>(r: &mut Reader<'_>) -> R<Core<M>> {
 
 /// The serialised bytes of a core, for an FMU with this GUID.
 pub fn serialize<M: Model>(core: &Core<M>, guid: &str) -> Vec<u8> {
-    let mut payload = Writer(Vec::with_capacity(1024));
+    let mut payload = Writer::with_capacity(1024);
     write_payload(core, &mut payload);
-    let mut out = Vec::with_capacity(payload.0.len() + 80);
-    out.extend_from_slice(&M::INFO.state_magic);
-    out.extend_from_slice(&M::INFO.state_version.to_le_bytes());
-    out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-    out.extend_from_slice(guid.as_bytes());
-    out.extend_from_slice(&(payload.0.len() as u64).to_le_bytes());
-    out.extend_from_slice(&payload.0);
-    out.extend_from_slice(&fnv1a(&payload.0).to_le_bytes());
-    out
+    let payload = payload.into_bytes();
+    let mut out = Writer::with_capacity(payload.len() + 80);
+    out.raw(&M::INFO.state_magic);
+    out.u32(M::INFO.state_version);
+    out.u32(guid.len() as u32);
+    out.raw(guid.as_bytes());
+    out.part(&payload);
+    out.u(fnv1a(&payload));
+    out.into_bytes()
 }
 
 /// Recompute the checksum of a serialised state whose payload was changed in place: what a
@@ -310,7 +194,7 @@ pub fn reseal(buf: &mut [u8]) {
 
 /// Read bytes written by [`serialize`] for this GUID; every field is checked.
 pub fn deserialize<M: Model>(buf: &[u8], guid: &str) -> R<Core<M>> {
-    let mut r = Reader { buf, pos: 0 };
+    let mut r = Reader::new(buf);
     if r.take(8)? != M::INFO.state_magic {
         return Err(StateError::BadMagic);
     }
@@ -330,25 +214,17 @@ pub fn deserialize<M: Model>(buf: &[u8], guid: &str) -> R<Core<M>> {
             expected: guid.to_string(),
         });
     }
-    let n = r.u()?;
-    let len = usize::try_from(n).map_err(|_| StateError::OutOfRange {
-        what: "payload length",
-        value: n,
-    })?;
-    let payload = r.take(len)?;
+    let payload = r.part("payload length")?;
     let sum = u64::from_le_bytes(r.arr()?);
-    if r.pos != buf.len() {
-        return Err(StateError::TrailingBytes(buf.len() - r.pos));
+    if r.remaining() > 0 {
+        return Err(StateError::TrailingBytes(r.remaining()));
     }
     if fnv1a(payload) != sum {
         return Err(StateError::Checksum);
     }
-    let mut pr = Reader {
-        buf: payload,
-        pos: 0,
-    };
+    let mut pr = Reader::new(payload);
     let core = read_payload(&mut pr)?;
-    if pr.pos != payload.len() {
+    if pr.remaining() > 0 {
         return Err(StateError::LongPayload);
     }
     Ok(core)

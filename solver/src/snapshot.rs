@@ -6,20 +6,24 @@
 
 use super::integrator::{Controller, MODE_MEMORY};
 use super::{Config, Integrator, IntegratorState, Method, Segment, Stats, StepControl};
+/// The byte format a snapshot is written in (the FMI shell's FMU states use it too).
+pub use state_bytes::{ReadError, Reader, Writer};
+
+type R<T> = Result<T, SnapshotError>;
 
 /// The format version of [`Integrator::snapshot`]; a snapshot of another version is refused.
 pub const FORMAT: u32 = 1;
 
 /// A value that writes itself into a snapshot and reads itself back (the model's mode).
 pub trait Code: Sized {
-    fn write(&self, w: &mut Encoder);
-    fn read(r: &mut Decoder<'_>) -> Result<Self, SnapshotError>;
+    fn write(&self, w: &mut Writer);
+    fn read(r: &mut Reader<'_>) -> Result<Self, SnapshotError>;
 }
 
 /// A system with a single mode has nothing to write.
 impl Code for () {
-    fn write(&self, _: &mut Encoder) {}
-    fn read(_: &mut Decoder<'_>) -> Result<Self, SnapshotError> {
+    fn write(&self, _: &mut Writer) {}
+    fn read(_: &mut Reader<'_>) -> Result<Self, SnapshotError> {
         Ok(())
     }
 }
@@ -27,25 +31,11 @@ impl Code for () {
 /// Why a snapshot was refused.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SnapshotError {
-    Truncated {
-        at: usize,
-        needed: usize,
-    },
+    /// a field that is not there or not what its kind holds
+    Bytes(ReadError),
     Format {
         found: u32,
         expected: u32,
-    },
-    NotFinite {
-        what: &'static str,
-        value: f64,
-    },
-    BadFlag {
-        what: &'static str,
-        value: u8,
-    },
-    OutOfRange {
-        what: &'static str,
-        value: u64,
     },
     /// well-formed, but no state the integrator could have reached
     Inconsistent(&'static str),
@@ -55,18 +45,11 @@ pub enum SnapshotError {
 impl std::fmt::Display for SnapshotError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SnapshotError::Truncated { at, needed } => {
-                write!(f, "truncated at byte {at} (needed {needed} more)")
-            }
+            SnapshotError::Bytes(e) => e.fmt(f),
             SnapshotError::Format { found, expected } => write!(
                 f,
                 "solver state format {found}, this solver reads format {expected}"
             ),
-            SnapshotError::NotFinite { what, value } => write!(f, "{what} = {value} is not finite"),
-            SnapshotError::BadFlag { what, value } => {
-                write!(f, "{what} flag is {value}, expected 0 or 1")
-            }
-            SnapshotError::OutOfRange { what, value } => write!(f, "{what} {value} out of range"),
             SnapshotError::Inconsistent(why) => f.write_str(why),
             SnapshotError::TrailingBytes(n) => write!(f, "{n} trailing bytes"),
         }
@@ -75,106 +58,13 @@ impl std::fmt::Display for SnapshotError {
 
 impl std::error::Error for SnapshotError {}
 
-/// The byte writer of a snapshot.
-#[derive(Debug, Default)]
-pub struct Encoder(Vec<u8>);
-
-impl Encoder {
-    pub fn f(&mut self, x: f64) {
-        self.0.extend_from_slice(&x.to_le_bytes());
-    }
-    pub fn fs(&mut self, xs: &[f64]) {
-        for x in xs {
-            self.f(*x);
-        }
-    }
-    pub fn u(&mut self, x: u64) {
-        self.0.extend_from_slice(&x.to_le_bytes());
-    }
-    pub fn b(&mut self, x: u8) {
-        self.0.push(x);
-    }
-    pub fn flag(&mut self, x: bool) {
-        self.b(u8::from(x));
+impl From<ReadError> for SnapshotError {
+    fn from(e: ReadError) -> Self {
+        SnapshotError::Bytes(e)
     }
 }
 
-/// The byte reader of a snapshot: every read checks that the bytes are there.
-#[derive(Debug)]
-pub struct Decoder<'a> {
-    buf: &'a [u8],
-    pos: usize,
-}
-
-type R<T> = Result<T, SnapshotError>;
-
-impl<'a> Decoder<'a> {
-    pub fn new(buf: &'a [u8]) -> Self {
-        Decoder { buf, pos: 0 }
-    }
-    fn arr<const K: usize>(&mut self) -> R<[u8; K]> {
-        let truncated = SnapshotError::Truncated {
-            at: self.pos,
-            needed: K,
-        };
-        let end = self.pos.checked_add(K).ok_or(truncated.clone())?;
-        let s = self.buf.get(self.pos..end).ok_or(truncated)?;
-        self.pos = end;
-        let mut a = [0u8; K];
-        a.copy_from_slice(s);
-        Ok(a)
-    }
-    /// Any f64, NaN and infinities included.
-    pub fn f(&mut self) -> R<f64> {
-        Ok(f64::from_le_bytes(self.arr()?))
-    }
-    pub fn finite(&mut self, what: &'static str) -> R<f64> {
-        let x = self.f()?;
-        if x.is_finite() {
-            Ok(x)
-        } else {
-            Err(SnapshotError::NotFinite { what, value: x })
-        }
-    }
-    pub fn fs<const K: usize>(&mut self, what: &'static str) -> R<[f64; K]> {
-        let mut a = [0.0; K];
-        for x in a.iter_mut() {
-            *x = self.finite(what)?;
-        }
-        Ok(a)
-    }
-    pub fn u(&mut self) -> R<u64> {
-        Ok(u64::from_le_bytes(self.arr()?))
-    }
-    pub fn u32(&mut self, what: &'static str) -> R<u32> {
-        let v = self.u()?;
-        u32::try_from(v).map_err(|_| SnapshotError::OutOfRange { what, value: v })
-    }
-    pub fn b(&mut self) -> R<u8> {
-        let [b] = self.arr::<1>()?;
-        Ok(b)
-    }
-    pub fn flag(&mut self, what: &'static str) -> R<bool> {
-        match self.b()? {
-            0 => Ok(false),
-            1 => Ok(true),
-            v => Err(SnapshotError::BadFlag { what, value: v }),
-        }
-    }
-    /// A one-byte code: the entry of `table` it stands for.
-    pub fn code<T: Copy>(&mut self, what: &'static str, table: &[T]) -> R<T> {
-        let c = self.b()?;
-        table
-            .get(usize::from(c))
-            .copied()
-            .ok_or(SnapshotError::OutOfRange {
-                what,
-                value: u64::from(c),
-            })
-    }
-}
-
-fn write_config(c: &Config, w: &mut Encoder) {
+fn write_config(c: &Config, w: &mut Writer) {
     w.b(c.method.code());
     w.fs(&[c.rtol, c.h_max, c.h_min_rel, c.chatter_dt_rel]);
     w.u(c.max_steps_per_call);
@@ -183,7 +73,7 @@ fn write_config(c: &Config, w: &mut Encoder) {
     w.flag(c.mode_memory);
 }
 
-fn read_config(r: &mut Decoder<'_>) -> R<Config> {
+fn read_config(r: &mut Reader<'_>) -> R<Config> {
     let method = r.code("solver method code", &Method::ALL)?;
     let rtol = r.finite("rtol")?;
     // h_max may be infinite (no bound), never NaN or negative
@@ -206,7 +96,7 @@ fn read_config(r: &mut Decoder<'_>) -> R<Config> {
     })
 }
 
-fn write_segment<const N: usize, Mo: Code, const Q: usize>(g: &Segment<N, Mo, Q>, w: &mut Encoder) {
+fn write_segment<const N: usize, Mo: Code, const Q: usize>(g: &Segment<N, Mo, Q>, w: &mut Writer) {
     w.fs(&[g.t0, g.h, g.t_end]);
     w.fs(&g.y0);
     w.fs(&g.y1);
@@ -222,7 +112,7 @@ fn write_segment<const N: usize, Mo: Code, const Q: usize>(g: &Segment<N, Mo, Q>
 }
 
 fn read_segment<const N: usize, Mo: Code, const Q: usize>(
-    r: &mut Decoder<'_>,
+    r: &mut Reader<'_>,
 ) -> R<Segment<N, Mo, Q>> {
     let [t0, h, t_end] = r.fs::<3>("segment time")?;
     if !(h > 0.0 && t0 <= t_end && t_end <= t0 + h * (1.0 + 1e-12)) {
@@ -249,8 +139,8 @@ fn read_segment<const N: usize, Mo: Code, const Q: usize>(
 impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
     /// The settings and state as bytes of format [`FORMAT`].
     pub fn snapshot(&self) -> Vec<u8> {
-        let mut w = Encoder(Vec::with_capacity(64 * N + 512));
-        w.0.extend_from_slice(&FORMAT.to_le_bytes());
+        let mut w = Writer::with_capacity(64 * N + 512);
+        w.u32(FORMAT);
         write_config(&self.config, &mut w);
         let s = &self.state;
         w.f(s.t);
@@ -286,14 +176,14 @@ impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
             m.write(&mut w);
             w.f(h);
         }
-        w.0
+        w.into_bytes()
     }
 
     /// The integrator of a [`Integrator::snapshot`], every field checked: finite numbers,
     /// codes and flags that exist, settings in range, a last step that covers its end, a
     /// non-negative step size, the whole buffer used.
     pub fn from_snapshot(bytes: &[u8]) -> Result<Self, SnapshotError> {
-        let mut r = Decoder::new(bytes);
+        let mut r = Reader::new(bytes);
         let format = u32::from_le_bytes(r.arr()?);
         if format != FORMAT {
             return Err(SnapshotError::Format {
@@ -344,8 +234,8 @@ impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
             let hm = r.finite("mode step size")?;
             *slot = used.then_some((m, hm));
         }
-        if r.pos != bytes.len() {
-            return Err(SnapshotError::TrailingBytes(bytes.len() - r.pos));
+        if r.remaining() > 0 {
+            return Err(SnapshotError::TrailingBytes(r.remaining()));
         }
         Ok(Integrator {
             config,
@@ -376,10 +266,10 @@ mod tests {
     struct Two(bool);
 
     impl Code for Two {
-        fn write(&self, w: &mut Encoder) {
+        fn write(&self, w: &mut Writer) {
             w.flag(self.0);
         }
-        fn read(r: &mut Decoder<'_>) -> Result<Self, SnapshotError> {
+        fn read(r: &mut Reader<'_>) -> Result<Self, SnapshotError> {
             Ok(Two(r.flag("two")?))
         }
     }

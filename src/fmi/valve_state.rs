@@ -8,15 +8,10 @@ use crate::model::params::{Params, NP};
 use crate::model::state::{check_inputs, check_state, Inputs, NQ};
 use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
-use crate::solver::snapshot::{Code, Decoder, Encoder, SnapshotError};
+use crate::solver::snapshot::{Code, ReadError, SnapshotError};
 use crate::solver::Integrator;
 use fmi_shell::state::{Reader, StateError, Writer, R};
 use fmi_shell::{Phase, Restore};
-
-/// The hybrid mode as two codes, piston region then magnet valve region.
-fn mode_codes(m: Mode) -> [u8; 2] {
-    [m.pv.index() as u8, m.mv.index() as u8]
-}
 
 const PV_REGIONS: [PvRegion; 3] = [PvRegion::Seated, PvRegion::Open, PvRegion::AtStop];
 const MV_REGIONS: [MvRegion; 5] = [
@@ -27,30 +22,22 @@ const MV_REGIONS: [MvRegion; 5] = [
     MvRegion::Released,
 ];
 
-fn write_mode(w: &mut Writer, m: Mode) {
-    for c in mode_codes(m) {
-        w.b(c);
+/// The hybrid mode as two codes, piston region then magnet valve region: in the valve's part
+/// of the FMU state and in the solver's snapshot alike.
+impl Code for Mode {
+    fn write(&self, w: &mut Writer) {
+        w.b(self.pv.index() as u8);
+        w.b(self.mv.index() as u8);
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, SnapshotError> {
+        Ok(read_mode(r)?)
     }
 }
 
-fn read_mode(r: &mut Reader<'_>) -> R<Mode> {
+fn read_mode(r: &mut Reader<'_>) -> Result<Mode, ReadError> {
     let pv = r.code("piston region code", &PV_REGIONS)?;
     let mv = r.code("magnet valve region code", &MV_REGIONS)?;
     Ok(Mode { pv, mv })
-}
-
-/// The mode in the solver's snapshot: the same two codes.
-impl Code for Mode {
-    fn write(&self, w: &mut Encoder) {
-        for c in mode_codes(*self) {
-            w.b(c);
-        }
-    }
-    fn read(r: &mut Decoder<'_>) -> Result<Self, SnapshotError> {
-        let pv = r.code("piston region code", &PV_REGIONS)?;
-        let mv = r.code("magnet valve region code", &MV_REGIONS)?;
-        Ok(Mode { pv, mv })
-    }
 }
 
 pub fn write(c: &Valve, w: &mut Writer) {
@@ -61,7 +48,7 @@ pub fn write(c: &Valve, w: &mut Writer) {
     w.fs(&c.x_now());
     w.fs(&c.ports_now());
     w.fs(&[c.circuit_step, c.circuit_next, c.circuit_handed]);
-    write_mode(w, c.mode);
+    c.mode.write(w);
     w.b(u8::from(c.running.is_some()));
     if let Some(r) = &c.running {
         write_running(r, w);
