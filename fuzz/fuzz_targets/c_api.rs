@@ -4,6 +4,7 @@
 
 use libfuzzer_sys::fuzz_target;
 use protection_valve::fmi::exports::*;
+use protection_valve::fmi::logger::fixed_logger;
 use protection_valve::fmi::types::*;
 use protection_valve::fmi::variables;
 use std::ffi::{c_char, c_int, CString};
@@ -18,17 +19,6 @@ unsafe extern "C" fn quiet(
     _: *const c_char,
 ) {
 }
-
-type Fixed = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    c_int,
-    fmi2String,
-    fmi2String,
-    *const c_char,
-);
-type Variadic =
-    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, c_int, fmi2String, fmi2String, ...);
 
 fn tables() -> &'static (CString, Vec<u32>, Vec<u32>) {
     static T: OnceLock<(CString, Vec<u32>, Vec<u32>)> = OnceLock::new();
@@ -98,8 +88,7 @@ impl Bytes<'_> {
 fuzz_target!(|data: &[u8]| {
     let (guid, reals, ints) = tables();
     let mut b = Bytes(data);
-    // SAFETY: see tests/common/master.rs for the variadic/fixed ABI of the logger.
-    let logger = Some(unsafe { std::mem::transmute::<Fixed, Variadic>(quiet) });
+    let logger = Some(fixed_logger(quiet));
     let cb = fmi2CallbackFunctions {
         logger,
         allocateMemory: None,

@@ -6,14 +6,15 @@ use super::api::{record, status, text, Api, Instance, Kind, State};
 use super::support::{on_fresh, ready};
 use crate::fmu::fmi2::*;
 use fmi_shell::fmi2::types::*;
+use fmi_shell::logger::fixed_logger;
 use fmi_shell::Status;
 use std::ffi::{c_char, c_int, CStr, CString};
 
 pub struct Fmi2;
 
 /// The logger as the FMU calls it: `logger(env, name, status, category, "%s", text)`. Rust
-/// cannot define a variadic function; on x86-64 a fixed-argument callee with these pointer
-/// arguments is ABI-compatible with the variadic call, which is how C importers see it too.
+/// cannot define a variadic function: `fmi_shell::logger::fixed_logger` says why this
+/// fixed-argument callee receives the variadic call.
 unsafe extern "C" fn logger_fixed(
     _env: fmi2ComponentEnvironment,
     name: fmi2String,
@@ -29,22 +30,9 @@ unsafe extern "C" fn logger_fixed(
     record(name, code, category, words);
 }
 
-type Fixed = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    c_int,
-    fmi2String,
-    fmi2String,
-    *const c_char,
-);
-
-type LoggerFn =
-    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, c_int, fmi2String, fmi2String, ...);
-
 fn callbacks() -> fmi2CallbackFunctions {
     fmi2CallbackFunctions {
-        // SAFETY: see logger_fixed.
-        logger: Some(unsafe { std::mem::transmute::<Fixed, LoggerFn>(logger_fixed) }),
+        logger: Some(fixed_logger(logger_fixed)),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,

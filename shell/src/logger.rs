@@ -10,6 +10,27 @@ use std::ffi::{c_char, c_int, c_void, CStr, CString};
 pub type Fmi2Logger =
     unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
 
+/// [`Fmi2Logger`] as an importer written in Rust defines it: Rust cannot define a variadic
+/// function, and the FMU always passes exactly one string after its `"%s"`. On the platforms
+/// the FMUs are built for (x86-64 Linux and Windows, aarch64 Linux) a callee with that string
+/// as a fixed sixth argument receives the variadic call alike.
+pub type Fmi2FixedLogger = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
+
+/// The [`Fmi2Logger`] of a [`Fmi2FixedLogger`], for the importers of the tests, the benches
+/// and the fuzz targets.
+pub fn fixed_logger(f: Fmi2FixedLogger) -> Fmi2Logger {
+    // SAFETY: both are function pointers of the same size; calling the result is the
+    // variadic call the FMU makes, which `Fmi2FixedLogger` receives on these platforms.
+    unsafe { std::mem::transmute::<Fmi2FixedLogger, Fmi2Logger>(f) }
+}
+
 /// FMI 3.0's `fmi3LogMessageCallback`: the message as it is, no instance name (the
 /// environment tells the importer which instance).
 pub type Fmi3Logger = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);

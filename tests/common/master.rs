@@ -5,6 +5,7 @@
 #![allow(dead_code)]
 
 use protection_valve::fmi::exports::*;
+use protection_valve::fmi::logger::fixed_logger;
 use protection_valve::fmi::types::*;
 use protection_valve::fmi::variables::{self, VarType};
 use std::ffi::{c_char, c_int, CStr, CString};
@@ -13,8 +14,8 @@ use std::ffi::{c_char, c_int, CStr, CString};
 type Messages = std::sync::Mutex<Vec<(c_int, String, String)>>;
 
 /// The logger as the FMU calls it: `logger(env, name, status, category, "%s", text)`. Rust
-/// cannot define a variadic function; on x86-64 a fixed-argument callee with these pointer
-/// arguments is ABI-compatible with the variadic call, which is how C importers see it too.
+/// cannot define a variadic function: `fmi_shell::logger::fixed_logger` says why this
+/// fixed-argument callee receives the variadic call.
 unsafe extern "C" fn logger_fixed(
     env: fmi2ComponentEnvironment,
     _name: fmi2String,
@@ -33,18 +34,6 @@ unsafe extern "C" fn logger_fixed(
         m.push((status, s(category), s(text)));
     }
 }
-
-type Fixed = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    c_int,
-    fmi2String,
-    fmi2String,
-    *const c_char,
-);
-
-type Variadic =
-    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, c_int, fmi2String, fmi2String, ...);
 
 /// The value reference of a Real or Integer variable by name.
 pub fn vr(name: &str) -> u32 {
@@ -125,8 +114,7 @@ impl Master {
     pub fn instantiated(fmu_type: i32, name: &str) -> Master {
         let messages: Box<Messages> = Box::default();
         let env = (&*messages as *const Messages).cast_mut().cast();
-        // SAFETY: see logger_fixed.
-        let logger = Some(unsafe { std::mem::transmute::<Fixed, Variadic>(logger_fixed) });
+        let logger = Some(fixed_logger(logger_fixed));
         let cb = fmi2CallbackFunctions {
             logger,
             allocateMemory: None,
