@@ -51,6 +51,12 @@ fn instructions(case: &str) -> Option<u64> {
     common::callgrind::instructions(CASE, case)
 }
 
+/// The first `fmi2Instantiate` of a process: nothing of the FMU ran before it, and only what
+/// runs inside it is counted.
+fn first_instantiation() -> Option<u64> {
+    common::callgrind::instructions_in(CASE, "setup", Some("fmi2Instantiate"))
+}
+
 fn main() {
     if let Ok(case) = std::env::var(CASE) {
         run_case(&case);
@@ -66,12 +72,16 @@ fn main() {
             .find(|(c, _)| *c == name)
             .and_then(|(_, n)| *n)
     };
-    let (Some(setup), Some(single), Some(grid)) = (get("setup"), get("single"), get("grid")) else {
+    let first = first_instantiation();
+    let (Some(setup), Some(single), Some(grid), Some(first)) =
+        (get("setup"), get("single"), get("grid"), first)
+    else {
         eprintln!("valgrind did not report instruction counts (is it installed?)");
         std::process::exit(1);
     };
     println!("fill-up (20 s), instructions under callgrind:");
-    println!("  instantiate and initialise only      {:>12}", setup);
+    println!("  the process's first fmi2Instantiate   {:>12}", first);
+    println!("  load, instantiate and initialise      {:>12}", setup);
     println!("  the 20 s in one fmi2DoStep            {:>12}", single);
     println!("  20 000 points of 1 ms                 {:>12}", grid);
     println!(

@@ -9,7 +9,8 @@
 )]
 
 pub mod fmi;
-pub mod model;
+/// The model of record, a crate of its own so that the build script can use it (`build.rs`).
+pub use valve_model as model;
 pub mod simulation;
 /// The stiff hybrid integrator, a crate of its own so that every FMU of the workspace can use it.
 pub use hybrid_solver as solver;

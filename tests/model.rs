@@ -497,23 +497,24 @@ fn declared_dependencies_are_what_the_equations_give() {
     );
 }
 
-/// The model of record knows no FMI type: no file of `src/model/` names the FMI shell (the
-/// variable table, the FMU's, lives in `src/fmi/`).
+/// The model of record knows no FMI type and no solver: its crate (`model/`) depends on
+/// neither the FMI shell nor the integrator (the variable table, the FMU's, lives in
+/// `src/fmi/`).
 #[test]
-fn the_model_of_record_names_no_fmi_shell() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/model");
-    let mut files = 0;
-    for entry in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
-        let path = entry.path();
-        let text = std::fs::read_to_string(&path).unwrap_or_default();
-        files += 1;
-        for needle in ["fmi_shell", "crate::fmi"] {
-            assert!(
-                !text.contains(needle),
-                "{} names {needle:?}: the model of record knows no FMI layer",
-                path.display()
-            );
-        }
-    }
-    assert!(files >= 9, "read {files} files of {}", dir.display());
+fn the_model_of_record_depends_on_no_fmi_shell_or_solver() {
+    let manifest = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("model/Cargo.toml");
+    let text = std::fs::read_to_string(&manifest).unwrap_or_default();
+    let deps: Vec<&str> = text
+        .split("[dependencies]")
+        .nth(1)
+        .unwrap_or_default()
+        .lines()
+        .filter_map(|l| l.split_once('=').map(|(name, _)| name.trim()))
+        .collect();
+    assert_eq!(
+        deps,
+        ["pneumatics", "serde", "state-bytes"],
+        "{}",
+        manifest.display()
+    );
 }

@@ -5,6 +5,21 @@
 //! turns a [`ReadError`] into its own error type.
 #![deny(clippy::unwrap_used, clippy::panic, clippy::indexing_slicing)]
 
+/// A value that writes itself in this format and reads itself back, checked (a model's
+/// hybrid mode in the solver's snapshot and in the model's own part of an FMU state).
+pub trait Code: Sized {
+    fn write(&self, w: &mut Writer);
+    fn read(r: &mut Reader<'_>) -> Result<Self, ReadError>;
+}
+
+/// A system with a single mode has nothing to write.
+impl Code for () {
+    fn write(&self, _: &mut Writer) {}
+    fn read(_: &mut Reader<'_>) -> Result<Self, ReadError> {
+        Ok(())
+    }
+}
+
 /// Why a read was refused.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ReadError {

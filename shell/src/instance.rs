@@ -78,7 +78,7 @@ pub struct Instance<M: Model> {
 impl<M: Model> Instance<M> {
     pub fn new(logger: Logger) -> Self {
         let vars = M::variables();
-        let guid = variable::guid(&vars);
+        let guid = M::guid(&vars);
         Instance {
             logger,
             core: Core::new(),

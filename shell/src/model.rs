@@ -179,6 +179,13 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
 
     fn variables() -> Vec<Variable<Self::Binding>>;
 
+    /// The GUID (FMI 3.0: the instantiation token) of `vars`, the table [`Model::variables`]
+    /// gave: by default its hash ([`variable::guid`](crate::variable::guid)), computed at
+    /// each instantiation; a model that knows it at build time answers with that.
+    fn guid(vars: &[Variable<Self::Binding>]) -> String {
+        crate::variable::guid(vars)
+    }
+
     /// The model as after `fmi2Instantiate`: default parameters and start values.
     fn new() -> Self;
 

@@ -6,27 +6,14 @@
 
 use super::integrator::{Controller, MODE_MEMORY};
 use super::{Config, Integrator, IntegratorState, Method, Segment, Stats, StepControl};
-/// The byte format a snapshot is written in (the FMI shell's FMU states use it too).
-pub use state_bytes::{ReadError, Reader, Writer};
+/// The byte format a snapshot is written in (the FMI shell's FMU states use it too), and how
+/// the model's mode writes itself into it.
+pub use state_bytes::{Code, ReadError, Reader, Writer};
 
 type R<T> = Result<T, SnapshotError>;
 
 /// The format version of [`Integrator::snapshot`]; a snapshot of another version is refused.
 pub const FORMAT: u32 = 1;
-
-/// A value that writes itself into a snapshot and reads itself back (the model's mode).
-pub trait Code: Sized {
-    fn write(&self, w: &mut Writer);
-    fn read(r: &mut Reader<'_>) -> Result<Self, SnapshotError>;
-}
-
-/// A system with a single mode has nothing to write.
-impl Code for () {
-    fn write(&self, _: &mut Writer) {}
-    fn read(_: &mut Reader<'_>) -> Result<Self, SnapshotError> {
-        Ok(())
-    }
-}
 
 /// Why a snapshot was refused.
 #[derive(Clone, Debug, PartialEq)]
@@ -269,7 +256,7 @@ mod tests {
         fn write(&self, w: &mut Writer) {
             w.flag(self.0);
         }
-        fn read(r: &mut Reader<'_>) -> Result<Self, SnapshotError> {
+        fn read(r: &mut Reader<'_>) -> Result<Self, ReadError> {
             Ok(Two(r.flag("two")?))
         }
     }

@@ -2,6 +2,7 @@
 //! [`variables`], the model's side in [`valve`] and [`valve_state`], the C functions from the
 //! shell's [`export_fmi2!`](fmi_shell::export_fmi2) (and, in `fmi3/valve`, `export_fmi3!`).
 
+pub mod built;
 pub mod valve;
 pub mod valve_state;
 pub mod variables;

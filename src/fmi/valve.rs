@@ -357,6 +357,12 @@ impl Model for Valve {
         variables::table()
     }
 
+    /// The build script's: hashing the table at each instantiation cost more than the rest
+    /// of `fmi2Instantiate` (a test checks it is the table's hash).
+    fn guid(_: &[Variable]) -> String {
+        variables::GUID.to_string()
+    }
+
     fn new() -> Self {
         let params = Params::default();
         let start = variables::start_defaults(&params);

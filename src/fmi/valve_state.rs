@@ -3,42 +3,15 @@
 //! checks what it is given.
 
 use super::valve::{solver_config, Running, Valve};
-use crate::model::mode::{Mode, MvRegion, PvRegion};
+use crate::model::mode::Mode;
 use crate::model::params::{Params, NP};
 use crate::model::state::{check_inputs, check_state, Inputs, NQ};
 use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
-use crate::solver::snapshot::{Code, ReadError, SnapshotError};
+use crate::solver::snapshot::Code;
 use crate::solver::Integrator;
 use fmi_shell::state::{Reader, StateError, Writer, R};
 use fmi_shell::{Phase, Restore};
-
-const PV_REGIONS: [PvRegion; 3] = [PvRegion::Seated, PvRegion::Open, PvRegion::AtStop];
-const MV_REGIONS: [MvRegion; 5] = [
-    MvRegion::PulledIn,
-    MvRegion::ExhaustOpening,
-    MvRegion::BothOpen,
-    MvRegion::InletClosing,
-    MvRegion::Released,
-];
-
-/// The hybrid mode as two codes, piston region then magnet valve region: in the valve's part
-/// of the FMU state and in the solver's snapshot alike.
-impl Code for Mode {
-    fn write(&self, w: &mut Writer) {
-        w.b(self.pv.index() as u8);
-        w.b(self.mv.index() as u8);
-    }
-    fn read(r: &mut Reader<'_>) -> Result<Self, SnapshotError> {
-        Ok(read_mode(r)?)
-    }
-}
-
-fn read_mode(r: &mut Reader<'_>) -> Result<Mode, ReadError> {
-    let pv = r.code("piston region code", &PV_REGIONS)?;
-    let mv = r.code("magnet valve region code", &MV_REGIONS)?;
-    Ok(Mode { pv, mv })
-}
 
 pub fn write(c: &Valve, w: &mut Writer) {
     w.fs(&c.params.to_array());
@@ -77,7 +50,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
     let x: [f64; NQ] = r.fs("state")?;
     let ports: [f64; NZ] = r.fs("mass through a port")?;
     let [circuit_step, circuit_next, circuit_handed] = r.fs("circuit port accounting")?;
-    let mode = read_mode(r)?;
+    let mode = Mode::read(r)?;
     let running = if r.flag("running")? {
         Some(read_running(r, &params)?)
     } else {

@@ -3,10 +3,11 @@
 //! shell serves values from it and `modelDescription.xml` is generated from it; the GUID is a
 //! hash of its text.
 
-use crate::model::linear;
+use super::built;
 use crate::model::outputs::{LOCALS, OUTPUTS};
 use crate::model::params::{Params, PARAMETERS};
 use crate::model::state::{d, q, INPUTS};
+use crate::model::structure::PORT_FLOWS;
 use crate::simulation::valve::Port;
 
 pub use fmi_shell::variable::{Causality, Initial, VarType, Variability};
@@ -96,35 +97,6 @@ impl Counter {
             Counter::Jacobians => s.jacobians,
         }
     }
-}
-
-/// The knowns (`state::q::NAMES`, then `state::INPUTS`) a quantity depends on directly,
-/// from the model's own derivatives ([`linear::pattern`]): what `ModelStructure` lists.
-fn knowns(deps: &[bool; linear::NK]) -> Vec<&'static str> {
-    let names = q::NAMES
-        .iter()
-        .copied()
-        .chain(INPUTS.iter().map(|i| i.name));
-    deps.iter()
-        .zip(names)
-        .filter(|(d, _)| **d)
-        .map(|(_, n)| n)
-        .collect()
-}
-
-/// A quantity read off an evaluation.
-type Getter = fn(&crate::model::Evaluation<f64>) -> f64;
-
-/// The dependency pattern of output `get`: a getter reads one field, so it reads the
-/// pattern's field too.
-fn output_knowns(get: Getter) -> Vec<&'static str> {
-    let pattern = linear::pattern();
-    let mut deps = [false; linear::NK];
-    for (k, slot) in deps.iter_mut().enumerate() {
-        let along = pattern.map(|p| if p.get(k) == Some(&true) { 1.0 } else { 0.0 });
-        *slot = get(&along) != 0.0;
-    }
-    knowns(&deps)
 }
 
 /// Value-reference bases of the groups (Real and Integer references do not overlap either).
@@ -236,11 +208,14 @@ pub fn table() -> Vec<Variable> {
         row.depends_on = vec![name];
         v.push(row);
     }
-    let pattern = linear::pattern();
     for (k, (name, unit)) in DERIVATIVE_NAMES.iter().zip(DERIVATIVE_UNITS).enumerate() {
         let state = q::NAMES.get(k).copied().unwrap_or("?");
         let text = format!("time derivative of {state} (the model's right-hand side at the current point and hybrid mode)");
-        let deps = pattern.dq.get(k).map(knowns).unwrap_or_default();
+        let deps = built::DERIVATIVES
+            .get(k)
+            .copied()
+            .unwrap_or_default()
+            .to_vec();
         v.push(derivative_row(
             name,
             VR_DERIVATIVE + k as u32,
@@ -273,7 +248,7 @@ pub fn table() -> Vec<Variable> {
             Causality::Output,
             Binding::Output(k),
         );
-        row.depends_on = output_knowns(o.get);
+        row.depends_on = built::OUTPUTS.get(k).copied().unwrap_or_default().to_vec();
         v.push(row);
     }
     for (k, o) in LOCALS.iter().enumerate() {
@@ -336,24 +311,21 @@ pub fn table() -> Vec<Variable> {
             binding,
         ));
     }
-    let port_flow: [(&str, Getter); 4] = [
-        ("sigmaC", |_| 0.0),
-        ("sigmaCircuit", |e| e.sigma_s),
-        ("sigmaMVexh", |e| e.sigma_mv_exh),
-        ("sigmaLeak", |e| e.sigma_leak),
-    ];
-    for (k, (port, (flow, get))) in Port::ALL.into_iter().zip(port_flow).enumerate() {
+    // The supply flow is the input sigmaC itself; the other ports' flows are the model's.
+    let port_flows = [("sigmaC", &["sigmaC"][..])].into_iter().chain(
+        PORT_FLOWS
+            .iter()
+            .zip(built::PORT_FLOWS)
+            .map(|((flow, _), deps)| (*flow, deps)),
+    );
+    for (k, (port, (flow, deps))) in Port::ALL.into_iter().zip(port_flows).enumerate() {
         let (name, state) = match port {
             Port::Supply => ("der(mSupply)", "mSupply"),
             Port::Circuit => ("der(mCircuit)", "mCircuit"),
             Port::Exhaust => ("der(mExhaust)", "mExhaust"),
             Port::Leak => ("der(mLeak)", "mLeak"),
         };
-        // The supply flow is the input itself.
-        let deps = match port {
-            Port::Supply => vec![flow],
-            _ => output_knowns(get),
-        };
+        let deps = deps.to_vec();
         let (vr, text) = (
             VR_PORT_DERIVATIVE + k as u32,
             format!("time derivative of {state}: the flow {flow}"),
@@ -460,6 +432,9 @@ pub fn guid(vars: &[Variable]) -> String {
     fmi_shell::variable::guid(vars)
 }
 
+/// The GUID of the table as built: the build script's constant.
+pub const GUID: &str = built::GUID;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -479,5 +454,30 @@ mod tests {
             }
         }
         assert_eq!(guid(&t).len(), 38);
+    }
+
+    /// The build script's dependency lists are the model's.
+    #[test]
+    fn built_structure_is_the_models() {
+        let s = crate::model::structure::derive();
+        fn listed(c: &[&[&'static str]]) -> Vec<Vec<&'static str>> {
+            c.iter().map(|l| l.to_vec()).collect()
+        }
+        assert_eq!(listed(&built::DERIVATIVES), s.derivatives);
+        assert_eq!(listed(&built::OUTPUTS), s.outputs);
+        assert_eq!(listed(&built::PORT_FLOWS), s.port_flows);
+        assert_eq!(s.port_flows.len(), PORT_FLOWS.len());
+        assert_eq!(s.outputs.len(), OUTPUTS.len());
+    }
+
+    /// The GUID the FMU answers with is the hash of its table: the model description the
+    /// build script read it from is the table's.
+    #[test]
+    fn built_guid_is_the_tables() {
+        assert_eq!(
+            GUID,
+            guid(&table()),
+            "modelDescription/modelDescription.xml is not the table's: run `./target/release/package-fmu --write-model-description` and review the diff"
+        );
     }
 }

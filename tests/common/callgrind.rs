@@ -7,9 +7,16 @@ use std::process::Command;
 
 /// Instructions of this program run with `key=value` set, or `None` without valgrind.
 pub fn instructions(key: &str, value: &str) -> Option<u64> {
+    instructions_in(key, value, None)
+}
+
+/// As [`instructions`], counting only inside `function` (and what it calls) if given.
+pub fn instructions_in(key: &str, value: &str, function: Option<&str>) -> Option<u64> {
     let exe = std::env::current_exe().ok()?;
+    let toggle = function.map(|f| format!("--toggle-collect={f}"));
     let out = Command::new("valgrind")
         .args(["--tool=callgrind", "--callgrind-out-file=/dev/null"])
+        .args(toggle)
         .arg(exe)
         .env(key, value)
         .output()

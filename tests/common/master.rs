@@ -36,8 +36,14 @@ unsafe extern "C" fn logger_fixed(
 }
 
 /// The value reference of a Real or Integer variable by name.
+/// The table once per process (an importer reads its description once).
+fn table() -> &'static [variables::Variable] {
+    static TABLE: std::sync::OnceLock<Vec<variables::Variable>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(variables::table)
+}
+
 pub fn vr(name: &str) -> u32 {
-    variables::table()
+    table()
         .iter()
         .find(|v| v.name == name)
         .map(|v| v.vr)
@@ -45,7 +51,7 @@ pub fn vr(name: &str) -> u32 {
 }
 
 pub fn vr_of(name: &str, ty: VarType) -> u32 {
-    variables::table()
+    table()
         .iter()
         .find(|v| v.name == name && v.ty == ty)
         .map(|v| v.vr)
@@ -123,7 +129,8 @@ impl Master {
             componentEnvironment: env,
         };
         let cname = CString::new(name).unwrap_or_default();
-        let guid = CString::new(variables::guid(&variables::table())).unwrap_or_default();
+        // as an importer has it, from the model description
+        let guid = CString::new(variables::GUID).unwrap_or_default();
         // SAFETY: valid strings and callbacks for the duration of the call.
         let c = unsafe {
             fmi2Instantiate(

@@ -1,5 +1,7 @@
 //! The protection valve model of record (`shared/MODEL.md`), free of FFI and solver concerns:
 //! it knows no FMI type (its variable table, the FMU's, is the FMI layer's: `src/fmi/variables.rs`).
+//! A crate of its own so that the FMU's build script can derive what does not depend on run
+//! time (the `ModelStructure` dependency pattern) from the same equations the FMU integrates.
 //!
 //! | MODEL.md section | module |
 //! |---|---|
@@ -8,7 +10,15 @@
 //! | Orifice flow | [`orifice`] |
 //! | Hybrid items and their switching surfaces | [`mode`], [`surfaces`] |
 //! | exact Jacobian | [`jacobian`] (dual numbers from [`scalar`]) |
-//! | directional derivatives, `ModelStructure` dependencies | [`linear`] |
+//! | directional derivatives, `ModelStructure` dependencies | [`linear`], [`structure`] |
+
+#![deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing,
+    clippy::undocumented_unsafe_blocks
+)]
 
 /// Compressible orifice flow and dual numbers: shared with the other FMUs of the workspace.
 pub use pneumatics::{orifice, scalar};
@@ -20,6 +30,7 @@ pub mod mode;
 pub mod outputs;
 pub mod params;
 pub mod state;
+pub mod structure;
 pub mod surfaces;
 
 pub use equations::{evaluate, rhs, Evaluation};

@@ -64,16 +64,9 @@ pub fn pattern() -> &'static Evaluation<[bool; NK]> {
 
 /// The 15 located modes.
 fn modes() -> Vec<Mode> {
-    let mv = [
-        MvRegion::PulledIn,
-        MvRegion::ExhaustOpening,
-        MvRegion::BothOpen,
-        MvRegion::InletClosing,
-        MvRegion::Released,
-    ];
-    [PvRegion::Seated, PvRegion::Open, PvRegion::AtStop]
+    PvRegion::ALL
         .into_iter()
-        .flat_map(|pv| mv.map(|mv| Mode { pv, mv }))
+        .flat_map(|pv| MvRegion::ALL.map(|mv| Mode { pv, mv }))
         .collect()
 }
 

@@ -5,6 +5,7 @@ use super::equations::evaluate;
 use super::params::Params;
 use super::state::{q, Inputs, State};
 use serde::{Deserialize, Serialize};
+use state_bytes::{Code, ReadError, Reader, Writer};
 
 /// Protection valve piston region: cross-section (2 states) and stroke limiter (3 states) change
 /// on the same two surfaces `xPV = 0` and `xPV = xPVmax`.
@@ -42,6 +43,8 @@ pub struct Mode {
 }
 
 impl PvRegion {
+    /// In [`PvRegion::index`] order.
+    pub const ALL: [PvRegion; 3] = [PvRegion::Seated, PvRegion::Open, PvRegion::AtStop];
     pub fn of(x: f64, p: &Params) -> Self {
         if x <= 0.0 {
             PvRegion::Seated
@@ -65,6 +68,14 @@ impl PvRegion {
 }
 
 impl MvRegion {
+    /// In [`MvRegion::index`] order, the order of the air gap.
+    pub const ALL: [MvRegion; 5] = [
+        MvRegion::PulledIn,
+        MvRegion::ExhaustOpening,
+        MvRegion::BothOpen,
+        MvRegion::InletClosing,
+        MvRegion::Released,
+    ];
     pub fn of(x: f64, p: &Params) -> Self {
         if x <= 0.0 {
             MvRegion::PulledIn
@@ -81,18 +92,25 @@ impl MvRegion {
     /// The region after crossing breakpoint `k` (0: `xMV = 0`, 1: `dMVexh/4`,
     /// 2: `xMVmax - dMVin/4`, 3: `xMVmax`) upwards or not.
     pub fn crossed(k: usize, upward: bool) -> Self {
-        const ORDER: [MvRegion; 5] = [
-            MvRegion::PulledIn,
-            MvRegion::ExhaustOpening,
-            MvRegion::BothOpen,
-            MvRegion::InletClosing,
-            MvRegion::Released,
-        ];
         let idx = if upward { k + 1 } else { k };
-        ORDER.get(idx).copied().unwrap_or(MvRegion::Released)
+        Self::ALL.get(idx).copied().unwrap_or(MvRegion::Released)
     }
     pub fn index(self) -> usize {
         self as usize
+    }
+}
+
+/// The hybrid mode as two codes, piston region then magnet valve region: in the valve's part
+/// of an FMU state and in the solver's snapshot alike.
+impl Code for Mode {
+    fn write(&self, w: &mut Writer) {
+        w.b(self.pv.index() as u8);
+        w.b(self.mv.index() as u8);
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, ReadError> {
+        let pv = r.code("piston region code", &PvRegion::ALL)?;
+        let mv = r.code("magnet valve region code", &MvRegion::ALL)?;
+        Ok(Mode { pv, mv })
     }
 }
 

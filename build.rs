@@ -1,0 +1,62 @@
+//! Derives at build time what does not depend on run time, so that no instantiation pays for
+//! it: the `ModelStructure` dependency lists, from the model of record itself (the
+//! `valve-model` crate, a build dependency: the same equations the FMU integrates), and the
+//! GUID, as the packaging step wrote it into `modelDescription/modelDescription.xml` (a hash
+//! of the variable table; `fmi::variables`'s tests check that it is the table's). Writes
+//! `$OUT_DIR/built.rs`, which `src/fmi/built.rs` includes.
+
+use std::fmt::Write as _;
+use valve_model::structure;
+
+const DESCRIPTION: &str = "modelDescription/modelDescription.xml";
+
+/// `&["a", "b"], ` for each list.
+fn lists(of: &[Vec<&str>]) -> String {
+    of.iter().fold(String::new(), |mut s, l| {
+        let _ = write!(s, "&{l:?}, ");
+        s
+    })
+}
+
+fn guid(xml: &str) -> Option<&str> {
+    let start = xml.find(" guid=\"")? + " guid=\"".len();
+    let len = xml.get(start..)?.find('"')?;
+    xml.get(start..start + len)
+}
+
+fn main() {
+    println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed={DESCRIPTION}");
+    let xml = std::fs::read_to_string(DESCRIPTION)
+        .unwrap_or_else(|e| panic!("cannot read {DESCRIPTION}: {e}"));
+    let guid = guid(&xml).unwrap_or_else(|| panic!("{DESCRIPTION} has no guid attribute"));
+    let s = structure::derive();
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "/// `valve_model::structure::derive().derivatives`: the knowns of `der(q[k])`.\n\
+         pub const DERIVATIVES: [&[&str]; {}] = [{}];",
+        s.derivatives.len(),
+        lists(&s.derivatives)
+    );
+    let _ = writeln!(
+        out,
+        "/// `valve_model::structure::derive().outputs`: the knowns of `OUTPUTS[k]`.\n\
+         pub const OUTPUTS: [&[&str]; {}] = [{}];",
+        s.outputs.len(),
+        lists(&s.outputs)
+    );
+    let _ = writeln!(
+        out,
+        "/// `valve_model::structure::derive().port_flows`: the knowns of `PORT_FLOWS[k]`.\n\
+         pub const PORT_FLOWS: [&[&str]; {}] = [{}];",
+        s.port_flows.len(),
+        lists(&s.port_flows)
+    );
+    let _ = writeln!(
+        out,
+        "/// The GUID of `{DESCRIPTION}`.\npub const GUID: &str = {guid:?};"
+    );
+    let path = std::path::Path::new(&std::env::var("OUT_DIR").unwrap_or_default()).join("built.rs");
+    std::fs::write(&path, out).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
+}

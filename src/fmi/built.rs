@@ -1,0 +1,3 @@
+//! What the build script (`build.rs`) derived: the `ModelStructure` dependency lists of the
+//! model of record and the GUID, as constants.
+include!(concat!(env!("OUT_DIR"), "/built.rs"));
