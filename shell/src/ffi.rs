@@ -114,27 +114,35 @@ where
 /// before anything is read: a count like 2^40 is a bug of the caller, not a request.
 const MAX_ELEMENTS: usize = 1 << 20;
 
-#[inline]
+#[inline(always)]
 fn check_array<E>(null: bool, n: usize, what: &'static str) -> Result<(), Fail<E>> {
+    if n > MAX_ELEMENTS || null {
+        return Err(array_refused(n, what));
+    }
+    Ok(())
+}
+
+#[cold]
+#[inline(never)]
+/// Too many elements, or else a NULL array.
+fn array_refused<E>(n: usize, what: &'static str) -> Fail<E> {
     if n > MAX_ELEMENTS {
-        return Err(CallError::TooMany {
+        CallError::TooMany {
             what,
             n,
             max: MAX_ELEMENTS,
         }
-        .into());
+        .into()
+    } else {
+        CallError::NullArray { what, n }.into()
     }
-    if null {
-        return Err(CallError::NullArray { what, n }.into());
-    }
-    Ok(())
 }
 
 /// A slice from a C array; an empty one for `n == 0` whatever the pointer.
 ///
 /// # Safety
 /// For `n > 0`, `p` is NULL or points to `n` valid elements.
-#[inline]
+#[inline(always)]
 pub unsafe fn slice<'a, T, E>(
     p: *const T,
     n: usize,
@@ -150,7 +158,7 @@ pub unsafe fn slice<'a, T, E>(
 
 /// # Safety
 /// As for [`slice`], for writing.
-#[inline]
+#[inline(always)]
 pub unsafe fn slice_mut<'a, T, E>(
     p: *mut T,
     n: usize,

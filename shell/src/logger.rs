@@ -168,12 +168,19 @@ impl Logger {
 
     /// Stop holding back; the messages held and where to send them, once the instance is let
     /// go.
-    #[inline]
+    #[inline(always)]
     pub fn release(&self) -> Option<(Target, Vec<Message>)> {
         self.deferring.set(false);
         if !self.any_queued.replace(false) {
             return None;
         }
+        self.take_queued()
+    }
+
+    /// The held messages: out of line, since nearly every call has none.
+    #[cold]
+    #[inline(never)]
+    fn take_queued(&self) -> Option<(Target, Vec<Message>)> {
         Some((
             Target {
                 callback: self.callback,

@@ -152,12 +152,17 @@ impl Log<'_> {
         }
     }
     /// Send the held lines due at `t`: the step to `t` stands.
-    #[inline]
+    #[inline(always)]
     pub fn send_due(&mut self, t: f64) {
         // Nearly always nothing is held: no call, no iterator.
-        if self.pending.0.is_empty() {
-            return;
+        if !self.pending.0.is_empty() {
+            self.send_held(t);
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn send_held(&mut self, t: f64) {
         for (c, line) in self.pending.take_due(t) {
             self.logger.debug(c, &line);
         }

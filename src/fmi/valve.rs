@@ -62,6 +62,9 @@ pub struct Valve {
     /// FMU's clock), interpolated from its last step when a value is read. A communication
     /// point inside the solver's last step so costs no interpolation of what nobody reads.
     pub lazy: Option<f64>,
+    /// with `lazy`: the mass through the circuit port at that time, which the step that set
+    /// it interpolated already (the next step starts from it)
+    pub lazy_circuit: f64,
     /// the mean flow through the circuit port over the last communication step
     pub circuit_step: f64,
     /// `sigmaCircuitNext`, fixed at the end of the last step (so that setting the inputs
@@ -373,6 +376,7 @@ impl Model for Valve {
             x: start,
             ports: [0.0; NZ],
             lazy: None,
+            lazy_circuit: 0.0,
             circuit_step: 0.0,
             circuit_next: 0.0,
             circuit_handed: 0.0,
@@ -518,7 +522,10 @@ impl Model for Valve {
         // The input the kind of circuit port does not use never moves the solver back.
         let inputs = self.inputs.used_by(&self.params);
         // the circuit port's air at the clock, before the solver moves on
-        let through_before = self.port_component(Port::Circuit).unwrap_or(0.0);
+        let through_before = match self.lazy {
+            Some(t) if t == req.from => self.lazy_circuit,
+            _ => self.port_component(Port::Circuit).unwrap_or(0.0),
+        };
         let Some(run) = self.running.as_mut() else {
             return Err(CallError::Model(ValveError::NotInitialised).into());
         };
@@ -567,7 +574,7 @@ impl Model for Valve {
                 self.circuit_step = (through - through_before) / h;
                 // What sigmaCircuitNext handed the circuit for this step, as read at its start.
                 self.circuit_handed += self.circuit_next * h;
-                self.lazy = Some(req.to);
+                (self.lazy, self.lazy_circuit) = (Some(req.to), through);
                 self.mode = mode;
                 self.circuit_next = self.circuit_forecast(&inputs, h, through);
                 if log_events {

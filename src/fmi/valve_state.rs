@@ -64,6 +64,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         x,
         ports,
         lazy: None,
+        lazy_circuit: 0.0,
         circuit_step,
         circuit_next,
         circuit_handed,
