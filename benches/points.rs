@@ -7,19 +7,26 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
+use common::coupled::RECORDED;
 use common::master::{vr, Master};
 use protection_valve::fmi::exports::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
+use protection_valve::model::state::INPUTS;
 
 const CASE: &str = "PV_POINTS_CASE";
 
+/// The fastest tolerance with p2 within 1e-4 of its range in all three cases (README, "Step
+/// control"), for the whole fill-up at the grid.
+const FASTEST: f64 = 1e-5;
+
 fn run_case(case: &str) {
-    let m = Master::start("points", 1e-6, 20.0, &[]);
+    let tolerance = if case == "fastest" { FASTEST } else { 1e-6 };
+    let m = Master::start("points", tolerance, 20.0, &[]);
     let c = m.component();
     let set = [vr("sigmaC")];
     let get = [vr("p1"), vr("p2")];
     let mut out = [0.0; 2];
     match case {
-        "grid" => {
+        "grid" | "fastest" => {
             for k in 0..20_000u32 {
                 let t = f64::from(k) * 1e-3;
                 // SAFETY: arrays of the announced lengths; c is live.
@@ -29,6 +36,24 @@ fn run_case(case: &str) {
                     fmi2GetReal(c, get.as_ptr(), 2, out.as_mut_ptr());
                 }
             }
+        }
+        "importer" => {
+            // every input set (held at its start value), eleven outputs read, T1-T3 among
+            // them: the `fmu` bench's point
+            let set: Vec<u32> = INPUTS.iter().map(|i| vr(i.name)).collect();
+            let values: Vec<f64> = INPUTS.iter().map(|i| i.start).collect();
+            let get: Vec<u32> = RECORDED.iter().map(|n| vr(n)).collect();
+            let mut all = vec![0.0; get.len()];
+            for k in 0..20_000u32 {
+                let t = f64::from(k) * 1e-3;
+                // SAFETY: arrays of the announced lengths; c is live.
+                unsafe {
+                    fmi2SetReal(c, set.as_ptr(), set.len(), values.as_ptr());
+                    fmi2DoStep(c, t, 1e-3, 1);
+                    fmi2GetReal(c, get.as_ptr(), get.len(), all.as_mut_ptr());
+                }
+            }
+            out = [all[0], all[1]];
         }
         "single" => {
             // SAFETY: as above.
@@ -62,7 +87,7 @@ fn main() {
         run_case(&case);
         return;
     }
-    let counts: Vec<(&str, Option<u64>)> = ["setup", "single", "grid"]
+    let counts: Vec<(&str, Option<u64>)> = ["setup", "single", "grid", "importer", "fastest"]
         .into_iter()
         .map(|c| (c, instructions(c)))
         .collect();
@@ -73,9 +98,14 @@ fn main() {
             .and_then(|(_, n)| *n)
     };
     let first = first_instantiation();
-    let (Some(setup), Some(single), Some(grid), Some(first)) =
-        (get("setup"), get("single"), get("grid"), first)
-    else {
+    let (Some(setup), Some(single), Some(grid), Some(importer), Some(fastest), Some(first)) = (
+        get("setup"),
+        get("single"),
+        get("grid"),
+        get("importer"),
+        get("fastest"),
+        first,
+    ) else {
         eprintln!("valgrind did not report instruction counts (is it installed?)");
         std::process::exit(1);
     };
@@ -88,5 +118,17 @@ fn main() {
         "  the points add {:.1} M, {:.0} per point (set 1 input, step, get 2 outputs)",
         (grid - single) as f64 / 1e6,
         (grid - single) as f64 / 20_000.0
+    );
+    println!("  20 000 importer's points of 1 ms      {:>12}", importer);
+    println!(
+        "  the points add {:.1} M, {:.0} per point (set all {} inputs, step, get {} outputs)",
+        (importer - single) as f64 / 1e6,
+        (importer - single) as f64 / 20_000.0,
+        INPUTS.len(),
+        RECORDED.len()
+    );
+    println!(
+        "  the whole fill-up at rtol {FASTEST:e} on the grid (the process: loading, instantiation, 20 000 points) {:>12}",
+        fastest
     );
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{6c4bc95c-17dc-fea5-9b19-30c4140fe8f0}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{4407c33b-cd5f-9267-dee3-6587218d2207}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="ProtectionValve" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ProtectionValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -533,62 +533,70 @@
       <Real max="1.0" start="0.8"/>
     </ScalarVariable>
     <!-- index 112 -->
+    <ScalarVariable name="zetaPVlim" valueReference="147" description="damping ratio of the protection valve piston&apos;s contact with its stroke limiters (seat and upper stop; docs/model.md: beyond the paper): in contact the limiter adds the damping force -2*zetaPVlim*sqrt(cPVlim*mPV)*vPV and never pulls; 0 = the paper&apos;s undamped limiter spring" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="zetaMVlim" valueReference="148" description="damping ratio of the magnet valve body&apos;s contact with its stroke limiters (pulled in and released; docs/model.md: beyond the paper): in contact the limiter adds the damping force -2*zetaMVlim*sqrt(cMVlim*mMV)*vMV and never pulls; 0 = the paper&apos;s undamped limiter spring" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 114 -->
     <ScalarVariable name="solverSteps" valueReference="200" description="accepted steps of the internal solver so far (all work, including steps past a communication point that a later input change discarded)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 115 -->
     <ScalarVariable name="solverRejected" valueReference="201" description="rejected step attempts of the internal solver so far (all work)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 116 -->
     <ScalarVariable name="solverEvents" valueReference="202" description="located hybrid events (switching-surface crossings) so far that stand: an event past a communication point that an input change there undid is not counted" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 117 -->
     <ScalarVariable name="solverRhs" valueReference="203" description="right-hand side evaluations of the internal solver so far (all work)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 118 -->
     <ScalarVariable name="solverJacobians" valueReference="204" description="Jacobian evaluations of the internal solver so far (all work)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 119 -->
     <ScalarVariable name="hybrid.energy1" valueReference="220" description="active hybrid state of energy, chamber 1: 0 = PV flow forward, MV inlet forward; 1 = PV flow forward, MV inlet back; 2 = PV flow back, MV inlet forward; 3 = PV flow back, MV inlet back" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 120 -->
     <ScalarVariable name="hybrid.energy2" valueReference="221" description="active hybrid state of energy, chamber 2: 0 = PV flow forward, sigmaS out; 1 = PV flow forward, sigmaS back; 2 = PV flow back, sigmaS out; 3 = PV flow back, sigmaS back" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 121 -->
     <ScalarVariable name="hybrid.energy3" valueReference="222" description="active hybrid state of energy, chamber 3: 0 = MV inlet forward; 1 = MV inlet back" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 122 -->
     <ScalarVariable name="hybrid.pvSection" valueReference="223" description="active hybrid state of PV cross-section: 0 = shut; 1 = open" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 123 -->
     <ScalarVariable name="hybrid.mvSection" valueReference="224" description="active hybrid state of MV cross-sections: 0 = pulled in (exhaust shut); 1 = exhaust opening; 2 = both ports full; 3 = inlet closing; 4 = released (inlet shut)" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 124 -->
     <ScalarVariable name="hybrid.pvLimiter" valueReference="225" description="active hybrid state of PV stroke limiter: 0 = seat contact; 1 = free; 2 = upper stop" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 125 -->
     <ScalarVariable name="hybrid.mvLimiter" valueReference="226" description="active hybrid state of MV stroke limiter: 0 = lower stop; 1 = free; 2 = upper stop" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 126 -->
     <ScalarVariable name="hybrid.pvFlow" valueReference="227" description="active hybrid state of PV flow and speed: 0 = closed; 1 = forward subsonic; 2 = forward choked; 3 = back subsonic; 4 = back choked" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 127 -->
     <ScalarVariable name="hybrid.mvInletFlow" valueReference="228" description="active hybrid state of MV inlet flow: 0 = forward subsonic; 1 = forward choked; 2 = back subsonic; 3 = back choked" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 128 -->
     <ScalarVariable name="hybrid.mvExhaustFlow" valueReference="229" description="active hybrid state of MV exhaust flow: 0 = subsonic; 1 = choked" causality="local" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>

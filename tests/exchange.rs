@@ -222,3 +222,29 @@ fn an_fmu_state_of_one_interface_is_refused_by_the_other() {
     }
     assert!(me.logged("stepComplete"), "{}", me.log());
 }
+
+/// An explicit fixed-step importer (the FMU Compliance Checker's Euler) at 2 us: without
+/// contact damping the piston's undamped seat (19 kHz, damping ratio 0.011) is unstable at
+/// that step and the piston chatters off its seat in the fill-up, where it must stay shut;
+/// with the option (`zetaPVlim`, `zetaMVlim` = 1) it stays on its seat and p2 does not move.
+#[test]
+fn contact_damping_keeps_an_explicit_importer_on_the_seat() {
+    let stop = 0.05;
+    let paper = common::euler::run(2e-6, 0.0, stop);
+    assert!(paper.failed.is_none(), "{:?}", paper.failed);
+    assert!(
+        paper.max_stroke > 1e-7 && paper.p2_rise > 10.0,
+        "without damping: stroke {:e} m, p2 rise {} Pa",
+        paper.max_stroke,
+        paper.p2_rise
+    );
+    let damped = common::euler::run(2e-6, 1.0, stop);
+    assert!(
+        damped.seated(),
+        "{:?}, stroke {:e} m",
+        damped.failed,
+        damped.max_stroke
+    );
+    assert!(damped.p2_rise.abs() < 1e-6, "p2 rise {} Pa", damped.p2_rise);
+    assert!((damped.reached - stop).abs() < 1e-9);
+}

@@ -41,6 +41,134 @@ fn jacobian_matches_central_differences_with_the_circuit_port_by_pressure() {
     jacobian_against_central_differences(&p, 1000);
 }
 
+/// The same with the contact damping on (beyond the paper): the limiter's damping enters
+/// the speed rows in contact, through the dual numbers like everything else.
+#[test]
+fn jacobian_matches_central_differences_with_contact_damping() {
+    let p = Params {
+        zetaPVlim: 0.3,
+        zetaMVlim: 1.0,
+        ..Params::default()
+    };
+    jacobian_against_central_differences(&p, 1000);
+}
+
+/// The limiter force of a contact, from the speed derivative with the body's other forces
+/// taken out (same state, damping on against off).
+fn limiter_part(
+    p: &Params,
+    x: &[f64; NQ],
+    inputs: &Inputs,
+    mode: Mode,
+    zeta: f64,
+    k: usize,
+) -> f64 {
+    let damped = Params {
+        zetaPVlim: zeta,
+        zetaMVlim: zeta,
+        ..p.clone()
+    };
+    let e = evaluate(&damped, x, &inputs.d, inputs.u, mode);
+    if k == q::VPV {
+        e.f_pv_lim
+    } else {
+        e.f_mv_lim
+    }
+}
+
+/// With contact damping the limiter adds `-2*zeta*sqrt(c*m)*v` in contact, never pulls the
+/// body into itself, and is the paper's spring at zeta = 0; out of contact it exerts nothing.
+#[test]
+fn contact_damping_damps_in_contact_and_never_pulls() {
+    let p = Params::default();
+    let mut rng = Rng(7);
+    let (mut pushes, mut lets_go) = (0, 0);
+    for _ in 0..2000 {
+        let (x, inputs) = random_sample(&mut rng, &p);
+        let mode = mode_of(&x, &p);
+        for (k, xk, c, m, xmax) in [
+            (q::VPV, q::XPV, p.cPVlim, p.mPV, p.xPVmax),
+            (q::VMV, q::XMV, p.cMVlim, p.mMV, p.xMVmax),
+        ] {
+            let paper = limiter_part(&p, &x, &inputs, mode, 0.0, k);
+            let damped = limiter_part(&p, &x, &inputs, mode, 0.5, k);
+            let (below, above) = if k == q::VPV {
+                (mode.pv == PvRegion::Seated, mode.pv == PvRegion::AtStop)
+            } else {
+                (mode.mv == MvRegion::PulledIn, mode.mv == MvRegion::Released)
+            };
+            if !(below || above) {
+                assert_eq!((paper, damped), (0.0, 0.0));
+                continue;
+            }
+            let spring = if below {
+                -c * x[xk]
+            } else {
+                -c * (x[xk] - xmax)
+            };
+            assert_eq!(paper, spring, "zeta = 0 is the paper's spring");
+            let want = spring - 2.0 * 0.5 * (c * m).sqrt() * x[k];
+            let into = if below { want <= 0.0 } else { want >= 0.0 };
+            if into {
+                assert_eq!(damped, 0.0, "a damped contact lets go instead of pulling");
+                lets_go += 1;
+            } else {
+                assert!(
+                    (damped - want).abs() <= 1e-9 * want.abs(),
+                    "{damped} against {want}"
+                );
+                pushes += 1;
+            }
+        }
+    }
+    assert!(
+        pushes > 100 && lets_go > 100,
+        "{pushes} pushing, {lets_go} letting go"
+    );
+}
+
+/// True where a damped contact is about to let go (its force, spring and damping, near 0):
+/// a kink of the damped limiter that a central difference of the stroke would straddle.
+fn near_contact_release(x: &[f64; NQ], p: &Params) -> bool {
+    let mode = mode_of(x, p);
+    let bodies = [
+        (
+            p.zetaPVlim,
+            p.cPVlim,
+            p.mPV,
+            p.xPVmax,
+            x[q::XPV],
+            x[q::VPV],
+            mode.pv == PvRegion::Seated,
+            mode.pv == PvRegion::AtStop,
+        ),
+        (
+            p.zetaMVlim,
+            p.cMVlim,
+            p.mMV,
+            p.xMVmax,
+            x[q::XMV],
+            x[q::VMV],
+            mode.mv == MvRegion::PulledIn,
+            mode.mv == MvRegion::Released,
+        ),
+    ];
+    bodies
+        .iter()
+        .any(|&(zeta, c, m, xmax, xs, v, below, above)| {
+            let spring = if below {
+                -c * xs
+            } else if above {
+                -c * (xs - xmax)
+            } else {
+                return false;
+            };
+            let f = spring - 2.0 * zeta * (c * m).sqrt() * v;
+            // the difference moves the stroke by 1e-6 of its range to either side
+            zeta > 0.0 && f.abs() < 4.0 * c * 1e-6 * xmax
+        })
+}
+
 fn jacobian_against_central_differences(p: &Params, points: usize) {
     let p = p.clone();
     let mut rng = Rng(20261212);
@@ -49,7 +177,7 @@ fn jacobian_against_central_differences(p: &Params, points: usize) {
     let mut worst: f64 = 0.0;
     while checked < points {
         let (x, inputs) = random_sample(&mut rng, &p);
-        if near_tracked_surface(&x, &inputs, &p) {
+        if near_tracked_surface(&x, &inputs, &p) || near_contact_release(&x, &p) {
             continue;
         }
         // Counted only once its Jacobian is checked below.

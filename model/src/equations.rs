@@ -98,14 +98,40 @@ fn enthalpy_flow<S: Scalar>(cp: f64, sigma: S, forward: bool, ta: S, tb: S) -> S
 }
 
 /// Stroke limiter (1)-(3) in the given contact state: `-c*x` below 0, `-c*(x - xmax)` above.
+/// With contact damping `k > 0` (beyond the paper; `Params::zetaPVlim`, `zetaMVlim`) the
+/// contact also damps, `-k*v`, and its force never points into the limiter: a damped contact
+/// lets go when it stops pushing instead of pulling the body back (Kelvin-Voigt's
+/// artefact). `k == 0` is the paper's spring to the bit.
 #[inline]
-fn limiter_force<S: Scalar>(c: f64, x: S, xmax: f64, below: bool, above: bool) -> S {
-    if below {
+fn limiter_force<S: Scalar>(c: f64, k: f64, x: S, v: S, xmax: f64, below: bool, above: bool) -> S {
+    let spring = if below {
         x * -c
     } else if above {
         (x - xmax) * -c
     } else {
+        return S::cst(0.0);
+    };
+    if k == 0.0 {
+        return spring;
+    }
+    let f = spring - v * k;
+    // below 0 the limiter pushes up (f >= 0), above xmax down (f <= 0)
+    let holds = if below { f.v() > 0.0 } else { f.v() < 0.0 };
+    if holds {
+        f
+    } else {
         S::cst(0.0)
+    }
+}
+
+/// The damping coefficient of a contact of damping ratio `zeta` for a body of mass `m` on a
+/// limiter of stiffness `c`: `2*zeta*sqrt(c*m)`.
+#[inline]
+fn contact_damping(zeta: f64, c: f64, m: f64) -> f64 {
+    if zeta == 0.0 {
+        0.0
+    } else {
+        2.0 * zeta * (c * m).sqrt()
     }
 }
 
@@ -121,6 +147,18 @@ pub fn evaluate<S: Scalar>(
 }
 
 /// [`evaluate`] with the gas constants computed once by the caller (the solver's hot path).
+/// The temperature `T = p*V/(m*R)` of chamber `k` (from 0) of mass `m` at pressure `pr`: in
+/// [`evaluate`], and alone where a temperature is read without the rest of the model.
+#[inline(always)]
+pub fn chamber_temperature<S: Scalar>(p: &Params, k: usize, m: S, pr: S) -> S {
+    let v = match k {
+        0 => p.V1,
+        1 => p.V2,
+        _ => p.V3,
+    };
+    pr * v / (m * p.R)
+}
+
 /// Inlined so that a caller wanting only `dq` does not pay for assembling every output.
 #[inline(always)]
 pub fn evaluate_with<S: Scalar>(
@@ -139,9 +177,9 @@ pub fn evaluate_with<S: Scalar>(
 
     // Chamber temperatures and densities.
     let t = [
-        p1 * vol[0] / (m1 * p.R),
-        p2 * vol[1] / (m2 * p.R),
-        p3 * vol[2] / (m3 * p.R),
+        chamber_temperature(p, 0, m1, p1),
+        chamber_temperature(p, 1, m2, p2),
+        chamber_temperature(p, 2, m3, p3),
     ];
     let chamber = |pr: S, m: S, v: f64, temp: S| Side {
         p: pr,
@@ -230,7 +268,9 @@ pub fn evaluate_with<S: Scalar>(
     let f_pv2 = p2 * (PI / 4.0) * (db * db);
     let f_pv_lim = limiter_force(
         p.cPVlim,
+        contact_damping(p.zetaPVlim, p.cPVlim, p.mPV),
         x_pv,
+        v_pv,
         p.xPVmax,
         seated,
         mode.pv == PvRegion::AtStop,
@@ -248,7 +288,9 @@ pub fn evaluate_with<S: Scalar>(
     let f_mag = ni * ni / (r_sum * r_sum * (2.0 * mu_a));
     let f_mv_lim = limiter_force(
         p.cMVlim,
+        contact_damping(p.zetaMVlim, p.cMVlim, p.mMV),
         x_mv,
+        v_mv,
         p.xMVmax,
         mode.mv == MvRegion::PulledIn,
         mode.mv == MvRegion::Released,

@@ -159,6 +159,8 @@ parameters! {
     circuitPort = 1.0, "", PortKind, "how the circuit port is connected (structural): 1 = by flow, the input sigmaS as in the paper; 2 = by pressure, the valve integrates the flow through the circuit line (dLine, alphaLine) from the output chamber to the input pCircuit itself (docs/model.md: beyond the paper)";
     dLine = 0.008, "m", Positive, "inner diameter of the circuit line's narrowest section (circuitPort = 2)";
     alphaLine = 0.8, "", Fraction, "contraction coefficient of the circuit line (circuitPort = 2)";
+    zetaPVlim = 0.0, "", NonNegative, "damping ratio of the protection valve piston's contact with its stroke limiters (seat and upper stop; docs/model.md: beyond the paper): in contact the limiter adds the damping force -2*zetaPVlim*sqrt(cPVlim*mPV)*vPV and never pulls; 0 = the paper's undamped limiter spring";
+    zetaMVlim = 0.0, "", NonNegative, "damping ratio of the magnet valve body's contact with its stroke limiters (pulled in and released; docs/model.md: beyond the paper): in contact the limiter adds the damping force -2*zetaMVlim*sqrt(cMVlim*mMV)*vMV and never pulls; 0 = the paper's undamped limiter spring";
 }
 
 /// Number of parameters.

@@ -66,6 +66,7 @@ impl Default for Inputs {
 
 impl Inputs {
     /// Input `k` in [`INPUTS`] order (the disturbances, then `U`).
+    #[inline]
     pub fn get(&self, k: usize) -> Option<f64> {
         if k == NI - 1 {
             Some(self.u)
@@ -74,6 +75,7 @@ impl Inputs {
         }
     }
 
+    #[inline]
     pub fn set(&mut self, k: usize, v: f64) {
         if k == NI - 1 {
             self.u = v;
@@ -231,6 +233,7 @@ impl InputSpec {
 
     /// The value the model takes for `v`: `v` itself inside the domain, the nearest bound
     /// within round-off of it, a reason otherwise. `v` must be finite.
+    #[inline]
     pub fn admit(&self, v: f64) -> Result<f64, OutOfDomain> {
         if let Some(lo) = self.min {
             if v < lo {

@@ -50,12 +50,15 @@ class _CountingSolver(sundials.CVodeSolver):
         self._seen = {k: 0 for k in _COUNTERS}
 
 
-def simulate(fmu_path, scn, stop_time, rtol=1e-6, output_interval=1e-4, outputs=None):
-    """Run `scn` to `stop_time` as Model Exchange with fmpy's CVode at `rtol`. Returns
+def simulate(fmu_path, scn, stop_time, rtol=1e-6, output_interval=1e-4, outputs=None,
+             start_values=None):
+    """Run `scn` to `stop_time` as Model Exchange with fmpy's CVode at `rtol` (None: fmpy's
+    default) and `output_interval` (None: fmpy's default, a 500th of the run). Returns
     (result, wall seconds, CVode's counters: steps, right-hand sides, error-test failures,
     root-function evaluations)."""
     values = dict(scn.parameters)
     values.update(scn.start)
+    values.update(start_values or {})
     original = sundials.CVodeSolver
     sundials.CVodeSolver = _CountingSolver
     try:

@@ -2,6 +2,7 @@
 //! steps, and what it logs. The state machine, argument checks and C functions are the shell's.
 
 use crate::fmi::variables::{self, Binding, Variable};
+use crate::model::equations::chamber_temperature;
 use crate::model::mode::{HybridReport, Mode, HYBRID_ITEMS, LOCATED_ITEMS};
 use crate::model::params::{Params, Violation};
 use crate::model::state::{
@@ -175,6 +176,17 @@ impl Valve {
         match (self.lazy, &self.running) {
             (Some(t), Some(r)) => r.integrator.component_at(t, k),
             _ => self.x.get(k).copied(),
+        }
+    }
+
+    /// State `q[k]` as the API serves it: at the FMU's clock once initialised (or in model
+    /// exchange), the start state (masses from temperatures) before.
+    #[inline(always)]
+    fn state_value(&self, k: usize) -> Option<f64> {
+        if self.running.is_some() || self.exchange {
+            self.state_component(k)
+        } else {
+            self.start_state().get(k).copied()
         }
     }
 
@@ -352,8 +364,9 @@ impl Model for Valve {
         },
         tolerance_range: TOLERANCE_RANGE,
         state_magic: *b"PVFMUst\0",
-        // 6: the solver's state is its own snapshot (hybrid_solver::snapshot)
-        state_version: 6,
+        // 6: the solver's state is its own snapshot (hybrid_solver::snapshot); 7: the
+        // contact damping parameters (zetaPVlim, zetaMVlim)
+        state_version: 7,
     };
 
     fn variables() -> Vec<Variable> {
@@ -435,17 +448,22 @@ impl Model for Valve {
         let found = match b {
             Binding::Param(k) => self.params.to_array().get(k).copied(),
             Binding::Input(k) => self.inputs.get(k),
-            Binding::State(k) if self.running.is_some() || self.exchange => self.state_component(k),
-            Binding::State(k) => self.start_state().get(k).copied(),
+            Binding::State(k) => self.state_value(k),
             Binding::Start(k) => self.start.get(k).copied(),
             Binding::Port(p) => self.port_component(p),
             Binding::CircuitStep if self.exchange => Some(self.evaluated(cache).sigma_s),
             Binding::CircuitStep => Some(self.circuit_step),
             Binding::CircuitNext if self.exchange => Some(self.evaluated(cache).sigma_s),
             Binding::CircuitNext => Some(self.circuit_next),
-            Binding::Output(k) => outputs::OUTPUTS
-                .get(k)
-                .map(|o| (o.get)(self.evaluated(cache))),
+            Binding::Output(k) => outputs::OUTPUTS.get(k).and_then(|o| match o.chamber {
+                // from the chamber's mass and pressure (q is m1, p1, m2, p2, m3, p3, ...):
+                // no evaluation of the model
+                Some(c) => {
+                    let (m, pr) = (self.state_value(2 * c)?, self.state_value(2 * c + 1)?);
+                    Some(chamber_temperature(&self.params, c, m, pr))
+                }
+                None => Some((o.get)(self.evaluated(cache))),
+            }),
             Binding::Local(k) => outputs::LOCALS
                 .get(k)
                 .map(|o| (o.get)(self.evaluated(cache))),

@@ -1,5 +1,6 @@
 pub mod callgrind;
 pub mod coupled;
+pub mod euler;
 pub mod master;
 pub mod sample;
 pub mod soak;

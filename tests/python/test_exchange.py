@@ -81,3 +81,62 @@ def test_model_exchange_opens_the_valve_when_co_simulation_does_at_a_tight_toler
         print(f"fill-up, rtol {rtol:g}: Model Exchange opens at {t_me:.6f} s ({(t_me - t_cs) * 1e6:+.0f} us), "
               f"{stats['NumSteps']} CVode steps, {wall:.1f} s; co-simulation at {t_cs:.6f} s")
     assert abs(t_me - t_cs) < 10e-6
+
+
+DAMPED = {"zetaPVlim": 0.3, "zetaMVlim": 0.3}
+
+
+def p2_deviation_at(me, cs, switches=()):
+    """The largest difference of p2 at ME's own output points (each time once, not at an
+    input switch, where fmpy records the state of either side) from a fine co-simulation
+    run, over its range."""
+    t = me["time"]
+    keep = np.r_[np.diff(t) > 0, True]
+    for ts in switches:
+        keep &= np.abs(t - ts) > 1e-9
+    ref = np.interp(t[keep], cs["time"], cs["p2"])
+    return np.abs(me["p2"][keep] - ref).max() / np.ptp(cs["p2"])
+
+
+def test_the_newcomers_model_exchange_call_needs_the_contact_damping(fmu_path, scenarios):
+    """`simulate_fmu(fmu, fmi_type="ModelExchange")` with fmpy's defaults (500 CVode steps
+    per output interval) stops at the step limit within 2 ms of the default fill-up on the
+    paper's undamped limiters, and completes the 20 s with the contact damping on (docs/model.md),
+    close to co-simulation of the same damped model (at 1e-6, 3.8e-3 of the range, measured;
+    at 1e-8, 1e-5)."""
+    from fmpy import simulate_fmu
+
+    with pytest.raises(Exception, match="mxstep"):
+        simulate_fmu(str(fmu_path), fmi_type="ModelExchange")
+    cs, _ = simulate(fmu_path, scenarios["fill-up"], output_interval=1e-4, rtol=1e-9,
+                     outputs=["p2"], start_values=DAMPED)
+    for rtol, bound in ((None, 1e-2), (1e-8, 1e-4)):
+        me = simulate_fmu(str(fmu_path), fmi_type="ModelExchange", start_values=DAMPED,
+                          relative_tolerance=rtol, output=["p2"])
+        dev = p2_deviation_at(me, cs)
+        print(f"fill-up, damped contacts, fmpy's defaults, rtol {rtol or 'default'}: "
+              f"completes, {len(me)} output points, p2 within {dev:.1e} of its range")
+        assert me["time"][-1] == pytest.approx(20.0)
+        assert dev < bound
+
+
+def test_cvode_completes_the_circuit_defect_at_1e_8_with_the_contact_damping(fmu_path, scenarios):
+    """At rtol 1e-8 and fmpy's output interval CVode stops at its step limit in the first
+    millisecond of the circuit defect on the undamped limiters, and completes the 5 s with the
+    contact damping, in a few thousand steps, close to co-simulation of the same model."""
+    scn = scenarios["circuit-defect"]
+    with pytest.raises(Exception, match="mxstep"):
+        exchange.simulate(fmu_path, scn, scn.stop_time, rtol=1e-8, output_interval=None, outputs=["p2"])
+    cs, _ = simulate(fmu_path, scn, output_interval=1e-4, rtol=1e-9, outputs=["p2"], start_values=DAMPED)
+    # fmpy's output interval (10 ms) lets CVode close the valve late at 0.7 s by a few mbar
+    # (5.6e-4 of the range, measured); at 1 ms it is within 3e-7
+    for interval, bound in ((None, 1e-3), (1e-3, 1e-5)):
+        me, wall, stats = exchange.simulate(fmu_path, scn, scn.stop_time, rtol=1e-8,
+                                            output_interval=interval, outputs=["p2"],
+                                            start_values=DAMPED)
+        dev = p2_deviation_at(me, cs)
+        print(f"circuit defect, damped contacts, rtol 1e-8, output interval {interval or 'fmpy'}: "
+              f"{stats['NumSteps']} CVode steps, {wall:.2f} s, p2 within {dev:.1e} of its range")
+        assert me["time"][-1] == pytest.approx(scn.stop_time)
+        assert stats["NumSteps"] < 20_000
+        assert dev < bound
