@@ -32,27 +32,35 @@ fn main() {
     let guid = guid(&xml).unwrap_or_else(|| panic!("{DESCRIPTION} has no guid attribute"));
     let s = structure::derive();
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "/// `valve_model::structure::derive().derivatives`: the knowns of `der(q[k])`.\n\
-         pub const DERIVATIVES: [&[&str]; {}] = [{}];",
-        s.derivatives.len(),
-        lists(&s.derivatives)
-    );
-    let _ = writeln!(
-        out,
-        "/// `valve_model::structure::derive().outputs`: the knowns of `OUTPUTS[k]`.\n\
-         pub const OUTPUTS: [&[&str]; {}] = [{}];",
-        s.outputs.len(),
-        lists(&s.outputs)
-    );
-    let _ = writeln!(
-        out,
-        "/// `valve_model::structure::derive().port_flows`: the knowns of `PORT_FLOWS[k]`.\n\
-         pub const PORT_FLOWS: [&[&str]; {}] = [{}];",
-        s.port_flows.len(),
-        lists(&s.port_flows)
-    );
+    let parts = [
+        (
+            "DERIVATIVES",
+            "derivatives",
+            "the knowns of `der(q[k])`",
+            &s.derivatives,
+        ),
+        (
+            "OUTPUTS",
+            "outputs",
+            "the knowns of `OUTPUTS[k]`",
+            &s.outputs,
+        ),
+        (
+            "PORT_FLOWS",
+            "port_flows",
+            "the knowns of `PORT_FLOWS[k]`",
+            &s.port_flows,
+        ),
+    ];
+    for (name, field, what, of) in parts {
+        let _ = writeln!(
+            out,
+            "/// `valve_model::structure::derive().{field}`: {what}.\n\
+             pub const {name}: [&[&str]; {}] = [{}];",
+            of.len(),
+            lists(of)
+        );
+    }
     let _ = writeln!(
         out,
         "/// The GUID of `{DESCRIPTION}`.\npub const GUID: &str = {guid:?};"

@@ -53,26 +53,65 @@ fn jacobian_matches_central_differences_with_contact_damping() {
     jacobian_against_central_differences(&p, 1000);
 }
 
-/// The limiter force of a contact, from the speed derivative with the body's other forces
-/// taken out (same state, damping on against off).
-fn limiter_part(
-    p: &Params,
-    x: &[f64; NQ],
-    inputs: &Inputs,
-    mode: Mode,
+/// A body on its stroke limiters, as the tests of the contact damping see it.
+struct Contact {
     zeta: f64,
-    k: usize,
-) -> f64 {
-    let damped = Params {
-        zetaPVlim: zeta,
-        zetaMVlim: zeta,
-        ..p.clone()
-    };
-    let e = evaluate(&damped, x, &inputs.d, inputs.u, mode);
-    if k == q::VPV {
-        e.f_pv_lim
-    } else {
-        e.f_mv_lim
+    c: f64,
+    m: f64,
+    xmax: f64,
+    x: f64,
+    v: f64,
+    /// in contact below 0, above `xmax`
+    below: bool,
+    above: bool,
+    /// the limiter force `evaluate` gives
+    force: fn(&protection_valve::model::Evaluation<f64>) -> f64,
+}
+
+impl Contact {
+    /// The piston's and the magnet valve body's, at state `x` in its mode.
+    fn both(p: &Params, x: &[f64; NQ]) -> [Contact; 2] {
+        let mode = mode_of(x, p);
+        [
+            Contact {
+                zeta: p.zetaPVlim,
+                c: p.cPVlim,
+                m: p.mPV,
+                xmax: p.xPVmax,
+                x: x[q::XPV],
+                v: x[q::VPV],
+                below: mode.pv == PvRegion::Seated,
+                above: mode.pv == PvRegion::AtStop,
+                force: |e| e.f_pv_lim,
+            },
+            Contact {
+                zeta: p.zetaMVlim,
+                c: p.cMVlim,
+                m: p.mMV,
+                xmax: p.xMVmax,
+                x: x[q::XMV],
+                v: x[q::VMV],
+                below: mode.mv == MvRegion::PulledIn,
+                above: mode.mv == MvRegion::Released,
+                force: |e| e.f_mv_lim,
+            },
+        ]
+    }
+
+    /// The limiter's spring force in contact (the paper's limiter), `None` out of contact.
+    fn spring(&self) -> Option<f64> {
+        if self.below {
+            Some(-self.c * self.x)
+        } else if self.above {
+            Some(-self.c * (self.x - self.xmax))
+        } else {
+            None
+        }
+    }
+
+    /// Spring and damping at damping ratio `zeta`, unclamped.
+    fn spring_and_damping(&self, zeta: f64) -> Option<f64> {
+        Some(self.spring()? - 2.0 * zeta * (self.c * self.m).sqrt() * self.v)
     }
 }
 
@@ -81,41 +120,33 @@ fn limiter_part(
 #[test]
 fn contact_damping_damps_in_contact_and_never_pulls() {
     let p = Params::default();
+    let damped = Params {
+        zetaPVlim: 0.5,
+        zetaMVlim: 0.5,
+        ..p.clone()
+    };
     let mut rng = Rng(7);
     let (mut pushes, mut lets_go) = (0, 0);
     for _ in 0..2000 {
         let (x, inputs) = random_sample(&mut rng, &p);
         let mode = mode_of(&x, &p);
-        for (k, xk, c, m, xmax) in [
-            (q::VPV, q::XPV, p.cPVlim, p.mPV, p.xPVmax),
-            (q::VMV, q::XMV, p.cMVlim, p.mMV, p.xMVmax),
-        ] {
-            let paper = limiter_part(&p, &x, &inputs, mode, 0.0, k);
-            let damped = limiter_part(&p, &x, &inputs, mode, 0.5, k);
-            let (below, above) = if k == q::VPV {
-                (mode.pv == PvRegion::Seated, mode.pv == PvRegion::AtStop)
-            } else {
-                (mode.mv == MvRegion::PulledIn, mode.mv == MvRegion::Released)
-            };
-            if !(below || above) {
-                assert_eq!((paper, damped), (0.0, 0.0));
+        let paper_e = evaluate(&p, &x, &inputs.d, inputs.u, mode);
+        let damped_e = evaluate(&damped, &x, &inputs.d, inputs.u, mode);
+        for body in Contact::both(&p, &x) {
+            let (paper, with) = ((body.force)(&paper_e), (body.force)(&damped_e));
+            let (Some(spring), Some(want)) = (body.spring(), body.spring_and_damping(0.5)) else {
+                assert_eq!((paper, with), (0.0, 0.0));
                 continue;
-            }
-            let spring = if below {
-                -c * x[xk]
-            } else {
-                -c * (x[xk] - xmax)
             };
             assert_eq!(paper, spring, "zeta = 0 is the paper's spring");
-            let want = spring - 2.0 * 0.5 * (c * m).sqrt() * x[k];
-            let into = if below { want <= 0.0 } else { want >= 0.0 };
+            let into = if body.below { want <= 0.0 } else { want >= 0.0 };
             if into {
-                assert_eq!(damped, 0.0, "a damped contact lets go instead of pulling");
+                assert_eq!(with, 0.0, "a damped contact lets go instead of pulling");
                 lets_go += 1;
             } else {
                 assert!(
-                    (damped - want).abs() <= 1e-9 * want.abs(),
-                    "{damped} against {want}"
+                    (with - want).abs() <= 1e-9 * want.abs(),
+                    "{with} against {want}"
                 );
                 pushes += 1;
             }
@@ -130,43 +161,12 @@ fn contact_damping_damps_in_contact_and_never_pulls() {
 /// True where a damped contact is about to let go (its force, spring and damping, near 0):
 /// a kink of the damped limiter that a central difference of the stroke would straddle.
 fn near_contact_release(x: &[f64; NQ], p: &Params) -> bool {
-    let mode = mode_of(x, p);
-    let bodies = [
-        (
-            p.zetaPVlim,
-            p.cPVlim,
-            p.mPV,
-            p.xPVmax,
-            x[q::XPV],
-            x[q::VPV],
-            mode.pv == PvRegion::Seated,
-            mode.pv == PvRegion::AtStop,
-        ),
-        (
-            p.zetaMVlim,
-            p.cMVlim,
-            p.mMV,
-            p.xMVmax,
-            x[q::XMV],
-            x[q::VMV],
-            mode.mv == MvRegion::PulledIn,
-            mode.mv == MvRegion::Released,
-        ),
-    ];
-    bodies
-        .iter()
-        .any(|&(zeta, c, m, xmax, xs, v, below, above)| {
-            let spring = if below {
-                -c * xs
-            } else if above {
-                -c * (xs - xmax)
-            } else {
-                return false;
-            };
-            let f = spring - 2.0 * zeta * (c * m).sqrt() * v;
-            // the difference moves the stroke by 1e-6 of its range to either side
-            zeta > 0.0 && f.abs() < 4.0 * c * 1e-6 * xmax
-        })
+    Contact::both(p, x).iter().any(|b| {
+        // the difference moves the stroke by 1e-6 of its range to either side
+        b.zeta > 0.0
+            && b.spring_and_damping(b.zeta)
+                .is_some_and(|f| f.abs() < 4.0 * b.c * 1e-6 * b.xmax)
+    })
 }
 
 fn jacobian_against_central_differences(p: &Params, points: usize) {
