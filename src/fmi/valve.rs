@@ -499,6 +499,8 @@ impl Model for Valve {
 
     fn admit(&self, b: Binding, value: f64) -> Result<f64, String> {
         match b {
+            // held unchanged: admitted when it was set (an input's domain is fixed)
+            Binding::Input(k) if self.inputs.get(k) == Some(value) => Ok(value),
             Binding::Input(k) => match INPUTS.get(k) {
                 Some(spec) => spec.admit(value).map_err(|why| {
                     format!(
