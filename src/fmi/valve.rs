@@ -444,6 +444,9 @@ impl Model for Valve {
         Ok(())
     }
 
+    // Inlined into the shell's loop over the values of a get (and admit and set_real into
+    // that of a set): a call less per value, a quarter of an importer's point.
+    #[inline]
     fn real(&self, b: Binding, cache: &mut Self::Cache) -> f64 {
         let found = match b {
             Binding::Param(k) => self.params.to_array().get(k).copied(),
@@ -497,6 +500,7 @@ impl Model for Valve {
         }
     }
 
+    #[inline]
     fn admit(&self, b: Binding, value: f64) -> Result<f64, String> {
         match b {
             // held unchanged: admitted when it was set (an input's domain is fixed)
@@ -517,6 +521,7 @@ impl Model for Valve {
         }
     }
 
+    #[inline]
     fn set_real(&mut self, b: Binding, value: f64) {
         let slot = match b {
             Binding::Input(k) => {
