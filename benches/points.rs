@@ -2,7 +2,10 @@
 //! itself under valgrind's callgrind, whose counts are stable on a noisy machine). The
 //! fill-up through the C API on the 1 ms grid, as an importer drives it (`fmi2SetReal` of
 //! `sigmaC`, `fmi2DoStep`, `fmi2GetReal` of `p1` and `p2` at every point, logging off), against
-//! the same 20 s in one `fmi2DoStep`: the difference is what the 20 000 points add.
+//! the same 20 s in one `fmi2DoStep`: the difference is what the 20 000 points add. Also
+//! printed: the process's first `fmi2Instantiate` alone (callgrind's `--toggle-collect`),
+//! an importer's point (every input set, eleven outputs read, as the `fmu` bench drives
+//! it), and the whole lean fill-up at the fastest tolerance with p2 within 1e-4.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
