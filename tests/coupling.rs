@@ -164,3 +164,72 @@ fn a_value_outside_its_domain_is_refused_with_discard_and_the_instance_goes_on()
     assert_eq!(m.get(&[penv]), vec![1e5]);
     assert_eq!(m.step(1e-3), fmi2Status::OK);
 }
+
+/// A point inside the solver's last step with the inputs held takes a short path when nothing
+/// is logged; with every log category on, every point takes the general one. Both answer
+/// the same to the bit, through input switches, inputs set at every point, a value repeated,
+/// one moved by round-off, and the unused `pCircuit` written.
+#[test]
+fn the_quiet_idle_point_answers_as_the_general_path() {
+    // air drawn by the circuit, so that its port's accounting has something to count
+    let drawn = [(vr("sigmaS"), 2e-5)];
+    let quiet = fill_up_master("quiet");
+    let logged = fill_up_master("logged");
+    logged.log_all();
+    for m in [&quiet, &logged] {
+        assert_eq!(m.set(&drawn), fmi2Status::OK);
+    }
+    let mut masters = [quiet, logged];
+    let reads: Vec<u32> = [
+        "p1",
+        "p2",
+        "p3",
+        "T2",
+        "xPV",
+        "xMV",
+        "mCircuit",
+        "sigmaCircuitStep",
+        "sigmaCircuitNext",
+    ]
+    .iter()
+    .map(|n| vr(n))
+    .collect();
+    let (u, sigma_c, p_circuit) = (vr("U"), vr("sigmaC"), vr("pCircuit"));
+    let sigma0 = masters[0].get(&[sigma_c])[0];
+    for k in 0..3000u32 {
+        let mut values = Vec::new();
+        match k {
+            // the magnet valve switched on, and off again
+            300 => values.push((u, 24.0)),
+            900 => values.push((u, 0.0)),
+            // the demand changing at every point for a while, then back
+            1200..=1400 => values.push((sigma_c, sigma0 * (1.0 + 0.1 * f64::from(k % 7)))),
+            1401 => values.push((sigma_c, sigma0)),
+            // round-off: held by the solver, written by the shell
+            1800 => values.push((sigma_c, sigma0 * (1.0 + 4.0 * f64::EPSILON))),
+            2200 => values.push((p_circuit, 6e5)),
+            2500 => values.push((vr("sigmaS"), 1e-5)),
+            // the value held, set again
+            _ => values.push((sigma_c, masters[0].get(&[sigma_c])[0])),
+        }
+        let mut got = Vec::new();
+        for m in masters.iter_mut() {
+            assert_eq!(m.set(&values), fmi2Status::OK, "point {k}: {}", m.log());
+            assert_eq!(m.step(1e-3), fmi2Status::OK, "point {k}: {}", m.log());
+            got.push((m.get(&reads), m.counters()));
+        }
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(
+            bits(&got[0].0),
+            bits(&got[1].0),
+            "point {k}: {:?} against {:?}",
+            got[0].0,
+            got[1].0
+        );
+        assert_eq!(got[0].1, got[1].1, "point {k}: the solver's counters");
+    }
+    assert!(
+        masters[1].logged("doStep"),
+        "the logged master took the general path"
+    );
+}

@@ -73,7 +73,7 @@ impl Phase {
     }
 
     #[inline]
-    const fn bit(self) -> u32 {
+    pub const fn bit(self) -> u32 {
         1 << (self as u32)
     }
 }
@@ -398,5 +398,22 @@ impl Call {
             | Call::GetOther(_)
             | Call::SetOther(_) => &[],
         }
+    }
+}
+
+/// The phases a variable of `causality` and `initial` may be set in, a bit per [`Phase`]
+/// (FMI 2.0.5 table of section 4.2.4; inputs also before initialisation, as FMPy and the
+/// Compliance Checker do).
+pub const fn settable_phases(
+    causality: crate::variable::Causality,
+    initial: crate::variable::Initial,
+) -> u8 {
+    use crate::variable::{Causality, Initial};
+    match (causality, initial) {
+        (Causality::Input, _) => u8::MAX,
+        (Causality::Parameter | Causality::Output, Initial::Exact) => {
+            (Phase::Instantiated.bit() | Phase::InitializationMode.bit()) as u8
+        }
+        _ => 0,
     }
 }

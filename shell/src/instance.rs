@@ -60,7 +60,7 @@ pub struct Instance<M: Model> {
     /// `fmi2FreeInstance` frees them ("frees all the allocated memory")
     pub(crate) owned_states: Vec<usize>,
     vars: Vec<Variable<M::Binding>>,
-    index: VrIndex,
+    index: VrIndex<M::Binding>,
     guid: String,
     /// instantiated for model exchange, not co-simulation
     pub exchange: bool,
@@ -461,8 +461,48 @@ impl<M: Model> Instance<M> {
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome<M> {
         self.require(Call::GetReal)?;
         // FMI 2.0's calls look up the table only: the extra variables are FMI 3.0's.
-        let fmi3 = self.standard == Standard::Fmi3;
-        let extra = |vr: u32| if fmi3 { self.fmi3_extra(vr) } else { None };
+        if self.standard == Standard::Fmi3 {
+            return self.get_real_fmi3(vrs, out);
+        }
+        // Every reference is checked before any value is written.
+        if let Some(vr) = vrs.iter().find(|vr| self.index.real(**vr).is_none()) {
+            return Err(self.unknown(*vr, VarType::Real));
+        }
+        let mut cache = M::Cache::default();
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let Some(s) = self.index.real(*vr) else {
+                return Err(self.unknown(*vr, VarType::Real));
+            };
+            *slot = self.core.model.real(s.binding, &mut cache);
+            if !slot.is_finite() {
+                return Err(self.not_finite(usize::from(s.row), *slot));
+            }
+        }
+        Ok(Status::Ok)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn unknown(&self, vr: u32, ty: VarType) -> Fail<M::Error> {
+        CallError::UnknownReference { ty, vr }.into()
+    }
+
+    /// Never a NaN or infinity with fmi2OK: the state or the parameters set so far (before
+    /// initialisation checks them) do not give this value.
+    #[cold]
+    #[inline(never)]
+    fn not_finite(&self, row: usize, value: f64) -> Fail<M::Error> {
+        let name = self.vars.get(row).map_or("?", |v| v.name);
+        CallError::Argument(format!(
+            "{name} is {value} here (the parameters or start values set so far do not give a finite value; {} names what is wrong)",
+            Call::ExitInitializationMode.name(self.standard)
+        ))
+        .into()
+    }
+
+    /// `fmi3GetFloat64`: the table's variables, `time` and the event indicators.
+    fn get_real_fmi3(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome<M> {
+        let extra = |vr: u32| self.fmi3_extra(vr);
         // Every reference is checked before any value is written.
         let mut indicators = false;
         for vr in vrs {
@@ -519,15 +559,12 @@ impl<M: Model> Instance<M> {
                 }
                 None => {}
             }
-            let v = self.lookup(*vr, VarType::Real)?;
-            *slot = self.core.model.real(v.binding, &mut cache);
+            let Some(s) = self.index.real(*vr) else {
+                return Err(self.unknown(*vr, VarType::Real));
+            };
+            *slot = self.core.model.real(s.binding, &mut cache);
             if !slot.is_finite() {
-                // Never a NaN or infinity with fmi2OK: the state or the parameters set so far
-                // (before initialisation checks them) do not give this value.
-                return Err(CallError::Argument(format!(
-                    "{} is {} here (the parameters or start values set so far do not give a finite value; {} names what is wrong)",
-                    v.name, slot, Call::ExitInitializationMode.name(self.standard)
-                )).into());
+                return Err(self.not_finite(usize::from(s.row), *slot));
             }
         }
         Ok(Status::Ok)
@@ -721,23 +758,22 @@ impl<M: Model> Instance<M> {
     /// and keeps its value.
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Outcome<M> {
         self.require(Call::SetReal)?;
+        let phase = self.core.phase.bit();
         for (vr, val) in vrs.iter().zip(vals.iter()) {
-            let v = self.lookup(*vr, VarType::Real)?;
-            self.settable(v)?;
-            if !val.is_finite() {
-                return Err(CallError::NotFinite {
-                    name: v.name,
-                    value: *val,
-                }
-                .into());
+            let Some(s) = self.index.real(*vr) else {
+                return Err(self.unknown(*vr, VarType::Real));
+            };
+            if u32::from(s.settable_in) & phase == 0 || !val.is_finite() {
+                return Err(self.not_settable(usize::from(s.row), *val));
             }
         }
         let mut refused = Vec::new();
         for (vr, val) in vrs.iter().zip(vals.iter()) {
-            let b = self.lookup(*vr, VarType::Real)?.binding;
-            match self.core.model.admit(b, *val) {
-                Ok(x) => self.core.model.set_real(b, x),
-                Err(why) => refused.push(why),
+            let Some(s) = self.index.real(*vr) else {
+                return Err(self.unknown(*vr, VarType::Real));
+            };
+            if let Err(why) = self.core.model.assign(s.binding, *val) {
+                refused.push(why);
             }
         }
         if refused.is_empty() {
@@ -749,6 +785,23 @@ impl<M: Model> Instance<M> {
             }
             .into())
         }
+    }
+
+    /// Why the row may not take `value` now: not settable in this phase, or not finite.
+    #[cold]
+    #[inline(never)]
+    fn not_settable(&self, row: usize, value: f64) -> Fail<M::Error> {
+        let Some(v) = self.vars.get(row) else {
+            return CallError::Argument(format!("variable row {row} is not in the table")).into();
+        };
+        if let Err(e) = self.settable(v) {
+            return e;
+        }
+        CallError::NotFinite {
+            name: v.name,
+            value,
+        }
+        .into()
     }
 
     /// `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: the FMU has no variable these may
@@ -775,8 +828,47 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// The communication point `tc + h` after checking it against the FMU's clock.
+    /// The communication point `tc + h` after checking it against the FMU's clock: the
+    /// checks of [`Instance::target_refusal`], each written so that a NaN fails it.
+    #[inline(always)]
     fn target(&self, tc: f64, h: f64) -> Result<StepRequest, Fail<M::Error>> {
+        let c = &self.core;
+        let t = c.time;
+        let to = t + h;
+        let slack = crate::model::clock_slack(t) + 1e-6 * h;
+        let stop_time = c.experiment.stop_time;
+        let ok = h > 0.0
+            && h < f64::INFINITY
+            && (tc - t).abs() <= slack
+            && to > t
+            && to < f64::INFINITY
+            && stop_time.is_none_or(|stop| to <= stop + 1e-10 * stop.abs().max(1.0) + 1e-6 * h);
+        if !ok {
+            return Err(self.target_refusal(tc, h));
+        }
+        Ok(StepRequest {
+            from: t,
+            to,
+            stop: stop_time.map_or(f64::INFINITY, |s| s.max(to)),
+        })
+    }
+
+    /// Why [`Instance::target`] refused the step.
+    #[cold]
+    #[inline(never)]
+    fn target_refusal(&self, tc: f64, h: f64) -> Fail<M::Error> {
+        match self.target_checked(tc, h) {
+            Err(e) => e,
+            Ok(req) => CallError::Argument(format!(
+                "the step from t = {} s to {} s is refused",
+                req.from, req.to
+            ))
+            .into(),
+        }
+    }
+
+    /// The step's checks one by one, each with its message.
+    fn target_checked(&self, tc: f64, h: f64) -> Result<StepRequest, Fail<M::Error>> {
         let c = &self.core;
         if !(h.is_finite() && h > 0.0) {
             return Err(CallError::Argument(format!(

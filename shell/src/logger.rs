@@ -91,6 +91,9 @@ pub struct Logger {
     own: &'static [LogCategory],
     /// debug logging on, per category (the model's, then the four status ones; not logAll)
     enabled: Vec<bool>,
+    /// the model's first 64 categories of `enabled` as bits: asked at every step, where two
+    /// bounds-checked reads cost more than the step itself
+    own_bits: u64,
     /// the setting of fmi2Instantiate, which fmi2Reset restores
     initial: Vec<bool>,
     /// while a call holds the instance, messages wait here and are sent after it lets go:
@@ -153,6 +156,7 @@ impl Logger {
             name,
             own,
             enabled: vec![false; n],
+            own_bits: 0,
             initial: vec![false; n],
             deferring: Cell::new(false),
             queued: RefCell::new(Vec::new()),
@@ -197,11 +201,26 @@ impl Logger {
 
     pub fn restore_initial(&mut self) {
         self.enabled.clone_from(&self.initial);
+        self.own_bits = self.bits();
+    }
+
+    fn bits(&self) -> u64 {
+        self.enabled
+            .iter()
+            .take(self.own.len().min(64))
+            .enumerate()
+            .fold(0, |b, (i, on)| if *on { b | 1 << i } else { b })
     }
 
     /// `fmi2SetDebugLogging`: `None` for all categories, else the named ones. Unknown names
     /// are ignored and returned, so that the call can answer fmi2Warning naming them.
     pub fn set_debug(&mut self, on: bool, categories: Option<&[String]>) -> Vec<String> {
+        let unknown = self.set_enabled(on, categories);
+        self.own_bits = self.bits();
+        unknown
+    }
+
+    fn set_enabled(&mut self, on: bool, categories: Option<&[String]>) -> Vec<String> {
         let mut unknown = Vec::new();
         let Some(names) = categories else {
             self.enabled.fill(on);
@@ -231,7 +250,17 @@ impl Logger {
 
     #[inline]
     pub fn enabled(&self, c: Category) -> bool {
-        c.0 < self.own.len() && self.enabled.get(c.0).copied().unwrap_or(false)
+        if c.0 < 64 {
+            self.own_bits >> c.0 & 1 != 0
+        } else {
+            c.0 < self.own.len() && self.enabled.get(c.0).copied().unwrap_or(false)
+        }
+    }
+
+    /// None of the model's debug categories is on.
+    #[inline]
+    pub fn quiet(&self) -> bool {
+        self.own_bits == 0 && self.own.len() <= 64
     }
 
     /// Log a debug message if its category is on.

@@ -140,6 +140,11 @@ impl Log<'_> {
     pub fn enabled(&self, c: Category) -> bool {
         self.logger.enabled(c)
     }
+    /// None of the model's debug categories is on.
+    #[inline]
+    pub fn quiet(&self) -> bool {
+        self.logger.quiet()
+    }
     #[inline]
     pub fn debug(&self, c: Category, msg: &str) {
         self.logger.debug(c, msg);
@@ -222,6 +227,16 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
 
     /// Write a value `admit` let through.
     fn set_real(&mut self, b: Self::Binding, value: f64);
+
+    /// [`Model::admit`], then [`Model::set_real`] of what it let through: one value of an
+    /// `fmi2SetReal` whose references, phases and finiteness are checked. A model may answer
+    /// both at once (an input set to the value it holds needs neither).
+    #[inline]
+    fn assign(&mut self, b: Self::Binding, value: f64) -> Result<(), String> {
+        let x = self.admit(b, value)?;
+        self.set_real(b, x);
+        Ok(())
+    }
 
     /// Integrate one communication step.
     fn step(

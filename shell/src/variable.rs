@@ -231,30 +231,56 @@ pub fn indicator_name(k: usize) -> String {
     format!("eventIndicator{}", k + 1)
 }
 
+/// A Real variable as the get and set calls need it: where its value lives, its row in the
+/// table (for messages), and the phases it may be set in (a bit per [`crate::call::Phase`]).
+#[derive(Clone, Copy, Debug)]
+pub struct RealSlot<B> {
+    pub binding: B,
+    pub row: u16,
+    pub settable_in: u8,
+}
+
 /// Positions in the variable table by value reference, one dense table per type: every get
 /// and set looks up through it (the references are small and dense, so a table beats hashing).
-pub struct VrIndex {
-    real: Vec<Option<u16>>,
+/// A Real's entry carries what a get or a set needs, so that the hot calls read one entry
+/// and not the whole row.
+pub struct VrIndex<B> {
+    real: Vec<Option<RealSlot<B>>>,
     integer: Vec<Option<u16>>,
 }
 
-impl VrIndex {
-    pub fn new<B>(vars: &[Variable<B>]) -> Self {
+impl<B: Copy> VrIndex<B> {
+    pub fn new(vars: &[Variable<B>]) -> Self {
         let mut ix = VrIndex {
             real: Vec::new(),
             integer: Vec::new(),
         };
         for (i, v) in vars.iter().enumerate() {
-            let table = match v.ty {
-                VarType::Real => &mut ix.real,
-                VarType::Integer => &mut ix.integer,
-            };
             let at = v.vr as usize;
-            if table.len() <= at {
-                table.resize(at + 1, None);
-            }
-            if let Some(slot) = table.get_mut(at) {
-                *slot = u16::try_from(i).ok();
+            let Ok(row) = u16::try_from(i) else {
+                continue;
+            };
+            match v.ty {
+                VarType::Real => {
+                    if ix.real.len() <= at {
+                        ix.real.resize(at + 1, None);
+                    }
+                    if let Some(slot) = ix.real.get_mut(at) {
+                        *slot = Some(RealSlot {
+                            binding: v.binding,
+                            row,
+                            settable_in: crate::call::settable_phases(v.causality, v.initial),
+                        });
+                    }
+                }
+                VarType::Integer => {
+                    if ix.integer.len() <= at {
+                        ix.integer.resize(at + 1, None);
+                    }
+                    if let Some(slot) = ix.integer.get_mut(at) {
+                        *slot = Some(row);
+                    }
+                }
             }
         }
         ix
@@ -262,14 +288,20 @@ impl VrIndex {
 
     #[inline]
     pub fn get(&self, vr: u32, ty: VarType) -> Option<usize> {
-        let table = match ty {
-            VarType::Real => &self.real,
-            VarType::Integer => &self.integer,
-        };
-        table
-            .get(usize::try_from(vr).ok()?)
-            .copied()
-            .flatten()
-            .map(usize::from)
+        match ty {
+            VarType::Real => self.real(vr).map(|s| usize::from(s.row)),
+            VarType::Integer => self
+                .integer
+                .get(usize::try_from(vr).ok()?)
+                .copied()
+                .flatten()
+                .map(usize::from),
+        }
+    }
+
+    /// The Real at `vr`.
+    #[inline(always)]
+    pub fn real(&self, vr: u32) -> Option<&RealSlot<B>> {
+        self.real.get(vr as usize).and_then(Option::as_ref)
     }
 }

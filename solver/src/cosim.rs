@@ -95,6 +95,19 @@ where
         })
     }
 
+    /// [`CoSimulation::advance_to`] for a target inside the last step, for a caller that
+    /// knows the inputs it would hand over are those held: the mode at the target, as the
+    /// general path answers it without a step. `None` when a step is to be taken.
+    #[inline(always)]
+    pub fn idle_to(&mut self, target: f64) -> Option<S::Mode> {
+        if self.integrator.state.t >= target {
+            self.changing = false;
+            Some(self.integrator.mode_at(target))
+        } else {
+            None
+        }
+    }
+
     /// The step of [`CoSimulation::step`], ending in `finish` at the target: its failure
     /// takes the step again without the look-ahead, as a failure of the step does.
     fn advance<T, O>(

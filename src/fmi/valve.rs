@@ -77,6 +77,9 @@ pub struct Valve {
     pub running: Option<Running>,
     /// initialised for model exchange: the importer integrates `x` and `ports`
     pub exchange: bool,
+    /// `inputs` are what the running solver holds: no value was set since its last step that
+    /// differs from the one there, so a point inside the last step need not compare them
+    pub held: bool,
 }
 
 /// Why the valve refused or could not do what was asked.
@@ -207,6 +210,152 @@ impl Valve {
             let x = self.start_state();
             (x, Mode::of_state(&x, &self.inputs, &self.params))
         }
+    }
+
+    /// A step that the solver takes (or that has something to log): [`Model::step`]'s path
+    /// off the idle point.
+    #[inline(never)]
+    fn step_through(
+        &mut self,
+        req: &StepRequest,
+        memo: &mut Memo,
+        log: &mut Log<'_>,
+    ) -> Result<(), Fail<ValveError>> {
+        let log_events = log.enabled(EVENTS);
+        let log_solver = log.enabled(SOLVER);
+        // The input the kind of circuit port does not use never moves the solver back.
+        let inputs = self.inputs.used_by(&self.params);
+        // the circuit port's air at the clock, before the solver moves on
+        let through_before = self.circuit_at_clock(req.from);
+        let Some(run) = self.running.as_mut() else {
+            return Err(CallError::Model(ValveError::NotInitialised).into());
+        };
+        let before = run.integrator.state.stats;
+        let res = run.advance_to(&inputs, req.from, req.to, req.stop, |o| match o {
+            Observed::Event(e) if log_events => log.at(e.t, EVENTS, event_line(&e)),
+            Observed::RolledBack(t) => log.pending.roll_back(t),
+            _ => {}
+        });
+        if res.is_ok() {
+            log.send_due(req.to);
+        }
+        if log_solver {
+            let after = run.integrator.state.stats;
+            let how = match &res {
+                Ok((_, r)) if r.retried => "; the look-ahead failed, retaken up to the target",
+                Ok((_, r)) if r.restarted => "; inputs changed: restarted",
+                _ => "",
+            };
+            log.debug(
+                SOLVER,
+                &format!(
+                    "doStep {} -> {} s: {} steps, {} rejected, {} events, {} rhs, {} Jacobians{how} (totals {} / {} / {})",
+                    req.from,
+                    req.to,
+                    after.steps - before.steps,
+                    after.rejected - before.rejected,
+                    after.events as i64 - before.events as i64,
+                    after.rhs - before.rhs,
+                    after.jacobians - before.jacobians,
+                    after.steps,
+                    after.rejected,
+                    after.events
+                ),
+            );
+        }
+        match res {
+            Ok((mode, _)) => {
+                self.held = true;
+                self.finish_step_from(req, mode, &inputs, through_before);
+                if log_events {
+                    self.log_tracked_changes(memo, req.from, req.to, log);
+                }
+                Ok(())
+            }
+            Err(e) => {
+                self.held = false;
+                Err(CallError::StepFailed {
+                    from: req.from,
+                    to: req.to,
+                    error: ValveError::Solver(e),
+                }
+                .into())
+            }
+        }
+    }
+
+    /// Input `k` holds `value`, to the bit.
+    #[inline(always)]
+    fn holds(&self, k: usize, value: f64) -> bool {
+        self.inputs.get(k).map(f64::to_bits) == Some(value.to_bits())
+    }
+
+    /// Parameter `k` set: out of the inputs' path, since its table of slots is long.
+    #[inline(never)]
+    fn set_param(&mut self, k: usize, value: f64) {
+        let slot = self.params.slots_mut().into_iter().nth(k);
+        debug_assert!(slot.is_some(), "parameter {k} is not in the table");
+        if let Some(slot) = slot {
+            *slot = value;
+            self.held = false;
+        }
+    }
+
+    /// The mass through the circuit port at the clock `from`: the step that moved the clock
+    /// there interpolated it already.
+    #[inline(always)]
+    fn circuit_at_clock(&self, from: f64) -> f64 {
+        match self.lazy {
+            Some(t) if t == from => self.lazy_circuit,
+            _ => self.port_component(Port::Circuit).unwrap_or(0.0),
+        }
+    }
+
+    /// After a step to `req.to` in `mode` with the inputs held: see [`Valve::finish_step_from`].
+    #[inline(always)]
+    fn finish_step(&mut self, req: &StepRequest, mode: Mode) {
+        let through_before = self.circuit_at_clock(req.from);
+        let h = req.to - req.from;
+        let through = self.port_component_in_solver(req.to);
+        self.circuit_step = (through - through_before) / h;
+        self.circuit_handed += self.circuit_next * h;
+        (self.lazy, self.lazy_circuit) = (Some(req.to), through);
+        self.mode = mode;
+        // by flow the port's flow is the input itself: no evaluation on the step's path
+        self.circuit_next = if self.params.port_by_pressure() {
+            self.circuit_forecast(&self.inputs.used_by(&self.params), h, through)
+        } else {
+            self.inputs.d[d::SIGMA_S] + (through - self.circuit_handed) / h
+        };
+    }
+
+    /// After a step to `req.to` in `mode`: the state stays in the solver until a value is
+    /// read, and the circuit port's accounting moves on (`through_before`: its air at the
+    /// step's start).
+    fn finish_step_from(
+        &mut self,
+        req: &StepRequest,
+        mode: Mode,
+        inputs: &Inputs,
+        through_before: f64,
+    ) {
+        let through = self.port_component_in_solver(req.to);
+        let h = req.to - req.from;
+        self.circuit_step = (through - through_before) / h;
+        // What sigmaCircuitNext handed the circuit for this step, as read at its start.
+        self.circuit_handed += self.circuit_next * h;
+        (self.lazy, self.lazy_circuit) = (Some(req.to), through);
+        self.mode = mode;
+        self.circuit_next = self.circuit_forecast(inputs, h, through);
+    }
+
+    /// The mass through the circuit port at `t` in the running solver (0 before it runs).
+    #[inline(always)]
+    fn port_component_in_solver(&self, t: f64) -> f64 {
+        self.running
+            .as_ref()
+            .and_then(|r| r.integrator.quadrature_at(t, Port::Circuit as usize))
+            .unwrap_or(0.0)
     }
 
     /// The algebraic outputs at the current state, evaluated once per get call.
@@ -397,6 +546,7 @@ impl Model for Valve {
             inputs,
             running: None,
             exchange: false,
+            held: false,
         }
     }
 
@@ -430,6 +580,7 @@ impl Model for Valve {
             x0,
             mode,
         ));
+        self.held = true;
         let report = HybridReport::of(&x0, &self.inputs, &self.params);
         memo.last_report = Some(report);
         log.debug(
@@ -521,101 +672,62 @@ impl Model for Valve {
         }
     }
 
+    /// An input set to the value it holds, to the bit, needs neither the domain's check nor a
+    /// write.
+    #[inline(always)]
+    fn assign(&mut self, b: Binding, value: f64) -> Result<(), String> {
+        if let Binding::Input(k) = b {
+            if self.holds(k, value) {
+                return Ok(());
+            }
+        }
+        let x = self.admit(b, value)?;
+        self.set_real(b, x);
+        Ok(())
+    }
+
     #[inline]
     fn set_real(&mut self, b: Binding, value: f64) {
         let slot = match b {
             Binding::Input(k) => {
-                self.inputs.set(k, value);
+                if !self.holds(k, value) {
+                    self.held = false;
+                    self.inputs.set(k, value);
+                }
                 return;
             }
-            Binding::Param(k) => self.params.slots_mut().into_iter().nth(k),
+            Binding::Param(k) => {
+                self.set_param(k, value);
+                return;
+            }
             Binding::State(k) | Binding::Start(k) => self.start.get_mut(k),
             _ => None,
         };
         debug_assert!(slot.is_some(), "{b:?} is not settable");
         if let Some(slot) = slot {
             *slot = value;
+            self.held = false;
         }
     }
 
+    #[inline]
     fn step(
         &mut self,
         req: &StepRequest,
         memo: &mut Memo,
         log: &mut Log<'_>,
     ) -> Result<(), Fail<ValveError>> {
-        // The input the kind of circuit port does not use never moves the solver back.
-        let inputs = self.inputs.used_by(&self.params);
-        // the circuit port's air at the clock, before the solver moves on
-        let through_before = match self.lazy {
-            Some(t) if t == req.from => self.lazy_circuit,
-            _ => self.port_component(Port::Circuit).unwrap_or(0.0),
-        };
-        let Some(run) = self.running.as_mut() else {
-            return Err(CallError::Model(ValveError::NotInitialised).into());
-        };
-        let before = run.integrator.state.stats;
-        let log_events = log.enabled(EVENTS);
-        let res = run.advance_to(&inputs, req.from, req.to, req.stop, |o| match o {
-            Observed::Event(e) if log_events => log.at(e.t, EVENTS, event_line(&e)),
-            Observed::RolledBack(t) => log.pending.roll_back(t),
-            _ => {}
-        });
-        if res.is_ok() {
-            log.send_due(req.to);
-        }
-        if log.enabled(SOLVER) {
-            let after = run.integrator.state.stats;
-            let how = match &res {
-                Ok((_, r)) if r.retried => "; the look-ahead failed, retaken up to the target",
-                Ok((_, r)) if r.restarted => "; inputs changed: restarted",
-                _ => "",
-            };
-            log.debug(
-                SOLVER,
-                &format!(
-                    "doStep {} -> {} s: {} steps, {} rejected, {} events, {} rhs, {} Jacobians{how} (totals {} / {} / {})",
-                    req.from,
-                    req.to,
-                    after.steps - before.steps,
-                    after.rejected - before.rejected,
-                    after.events as i64 - before.events as i64,
-                    after.rhs - before.rhs,
-                    after.jacobians - before.jacobians,
-                    after.steps,
-                    after.rejected,
-                    after.events
-                ),
-            );
-        }
-        match res {
-            Ok((mode, _)) => {
-                // The state and the ports stay in the solver until a value is read.
-                let through = run
-                    .integrator
-                    .quadrature_at(req.to, Port::Circuit as usize)
-                    .unwrap_or(0.0);
-                let h = req.to - req.from;
-                self.circuit_step = (through - through_before) / h;
-                // What sigmaCircuitNext handed the circuit for this step, as read at its start.
-                self.circuit_handed += self.circuit_next * h;
-                (self.lazy, self.lazy_circuit) = (Some(req.to), through);
-                self.mode = mode;
-                self.circuit_next = self.circuit_forecast(&inputs, h, through);
-                if log_events {
-                    self.log_tracked_changes(memo, req.from, req.to, log);
-                }
-                Ok(())
+        // Most points of a fine grid land inside the solver's last step with the inputs
+        // held: with nothing to log, they cost the mode there and the port's accounting.
+        if self.held && log.quiet() {
+            if let Some(mode) = self.running.as_mut().and_then(|r| r.idle_to(req.to)) {
+                self.finish_step(req, mode);
+                log.send_due(req.to);
+                return Ok(());
             }
-            Err(e) => Err(CallError::StepFailed {
-                from: req.from,
-                to: req.to,
-                error: ValveError::Solver(e),
-            }
-            .into()),
         }
+        self.step_through(req, memo, log)
     }
-
     fn write_state(&self, w: &mut Writer) {
         super::valve_state::write(self, w);
     }

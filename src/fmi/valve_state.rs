@@ -71,6 +71,8 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         mode,
         running,
         exchange,
+        // compared at the first step, not trusted from the saved bytes
+        held: false,
     };
     check_contents(&valve, at)?;
     Ok(valve)
