@@ -838,7 +838,7 @@ impl<M: Model> Instance<M> {
         let slack = crate::model::clock_slack(t) + 1e-6 * h;
         let stop_time = c.experiment.stop_time;
         let ok = h > 0.0
-            && h < f64::INFINITY
+            && h <= f64::MAX
             && (tc - t).abs() <= slack
             && to > t
             && to < f64::INFINITY
@@ -849,7 +849,12 @@ impl<M: Model> Instance<M> {
         Ok(StepRequest {
             from: t,
             to,
-            stop: stop_time.map_or(f64::INFINITY, |s| s.max(to)),
+            // a stop time is finite: no NaN to order
+            stop: match stop_time {
+                Some(s) if s > to => s,
+                Some(_) => to,
+                None => f64::INFINITY,
+            },
         })
     }
 
@@ -909,18 +914,31 @@ impl<M: Model> Instance<M> {
         })
     }
 
+    #[inline(always)]
     pub fn do_step(&mut self, tc: f64, h: f64) -> Outcome<M> {
         self.require(Call::DoStep)?;
         let req = self.target(tc, h)?;
         self.returned_early = false;
-        let early = M::EVENT_MODE && self.event_mode && self.early_return;
+        if M::EVENT_MODE && self.event_mode && self.early_return {
+            return self.step_until_event(&req);
+        }
         let (model, memo, mut log) = self.log();
-        let r = if early {
-            model.step_until_event(&req, memo, &mut log)
-        } else {
-            model.step(&req, memo, &mut log).map(|()| None)
-        };
-        match r {
+        match model.step(&req, memo, &mut log) {
+            Ok(()) => {
+                log.send_due(req.to);
+                self.core.time = req.to;
+                self.core.last_successful_time = req.to;
+                Ok(Status::Ok)
+            }
+            Err(e) => Err(self.step_failed(e)),
+        }
+    }
+
+    /// FMI 3.0's step that may end early at an event (`earlyReturnAllowed`).
+    #[inline(never)]
+    fn step_until_event(&mut self, req: &StepRequest) -> Outcome<M> {
+        let (model, memo, mut log) = self.log();
+        match model.step_until_event(req, memo, &mut log) {
             Ok(at) => {
                 let end = at.unwrap_or(req.to);
                 log.send_due(end);
@@ -929,19 +947,22 @@ impl<M: Model> Instance<M> {
                 self.returned_early = at.is_some();
                 Ok(Status::Ok)
             }
-            Err(e) => {
-                let c = &mut self.core;
-                c.phase = Phase::StepFailed;
-                c.last_successful_time = c.time;
-                c.terminated = match &*e {
-                    CallError::StepFailed { error, .. } | CallError::Model(error) => {
-                        error.terminal()
-                    }
-                    _ => false,
-                };
-                Err(e)
-            }
+            Err(e) => Err(self.step_failed(e)),
         }
+    }
+
+    /// A step that failed: the instance keeps its clock, and ends if the model says so.
+    #[cold]
+    #[inline(never)]
+    fn step_failed(&mut self, e: Fail<M::Error>) -> Fail<M::Error> {
+        let c = &mut self.core;
+        c.phase = Phase::StepFailed;
+        c.last_successful_time = c.time;
+        c.terminated = match &*e {
+            CallError::StepFailed { error, .. } | CallError::Model(error) => error.terminal(),
+            _ => false,
+        };
+        e
     }
 
     /// A status the FMU answers (FMI 2.0's `fmi2GetXStatus`): `value` for the one `kind` it

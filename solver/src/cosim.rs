@@ -97,12 +97,13 @@ where
 
     /// [`CoSimulation::advance_to`] for a target inside the last step, for a caller that
     /// knows the inputs it would hand over are those held: the mode at the target, as the
-    /// general path answers it without a step. `None` when a step is to be taken.
+    /// general path answers it without a step, and quadrature `k` there
+    /// ([`Integrator::quadrature_at`]). `None` when a step is to be taken.
     #[inline(always)]
-    pub fn idle_to(&mut self, target: f64) -> Option<S::Mode> {
+    pub fn idle_to(&mut self, target: f64, k: usize) -> Option<(S::Mode, f64)> {
         if self.integrator.state.t >= target {
             self.changing = false;
-            Some(self.integrator.mode_at(target))
+            self.integrator.mode_and_quadrature_at(target, k)
         } else {
             None
         }

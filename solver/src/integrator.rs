@@ -172,19 +172,24 @@ pub struct Segment<const N: usize, Mo, const Q: usize = 0> {
 }
 
 impl<const N: usize, Mo, const Q: usize> Segment<N, Mo, Q> {
+    #[inline(always)]
     fn s(&self, t: f64) -> f64 {
         ((t - self.t0) / self.h).clamp(0.0, 1.0)
     }
 
-    /// The state at `t` (clamped to the segment).
+    /// The state at `t` (clamped to the segment): [`rodas::dense_one`] of each component,
+    /// the bits of [`rodas::dense`] without copying the segment into vectors.
     pub fn at(&self, t: f64) -> [f64; N] {
-        let v = |a: &[f64; N]| SVector::<f64, N>::from_column_slice(a);
-        let d = [v(&self.dense[0]), v(&self.dense[1]), v(&self.dense[2])];
-        rodas::dense(&v(&self.y0), &v(&self.y1), &d, self.s(t)).into()
+        let s = self.s(t);
+        let [d0, d1, d2] = &self.dense;
+        std::array::from_fn(|k| {
+            let at = |a: &[f64; N]| a.get(k).copied().unwrap_or(0.0);
+            rodas::dense_one(at(&self.y0), at(&self.y1), [at(d0), at(d1), at(d2)], s)
+        })
     }
 
     /// State component `k` at `t`: that component of [`Segment::at`], to the bit.
-    #[inline]
+    #[inline(always)]
     pub fn component_at(&self, t: f64, k: usize) -> Option<f64> {
         let d = [
             *self.dense[0].get(k)?,
@@ -345,7 +350,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
     }
 
     /// The segment that [`Integrator::state_at`] answers `t` from, if not the current state.
-    #[inline]
+    #[inline(always)]
     fn segment_for(&self, t: f64) -> Option<&Segment<N, Mo, Q>> {
         let s = &self.state;
         s.segment
@@ -361,7 +366,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
 
     /// State component `k` at `t`: that component of [`Integrator::state_at`], to the bit,
     /// for a reader that needs one (`None` past the state's length).
-    #[inline]
+    #[inline(always)]
     pub fn component_at(&self, t: f64, k: usize) -> Option<f64> {
         match self.segment_for(t) {
             Some(seg) => seg.component_at(t, k),
@@ -375,6 +380,15 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         match self.segment_for(t) {
             Some(seg) => seg.quadrature_at(t, k),
             None => self.state.z.get(k).copied(),
+        }
+    }
+
+    /// [`Integrator::mode_at`] and [`Integrator::quadrature_at`] with one look for the segment.
+    #[inline(always)]
+    pub fn mode_and_quadrature_at(&self, t: f64, k: usize) -> Option<(Mo, f64)> {
+        match self.segment_for(t) {
+            Some(seg) => Some((seg.mode, seg.quadrature_at(t, k)?)),
+            None => Some((self.state.mode, *self.state.z.get(k)?)),
         }
     }
 

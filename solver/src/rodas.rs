@@ -342,7 +342,7 @@ where
 
 /// One component of [`dense`], with its operations in the same order: the same bits as that
 /// component of the vector.
-#[inline]
+#[inline(always)]
 pub fn dense_one(y0: f64, y1: f64, d: [f64; 3], s: f64) -> f64 {
     let s1 = 1.0 - s;
     y0 * s1 + (y1 + (d[0] + (d[1] + d[2] * s) * s) * s1) * s

@@ -82,6 +82,21 @@ pub struct Valve {
     pub held: bool,
 }
 
+/// What one get call computes at most once: the whole state at the clock (once more than
+/// [`Cache::ALONE`] components are read) and the model's evaluation there.
+#[derive(Default)]
+pub struct Cache {
+    reads: u8,
+    x: Option<State>,
+    evaluation: Option<Evaluation<f64>>,
+}
+
+impl Cache {
+    /// Components interpolated alone before the whole state is: a point that reads `p1` and
+    /// `p2` costs two components, one that reads eleven values one state.
+    const ALONE: u8 = 2;
+}
+
 /// Why the valve refused or could not do what was asked.
 #[derive(Debug)]
 pub enum ValveError {
@@ -175,6 +190,7 @@ impl Valve {
     }
 
     /// State `k` at the FMU's clock, alone.
+    #[inline(always)]
     fn state_component(&self, k: usize) -> Option<f64> {
         match (self.lazy, &self.running) {
             (Some(t), Some(r)) => r.integrator.component_at(t, k),
@@ -189,8 +205,14 @@ impl Valve {
         if self.running.is_some() || self.exchange {
             self.state_component(k)
         } else {
-            self.start_state().get(k).copied()
+            self.start_component(k)
         }
+    }
+
+    /// Start state `k` (masses from temperatures): before initialisation, out of the way.
+    #[inline(never)]
+    fn start_component(&self, k: usize) -> Option<f64> {
+        self.start_state().get(k).copied()
     }
 
     /// The mass through port `p` at the FMU's clock, alone.
@@ -284,6 +306,47 @@ impl Valve {
         }
     }
 
+    /// [`Model::real`] of the values a point reads less often.
+    #[inline(never)]
+    fn real_other(&self, b: Binding, cache: &mut Cache) -> f64 {
+        let found = match b {
+            Binding::Param(k) => self.params.to_array().get(k).copied(),
+            Binding::Input(k) => self.inputs.get(k),
+            Binding::State(k) => self.state_read(k, cache),
+            Binding::Start(k) => self.start.get(k).copied(),
+            Binding::Port(p) => self.port_component(p),
+            Binding::CircuitStep if self.exchange => Some(self.evaluated(cache).sigma_s),
+            Binding::CircuitStep => Some(self.circuit_step),
+            Binding::CircuitNext if self.exchange => Some(self.evaluated(cache).sigma_s),
+            Binding::CircuitNext => Some(self.circuit_next),
+            Binding::Output(k) => outputs::OUTPUTS.get(k).and_then(|o| match o.chamber {
+                // from the chamber's mass and pressure (q is m1, p1, m2, p2, m3, p3, ...):
+                // no evaluation of the model
+                Some(c) => {
+                    let (m, pr) = (
+                        self.state_read(2 * c, cache)?,
+                        self.state_read(2 * c + 1, cache)?,
+                    );
+                    Some(chamber_temperature(&self.params, c, m, pr))
+                }
+                None => Some((o.get)(self.evaluated(cache))),
+            }),
+            Binding::Local(k) => outputs::LOCALS
+                .get(k)
+                .map(|o| (o.get)(self.evaluated(cache))),
+            Binding::Derivative(k) => {
+                let e = self.evaluated(cache);
+                e.dq.get(k)
+                    .copied()
+                    .or_else(|| port_flows(e, &self.inputs).get(k - NQ).copied())
+            }
+            Binding::Counter(_) | Binding::Hybrid(_) => None,
+        };
+        debug_assert!(found.is_some(), "no Real value for {b:?}");
+        // The shell refuses a NaN with an error: a binding that is not in the table fails loudly.
+        found.unwrap_or(f64::NAN)
+    }
+
     /// Input `k` holds `value`, to the bit.
     #[inline(always)]
     fn holds(&self, k: usize, value: f64) -> bool {
@@ -311,12 +374,12 @@ impl Valve {
         }
     }
 
-    /// After a step to `req.to` in `mode` with the inputs held: see [`Valve::finish_step_from`].
+    /// After a step to `req.to` in `mode` with the inputs held, `through` the circuit port's
+    /// air there: see [`Valve::finish_step_from`].
     #[inline(always)]
-    fn finish_step(&mut self, req: &StepRequest, mode: Mode) {
+    fn finish_step(&mut self, req: &StepRequest, mode: Mode, through: f64) {
         let through_before = self.circuit_at_clock(req.from);
         let h = req.to - req.from;
-        let through = self.port_component_in_solver(req.to);
         self.circuit_step = (through - through_before) / h;
         self.circuit_handed += self.circuit_next * h;
         (self.lazy, self.lazy_circuit) = (Some(req.to), through);
@@ -377,11 +440,41 @@ impl Valve {
         now + owed
     }
 
-    fn evaluated<'c>(&self, cache: &'c mut Option<Evaluation<f64>>) -> &'c Evaluation<f64> {
-        cache.get_or_insert_with(|| {
-            let (x, mode) = self.current();
+    fn evaluated<'c>(&self, cache: &'c mut Cache) -> &'c Evaluation<f64> {
+        let read = cache.x.filter(|_| self.running.is_some() || self.exchange);
+        cache.evaluation.get_or_insert_with(|| {
+            let (x, mode) = match read {
+                Some(x) => (x, self.mode),
+                None => self.current(),
+            };
             evaluate(&self.params, &x, &self.inputs.d, self.inputs.u, mode)
         })
+    }
+
+    /// State `q[k]` as [`Valve::state_value`] serves it, for one get call: the first reads
+    /// interpolate their component alone, a call that reads more interpolates the whole state
+    /// once.
+    #[inline(always)]
+    fn state_read(&self, k: usize, cache: &mut Cache) -> Option<f64> {
+        if let Some(x) = &cache.x {
+            return x.get(k).copied();
+        }
+        if cache.reads < Cache::ALONE {
+            cache.reads += 1;
+            return self.state_value(k);
+        }
+        self.state_whole(k, cache)
+    }
+
+    #[inline(never)]
+    fn state_whole(&self, k: usize, cache: &mut Cache) -> Option<f64> {
+        let x = if self.running.is_some() || self.exchange {
+            self.x_now()
+        } else {
+            self.start_state()
+        };
+        cache.x = Some(x);
+        x.get(k).copied()
     }
 
     pub fn start_state(&self) -> State {
@@ -494,7 +587,7 @@ pub fn solver_config(exp: &Experiment) -> Config {
 
 impl Model for Valve {
     type Binding = Binding;
-    type Cache = Option<Evaluation<f64>>;
+    type Cache = Cache;
     type Memo = Memo;
     type Error = ValveError;
 
@@ -595,42 +688,16 @@ impl Model for Valve {
         Ok(())
     }
 
-    // Inlined into the shell's loop over the values of a get (and admit and set_real into
-    // that of a set): a call less per value, a quarter of an importer's point.
-    #[inline]
+    // Inlined into the shell's loop over the values of a get, for the values a point reads
+    // most (a call less per value); the others are one call away.
+    #[inline(always)]
     fn real(&self, b: Binding, cache: &mut Self::Cache) -> f64 {
         let found = match b {
-            Binding::Param(k) => self.params.to_array().get(k).copied(),
+            Binding::State(k) => self.state_read(k, cache),
             Binding::Input(k) => self.inputs.get(k),
-            Binding::State(k) => self.state_value(k),
-            Binding::Start(k) => self.start.get(k).copied(),
-            Binding::Port(p) => self.port_component(p),
-            Binding::CircuitStep if self.exchange => Some(self.evaluated(cache).sigma_s),
-            Binding::CircuitStep => Some(self.circuit_step),
-            Binding::CircuitNext if self.exchange => Some(self.evaluated(cache).sigma_s),
-            Binding::CircuitNext => Some(self.circuit_next),
-            Binding::Output(k) => outputs::OUTPUTS.get(k).and_then(|o| match o.chamber {
-                // from the chamber's mass and pressure (q is m1, p1, m2, p2, m3, p3, ...):
-                // no evaluation of the model
-                Some(c) => {
-                    let (m, pr) = (self.state_value(2 * c)?, self.state_value(2 * c + 1)?);
-                    Some(chamber_temperature(&self.params, c, m, pr))
-                }
-                None => Some((o.get)(self.evaluated(cache))),
-            }),
-            Binding::Local(k) => outputs::LOCALS
-                .get(k)
-                .map(|o| (o.get)(self.evaluated(cache))),
-            Binding::Derivative(k) => {
-                let e = self.evaluated(cache);
-                e.dq.get(k)
-                    .copied()
-                    .or_else(|| port_flows(e, &self.inputs).get(k - NQ).copied())
-            }
-            Binding::Counter(_) | Binding::Hybrid(_) => None,
+            _ => return self.real_other(b, cache),
         };
         debug_assert!(found.is_some(), "no Real value for {b:?}");
-        // The shell refuses a NaN with an error: a binding that is not in the table fails loudly.
         found.unwrap_or(f64::NAN)
     }
 
@@ -710,7 +777,7 @@ impl Model for Valve {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn step(
         &mut self,
         req: &StepRequest,
@@ -720,8 +787,11 @@ impl Model for Valve {
         // Most points of a fine grid land inside the solver's last step with the inputs
         // held: with nothing to log, they cost the mode there and the port's accounting.
         if self.held && log.quiet() {
-            if let Some(mode) = self.running.as_mut().and_then(|r| r.idle_to(req.to)) {
-                self.finish_step(req, mode);
+            let port = Port::Circuit as usize;
+            if let Some((mode, through)) =
+                self.running.as_mut().and_then(|r| r.idle_to(req.to, port))
+            {
+                self.finish_step(req, mode, through);
                 log.send_due(req.to);
                 return Ok(());
             }
