@@ -464,11 +464,10 @@ impl<M: Model> Instance<M> {
         if self.standard == Standard::Fmi3 {
             return self.get_real_fmi3(vrs, out);
         }
-        // Every reference is checked before any value is written.
-        if let Some(vr) = vrs.iter().find(|vr| self.index.real(**vr).is_none()) {
-            return Err(self.unknown(*vr, VarType::Real));
-        }
-        let mut cache = M::Cache::default();
+        // An unknown reference ends the call with Error where it stands, as a value that is
+        // not finite does (the values before it are written, as the Reference FMUs do): a
+        // second pass over the references would cost a tenth of an importer's point.
+        let mut cache = self.core.model.cache();
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let Some(s) = self.index.real(*vr) else {
                 return Err(self.unknown(*vr, VarType::Real));
@@ -546,7 +545,7 @@ impl<M: Model> Instance<M> {
         } else {
             Vec::new()
         };
-        let mut cache = M::Cache::default();
+        let mut cache = self.core.model.cache();
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             match extra(*vr) {
                 Some(Extra::Time) => {
@@ -595,7 +594,7 @@ impl<M: Model> Instance<M> {
                 .into());
             }
         }
-        let mut cache = M::Cache::default();
+        let mut cache = self.core.model.cache();
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = self.lookup(*vr, VarType::Real)?;
             let d = self.core.model.output_derivative(v.binding, &mut cache);
@@ -718,7 +717,7 @@ impl<M: Model> Instance<M> {
         for vr in vrs {
             self.lookup(*vr, VarType::Integer)?;
         }
-        let mut cache = M::Cache::default();
+        let mut cache = self.core.model.cache();
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = self.lookup(*vr, VarType::Integer)?;
             *slot = self.core.model.integer(v.binding, &mut cache);

@@ -179,8 +179,11 @@ impl Log<'_> {
 pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     /// where a value lives in the model: the `binding` of its variable
     type Binding: Copy + Debug + PartialEq + Send + Sync + 'static;
-    /// values derived from the state, computed at most once per get call
-    type Cache: Default;
+    /// values derived from the state, computed at most once per get call (borrowing what it
+    /// reads them from)
+    type Cache<'a>: Default
+    where
+        Self: 'a;
     /// what only logging needs between calls: not part of an FMU state
     type Memo: Default + Send;
     type Error: ModelError;
@@ -188,6 +191,13 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     const INFO: Info;
 
     fn variables() -> Vec<Variable<Self::Binding>>;
+
+    /// The cache one get call starts from: what every read of the call would look up alike
+    /// may be looked up here, once.
+    #[inline(always)]
+    fn cache(&self) -> Self::Cache<'_> {
+        Self::Cache::default()
+    }
 
     /// The GUID (FMI 3.0: the instantiation token) of `vars`, the table [`Model::variables`]
     /// gave: by default its hash ([`variable::guid`](crate::variable::guid)), computed at
@@ -208,10 +218,10 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     ) -> Result<(), Self::Error>;
 
     /// The value of a Real; `NaN` or an infinity is refused by the shell with an error.
-    fn real(&self, b: Self::Binding, cache: &mut Self::Cache) -> f64;
+    fn real(&self, b: Self::Binding, cache: &mut Self::Cache<'_>) -> f64;
 
     /// The value of an Integer (a model without Integer variables is never asked).
-    fn integer(&self, b: Self::Binding, cache: &mut Self::Cache) -> i32 {
+    fn integer(&self, b: Self::Binding, cache: &mut Self::Cache<'_>) -> i32 {
         let _ = cache;
         debug_assert!(false, "{b:?} is not an Integer");
         0
@@ -347,7 +357,7 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     /// The first time derivative of the Real output `b` at the FMU's clock, with the inputs
     /// held (co-simulation: after a step, at its end). Called only when
     /// [`Model::OUTPUT_DERIVATIVES`] is true; `None` for a binding that is no output.
-    fn output_derivative(&self, b: Self::Binding, cache: &mut Self::Cache) -> Option<f64> {
+    fn output_derivative(&self, b: Self::Binding, cache: &mut Self::Cache<'_>) -> Option<f64> {
         let _ = (b, cache);
         None
     }

@@ -177,31 +177,47 @@ impl<const N: usize, Mo, const Q: usize> Segment<N, Mo, Q> {
         ((t - self.t0) / self.h).clamp(0.0, 1.0)
     }
 
-    /// The state at `t` (clamped to the segment): [`rodas::dense_one`] of each component,
-    /// the bits of [`rodas::dense`] without copying the segment into vectors.
-    pub fn at(&self, t: f64) -> [f64; N] {
-        let s = self.s(t);
-        let [d0, d1, d2] = &self.dense;
-        std::array::from_fn(|k| {
-            let at = |a: &[f64; N]| a.get(k).copied().unwrap_or(0.0);
-            rodas::dense_one(at(&self.y0), at(&self.y1), [at(d0), at(d1), at(d2)], s)
-        })
+    /// Where `t` lies in the segment, from 0 to 1: for [`Segment::component_at_position`].
+    #[inline(always)]
+    pub fn position(&self, t: f64) -> f64 {
+        self.s(t)
     }
 
-    /// State component `k` at `t`: that component of [`Segment::at`], to the bit.
+    /// [`Segment::component_at`] at `t`'s [`Segment::position`] `s`: a reader of several
+    /// components finds it once.
     #[inline(always)]
-    pub fn component_at(&self, t: f64, k: usize) -> Option<f64> {
+    pub fn component_at_position(&self, s: f64, k: usize) -> Option<f64> {
         let d = [
             *self.dense[0].get(k)?,
             *self.dense[1].get(k)?,
             *self.dense[2].get(k)?,
         ];
-        Some(rodas::dense_one(
-            *self.y0.get(k)?,
-            *self.y1.get(k)?,
-            d,
-            self.s(t),
-        ))
+        Some(rodas::dense_one(*self.y0.get(k)?, *self.y1.get(k)?, d, s))
+    }
+
+    /// The state at `t` (clamped to the segment): [`rodas::dense_one`] of each component,
+    /// the bits of [`rodas::dense`] without copying the segment into vectors.
+    #[inline]
+    pub fn at(&self, t: f64) -> [f64; N] {
+        self.at_position(self.s(t))
+    }
+
+    /// [`Segment::at`] at the [`Segment::position`] `s`.
+    #[inline]
+    pub fn at_position(&self, s: f64) -> [f64; N] {
+        let [d0, d1, d2] = &self.dense;
+        let mut x = [0.0; N];
+        let rows = self.y0.iter().zip(&self.y1).zip(d0.iter().zip(d1).zip(d2));
+        for (xk, ((y0, y1), ((a, b), c))) in x.iter_mut().zip(rows) {
+            *xk = rodas::dense_one(*y0, *y1, [*a, *b, *c], s);
+        }
+        x
+    }
+
+    /// State component `k` at `t`: that component of [`Segment::at`], to the bit.
+    #[inline(always)]
+    pub fn component_at(&self, t: f64, k: usize) -> Option<f64> {
+        self.component_at_position(self.s(t), k)
     }
 
     /// Quadrature `k` at `t`: that component of [`Segment::z_at`], to the bit.
@@ -351,7 +367,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
 
     /// The segment that [`Integrator::state_at`] answers `t` from, if not the current state.
     #[inline(always)]
-    fn segment_for(&self, t: f64) -> Option<&Segment<N, Mo, Q>> {
+    pub fn segment_for(&self, t: f64) -> Option<&Segment<N, Mo, Q>> {
         let s = &self.state;
         s.segment
             .as_ref()

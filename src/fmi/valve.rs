@@ -14,6 +14,7 @@ use crate::model::surfaces::{
 use crate::model::{evaluate, linear, outputs, Evaluation};
 use crate::simulation::valve::{Port, NZ};
 use crate::simulation::ValveSystem;
+use crate::solver::integrator::Segment;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
 use fmi_shell::logger::{Category, LogCategory};
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
@@ -82,16 +83,18 @@ pub struct Valve {
     pub held: bool,
 }
 
-/// What one get call computes at most once: the whole state at the clock (once more than
+/// What one get call computes at most once: where the clock lies in the solver's last step
+/// (when the state is read from there), the whole state at the clock (once more than
 /// [`Cache::ALONE`] components are read) and the model's evaluation there.
 #[derive(Default)]
-pub struct Cache {
+pub struct Cache<'a> {
+    at: Option<(&'a Segment<NQ, Mode, NZ>, f64)>,
     reads: u8,
     x: Option<State>,
     evaluation: Option<Evaluation<f64>>,
 }
 
-impl Cache {
+impl Cache<'_> {
     /// Components interpolated alone before the whole state is: a point that reads `p1` and
     /// `p2` costs two components, one that reads eleven values one state.
     const ALONE: u8 = 2;
@@ -308,7 +311,7 @@ impl Valve {
 
     /// [`Model::real`] of the values a point reads less often.
     #[inline(never)]
-    fn real_other(&self, b: Binding, cache: &mut Cache) -> f64 {
+    fn real_other(&self, b: Binding, cache: &mut Cache<'_>) -> f64 {
         let found = match b {
             Binding::Param(k) => self.params.to_array().get(k).copied(),
             Binding::Input(k) => self.inputs.get(k),
@@ -440,7 +443,7 @@ impl Valve {
         now + owed
     }
 
-    fn evaluated<'c>(&self, cache: &'c mut Cache) -> &'c Evaluation<f64> {
+    fn evaluated<'c>(&self, cache: &'c mut Cache<'_>) -> &'c Evaluation<f64> {
         let read = cache.x.filter(|_| self.running.is_some() || self.exchange);
         cache.evaluation.get_or_insert_with(|| {
             let (x, mode) = match read {
@@ -455,23 +458,26 @@ impl Valve {
     /// interpolate their component alone, a call that reads more interpolates the whole state
     /// once.
     #[inline(always)]
-    fn state_read(&self, k: usize, cache: &mut Cache) -> Option<f64> {
+    fn state_read(&self, k: usize, cache: &mut Cache<'_>) -> Option<f64> {
         if let Some(x) = &cache.x {
             return x.get(k).copied();
         }
         if cache.reads < Cache::ALONE {
             cache.reads += 1;
-            return self.state_value(k);
+            return match cache.at {
+                Some((seg, s)) => seg.component_at_position(s, k),
+                None => self.state_value(k),
+            };
         }
         self.state_whole(k, cache)
     }
 
     #[inline(never)]
-    fn state_whole(&self, k: usize, cache: &mut Cache) -> Option<f64> {
-        let x = if self.running.is_some() || self.exchange {
-            self.x_now()
-        } else {
-            self.start_state()
+    fn state_whole(&self, k: usize, cache: &mut Cache<'_>) -> Option<f64> {
+        let x = match cache.at {
+            Some((seg, s)) => seg.at_position(s),
+            None if self.running.is_some() || self.exchange => self.x_now(),
+            None => self.start_state(),
         };
         cache.x = Some(x);
         x.get(k).copied()
@@ -587,7 +593,7 @@ pub fn solver_config(exp: &Experiment) -> Config {
 
 impl Model for Valve {
     type Binding = Binding;
-    type Cache = Cache;
+    type Cache<'a> = Cache<'a>;
     type Memo = Memo;
     type Error = ValveError;
 
@@ -688,20 +694,46 @@ impl Model for Valve {
         Ok(())
     }
 
+    /// A state read from the solver's last step finds the step and the clock's place in it
+    /// once per call.
+    #[inline(always)]
+    fn cache(&self) -> Cache<'_> {
+        let at = match (self.lazy, &self.running) {
+            (Some(t), Some(r)) => r
+                .integrator
+                .segment_for(t)
+                .map(|seg| (seg, seg.position(t))),
+            _ => None,
+        };
+        Cache {
+            at,
+            ..Cache::default()
+        }
+    }
+
     // Inlined into the shell's loop over the values of a get, for the values a point reads
     // most (a call less per value); the others are one call away.
     #[inline(always)]
-    fn real(&self, b: Binding, cache: &mut Self::Cache) -> f64 {
+    fn real(&self, b: Binding, cache: &mut Self::Cache<'_>) -> f64 {
         let found = match b {
             Binding::State(k) => self.state_read(k, cache),
             Binding::Input(k) => self.inputs.get(k),
+            // a chamber's temperature: from its mass and pressure (q is m1, p1, m2, p2, ...),
+            // no evaluation of the model
+            Binding::Output(k) => match outputs::OUTPUTS.get(k).and_then(|o| o.chamber) {
+                Some(c) => self.state_read(2 * c, cache).and_then(|m| {
+                    let pr = self.state_read(2 * c + 1, cache)?;
+                    Some(chamber_temperature(&self.params, c, m, pr))
+                }),
+                None => return self.real_other(b, cache),
+            },
             _ => return self.real_other(b, cache),
         };
         debug_assert!(found.is_some(), "no Real value for {b:?}");
         found.unwrap_or(f64::NAN)
     }
 
-    fn integer(&self, b: Binding, _cache: &mut Self::Cache) -> i32 {
+    fn integer(&self, b: Binding, _cache: &mut Self::Cache<'_>) -> i32 {
         match b {
             Binding::Counter(c) => self.counter(c).min(i32::MAX as u64) as i32,
             Binding::Hybrid(k) => {
@@ -908,7 +940,7 @@ impl Model for Valve {
     /// With the inputs held, as over the next step: a state's is its right-hand side, a
     /// port mass's its flow, an algebraic output's its gradient along the right-hand side (one
     /// dual-number evaluation); the circuit port's step outputs hold over the step (0).
-    fn output_derivative(&self, b: Binding, cache: &mut Self::Cache) -> Option<f64> {
+    fn output_derivative(&self, b: Binding, cache: &mut Self::Cache<'_>) -> Option<f64> {
         let e = self.evaluated(cache);
         match b {
             Binding::State(k) => e.dq.get(k).copied(),

@@ -409,7 +409,7 @@ impl Circuit {
 
 impl Model for Circuit {
     type Binding = Binding;
-    type Cache = ();
+    type Cache<'a> = ();
     type Memo = ();
     type Error = CircuitError;
 

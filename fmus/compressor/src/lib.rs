@@ -114,7 +114,7 @@ impl Compressor {
 
 impl Model for Compressor {
     type Binding = Binding;
-    type Cache = ();
+    type Cache<'a> = ();
     type Memo = ();
     type Error = Violations;
 

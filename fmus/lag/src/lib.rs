@@ -54,7 +54,7 @@ const CATEGORIES: [LogCategory; 1] = [LogCategory {
 
 impl Model for Lag {
     type Binding = usize;
-    type Cache = ();
+    type Cache<'a> = ();
     type Memo = ();
     type Error = BadTimeConstant;
 

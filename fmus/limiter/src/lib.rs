@@ -107,7 +107,7 @@ impl Limiter {
 
 impl Model for Limiter {
     type Binding = Binding;
-    type Cache = ();
+    type Cache<'a> = ();
     type Memo = ();
     type Error = Violations;
 
