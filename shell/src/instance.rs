@@ -766,23 +766,22 @@ impl<M: Model> Instance<M> {
                 return Err(self.not_settable(usize::from(s.row), *val));
             }
         }
-        let mut refused = Vec::new();
+        let mut refused: Option<Vec<String>> = None;
         for (vr, val) in vrs.iter().zip(vals.iter()) {
             let Some(s) = self.index.real(*vr) else {
                 return Err(self.unknown(*vr, VarType::Real));
             };
             if let Err(why) = self.core.model.assign(s.binding, *val) {
-                refused.push(why);
+                refused.get_or_insert_with(Vec::new).push(why);
             }
         }
-        if refused.is_empty() {
-            Ok(Status::Ok)
-        } else {
-            Err(CallError::Refused {
+        match refused {
+            None => Ok(Status::Ok),
+            Some(why) => Err(CallError::Refused {
                 status: Status::Discard,
-                reason: refused.join("; "),
+                reason: why.join("; "),
             }
-            .into())
+            .into()),
         }
     }
 
