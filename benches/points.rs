@@ -5,7 +5,10 @@
 //! the same 20 s in one `fmi2DoStep`: the difference is what the 20 000 points add. Also
 //! printed: the process's first `fmi2Instantiate` alone (callgrind's `--toggle-collect`),
 //! an importer's point (every input set, eleven outputs read, as the `fmu` bench drives
-//! it), and the whole lean fill-up at the fastest tolerance with p2 within 1e-4.
+//! it), and the whole lean fill-up at the fastest tolerance with p2 within 1e-4. Each kind of
+//! point is counted twice: as what the 20 000 points add to the single call (the master's loop
+//! and any difference in the solver's work included), and as what runs inside the three calls
+//! less the solver's steps (callgrind's `--toggle-collect`), the FMU's own part.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -79,6 +82,22 @@ fn instructions(case: &str) -> Option<u64> {
     common::callgrind::instructions(CASE, case)
 }
 
+/// The FMU's part of the points of `case`: what runs inside the three calls of a point, less
+/// the solver's steps taken inside `fmi2DoStep` (its integration, which the same 20 s cost in
+/// one call too).
+fn calls_beyond_solver(case: &str) -> Option<u64> {
+    common::callgrind::instructions_toggled(
+        CASE,
+        case,
+        &[
+            "fmi2SetReal",
+            "fmi2DoStep",
+            "fmi2GetReal",
+            "hybrid_solver::integrator::Integrator*::step",
+        ],
+    )
+}
+
 /// The first `fmi2Instantiate` of a process: nothing of the FMU ran before it, and only what
 /// runs inside it is counted.
 fn first_instantiation() -> Option<u64> {
@@ -101,14 +120,28 @@ fn main() {
             .and_then(|(_, n)| *n)
     };
     let first = first_instantiation();
-    let (Some(setup), Some(single), Some(grid), Some(importer), Some(fastest), Some(first)) = (
+    let (lean_calls, importer_calls) =
+        (calls_beyond_solver("grid"), calls_beyond_solver("importer"));
+    let (
+        Some(setup),
+        Some(single),
+        Some(grid),
+        Some(importer),
+        Some(fastest),
+        Some(first),
+        Some(lean_calls),
+        Some(importer_calls),
+    ) = (
         get("setup"),
         get("single"),
         get("grid"),
         get("importer"),
         get("fastest"),
         first,
-    ) else {
+        lean_calls,
+        importer_calls,
+    )
+    else {
         eprintln!("valgrind did not report instruction counts (is it installed?)");
         std::process::exit(1);
     };
@@ -122,6 +155,10 @@ fn main() {
         (grid - single) as f64 / 1e6,
         (grid - single) as f64 / 20_000.0
     );
+    println!(
+        "  inside the three calls, the solver's steps left out: {:.0} per point",
+        lean_calls as f64 / 20_000.0
+    );
     println!("  20 000 importer's points of 1 ms      {:>12}", importer);
     println!(
         "  the points add {:.1} M, {:.0} per point (set all {} inputs, step, get {} outputs)",
@@ -129,6 +166,10 @@ fn main() {
         (importer - single) as f64 / 20_000.0,
         INPUTS.len(),
         RECORDED.len()
+    );
+    println!(
+        "  inside the three calls, the solver's steps left out: {:.0} per point",
+        importer_calls as f64 / 20_000.0
     );
     println!(
         "  the whole fill-up at rtol {FASTEST:e} on the grid (the process: loading, instantiation, 20 000 points) {:>12}",

@@ -12,8 +12,15 @@ pub fn instructions(key: &str, value: &str) -> Option<u64> {
 
 /// As [`instructions`], counting only inside `function` (and what it calls) if given.
 pub fn instructions_in(key: &str, value: &str, function: Option<&str>) -> Option<u64> {
+    instructions_toggled(key, value, function.as_slice())
+}
+
+/// As [`instructions`], counting only inside the `functions` (callgrind's
+/// `--toggle-collect`, which flips collection at each entry and exit: a function named here
+/// that runs inside another named one is left out of the count).
+pub fn instructions_toggled(key: &str, value: &str, functions: &[&str]) -> Option<u64> {
     let exe = std::env::current_exe().ok()?;
-    let toggle = function.map(|f| format!("--toggle-collect={f}"));
+    let toggle = functions.iter().map(|f| format!("--toggle-collect={f}"));
     let out = Command::new("valgrind")
         .args(["--tool=callgrind", "--callgrind-out-file=/dev/null"])
         .args(toggle)
