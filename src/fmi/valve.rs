@@ -291,7 +291,8 @@ impl Valve {
         match res {
             Ok((mode, _)) => {
                 self.held = true;
-                self.finish_step_from(req, mode, &inputs, through_before);
+                let through = self.port_component_in_solver(req.to);
+                self.account(req, mode, through_before, through);
                 if log_events {
                     self.log_tracked_changes(memo, req.from, req.to, log);
                 }
@@ -323,15 +324,7 @@ impl Valve {
             Binding::CircuitNext if self.exchange => Some(self.evaluated(cache).sigma_s),
             Binding::CircuitNext => Some(self.circuit_next),
             Binding::Output(k) => outputs::OUTPUTS.get(k).and_then(|o| match o.chamber {
-                // from the chamber's mass and pressure (q is m1, p1, m2, p2, m3, p3, ...):
-                // no evaluation of the model
-                Some(c) => {
-                    let (m, pr) = (
-                        self.state_read(2 * c, cache)?,
-                        self.state_read(2 * c + 1, cache)?,
-                    );
-                    Some(chamber_temperature(&self.params, c, m, pr))
-                }
+                Some(c) => self.chamber_read(c, cache),
                 None => Some((o.get)(self.evaluated(cache))),
             }),
             Binding::Local(k) => outputs::LOCALS
@@ -348,6 +341,15 @@ impl Valve {
         debug_assert!(found.is_some(), "no Real value for {b:?}");
         // The shell refuses a NaN with an error: a binding that is not in the table fails loudly.
         found.unwrap_or(f64::NAN)
+    }
+
+    /// Chamber `c`'s temperature from its mass and pressure (q is m1, p1, m2, p2, m3, p3,
+    /// ...): no evaluation of the model.
+    #[inline(always)]
+    fn chamber_read(&self, c: usize, cache: &mut Cache<'_>) -> Option<f64> {
+        let m = self.state_read(2 * c, cache)?;
+        let pr = self.state_read(2 * c + 1, cache)?;
+        Some(chamber_temperature(&self.params, c, m, pr))
     }
 
     /// Input `k` holds `value`, to the bit.
@@ -377,42 +379,20 @@ impl Valve {
         }
     }
 
-    /// After a step to `req.to` in `mode` with the inputs held, `through` the circuit port's
-    /// air there: see [`Valve::finish_step_from`].
-    #[inline(always)]
-    fn finish_step(&mut self, req: &StepRequest, mode: Mode, through: f64) {
-        let through_before = self.circuit_at_clock(req.from);
-        let h = req.to - req.from;
-        self.circuit_step = (through - through_before) / h;
-        self.circuit_handed += self.circuit_next * h;
-        (self.lazy, self.lazy_circuit) = (Some(req.to), through);
-        self.mode = mode;
-        // by flow the port's flow is the input itself: no evaluation on the step's path
-        self.circuit_next = if self.params.port_by_pressure() {
-            self.circuit_forecast(&self.inputs.used_by(&self.params), h, through)
-        } else {
-            self.inputs.d[d::SIGMA_S] + (through - self.circuit_handed) / h
-        };
-    }
-
     /// After a step to `req.to` in `mode`: the state stays in the solver until a value is
-    /// read, and the circuit port's accounting moves on (`through_before`: its air at the
-    /// step's start).
-    fn finish_step_from(
-        &mut self,
-        req: &StepRequest,
-        mode: Mode,
-        inputs: &Inputs,
-        through_before: f64,
-    ) {
-        let through = self.port_component_in_solver(req.to);
+    /// read, and the circuit port's accounting moves on from `before`, its air at the step's
+    /// start, to `through`, at its end.
+    #[inline(always)]
+    fn account(&mut self, req: &StepRequest, mode: Mode, before: f64, through: f64) {
         let h = req.to - req.from;
-        self.circuit_step = (through - through_before) / h;
+        self.circuit_step = (through - before) / h;
         // What sigmaCircuitNext handed the circuit for this step, as read at its start.
         self.circuit_handed += self.circuit_next * h;
         (self.lazy, self.lazy_circuit) = (Some(req.to), through);
         self.mode = mode;
-        self.circuit_next = self.circuit_forecast(inputs, h, through);
+        // sigmaCircuitNext: the port's flow now, and the air the circuit was handed too
+        // little so far, spread over the step
+        self.circuit_next = self.port_flow_now() + (through - self.circuit_handed) / h;
     }
 
     /// The mass through the circuit port at `t` in the running solver (0 before it runs).
@@ -424,23 +404,24 @@ impl Valve {
             .unwrap_or(0.0)
     }
 
-    /// The algebraic outputs at the current state, evaluated once per get call.
-    /// The port's flow at the FMU's clock with the inputs the solver holds, and the air the
-    /// circuit was handed too little through `sigmaCircuitNext` so far, spread over `h`.
-    fn circuit_forecast(&self, inputs: &Inputs, h: f64, through: f64) -> f64 {
-        let owed = if h > 0.0 {
-            (through - self.circuit_handed) / h
+    /// The circuit port's flow at the FMU's clock with the inputs the solver holds: by flow
+    /// the input itself (never the one `used_by` sets aside), with no evaluation on the
+    /// step's path.
+    #[inline(always)]
+    fn port_flow_now(&self) -> f64 {
+        if self.params.port_by_pressure() {
+            self.port_flow_by_pressure()
         } else {
-            0.0
-        };
-        // By flow the port's flow is the input itself: no evaluation on the step's path.
-        let now = if self.params.port_by_pressure() {
-            let (x, mode) = self.current();
-            evaluate(&self.params, &x, &inputs.d, inputs.u, mode).sigma_s
-        } else {
-            inputs.d[d::SIGMA_S]
-        };
-        now + owed
+            self.inputs.d[d::SIGMA_S]
+        }
+    }
+
+    /// The circuit port's flow by pressure, at the clock with the inputs the solver holds.
+    #[inline(never)]
+    fn port_flow_by_pressure(&self) -> f64 {
+        let inputs = self.inputs.used_by(&self.params);
+        let (x, mode) = self.current();
+        evaluate(&self.params, &x, &inputs.d, inputs.u, mode).sigma_s
     }
 
     fn evaluated<'c>(&self, cache: &'c mut Cache<'_>) -> &'c Evaluation<f64> {
@@ -669,7 +650,7 @@ impl Model for Valve {
         self.ports = [0.0; NZ];
         self.lazy = None;
         (self.circuit_step, self.circuit_handed) = (0.0, 0.0);
-        self.circuit_next = self.circuit_forecast(&self.inputs.used_by(&self.params), 0.0, 0.0);
+        self.circuit_next = self.port_flow_now();
         self.mode = mode;
         self.exchange = false;
         self.running = Some(Running::new(
@@ -718,13 +699,8 @@ impl Model for Valve {
         let found = match b {
             Binding::State(k) => self.state_read(k, cache),
             Binding::Input(k) => self.inputs.get(k),
-            // a chamber's temperature: from its mass and pressure (q is m1, p1, m2, p2, ...),
-            // no evaluation of the model
             Binding::Output(k) => match outputs::OUTPUTS.get(k).and_then(|o| o.chamber) {
-                Some(c) => self.state_read(2 * c, cache).and_then(|m| {
-                    let pr = self.state_read(2 * c + 1, cache)?;
-                    Some(chamber_temperature(&self.params, c, m, pr))
-                }),
+                Some(c) => self.chamber_read(c, cache),
                 None => return self.real_other(b, cache),
             },
             _ => return self.real_other(b, cache),
@@ -823,7 +799,8 @@ impl Model for Valve {
             if let Some((mode, through)) =
                 self.running.as_mut().and_then(|r| r.idle_to(req.to, port))
             {
-                self.finish_step(req, mode, through);
+                let before = self.circuit_at_clock(req.from);
+                self.account(req, mode, before, through);
                 log.send_due(req.to);
                 return Ok(());
             }
