@@ -309,3 +309,48 @@ impl Logger {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const OWN: [LogCategory; 2] = [
+        LogCategory {
+            name: c"logFirst",
+            description: "the model's first",
+        },
+        LogCategory {
+            name: c"logSecond",
+            description: "the model's second",
+        },
+    ];
+
+    fn names(n: &[&str]) -> Vec<String> {
+        n.iter().map(|s| s.to_string()).collect()
+    }
+
+    /// The bits the step asks (`enabled`, `quiet`) follow every way the categories change.
+    #[test]
+    fn the_category_bits_follow_the_setting() {
+        let mut l = Logger::new(Callback::None, c"i".into(), &OWN);
+        let on = |l: &Logger| [l.enabled(Category(0)), l.enabled(Category(1)), l.quiet()];
+        assert_eq!(on(&l), [false, false, true]);
+        l.set_debug(true, Some(&names(&["logSecond"])));
+        assert_eq!(on(&l), [false, true, false]);
+        // a status category is not the model's: the model stays quiet
+        l.set_debug(false, Some(&names(&["logSecond"])));
+        l.set_debug(true, Some(&names(&["logStatusError"])));
+        assert_eq!(on(&l), [false, false, true]);
+        l.set_debug(true, Some(&names(&["logAll"])));
+        assert_eq!(on(&l), [true, true, false]);
+        l.set_debug(false, None);
+        assert_eq!(on(&l), [false, false, true]);
+        l.set_debug(true, Some(&names(&["logFirst"])));
+        l.fix_initial();
+        l.set_debug(true, None);
+        l.restore_initial();
+        assert_eq!(on(&l), [true, false, false]);
+        // a category past the model's is never on
+        assert!(!l.enabled(Category(2)) && !l.enabled(Category(70)));
+    }
+}
