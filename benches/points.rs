@@ -86,16 +86,19 @@ fn instructions(case: &str) -> Option<u64> {
 /// the solver's steps taken inside `fmi2DoStep` (its integration, which the same 20 s cost in
 /// one call too).
 fn calls_beyond_solver(case: &str) -> Option<u64> {
-    common::callgrind::instructions_toggled(
-        CASE,
-        case,
-        &[
-            "fmi2SetReal",
-            "fmi2DoStep",
-            "fmi2GetReal",
-            "hybrid_solver::integrator::Integrator*::step",
-        ],
-    )
+    common::callgrind::instructions_toggled(CASE, case, &[SET, STEP, GET, SOLVER_STEP])
+}
+
+const SET: &str = "fmi2SetReal";
+const STEP: &str = "fmi2DoStep";
+const GET: &str = "fmi2GetReal";
+/// The solver's step inside `fmi2DoStep`: named too, so that callgrind stops counting in it.
+const SOLVER_STEP: &str = "hybrid_solver::integrator::Integrator*::step";
+
+/// Each call of the lean point alone: set, step (less the solver's steps), get.
+fn each_call(case: &str) -> Option<[u64; 3]> {
+    let one = |f: &[&str]| common::callgrind::instructions_toggled(CASE, case, f);
+    Some([one(&[SET])?, one(&[STEP, SOLVER_STEP])?, one(&[GET])?])
 }
 
 /// The first `fmi2Instantiate` of a process: nothing of the FMU ran before it, and only what
@@ -120,8 +123,15 @@ fn main() {
             .and_then(|(_, n)| *n)
     };
     let first = first_instantiation();
-    let (lean_calls, importer_calls) =
-        (calls_beyond_solver("grid"), calls_beyond_solver("importer"));
+    let (lean_calls, importer_calls, each) = (
+        calls_beyond_solver("grid"),
+        calls_beyond_solver("importer"),
+        each_call("grid"),
+    );
+    let (fastest_calls, fastest_solver) = (
+        calls_beyond_solver("fastest"),
+        common::callgrind::instructions_toggled(CASE, "fastest", &[SOLVER_STEP]),
+    );
     let (
         Some(setup),
         Some(single),
@@ -131,6 +141,9 @@ fn main() {
         Some(first),
         Some(lean_calls),
         Some(importer_calls),
+        Some([set, step, get_two]),
+        Some(fastest_calls),
+        Some(fastest_solver),
     ) = (
         get("setup"),
         get("single"),
@@ -140,6 +153,9 @@ fn main() {
         first,
         lean_calls,
         importer_calls,
+        each,
+        fastest_calls,
+        fastest_solver,
     )
     else {
         eprintln!("valgrind did not report instruction counts (is it installed?)");
@@ -155,9 +171,13 @@ fn main() {
         (grid - single) as f64 / 1e6,
         (grid - single) as f64 / 20_000.0
     );
+    let per = |n: u64| n as f64 / 20_000.0;
     println!(
-        "  inside the three calls, the solver's steps left out: {:.0} per point",
-        lean_calls as f64 / 20_000.0
+        "  inside the three calls, the solver's steps left out: {:.0} per point (set {:.0}, step {:.0}, get {:.0})",
+        per(lean_calls),
+        per(set),
+        per(step),
+        per(get_two)
     );
     println!("  20 000 importer's points of 1 ms      {:>12}", importer);
     println!(
@@ -169,10 +189,15 @@ fn main() {
     );
     println!(
         "  inside the three calls, the solver's steps left out: {:.0} per point",
-        importer_calls as f64 / 20_000.0
+        per(importer_calls)
     );
     println!(
         "  the whole fill-up at rtol {FASTEST:e} on the grid (the process: loading, instantiation, 20 000 points) {:>12}",
         fastest
+    );
+    println!(
+        "  of which the solver's steps {:.1} M, the points (inside the three calls, the solver's steps left out) {:.1} M",
+        fastest_solver as f64 / 1e6,
+        fastest_calls as f64 / 1e6
     );
 }
