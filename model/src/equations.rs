@@ -146,7 +146,6 @@ pub fn evaluate<S: Scalar>(
     evaluate_with(p, &Gas::new(p.kappa, p.R), x, dist, u, mode)
 }
 
-/// [`evaluate`] with the gas constants computed once by the caller (the solver's hot path).
 /// The temperature `T = p*V/(m*R)` of chamber `k` (from 0) of mass `m` at pressure `pr`: in
 /// [`evaluate`], and alone where a temperature is read without the rest of the model.
 #[inline(always)]
@@ -159,6 +158,7 @@ pub fn chamber_temperature<S: Scalar>(p: &Params, k: usize, m: S, pr: S) -> S {
     pr * v / (m * p.R)
 }
 
+/// [`evaluate`] with the gas constants computed once by the caller (the solver's hot path).
 /// Inlined so that a caller wanting only `dq` does not pay for assembling every output.
 #[inline(always)]
 pub fn evaluate_with<S: Scalar>(

@@ -469,15 +469,23 @@ impl<M: Model> Instance<M> {
         // second pass over the references would cost a tenth of an importer's point.
         let mut cache = self.core.model.cache();
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let Some(s) = self.index.real(*vr) else {
-                return Err(self.unknown(*vr, VarType::Real));
-            };
-            *slot = self.core.model.real(s.binding, &mut cache);
-            if !slot.is_finite() {
-                return Err(self.not_finite(usize::from(s.row), *slot));
-            }
+            *slot = self.read_real(*vr, &mut cache)?;
         }
         Ok(Status::Ok)
+    }
+
+    /// The table's Real at `vr`, finite: never a NaN or infinity with OK.
+    #[inline(always)]
+    fn read_real(&self, vr: u32, cache: &mut M::Cache<'_>) -> Result<f64, Fail<M::Error>> {
+        let Some(s) = self.index.real(vr) else {
+            return Err(self.unknown(vr, VarType::Real));
+        };
+        let v = self.core.model.real(s.binding, cache);
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.not_finite(usize::from(s.row), v))
+        }
     }
 
     #[cold]
@@ -558,13 +566,7 @@ impl<M: Model> Instance<M> {
                 }
                 None => {}
             }
-            let Some(s) = self.index.real(*vr) else {
-                return Err(self.unknown(*vr, VarType::Real));
-            };
-            *slot = self.core.model.real(s.binding, &mut cache);
-            if !slot.is_finite() {
-                return Err(self.not_finite(usize::from(s.row), *slot));
-            }
+            *slot = self.read_real(*vr, &mut cache)?;
         }
         Ok(Status::Ok)
     }
@@ -729,14 +731,7 @@ impl<M: Model> Instance<M> {
     /// initialisation, as FMPy and the Compliance Checker do).
     fn settable(&self, v: &Variable<M::Binding>) -> Result<(), Fail<M::Error>> {
         let phase = self.core.phase;
-        let ok = match v.causality {
-            Causality::Input => true,
-            Causality::Parameter | Causality::Output => {
-                v.initial == Initial::Exact
-                    && matches!(phase, Phase::Instantiated | Phase::InitializationMode)
-            }
-            Causality::Local => false,
-        };
+        let ok = u32::from(crate::call::settable_phases(v.causality, v.initial)) & phase.bit() != 0;
         if ok {
             Ok(())
         } else if v.initial == Initial::Calculated {
@@ -922,12 +917,7 @@ impl<M: Model> Instance<M> {
         }
         let (model, memo, mut log) = self.log();
         match model.step(&req, memo, &mut log) {
-            Ok(()) => {
-                log.send_due(req.to);
-                self.core.time = req.to;
-                self.core.last_successful_time = req.to;
-                Ok(Status::Ok)
-            }
+            Ok(()) => self.stepped(req.to),
             Err(e) => Err(self.step_failed(e)),
         }
     }
@@ -938,15 +928,20 @@ impl<M: Model> Instance<M> {
         let (model, memo, mut log) = self.log();
         match model.step_until_event(req, memo, &mut log) {
             Ok(at) => {
-                let end = at.unwrap_or(req.to);
-                log.send_due(end);
-                self.core.time = end;
-                self.core.last_successful_time = end;
                 self.returned_early = at.is_some();
-                Ok(Status::Ok)
+                self.stepped(at.unwrap_or(req.to))
             }
             Err(e) => Err(self.step_failed(e)),
         }
+    }
+
+    /// The step to `end` stands: the log lines held for it go out, and the clock moves there.
+    #[inline(always)]
+    fn stepped(&mut self, end: f64) -> Outcome<M> {
+        self.log().2.send_due(end);
+        self.core.time = end;
+        self.core.last_successful_time = end;
+        Ok(Status::Ok)
     }
 
     /// A step that failed: the instance keeps its clock, and ends if the model says so.

@@ -799,9 +799,9 @@ impl Model for Valve {
             if let Some((mode, through)) =
                 self.running.as_mut().and_then(|r| r.idle_to(req.to, port))
             {
+                // nothing was logged: the shell sends what is due at the target
                 let before = self.circuit_at_clock(req.from);
                 self.account(req, mode, before, through);
-                log.send_due(req.to);
                 return Ok(());
             }
         }
