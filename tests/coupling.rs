@@ -233,3 +233,143 @@ fn the_quiet_idle_point_answers_as_the_general_path() {
         "the logged master took the general path"
     );
 }
+
+/// How the test's master orders the valve and its companion at a point.
+#[derive(Clone, Copy, Debug)]
+enum Order {
+    /// both from the outputs at the point, then both step
+    Jacobi,
+    /// the valve steps first; the companion takes its new outputs
+    GaussSeidel,
+}
+
+/// A companion written here, not fitted to the valve: a brake circuit, one isothermal
+/// reservoir fed through a line from the output chamber and drawn on by the brakes, and a
+/// pulsing pressure limiter on the reservoir; the line and the limiter sampled at 100 Hz
+/// and held between samples, as a controller's I/O is.
+struct Circuit {
+    /// reservoir pressure, Pa
+    pc: f64,
+    /// the line's flow and the voltage, as last sampled
+    sigma: f64,
+    u: f64,
+    ticks: u32,
+    switches: u32,
+}
+
+impl Circuit {
+    const LINE: f64 = 1e-9; // kg/(s Pa)
+    const DRAW: f64 = 3e-9; // kg/(s Pa) above ambient
+    const STIFFNESS: f64 = 287.0 * 293.0 / 0.002; // R*T/V, Pa/kg
+    const LIMIT: f64 = 1.8e5;
+
+    /// Sample at `p2`: the line's flow, and the limiter's voltage, pulsed (four samples on,
+    /// four off) while the reservoir is above its limit.
+    fn sample(&mut self, p2: f64) {
+        self.sigma = Self::LINE * (p2 - self.pc);
+        self.ticks += 1;
+        let u = if self.pc > Self::LIMIT && (self.ticks / 4).is_multiple_of(2) {
+            24.0
+        } else {
+            0.0
+        };
+        if u != self.u {
+            self.switches += 1;
+        }
+        self.u = u;
+    }
+
+    /// The reservoir over `h` with the held flow in and the brakes' draw out.
+    fn step(&mut self, h: f64) {
+        self.pc += h * Self::STIFFNESS * (self.sigma - Self::DRAW * (self.pc - 1e5));
+    }
+}
+
+/// The quiet short path and the general one answer alike to the bit also when the inputs come
+/// from a companion the test wrote (sampled, so that most points hold them), under a Jacobi
+/// and a Gauss-Seidel master.
+#[test]
+fn the_quiet_path_holds_with_a_sampled_companion_under_jacobi_and_gauss_seidel() {
+    let reads: Vec<u32> = [
+        "p1",
+        "p2",
+        "xPV",
+        "mCircuit",
+        "sigmaCircuitStep",
+        "sigmaCircuitNext",
+    ]
+    .iter()
+    .map(|n| vr(n))
+    .collect();
+    let (sigma_s, u) = (vr("sigmaS"), vr("U"));
+    for order in [Order::Jacobi, Order::GaussSeidel] {
+        let quiet = fill_up_master("quiet");
+        let logged = fill_up_master("logged");
+        logged.log_all();
+        let mut runs = [(quiet, None::<Circuit>), (logged, None)];
+        let (mut switches, mut idle, mut steps_before) = (0, 0, 0);
+        for k in 0..6000u32 {
+            let mut got = Vec::new();
+            for (m, circuit) in runs.iter_mut() {
+                let p2 = m.get(&reads)[1];
+                let c = circuit.get_or_insert(Circuit {
+                    pc: 1e5,
+                    sigma: 0.0,
+                    u: 0.0,
+                    ticks: 0,
+                    switches: 0,
+                });
+                let sampled = k % 10 == 0;
+                if sampled && matches!(order, Order::Jacobi) {
+                    c.sample(p2);
+                }
+                let values = [(sigma_s, c.sigma), (u, c.u)];
+                assert_eq!(
+                    m.set(&values),
+                    fmi2Status::OK,
+                    "{order:?} point {k}: {}",
+                    m.log()
+                );
+                assert_eq!(
+                    m.step(1e-3),
+                    fmi2Status::OK,
+                    "{order:?} point {k}: {}",
+                    m.log()
+                );
+                let out = m.get(&reads);
+                if sampled && matches!(order, Order::GaussSeidel) {
+                    c.sample(out[1]);
+                }
+                c.step(1e-3);
+                switches = c.switches;
+                got.push((out, m.counters(), c.pc));
+            }
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(
+                bits(&got[0].0),
+                bits(&got[1].0),
+                "{order:?} point {k}: {:?} against {:?}",
+                got[0].0,
+                got[1].0
+            );
+            assert_eq!(
+                got[0].1, got[1].1,
+                "{order:?} point {k}: the solver's counters"
+            );
+            assert_eq!(got[0].2.to_bits(), got[1].2.to_bits());
+            if got[0].1[0] == steps_before {
+                idle += 1;
+            }
+            steps_before = got[0].1[0];
+        }
+        // the limiter acted, and many points fell inside a solver step
+        assert!(
+            switches >= 10,
+            "{order:?}: the limiter switched {switches} times"
+        );
+        assert!(
+            idle >= 1000,
+            "{order:?}: {idle} of 6 000 points took no solver step"
+        );
+    }
+}
