@@ -165,6 +165,30 @@ fn a_value_outside_its_domain_is_refused_with_discard_and_the_instance_goes_on()
     assert_eq!(m.step(1e-3), fmi2Status::OK);
 }
 
+/// The same fill-up twice: quiet (the short path where it applies) and with every log
+/// category on (the general path at every point).
+fn quiet_and_logged() -> [Master; 2] {
+    let quiet = fill_up_master("quiet");
+    let logged = fill_up_master("logged");
+    logged.log_all();
+    [quiet, logged]
+}
+
+/// The references of `names`.
+fn vrs(names: &[&str]) -> Vec<u32> {
+    names.iter().map(|n| vr(n)).collect()
+}
+
+/// The two runs' values and solver counters at a point, the same to the bit.
+fn assert_same_point(at: &str, got: &[(Vec<f64>, [i64; 5])]) {
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let [(a, ca), (b, cb)] = got else {
+        panic!("{at}: two runs expected");
+    };
+    assert_eq!(bits(a), bits(b), "{at}: {a:?} against {b:?}");
+    assert_eq!(ca, cb, "{at}: the solver's counters");
+}
+
 /// A point inside the solver's last step with the inputs held takes a short path when nothing
 /// is logged; with every log category on, every point takes the general one. Both answer
 /// the same to the bit, through input switches, inputs set at every point, a value repeated,
@@ -173,14 +197,11 @@ fn a_value_outside_its_domain_is_refused_with_discard_and_the_instance_goes_on()
 fn the_quiet_idle_point_answers_as_the_general_path() {
     // air drawn by the circuit, so that its port's accounting has something to count
     let drawn = [(vr("sigmaS"), 2e-5)];
-    let quiet = fill_up_master("quiet");
-    let logged = fill_up_master("logged");
-    logged.log_all();
-    for m in [&quiet, &logged] {
+    let mut masters = quiet_and_logged();
+    for m in &masters {
         assert_eq!(m.set(&drawn), fmi2Status::OK);
     }
-    let mut masters = [quiet, logged];
-    let reads: Vec<u32> = [
+    let reads = vrs(&[
         "p1",
         "p2",
         "p3",
@@ -190,10 +211,7 @@ fn the_quiet_idle_point_answers_as_the_general_path() {
         "mCircuit",
         "sigmaCircuitStep",
         "sigmaCircuitNext",
-    ]
-    .iter()
-    .map(|n| vr(n))
-    .collect();
+    ]);
     let (u, sigma_c, p_circuit) = (vr("U"), vr("sigmaC"), vr("pCircuit"));
     let sigma0 = masters[0].get(&[sigma_c])[0];
     for k in 0..3000u32 {
@@ -218,15 +236,7 @@ fn the_quiet_idle_point_answers_as_the_general_path() {
             assert_eq!(m.step(1e-3), fmi2Status::OK, "point {k}: {}", m.log());
             got.push((m.get(&reads), m.counters()));
         }
-        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-        assert_eq!(
-            bits(&got[0].0),
-            bits(&got[1].0),
-            "point {k}: {:?} against {:?}",
-            got[0].0,
-            got[1].0
-        );
-        assert_eq!(got[0].1, got[1].1, "point {k}: the solver's counters");
+        assert_same_point(&format!("point {k}"), &got);
     }
     assert!(
         masters[1].logged("doStep"),
@@ -290,22 +300,17 @@ impl Circuit {
 /// and a Gauss-Seidel master.
 #[test]
 fn the_quiet_path_holds_with_a_sampled_companion_under_jacobi_and_gauss_seidel() {
-    let reads: Vec<u32> = [
+    let reads = vrs(&[
         "p1",
         "p2",
         "xPV",
         "mCircuit",
         "sigmaCircuitStep",
         "sigmaCircuitNext",
-    ]
-    .iter()
-    .map(|n| vr(n))
-    .collect();
+    ]);
     let (sigma_s, u) = (vr("sigmaS"), vr("U"));
     for order in [Order::Jacobi, Order::GaussSeidel] {
-        let quiet = fill_up_master("quiet");
-        let logged = fill_up_master("logged");
-        logged.log_all();
+        let [quiet, logged] = quiet_and_logged();
         let mut runs = [(quiet, None::<Circuit>), (logged, None)];
         let (mut switches, mut idle, mut steps_before) = (0, 0, 0);
         for k in 0..6000u32 {
@@ -336,27 +341,17 @@ fn the_quiet_path_holds_with_a_sampled_companion_under_jacobi_and_gauss_seidel()
                     "{order:?} point {k}: {}",
                     m.log()
                 );
-                let out = m.get(&reads);
+                let mut out = m.get(&reads);
                 if sampled && matches!(order, Order::GaussSeidel) {
                     c.sample(out[1]);
                 }
                 c.step(1e-3);
                 switches = c.switches;
-                got.push((out, m.counters(), c.pc));
+                // the companion's reservoir compared too
+                out.push(c.pc);
+                got.push((out, m.counters()));
             }
-            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-            assert_eq!(
-                bits(&got[0].0),
-                bits(&got[1].0),
-                "{order:?} point {k}: {:?} against {:?}",
-                got[0].0,
-                got[1].0
-            );
-            assert_eq!(
-                got[0].1, got[1].1,
-                "{order:?} point {k}: the solver's counters"
-            );
-            assert_eq!(got[0].2.to_bits(), got[1].2.to_bits());
+            assert_same_point(&format!("{order:?} point {k}"), &got);
             if got[0].1[0] == steps_before {
                 idle += 1;
             }
