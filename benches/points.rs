@@ -1,8 +1,9 @@
 //! What a communication point costs, in instructions (`cargo bench --bench points`; runs
 //! itself under valgrind's callgrind, whose counts are stable on a noisy machine). The
 //! fill-up through the C API on the 1 ms grid, as an importer drives it (`fmi2SetReal` of
-//! `sigmaC`, `fmi2DoStep`, `fmi2GetReal` of `p1` and `p2` at every point, logging off), against
-//! the same 20 s in one `fmi2DoStep`: the difference is what the 20 000 points add. Also
+//! the solenoid voltage `U`, held at the fill-up's 0 V, `fmi2DoStep`, `fmi2GetReal` of `p1`
+//! and `p2` at every point, logging off), against the same 20 s in one `fmi2DoStep`: the
+//! difference is what the 20 000 points add. Also
 //! printed: the process's first `fmi2Instantiate` alone (callgrind's `--toggle-collect`),
 //! an importer's point (every input set, eleven outputs read, as the `fmu` bench drives
 //! it), and the whole lean fill-up at the fastest tolerance with p2 within 1e-4. Each kind of
@@ -14,8 +15,7 @@
 mod common;
 
 use common::coupled::RECORDED;
-use common::master::{vr, Master};
-use protection_valve::fmi::exports::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
+use common::master::{vr, Master, PointCalls};
 use protection_valve::model::state::INPUTS;
 
 const CASE: &str = "PV_POINTS_CASE";
@@ -28,7 +28,14 @@ fn run_case(case: &str) {
     let tolerance = if case == "fastest" { FASTEST } else { 1e-6 };
     let m = Master::start("points", tolerance, 20.0, &[]);
     let c = m.component();
-    let set = [vr("sigmaC")];
+    // as an importer calls them, through pointers (no call inlined into this loop)
+    let PointCalls {
+        set_real,
+        do_step,
+        get_real,
+    } = PointCalls::new();
+    // the magnet valve's voltage, as a pressure limiter sets it at every point (the fill-up's 0 V)
+    let set = [vr("U")];
     let get = [vr("p1"), vr("p2")];
     let mut out = [0.0; 2];
     match case {
@@ -37,9 +44,9 @@ fn run_case(case: &str) {
                 let t = f64::from(k) * 1e-3;
                 // SAFETY: arrays of the announced lengths; c is live.
                 unsafe {
-                    fmi2SetReal(c, set.as_ptr(), 1, [0.01].as_ptr());
-                    fmi2DoStep(c, t, 1e-3, 1);
-                    fmi2GetReal(c, get.as_ptr(), 2, out.as_mut_ptr());
+                    set_real(c, set.as_ptr(), 1, [0.0].as_ptr());
+                    do_step(c, t, 1e-3, 1);
+                    get_real(c, get.as_ptr(), 2, out.as_mut_ptr());
                 }
             }
         }
@@ -54,9 +61,9 @@ fn run_case(case: &str) {
                 let t = f64::from(k) * 1e-3;
                 // SAFETY: arrays of the announced lengths; c is live.
                 unsafe {
-                    fmi2SetReal(c, set.as_ptr(), set.len(), values.as_ptr());
-                    fmi2DoStep(c, t, 1e-3, 1);
-                    fmi2GetReal(c, get.as_ptr(), get.len(), all.as_mut_ptr());
+                    set_real(c, set.as_ptr(), set.len(), values.as_ptr());
+                    do_step(c, t, 1e-3, 1);
+                    get_real(c, get.as_ptr(), get.len(), all.as_mut_ptr());
                 }
             }
             out = [all[0], all[1]];
@@ -64,9 +71,9 @@ fn run_case(case: &str) {
         "single" => {
             // SAFETY: as above.
             unsafe {
-                fmi2SetReal(c, set.as_ptr(), 1, [0.01].as_ptr());
-                fmi2DoStep(c, 0.0, 20.0, 1);
-                fmi2GetReal(c, get.as_ptr(), 2, out.as_mut_ptr());
+                set_real(c, set.as_ptr(), 1, [0.0].as_ptr());
+                do_step(c, 0.0, 20.0, 1);
+                get_real(c, get.as_ptr(), 2, out.as_mut_ptr());
             }
         }
         _ => {}
@@ -167,13 +174,13 @@ fn main() {
     println!("  the 20 s in one fmi2DoStep            {:>12}", single);
     println!("  20 000 points of 1 ms                 {:>12}", grid);
     println!(
-        "  the points add {:.1} M, {:.0} per point (set 1 input, step, get 2 outputs)",
+        "  the points add {:.1} M, {:.0} per point (set U, step, get p1 and p2; the master's loop included)",
         (grid - single) as f64 / 1e6,
         (grid - single) as f64 / 20_000.0
     );
     let per = |n: u64| n as f64 / 20_000.0;
     println!(
-        "  inside the three calls, the solver's steps left out: {:.0} per point (set {:.0}, step {:.0}, get {:.0})",
+        "  the idle point, its three calls together (inside them, the solver's steps left out): {:.0} per point (set {:.0}, step {:.0}, get {:.0})",
         per(lean_calls),
         per(set),
         per(step),

@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::coupled::{run, scenario, Drive, Trace, DRIVES};
+use common::coupled::{run, run_lean, scenario, Drive, Trace, DRIVES};
 use common::master::{vr, Master};
 use protection_valve::fmi::types::fmi2Status;
 use protection_valve::simulation::scenario::Scenario;
@@ -82,6 +82,24 @@ fn circuit_defect_with_inputs_changing_at_every_point() {
 #[test]
 fn pressure_limiting_with_inputs_changing_at_every_point() {
     matrix("pressure-limiting");
+}
+
+/// The lean master of the CVODE comparison (`U` set, `p1` and `p2` read, all the inputs only
+/// at the scenario's switches) hands the solver what the importer's master does (every input
+/// at every point): each case ends at the same `p2`, to the bit.
+#[test]
+fn a_lean_master_ends_where_an_importer_does() {
+    for name in ["fill-up", "circuit-defect", "pressure-limiting"] {
+        let scn = scenario(name);
+        let importer = run(&scn, Drive::Held, 1e-3, 1e-5).unwrap_or_else(|e| panic!("{e}"));
+        let lean = run_lean(&scn, 1e-3, 1e-5).unwrap_or_else(|e| panic!("{e}"));
+        let end = importer.rows.last().map(|r| r[1]);
+        assert_eq!(
+            end.map(f64::to_bits),
+            Some(lean.to_bits()),
+            "{name}: {end:?} against {lean}"
+        );
+    }
 }
 
 /// With inputs that change at every point, the work per point is one restart: the step count

@@ -6,10 +6,10 @@
 
 mod common;
 
-use common::coupled::{scenario, CIRCUIT_K};
+use common::coupled::{input_vrs, scenario, start_values, CIRCUIT_K};
 use common::master::{vr, Master};
 use protection_valve::fmi::types::fmi2Status;
-use protection_valve::model::state::{d, INPUTS, NI};
+use protection_valve::model::state::{d, NI};
 use protection_valve::simulation::Grid;
 
 /// The README's bound on the mass balance, relative to the air handled.
@@ -19,14 +19,8 @@ const MASS_BOUND: f64 = 5e-11;
 /// and the masses supplied, drawn by the circuit, exhausted and leaked at the end.
 fn imbalance(name: &str, circuit: bool, noisy_u: bool) -> (f64, [f64; 4]) {
     let scn = scenario(name);
-    let input_vrs: Vec<u32> = INPUTS.iter().map(|s| vr(s.name)).collect();
-    let mut start: Vec<(u32, f64)> = scn
-        .parameters
-        .iter()
-        .chain(scn.start.iter())
-        .map(|(k, v)| (vr(k), *v))
-        .collect();
-    start.extend(input_vrs.iter().copied().zip(scn.inputs_at(0.0).values()));
+    let input_vrs = input_vrs();
+    let start = start_values(&scn);
     let mut m = Master::start(name, 1e-6, scn.stop_time, &start);
     let chambers = [vr("m1"), vr("m2"), vr("m3")];
     let ports = [vr("mSupply"), vr("mCircuit"), vr("mExhaust"), vr("mLeak")];

@@ -144,9 +144,16 @@ fn row(name: &str, rtol: f64, solver: &str, wall_s: f64, steps: u64, rejected: u
 
 const CASE: &str = "BENCH_FMU_CASE";
 
-/// Instructions of one FMU run through the C API (this program under callgrind).
+/// Instructions of one FMU run through the C API (this program under callgrind), as an
+/// importer drives it.
 fn fmu_instructions(name: &str, rtol: f64) -> Option<u64> {
     common::callgrind::instructions(CASE, &format!("{name} {rtol:e}"))
+}
+
+/// As [`fmu_instructions`], driven lean ([`common::coupled::run_lean`]): `U` set, one step,
+/// `p1` and `p2` read at every point.
+fn fmu_instructions_lean(name: &str, rtol: f64) -> Option<u64> {
+    common::callgrind::instructions(CASE, &format!("{name} {rtol:e} lean"))
 }
 
 fn scenario_dir() -> std::path::PathBuf {
@@ -255,6 +262,13 @@ fn compare_cvode(name: &str, scn: &Scenario, p2_ref: &[f64], range: f64) {
         .filter(|r| r.3 <= 1e-4)
         .min_by_key(|r| r.4.unwrap_or(u64::MAX));
     show("fastest with p2 within 1e-4", fastest, 1e-4);
+    if let Some(&(rtol, ..)) = fastest {
+        let lean = fmu_instructions_lean(name, rtol)
+            .map_or_else(|| "n/a".to_string(), |n| format!("{:.1} M", n as f64 / 1e6));
+        println!(
+            "{name:<18} FMU driven lean at that tolerance (U set, one step, p1 and p2 read at every point), the whole process: {lean} instructions"
+        );
+    }
 }
 
 fn main() {
@@ -268,8 +282,12 @@ fn main() {
         let Ok(scn) = Scenario::load(&scenario_dir().join(format!("{name}.json"))) else {
             std::process::exit(2);
         };
-        let r = common::coupled::run(&scn, common::coupled::Drive::Held, 1e-3, rtol);
-        std::process::exit(i32::from(r.is_err()));
+        let failed = if parts.next() == Some("lean") {
+            common::coupled::run_lean(&scn, 1e-3, rtol).is_err()
+        } else {
+            common::coupled::run(&scn, common::coupled::Drive::Held, 1e-3, rtol).is_err()
+        };
+        std::process::exit(i32::from(failed));
     }
     let dir = scenario_dir();
     let names = std::env::var("BDF_SCENARIOS")

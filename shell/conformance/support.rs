@@ -77,6 +77,30 @@ pub unsafe fn initialise<A: Api>(c: Instance) {
     }
 }
 
+/// Take the fresh co-simulation instance `c` into one of the phases both interfaces share,
+/// by number: 0 instantiated, 1 in initialisation mode, 2 initialised, 3 after a step, 4
+/// terminated, 5 in the error state (a step of NaN refused).
+pub unsafe fn into_phase<A: Api>(c: Instance, phase: u32) {
+    // SAFETY: c is a live instance.
+    unsafe {
+        if phase >= 1 {
+            A::enter_initialization(c, None, 0.0, None);
+        }
+        if phase >= 2 {
+            A::exit_initialization(c);
+        }
+        if phase >= 3 {
+            assert_eq!(A::do_step(c, 0.0, 1e-3, 1), Status::Ok);
+        }
+        if phase == 4 {
+            assert_eq!(A::terminate(c), Status::Ok);
+        }
+        if phase == 5 {
+            assert_eq!(A::do_step(c, 1e-3, f64::NAN, 1), Status::Error);
+        }
+    }
+}
+
 /// The output `fmu::OUTPUT` of `c`.
 pub unsafe fn output<A: Api>(c: Instance) -> f64 {
     let mut v = f64::NAN;

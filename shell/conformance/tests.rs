@@ -4,9 +4,11 @@
 use super::api::{Api, Instance, Kind, State, LOG};
 use super::fmi2::Fmi2;
 use super::fmi3::Fmi3;
-use super::support::{initialise, instantiate, logged_by, named, on_fresh, output, ready, said};
+use super::support::{
+    initialise, instantiate, into_phase, logged_by, named, on_fresh, output, ready, said,
+};
 use crate::fmu;
-use fmi_shell::{Model as _, Status};
+use fmi_shell::{Causality, Model as _, Status, VarType};
 use std::ffi::CString;
 
 both! {
@@ -443,21 +445,7 @@ fn a_co_simulation_instance_refuses_every_model_exchange_call<A: Api>() {
                 let name = format!("cs-refuses-me-{phase}-{k}");
                 let c = instantiate::<A>(&name, Kind::CoSimulation);
                 assert!(!c.is_null());
-                if phase >= 1 {
-                    A::enter_initialization(c, None, 0.0, None);
-                }
-                if phase >= 2 {
-                    A::exit_initialization(c);
-                }
-                if phase >= 3 {
-                    assert_eq!(A::do_step(c, 0.0, 1e-3, 1), Status::Ok);
-                }
-                if phase == 4 {
-                    assert_eq!(A::terminate(c), Status::Ok);
-                }
-                if phase == 5 {
-                    assert_eq!(A::do_step(c, 0.0, f64::NAN, 1), Status::Error);
-                }
+                into_phase::<A>(c, phase);
                 let s = model_exchange_call::<A>(c, k, n, ni);
                 assert_eq!(s, Status::Error, "{f} in phase {phase}");
                 assert!(logged_by::<A>(&name, f), "{f} refused without naming it");
@@ -574,5 +562,91 @@ fn random_model_exchange_sequences_never_panic<A: Api>() {
         }
     }
     assert!(!caught_panic::<A>("random-me"), "a panic was caught inside the FMU");
+}
+}
+
+both! {
+/// The calls a master makes at every point (a set of a value held already, a step, a get)
+/// have quick paths that skip the instance's checks, found once after each call the whole
+/// way: through the phases of an instance with logging off, each is still allowed exactly
+/// where the standard allows it, and logging switched on and off again between steps is
+/// seen by the next step.
+fn the_calls_of_a_point_keep_the_phase_rules_with_logging_off<A: Api>() {
+    let vars = fmu::Model::variables();
+    let input = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+        .find_map(|v| Some((v.vr, v.start?)));
+    // SAFETY: live instances; arrays of one element.
+    unsafe {
+        // Instantiated, in initialisation mode, initialised, after a step, terminated, and in
+        // the error state; each call on an instance of its own (a refused call leaves the
+        // instance in the error state).
+        let ok_if = |allowed: bool| if allowed { Status::Ok } else { Status::Error };
+        for phase in 0..6 {
+            for call in 0..3 {
+                let name = format!("point-phases-{phase}-{call}");
+                let c = super::support::instantiate_logging::<A>(&name, Kind::CoSimulation, 0);
+                assert!(!c.is_null());
+                into_phase::<A>(c, phase);
+                match (call, input) {
+                    (0, _) => {
+                        let mut v = f64::NAN;
+                        let get = A::get_real(c, [fmu::OUTPUT].as_ptr(), 1, &mut v);
+                        assert_eq!(get, ok_if(phase >= 1), "get in phase {phase}");
+                    }
+                    (1, Some((vr, start))) => {
+                        let set = A::set_real(c, [vr].as_ptr(), 1, [start].as_ptr());
+                        assert_eq!(set, ok_if(phase <= 3), "set of a held input in phase {phase}");
+                    }
+                    (1, None) => {}
+                    _ => {
+                        let t = if phase >= 3 { 1e-3 } else { 0.0 };
+                        let step = A::do_step(c, t, 1e-3, 1);
+                        assert_eq!(step, ok_if(phase == 2 || phase == 3), "step in phase {phase}");
+                    }
+                }
+                A::free(c);
+            }
+        }
+        // Logging switched on between steps, then off, and so twice: each three steps with it
+        // on log what three steps of an instance logging from its instantiation log, and
+        // none with it off (the quick step, which logs nothing, is taken only then).
+        let lines = |name: &str| {
+            let who = named::<A>(name);
+            LOG.lock()
+                .map(|l| l.iter().filter(|m| m.0 == who).count())
+                .unwrap_or(0)
+        };
+        let steps = |c: Instance, t: &mut f64| {
+            for _ in 0..3 {
+                assert_eq!(A::do_step(c, *t, 1e-3, 1), Status::Ok);
+                *t += 1e-3;
+            }
+        };
+        let reference = instantiate::<A>("point-logging-from-start", Kind::CoSimulation);
+        assert!(!reference.is_null());
+        A::enter_initialization(reference, None, 0.0, None);
+        A::exit_initialization(reference);
+        let before = lines("point-logging-from-start");
+        steps(reference, &mut 0.0);
+        let per_three = lines("point-logging-from-start") - before;
+        A::free(reference);
+        let c = super::support::instantiate_logging::<A>("point-logging", Kind::CoSimulation, 0);
+        assert!(!c.is_null());
+        A::enter_initialization(c, None, 0.0, None);
+        A::exit_initialization(c);
+        let mut t = 0.0;
+        for on in [1, 0, 1, 0] {
+            assert_eq!(A::set_debug_logging(c, on, 0, std::ptr::null()), Status::Ok);
+            let before = lines("point-logging");
+            steps(c, &mut t);
+            let logged = lines("point-logging") - before;
+            let expected = if on == 1 { per_three } else { 0 };
+            assert_eq!(logged, expected, "lines of three steps with logging {on}");
+        }
+        assert_eq!(A::time(c).map(|x| (x - t).abs() < 1e-12), Some(true));
+        A::free(c);
+    }
 }
 }

@@ -102,12 +102,50 @@ where
             Status::Error
         }
     };
+    inst.refresh_quick();
     // The messages go out after the last use of the instance: an importer that calls back
     // into it from its logger finds it free.
     if let Some((target, messages)) = inst.logger.release() {
         target.send(messages);
     }
     status
+}
+
+/// A call on the way most calls go, `f` on the instance behind `c`: `true` when `f` did the
+/// whole call, with nothing refused and nothing to log; `false` (`c` not an instance, or `f`
+/// declined, having changed nothing) sends the call the whole way, [`call`], which checks it
+/// again from the start. A panic in `f` is caught and sends it there too.
+///
+/// # Safety
+/// As for [`component`].
+#[inline(always)]
+pub unsafe fn quick<M: Model>(c: *mut c_void, f: impl FnOnce(&mut Instance<M>) -> bool) -> bool {
+    // SAFETY: the contract of `component` is this function's.
+    let Some(comp) = (unsafe { component::<M>(c) }) else {
+        return false;
+    };
+    let inst = &mut comp.inst;
+    catch_unwind(AssertUnwindSafe(|| f(inst))).unwrap_or(false)
+}
+
+/// The references of a quick get or set whose arrays are as a call needs them (as many values
+/// as references, at least one, neither array NULL); `None` leaves them to the whole way's
+/// checks and messages.
+///
+/// # Safety
+/// `vr` is NULL or holds `nvr` elements.
+#[inline(always)]
+unsafe fn quick_references<'a>(
+    vr: *const u32,
+    nvr: usize,
+    n_values: usize,
+    values_null: bool,
+) -> Option<&'a [u32]> {
+    if nvr != n_values || nvr == 0 || nvr > MAX_ELEMENTS || vr.is_null() || values_null {
+        return None;
+    }
+    // SAFETY: non-NULL with nvr elements by the contract.
+    Some(unsafe { std::slice::from_raw_parts(vr, nvr) })
 }
 
 /// Arrays longer than any importer needs (every variable a thousand times over) are refused
@@ -281,6 +319,7 @@ pub fn instantiate<M: Model>(req: Instantiation) -> *mut c_void {
             inst.logger.set_debug(true, None);
         }
         inst.logger.fix_initial();
+        inst.refresh_quick();
         Box::into_raw(Box::new(Component {
             tag: Component::<M>::TAG,
             inst,
@@ -392,7 +431,26 @@ fn unavailable(name: &str) -> &'static str {
 
 /// # Safety
 /// `c` is NULL or an instance of this FMU; `vr` and `value` are NULL or hold `nvr` elements.
+#[inline(always)]
 pub unsafe fn get_real<M: Model>(
+    c: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut f64,
+    n_values: usize,
+) -> Status {
+    // SAFETY: the contract of this function.
+    if unsafe { get_real_quick::<M>(c, vr, nvr, value, n_values) } {
+        return Status::Ok;
+    }
+    // SAFETY: as above.
+    unsafe { get_real_checked::<M>(c, vr, nvr, value, n_values) }
+}
+
+/// # Safety
+/// As for [`get_real`].
+#[inline(never)]
+unsafe fn get_real_checked<M: Model>(
     c: *mut c_void,
     vr: *const u32,
     nvr: usize,
@@ -458,7 +516,77 @@ pub const PANIC_VR: u32 = 0xDEAD;
 
 /// # Safety
 /// `c` is NULL or an instance of this FMU; `vr` and `value` are NULL or hold `nvr` elements.
+#[inline(always)]
 pub unsafe fn set_real<M: Model>(
+    c: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    value: *const f64,
+    n_values: usize,
+) -> Status {
+    // SAFETY: the contract of this function.
+    if unsafe { set_real_held::<M>(c, vr, nvr, value, n_values) } {
+        return Status::Ok;
+    }
+    // SAFETY: as above.
+    unsafe { set_real_checked::<M>(c, vr, nvr, value, n_values) }
+}
+
+/// The set a master makes at most points: every value valid and held already
+/// ([`Instance::holds_all`]), so that there is nothing to write, refuse or log. `false` sends
+/// the call the whole way, which checks it again from the start.
+///
+/// # Safety
+/// As for [`set_real`].
+#[inline(always)]
+unsafe fn set_real_held<M: Model>(
+    c: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    value: *const f64,
+    n_values: usize,
+) -> bool {
+    // SAFETY: the contract of this function.
+    let Some(vrs) = (unsafe { quick_references(vr, nvr, n_values, value.is_null()) }) else {
+        return false;
+    };
+    // SAFETY: non-NULL with nvr elements by the contract.
+    let vals = unsafe { std::slice::from_raw_parts(value, nvr) };
+    #[cfg(feature = "panic-injection")]
+    if vrs.contains(&PANIC_VR) {
+        return false;
+    }
+    // SAFETY: the contract of this function.
+    unsafe { quick::<M>(c, |inst| inst.holds_all(vrs, vals)) }
+}
+
+/// The get a master makes at most points ([`Instance::read_all`]): `false` sends the call the
+/// whole way.
+///
+/// # Safety
+/// As for [`get_real`].
+#[inline(always)]
+unsafe fn get_real_quick<M: Model>(
+    c: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut f64,
+    n_values: usize,
+) -> bool {
+    // SAFETY: the contract of this function.
+    let Some(vrs) = (unsafe { quick_references(vr, nvr, n_values, value.is_null()) }) else {
+        return false;
+    };
+    // SAFETY: non-NULL with nvr elements by the contract.
+    let out = unsafe { std::slice::from_raw_parts_mut(value, nvr) };
+    // SAFETY: the contract of this function.
+    unsafe { quick::<M>(c, |inst| inst.read_all(vrs, out)) }
+}
+
+/// # Safety
+/// As for [`set_real`].
+#[inline(never)]
+unsafe fn set_real_checked<M: Model>(
     c: *mut c_void,
     vr: *const u32,
     nvr: usize,

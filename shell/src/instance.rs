@@ -25,11 +25,7 @@ impl<M: Model> Core<M> {
         let d = M::INFO.default_experiment;
         Core {
             phase: Phase::Instantiated,
-            experiment: Experiment {
-                tolerance: d.tolerance,
-                start_time: 0.0,
-                stop_time: None,
-            },
+            experiment: Experiment::new(d.tolerance, 0.0, None),
             time: 0.0,
             last_successful_time: 0.0,
             terminated: false,
@@ -73,6 +69,21 @@ pub struct Instance<M: Model> {
     pub early_return: bool,
     /// the last step ended early, at an event the importer is to handle in Event Mode
     pub returned_early: bool,
+    /// what the quick paths would check of the instance before anything else, found once
+    /// after each call the whole way ([`Instance::refresh_quick`]): nothing else changes it
+    quick: Quick,
+}
+
+/// Which quick paths the instance's state lets through ([`Instance::holds_all`],
+/// [`Instance::step_quietly`], [`Instance::read_all`]): each still checks its arguments and
+/// the model's own conditions.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Quick {
+    /// the phase's bit ([`Phase::bit`], which a variable's `settable_in` holds) where a
+    /// set is allowed, else 0
+    set: u32,
+    step: bool,
+    get: bool,
 }
 
 impl<M: Model> Instance<M> {
@@ -94,6 +105,7 @@ impl<M: Model> Instance<M> {
             event_mode: false,
             early_return: false,
             returned_early: false,
+            quick: Quick::default(),
         }
     }
 
@@ -212,11 +224,11 @@ impl<M: Model> Instance<M> {
                 .into());
             }
         }
-        self.core.experiment = Experiment {
-            tolerance: tolerance.unwrap_or(M::INFO.default_experiment.tolerance),
-            start_time: start,
-            stop_time: stop,
-        };
+        self.core.experiment = Experiment::new(
+            tolerance.unwrap_or(M::INFO.default_experiment.tolerance),
+            start,
+            stop,
+        );
         self.core.time = start;
         Ok(status)
     }
@@ -467,7 +479,7 @@ impl<M: Model> Instance<M> {
         // An unknown reference ends the call with Error where it stands, as a value that is
         // not finite does (the values before it are written, as the Reference FMUs do): a
         // second pass over the references would cost a tenth of an importer's point.
-        let mut cache = self.core.model.cache();
+        let mut cache = self.core.model.cache(vrs.len());
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             *slot = self.read_real(*vr, &mut cache)?;
         }
@@ -553,7 +565,7 @@ impl<M: Model> Instance<M> {
         } else {
             Vec::new()
         };
-        let mut cache = self.core.model.cache();
+        let mut cache = self.core.model.cache(vrs.len());
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             match extra(*vr) {
                 Some(Extra::Time) => {
@@ -596,7 +608,7 @@ impl<M: Model> Instance<M> {
                 .into());
             }
         }
-        let mut cache = self.core.model.cache();
+        let mut cache = self.core.model.cache(vrs.len());
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = self.lookup(*vr, VarType::Real)?;
             let d = self.core.model.output_derivative(v.binding, &mut cache);
@@ -719,7 +731,7 @@ impl<M: Model> Instance<M> {
         for vr in vrs {
             self.lookup(*vr, VarType::Integer)?;
         }
-        let mut cache = self.core.model.cache();
+        let mut cache = self.core.model.cache(vrs.len());
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = self.lookup(*vr, VarType::Integer)?;
             *slot = self.core.model.integer(v.binding, &mut cache);
@@ -747,22 +759,81 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Find again which quick paths the instance lets through: after the instantiation and
+    /// after every call the whole way ([`crate::ffi::call`]), the only places where what
+    /// they check changes (the phase, the interface, the poisoning, the logging, what is
+    /// pending). A quick path changes none of it.
+    pub fn refresh_quick(&mut self) {
+        let clear = !self.poisoned;
+        let allowed = |c: Call| {
+            clear
+                && c.allows(self.core.phase, self.standard)
+                && c.of_interface(self.exchange, self.standard)
+        };
+        self.quick = Quick {
+            set: if allowed(Call::SetReal) {
+                self.core.phase.bit()
+            } else {
+                0
+            },
+            step: allowed(Call::DoStep)
+                && !(M::EVENT_MODE && self.event_mode && self.early_return)
+                && self.logger.quiet()
+                && self.pending.is_empty(),
+            // FMI 3.0's getter reads from its own table
+            get: allowed(Call::GetReal) && self.standard == Standard::Fmi2,
+        };
+    }
+
+    /// Every value may be set now ([`Instance::set_real`]'s checks pass) and its variable holds
+    /// it already ([`Model::holds`]): such a set changes nothing. A set of one value, a lean
+    /// master's, is checked without the loop.
+    #[inline(always)]
+    pub fn holds_all(&self, vrs: &[u32], vals: &[f64]) -> bool {
+        match (vrs, vals) {
+            ([vr], [val]) => self.holds(*vr, *val),
+            _ => self.holds_each(vrs, vals),
+        }
+    }
+
+    #[inline(never)]
+    fn holds_each(&self, vrs: &[u32], vals: &[f64]) -> bool {
+        vrs.iter().zip(vals).all(|(vr, val)| self.holds(*vr, *val))
+    }
+
+    #[inline(always)]
+    fn holds(&self, vr: u32, val: f64) -> bool {
+        self.index.real(vr).is_some_and(|s| {
+            // a value held is one admitted when it was set, finite: no check of its own
+            u32::from(s.settable_in) & self.quick.set != 0 && self.core.model.holds(s.binding, val)
+        })
+    }
+
     /// Values are checked before any is written: a call with an error writes none. A value the
     /// model does not admit (an input outside its domain) is refused alone with `fmi2Discard`
     /// and keeps its value.
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Outcome<M> {
         self.require(Call::SetReal)?;
         let phase = self.core.phase.bit();
-        for (vr, val) in vrs.iter().zip(vals.iter()) {
+        // Every value is checked before any is written; the first that changes its variable
+        // is where the writing starts (a master that sets held inputs writes nothing).
+        let mut changes = None;
+        for (i, (vr, val)) in vrs.iter().zip(vals.iter()).enumerate() {
             let Some(s) = self.index.real(*vr) else {
                 return Err(self.unknown(*vr, VarType::Real));
             };
             if u32::from(s.settable_in) & phase == 0 || !val.is_finite() {
                 return Err(self.not_settable(usize::from(s.row), *val));
             }
+            if changes.is_none() && !self.core.model.holds(s.binding, *val) {
+                changes = Some(i);
+            }
         }
+        let Some(from) = changes else {
+            return Ok(Status::Ok);
+        };
         let mut refused: Option<Vec<String>> = None;
-        for (vr, val) in vrs.iter().zip(vals.iter()) {
+        for (vr, val) in vrs.iter().zip(vals.iter()).skip(from) {
             let Some(s) = self.index.real(*vr) else {
                 return Err(self.unknown(*vr, VarType::Real));
             };
@@ -830,12 +901,11 @@ impl<M: Model> Instance<M> {
         let to = t + h;
         let slack = crate::model::clock_slack(t) + 1e-6 * h;
         let stop_time = c.experiment.stop_time;
-        let ok = h > 0.0
-            && h <= f64::MAX
-            && (tc - t).abs() <= slack
-            && to > t
+        // With the clock finite, `to` past it and finite is `h` finite and > 0.
+        let ok = to > t
             && to < f64::INFINITY
-            && stop_time.is_none_or(|stop| to <= stop + 1e-10 * stop.abs().max(1.0) + 1e-6 * h);
+            && (tc - t).abs() <= slack
+            && to <= c.experiment.stop_reach() + 1e-6 * h;
         if !ok {
             return Err(self.target_refusal(tc, h));
         }
@@ -893,7 +963,7 @@ impl<M: Model> Instance<M> {
         }
         let stop_time = c.experiment.stop_time;
         if let Some(stop) = stop_time {
-            if to > stop + 1e-10 * stop.abs().max(1.0) + 1e-6 * h {
+            if to > c.experiment.stop_reach() + 1e-6 * h {
                 return Err(CallError::Argument(format!(
                     "the step to t = {to} s passes stopTime = {stop} s"
                 ))
@@ -905,6 +975,40 @@ impl<M: Model> Instance<M> {
             to,
             stop: stop_time.map_or(f64::INFINITY, |s| s.max(to)),
         })
+    }
+
+    /// [`Instance::do_step`] for a step [`Model::idle_step`] takes, with no log category on
+    /// and no line held: nothing to log or refuse. `false`, having changed nothing, sends the
+    /// call the whole way.
+    #[inline(always)]
+    pub fn step_quietly(&mut self, tc: f64, h: f64) -> bool {
+        if !self.quick.step {
+            return false;
+        }
+        let Ok(req) = self.target(tc, h) else {
+            return false;
+        };
+        if !self.core.model.idle_step(&req) {
+            return false;
+        }
+        self.returned_early = false;
+        self.core.time = req.to;
+        self.core.last_successful_time = req.to;
+        true
+    }
+
+    /// [`Instance::get_real`] of values all there and finite (FMI 2.0's table): `false` sends
+    /// the call the whole way, which reads them again from the start and says what is wrong.
+    /// Reading logs nothing.
+    #[inline(always)]
+    pub fn read_all(&self, vrs: &[u32], out: &mut [f64]) -> bool {
+        if !self.quick.get {
+            return false;
+        }
+        let bindings = vrs
+            .iter()
+            .map(|vr| self.index.real(*vr).map(|s| &s.binding));
+        self.core.model.read_reals(bindings, out)
     }
 
     #[inline(always)]

@@ -41,6 +41,27 @@ pub struct Experiment {
     pub tolerance: f64,
     pub start_time: f64,
     pub stop_time: Option<f64>,
+    /// the stop time with the round-off an importer's clock may carry
+    /// ([`Experiment::stop_reach`]), found once rather than at every step
+    stop_reach: f64,
+}
+
+impl Experiment {
+    pub fn new(tolerance: f64, start_time: f64, stop_time: Option<f64>) -> Self {
+        Experiment {
+            tolerance,
+            start_time,
+            stop_time,
+            stop_reach: stop_time.map_or(f64::INFINITY, |stop| stop + 1e-10 * stop.abs().max(1.0)),
+        }
+    }
+
+    /// How far past the stop time a step may end besides a millionth of the step itself
+    /// (infinite without a stop time): 1e-10 of it, at least 1e-10 s.
+    #[inline(always)]
+    pub fn stop_reach(&self) -> f64 {
+        self.stop_reach
+    }
 }
 
 /// The shell's part of an FMU state being read back, for the model's checks.
@@ -76,6 +97,28 @@ pub fn clock_slack(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
 }
 
+/// [`Model::read_reals`] the plain way: each value by [`Model::real`], with one cache for
+/// the values `out` holds.
+#[inline(never)]
+pub fn read_with_cache<'b, M: Model>(
+    model: &M,
+    bindings: impl Iterator<Item = Option<&'b M::Binding>>,
+    out: &mut [f64],
+) -> bool {
+    let mut cache = model.cache(out.len());
+    for (b, slot) in bindings.zip(out.iter_mut()) {
+        let Some(b) = b else {
+            return false;
+        };
+        let v = model.real(*b, &mut cache);
+        if !v.is_finite() {
+            return false;
+        }
+        *slot = v;
+    }
+    true
+}
+
 /// One communication step asked of the model: from `from` to `to` with the inputs held; the
 /// model may integrate up to `stop` (the stop time, or `to`) to look ahead.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -108,6 +151,11 @@ pub struct EventUpdate {
 pub struct Pending(Vec<(f64, Category, String)>);
 
 impl Pending {
+    /// No line is held for a later time.
+    #[inline(always)]
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
     #[inline]
     pub fn roll_back(&mut self, t: f64) {
         self.0.retain(|(te, _, _)| *te <= t);
@@ -192,10 +240,11 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
 
     fn variables() -> Vec<Variable<Self::Binding>>;
 
-    /// The cache one get call starts from: what every read of the call would look up alike
-    /// may be looked up here, once.
+    /// The cache one get call of `reads` values starts from: what every read of the call
+    /// would look up alike may be looked up here, once.
     #[inline(always)]
-    fn cache(&self) -> Self::Cache<'_> {
+    fn cache(&self, reads: usize) -> Self::Cache<'_> {
+        let _ = reads;
         Self::Cache::default()
     }
 
@@ -217,6 +266,19 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
         log: &mut Log<'_>,
     ) -> Result<(), Self::Error>;
 
+    /// The Reals at `bindings` (as many as `out` holds) into `out`, as [`Model::real`] gives
+    /// them with one cache for the call ([`read_with_cache`]): `false` (a binding `None`, a
+    /// value NaN or infinite) leaves the call to the whole way, which reads them again and
+    /// says what is wrong. A model may find the values a point reads most without a cache.
+    #[inline(always)]
+    fn read_reals<'b>(
+        &self,
+        bindings: impl Iterator<Item = Option<&'b Self::Binding>>,
+        out: &mut [f64],
+    ) -> bool {
+        read_with_cache(self, bindings, out)
+    }
+
     /// The value of a Real; `NaN` or an infinity is refused by the shell with an error.
     fn real(&self, b: Self::Binding, cache: &mut Self::Cache<'_>) -> f64;
 
@@ -228,8 +290,9 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     }
 
     /// The value to take for `value` if the variable may take it (an input's domain), else the
-    /// reason; called for every value of an `fmi2SetReal` before any is written. By default
-    /// every finite value is taken as it is.
+    /// reason; called for each value of an `fmi2SetReal` whose references, phases and
+    /// finiteness all passed, before that value is written. By default every finite value is
+    /// taken as it is.
     fn admit(&self, b: Self::Binding, value: f64) -> Result<f64, String> {
         let _ = b;
         Ok(value)
@@ -237,6 +300,16 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
 
     /// Write a value `admit` let through.
     fn set_real(&mut self, b: Self::Binding, value: f64);
+
+    /// The variable at `b` holds `value` already, to the bit: setting it would change nothing,
+    /// so an `fmi2SetReal` of such values only checks them. A value held is one the model
+    /// admitted, never NaN or an infinity: the quick set checks no finiteness of its own. By
+    /// default nothing is taken as held.
+    #[inline(always)]
+    fn holds(&self, b: Self::Binding, value: f64) -> bool {
+        let _ = (b, value);
+        false
+    }
 
     /// [`Model::admit`], then [`Model::set_real`] of what it let through: one value of an
     /// `fmi2SetReal` whose references, phases and finiteness are checked. A model may answer
@@ -246,6 +319,15 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
         let x = self.admit(b, value)?;
         self.set_real(b, x);
         Ok(())
+    }
+
+    /// The step to `req.to` if it needs no solver step and nothing is to be logged (the caller
+    /// knows no log category is on): `false`, having changed nothing, sends it to
+    /// [`Model::step`]. By default every step is [`Model::step`]'s.
+    #[inline(always)]
+    fn idle_step(&mut self, req: &StepRequest) -> bool {
+        let _ = req;
+        false
     }
 
     /// Integrate one communication step.

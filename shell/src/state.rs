@@ -134,11 +134,7 @@ fn read_payload<M: Model>(r: &mut Reader<'_>) -> R<Core<M>> {
         .into());
     }
     let terminated = r.flag("terminated")?;
-    let experiment = Experiment {
-        tolerance,
-        start_time,
-        stop_time: has_stop.then_some(stop),
-    };
+    let experiment = Experiment::new(tolerance, start_time, has_stop.then_some(stop));
     let at = Restore {
         phase,
         experiment,

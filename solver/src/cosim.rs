@@ -96,17 +96,23 @@ where
     }
 
     /// [`CoSimulation::advance_to`] for a target inside the last step, for a caller that
-    /// knows the inputs it would hand over are those held: the mode at the target, as the
-    /// general path answers it without a step, and quadrature `k` there
-    /// ([`Integrator::quadrature_at`]). `None` when a step is to be taken.
+    /// knows the inputs it would hand over are those held and the target inside the last
+    /// step's segment (`t0 <= target`, before both its end and where the solver stopped: the
+    /// window the caller found when the solver last stepped): the mode at the target, as the
+    /// general path answers it without a step, quadrature `k` there and the target's place in
+    /// the segment ([`Segment::position`](super::integrator::Segment::position)), without
+    /// looking again.
     #[inline(always)]
-    pub fn idle_to(&mut self, target: f64, k: usize) -> Option<(S::Mode, f64)> {
-        if self.integrator.state.t >= target {
-            self.changing = false;
-            self.integrator.mode_and_quadrature_at(target, k)
-        } else {
-            None
-        }
+    pub fn idle_within(&mut self, target: f64, k: usize) -> Option<(S::Mode, f64, Option<f64>)> {
+        let seg = self.integrator.last_segment()?;
+        debug_assert!(
+            self.integrator.segment_for(target).is_some(),
+            "{target} s outside"
+        );
+        let s = seg.position(target);
+        let found = (seg.mode, seg.quadrature_at_position(s, k)?, Some(s));
+        self.changing = false;
+        Some(found)
     }
 
     /// The step of [`CoSimulation::step`], ending in `finish` at the target: its failure

@@ -223,17 +223,18 @@ impl<const N: usize, Mo, const Q: usize> Segment<N, Mo, Q> {
     /// Quadrature `k` at `t`: that component of [`Segment::z_at`], to the bit.
     #[inline]
     pub fn quadrature_at(&self, t: f64, k: usize) -> Option<f64> {
+        self.quadrature_at_position(self.s(t), k)
+    }
+
+    /// [`Segment::quadrature_at`] at the [`Segment::position`] `s`.
+    #[inline(always)]
+    pub fn quadrature_at_position(&self, s: f64, k: usize) -> Option<f64> {
         let d = [
             *self.dense_z[0].get(k)?,
             *self.dense_z[1].get(k)?,
             *self.dense_z[2].get(k)?,
         ];
-        Some(rodas::dense_one(
-            *self.z0.get(k)?,
-            *self.z1.get(k)?,
-            d,
-            self.s(t),
-        ))
+        Some(rodas::dense_one(*self.z0.get(k)?, *self.z1.get(k)?, d, s))
     }
 
     /// The quadratures at `t` (clamped to the segment).
@@ -365,13 +366,20 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         }
     }
 
-    /// The segment that [`Integrator::state_at`] answers `t` from, if not the current state.
+    /// The segment that [`Integrator::state_at`] answers `t` from, if not the current state:
+    /// the last one, for `t` in its [`Integrator::last_span`].
     #[inline(always)]
     pub fn segment_for(&self, t: f64) -> Option<&Segment<N, Mo, Q>> {
+        let (lo, hi) = self.last_span()?;
+        self.state.segment.as_ref().filter(|_| t >= lo && t < hi)
+    }
+
+    /// The times `lo <= t < hi` the last segment answers for: from its start up to its end
+    /// or the current time, whichever is first (a restart inside it moves the time back).
+    #[inline(always)]
+    pub fn last_span(&self) -> Option<(f64, f64)> {
         let s = &self.state;
-        s.segment
-            .as_ref()
-            .filter(|seg| t < s.t && t >= seg.t0 && t < seg.t_end)
+        s.segment.as_ref().map(|seg| (seg.t0, s.t.min(seg.t_end)))
     }
 
     /// The mode at `t`: that of [`Integrator::state_at`], without the state.
@@ -399,13 +407,32 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         }
     }
 
-    /// [`Integrator::mode_at`] and [`Integrator::quadrature_at`] with one look for the segment.
+    /// [`Integrator::mode_at`] and [`Integrator::quadrature_at`] with one look for the segment,
+    /// and where `t` lies: its [`Segment::position`] in [`Integrator::last_segment`], or `None`
+    /// at the current state (what a reader of `t` finds without looking again).
     #[inline(always)]
-    pub fn mode_and_quadrature_at(&self, t: f64, k: usize) -> Option<(Mo, f64)> {
+    pub fn mode_quadrature_and_place_at(&self, t: f64, k: usize) -> Option<(Mo, f64, Option<f64>)> {
         match self.segment_for(t) {
-            Some(seg) => Some((seg.mode, seg.quadrature_at(t, k)?)),
-            None => Some((self.state.mode, *self.state.z.get(k)?)),
+            Some(seg) => {
+                let s = seg.position(t);
+                Some((seg.mode, seg.quadrature_at_position(s, k)?, Some(s)))
+            }
+            None => Some((self.state.mode, *self.state.z.get(k)?, None)),
         }
+    }
+
+    /// [`Integrator::quadrature_at`] and the place of `t` as
+    /// [`Integrator::mode_quadrature_and_place_at`] gives it.
+    #[inline]
+    pub fn quadrature_and_place_at(&self, t: f64, k: usize) -> Option<(f64, Option<f64>)> {
+        self.mode_quadrature_and_place_at(t, k)
+            .map(|(_, z, at)| (z, at))
+    }
+
+    /// The last accepted step, which the places above are positions in.
+    #[inline(always)]
+    pub fn last_segment(&self) -> Option<&Segment<N, Mo, Q>> {
+        self.state.segment.as_ref()
     }
 
     /// The quadratures at `t`, in the last accepted segment or at the current time.

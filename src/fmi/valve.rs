@@ -17,7 +17,7 @@ use crate::simulation::ValveSystem;
 use crate::solver::integrator::Segment;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
 use fmi_shell::logger::{Category, LogCategory};
-use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::model::{read_with_cache, DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
 use fmi_shell::Status;
 use fmi_shell::{CallError, EventUpdate, Exchange, Experiment, Fail, Model, ModelError};
@@ -67,6 +67,10 @@ pub struct Valve {
     /// with `lazy`: the mass through the circuit port at that time, which the step that set
     /// it interpolated already (the next step starts from it)
     pub lazy_circuit: f64,
+    /// with `lazy` (`None` whenever `lazy` is): where that time lies in the solver's last step
+    /// ([`hybrid_solver::integrator::Integrator::mode_quadrature_and_place_at`]), which the
+    /// step that set it found already: a get finds the state's components without looking
+    pub lazy_at: Option<f64>,
     /// the mean flow through the circuit port over the last communication step
     pub circuit_step: f64,
     /// `sigmaCircuitNext`, fixed at the end of the last step (so that setting the inputs
@@ -78,26 +82,57 @@ pub struct Valve {
     pub running: Option<Running>,
     /// initialised for model exchange: the importer integrates `x` and `ports`
     pub exchange: bool,
-    /// `inputs` are what the running solver holds: no value was set since its last step that
-    /// differs from the one there, so a point inside the last step need not compare them
-    pub held: bool,
+    /// Where a step may end without the solver, found when the solver last stepped: inside
+    /// its last step (from its start up to the end it reached) while `inputs` are what it
+    /// holds. Emptied by any value set that differs from the one there (or a parameter or
+    /// start value set, or a failed step), so a point inside the last step need compare no
+    /// input; an empty window (the solver's own path) is always safe.
+    pub idle: IdleWindow,
+}
+
+/// The targets `lo <= t < hi` of [`Valve::idle`]; empty unless the valve stepped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IdleWindow {
+    lo: f64,
+    hi: f64,
+}
+
+impl IdleWindow {
+    pub const EMPTY: IdleWindow = IdleWindow {
+        lo: f64::INFINITY,
+        hi: f64::NEG_INFINITY,
+    };
+
+    /// The window of the running solver: its last step, up to where it stopped.
+    fn of(running: Option<&Running>) -> IdleWindow {
+        running
+            .and_then(|r| r.integrator.last_span())
+            .map_or(IdleWindow::EMPTY, |(lo, hi)| IdleWindow { lo, hi })
+    }
+
+    #[inline(always)]
+    fn holds(&self, t: f64) -> bool {
+        t >= self.lo && t < self.hi
+    }
 }
 
 /// What one get call computes at most once: where the clock lies in the solver's last step
-/// (when the state is read from there), the whole state at the clock (once more than
-/// [`Cache::ALONE`] components are read) and the model's evaluation there.
+/// (when the state is read from there), the whole state at the clock (for a call of more
+/// than [`Cache::ALONE`] values) and the model's evaluation there.
 #[derive(Default)]
 pub struct Cache<'a> {
     at: Option<(&'a Segment<NQ, Mode, NZ>, f64)>,
-    reads: u8,
+    /// the call's states are interpolated component by component, not as the whole state
+    alone: bool,
     x: Option<State>,
     evaluation: Option<Evaluation<f64>>,
 }
 
 impl Cache<'_> {
-    /// Components interpolated alone before the whole state is: a point that reads `p1` and
-    /// `p2` costs two components, one that reads eleven values one state.
-    const ALONE: u8 = 2;
+    /// The most values a call reads with its states interpolated alone: a point that reads
+    /// `p1` and `p2` costs two components, one that reads eleven values (temperatures among
+    /// them, two states each) one state.
+    const ALONE: usize = 2;
 }
 
 /// Why the valve refused or could not do what was asked.
@@ -181,7 +216,7 @@ impl Valve {
     /// Write the state and the ports at the clock into `x` and `ports` (see [`Valve::lazy`]).
     pub fn settle(&mut self) {
         (self.x, self.ports) = (self.x_now(), self.ports_now());
-        self.lazy = None;
+        (self.lazy, self.lazy_at) = (None, None);
     }
 
     /// The mass through each port at the FMU's clock.
@@ -290,16 +325,19 @@ impl Valve {
         }
         match res {
             Ok((mode, _)) => {
-                self.held = true;
-                let through = self.port_component_in_solver(req.to);
-                self.account(req, mode, through_before, through);
+                self.idle = IdleWindow::of(self.running.as_ref());
+                let (through, at) = self.port_in_solver(req.to);
+                self.account(req, mode, through_before, (through, at));
                 if log_events {
                     self.log_tracked_changes(memo, req.from, req.to, log);
                 }
                 Ok(())
             }
             Err(e) => {
-                self.held = false;
+                self.idle = IdleWindow::EMPTY;
+                // The solver is back where it was or restarted at the clock: the clock's
+                // place is looked up again.
+                self.lazy_at = self.lazy.and_then(|t| self.port_in_solver(t).1);
                 Err(CallError::StepFailed {
                     from: req.from,
                     to: req.to,
@@ -354,7 +392,7 @@ impl Valve {
 
     /// Input `k` holds `value`, to the bit.
     #[inline(always)]
-    fn holds(&self, k: usize, value: f64) -> bool {
+    fn input_holds(&self, k: usize, value: f64) -> bool {
         self.inputs.get(k).map(f64::to_bits) == Some(value.to_bits())
     }
 
@@ -365,8 +403,20 @@ impl Valve {
         debug_assert!(slot.is_some(), "parameter {k} is not in the table");
         if let Some(slot) = slot {
             *slot = value;
-            self.held = false;
+            self.idle = IdleWindow::EMPTY;
         }
+    }
+
+    /// The solver's last step and the clock's place in it, as the step to the clock left
+    /// it (`None` when the state at the clock is not read from there).
+    #[inline(always)]
+    fn place(&self) -> Option<(&Segment<NQ, Mode, NZ>, f64)> {
+        let s = self.lazy_at?;
+        self.running
+            .as_ref()?
+            .integrator
+            .last_segment()
+            .map(|seg| (seg, s))
     }
 
     /// The mass through the circuit port at the clock `from`: the step that moved the clock
@@ -380,28 +430,38 @@ impl Valve {
     }
 
     /// After a step to `req.to` in `mode`: the state stays in the solver until a value is
-    /// read, and the circuit port's accounting moves on from `before`, its air at the step's
-    /// start, to `through`, at its end.
+    /// read (at the place `at` there), and the circuit port's accounting moves on from
+    /// `before`, its air at the step's start, to `through`, at its end.
     #[inline(always)]
-    fn account(&mut self, req: &StepRequest, mode: Mode, before: f64, through: f64) {
+    fn account(
+        &mut self,
+        req: &StepRequest,
+        mode: Mode,
+        before: f64,
+        (through, at): (f64, Option<f64>),
+    ) {
         let h = req.to - req.from;
         self.circuit_step = (through - before) / h;
         // What sigmaCircuitNext handed the circuit for this step, as read at its start.
         self.circuit_handed += self.circuit_next * h;
-        (self.lazy, self.lazy_circuit) = (Some(req.to), through);
+        (self.lazy, self.lazy_circuit, self.lazy_at) = (Some(req.to), through, at);
         self.mode = mode;
         // sigmaCircuitNext: the port's flow now, and the air the circuit was handed too
         // little so far, spread over the step
         self.circuit_next = self.port_flow_now() + (through - self.circuit_handed) / h;
     }
 
-    /// The mass through the circuit port at `t` in the running solver (0 before it runs).
+    /// The mass through the circuit port at `t` in the running solver (0 before it runs),
+    /// and where `t` lies there.
     #[inline(always)]
-    fn port_component_in_solver(&self, t: f64) -> f64 {
+    fn port_in_solver(&self, t: f64) -> (f64, Option<f64>) {
         self.running
             .as_ref()
-            .and_then(|r| r.integrator.quadrature_at(t, Port::Circuit as usize))
-            .unwrap_or(0.0)
+            .and_then(|r| {
+                r.integrator
+                    .quadrature_and_place_at(t, Port::Circuit as usize)
+            })
+            .unwrap_or((0.0, None))
     }
 
     /// The circuit port's flow at the FMU's clock with the inputs the solver holds: by flow
@@ -435,20 +495,18 @@ impl Valve {
         })
     }
 
-    /// State `q[k]` as [`Valve::state_value`] serves it, for one get call: the first reads
-    /// interpolate their component alone, a call that reads more interpolates the whole state
-    /// once.
+    /// State `q[k]` as [`Valve::state_value`] serves it, for one get call: a call of few
+    /// values interpolates each component it reads alone, a call of more the whole state once.
     #[inline(always)]
     fn state_read(&self, k: usize, cache: &mut Cache<'_>) -> Option<f64> {
-        if let Some(x) = &cache.x {
-            return x.get(k).copied();
-        }
-        if cache.reads < Cache::ALONE {
-            cache.reads += 1;
+        if cache.alone {
             return match cache.at {
                 Some((seg, s)) => seg.component_at_position(s, k),
                 None => self.state_value(k),
             };
+        }
+        if let Some(x) = &cache.x {
+            return x.get(k).copied();
         }
         self.state_whole(k, cache)
     }
@@ -619,6 +677,7 @@ impl Model for Valve {
             ports: [0.0; NZ],
             lazy: None,
             lazy_circuit: 0.0,
+            lazy_at: None,
             circuit_step: 0.0,
             circuit_next: 0.0,
             circuit_handed: 0.0,
@@ -626,7 +685,7 @@ impl Model for Valve {
             inputs,
             running: None,
             exchange: false,
-            held: false,
+            idle: IdleWindow::EMPTY,
         }
     }
 
@@ -648,7 +707,7 @@ impl Model for Valve {
         let mode = system.mode_of(&x0);
         self.x = x0;
         self.ports = [0.0; NZ];
-        self.lazy = None;
+        (self.lazy, self.lazy_at) = (None, None);
         (self.circuit_step, self.circuit_handed) = (0.0, 0.0);
         self.circuit_next = self.port_flow_now();
         self.mode = mode;
@@ -660,7 +719,7 @@ impl Model for Valve {
             x0,
             mode,
         ));
-        self.held = true;
+        self.idle = IdleWindow::of(self.running.as_ref());
         let report = HybridReport::of(&x0, &self.inputs, &self.params);
         memo.last_report = Some(report);
         log.debug(
@@ -675,21 +734,47 @@ impl Model for Valve {
         Ok(())
     }
 
-    /// A state read from the solver's last step finds the step and the clock's place in it
-    /// once per call.
+    /// A state read from the solver's last step finds the step, and the clock's place in it
+    /// as the step to the clock left it.
     #[inline(always)]
-    fn cache(&self) -> Cache<'_> {
-        let at = match (self.lazy, &self.running) {
-            (Some(t), Some(r)) => r
-                .integrator
-                .segment_for(t)
-                .map(|seg| (seg, seg.position(t))),
-            _ => None,
-        };
+    fn cache(&self, reads: usize) -> Cache<'_> {
         Cache {
-            at,
+            at: self.place(),
+            alone: reads <= Cache::ALONE,
             ..Cache::default()
         }
+    }
+
+    /// A state of a call of few values (a point's `p1` and `p2`) is interpolated straight
+    /// from the solver's last step; from the first other value on, the call goes on with a
+    /// cache, out of the way (the loop of states alone keeps to few registers).
+    #[inline(always)]
+    fn read_reals<'b>(
+        &self,
+        mut bindings: impl Iterator<Item = Option<&'b Binding>>,
+        out: &mut [f64],
+    ) -> bool {
+        let place = self.place().filter(|_| out.len() <= Cache::ALONE);
+        let Some((seg, s)) = place else {
+            return read_with_cache(self, bindings, out);
+        };
+        for i in 0..out.len() {
+            let v = match bindings.next() {
+                Some(Some(Binding::State(k))) => seg.component_at_position(s, *k),
+                Some(Some(b)) => {
+                    let rest = std::iter::once(Some(b)).chain(bindings);
+                    return out
+                        .get_mut(i..)
+                        .is_some_and(|out| read_with_cache(self, rest, out));
+                }
+                _ => None,
+            };
+            match (v, out.get_mut(i)) {
+                (Some(v), Some(slot)) if v.is_finite() => *slot = v,
+                _ => return false,
+            }
+        }
+        true
     }
 
     // Inlined into the shell's loop over the values of a get, for the values a point reads
@@ -750,11 +835,14 @@ impl Model for Valve {
     /// An input set to the value it holds, to the bit, needs neither the domain's check nor a
     /// write.
     #[inline(always)]
+    fn holds(&self, b: Binding, value: f64) -> bool {
+        matches!(b, Binding::Input(k) if self.input_holds(k, value))
+    }
+
+    #[inline(always)]
     fn assign(&mut self, b: Binding, value: f64) -> Result<(), String> {
-        if let Binding::Input(k) = b {
-            if self.holds(k, value) {
-                return Ok(());
-            }
+        if Model::holds(self, b, value) {
+            return Ok(());
         }
         let x = self.admit(b, value)?;
         self.set_real(b, x);
@@ -765,8 +853,8 @@ impl Model for Valve {
     fn set_real(&mut self, b: Binding, value: f64) {
         let slot = match b {
             Binding::Input(k) => {
-                if !self.holds(k, value) {
-                    self.held = false;
+                if !self.input_holds(k, value) {
+                    self.idle = IdleWindow::EMPTY;
                     self.inputs.set(k, value);
                 }
                 return;
@@ -781,7 +869,7 @@ impl Model for Valve {
         debug_assert!(slot.is_some(), "{b:?} is not settable");
         if let Some(slot) = slot {
             *slot = value;
-            self.held = false;
+            self.idle = IdleWindow::EMPTY;
         }
     }
 
@@ -792,21 +880,36 @@ impl Model for Valve {
         memo: &mut Memo,
         log: &mut Log<'_>,
     ) -> Result<(), Fail<ValveError>> {
-        // Most points of a fine grid land inside the solver's last step with the inputs
-        // held: with nothing to log, they cost the mode there and the port's accounting.
-        if self.held && log.quiet() {
-            let port = Port::Circuit as usize;
-            if let Some((mode, through)) =
-                self.running.as_mut().and_then(|r| r.idle_to(req.to, port))
-            {
-                // nothing was logged: the shell sends what is due at the target
-                let before = self.circuit_at_clock(req.from);
-                self.account(req, mode, before, through);
-                return Ok(());
-            }
+        if log.quiet() && self.idle_step(req) {
+            // nothing was logged: the shell sends what is due at the target
+            return Ok(());
         }
         self.step_through(req, memo, log)
     }
+
+    /// Most points of a fine grid land inside the solver's last step with the inputs held:
+    /// they cost the mode there and the port's accounting.
+    #[inline(always)]
+    fn idle_step(&mut self, req: &StepRequest) -> bool {
+        // Inside the window the clock is where the solver's step or the last idle one left
+        // it (`lazy`), with the port's air there; a valve settled since takes the solver's path.
+        if !self.idle.holds(req.to) || self.lazy.is_none() {
+            return false;
+        }
+        debug_assert_eq!(self.lazy, Some(req.from));
+        let port = Port::Circuit as usize;
+        let Some((mode, through, at)) = self
+            .running
+            .as_mut()
+            .and_then(|r| r.idle_within(req.to, port))
+        else {
+            return false;
+        };
+        let before = self.lazy_circuit;
+        self.account(req, mode, before, (through, at));
+        true
+    }
+
     fn write_state(&self, w: &mut Writer) {
         super::valve_state::write(self, w);
     }
@@ -835,7 +938,7 @@ impl Model for Valve {
     }
 
     fn exchange_set_states(&mut self, x: &[f64]) {
-        self.lazy = None;
+        (self.lazy, self.lazy_at) = (None, None);
         let (q, z) = x.split_at(NQ.min(x.len()));
         for (slot, v) in self.x.iter_mut().zip(q) {
             *slot = *v;

@@ -65,14 +65,15 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         ports,
         lazy: None,
         lazy_circuit: 0.0,
+        lazy_at: None,
         circuit_step,
         circuit_next,
         circuit_handed,
         mode,
         running,
         exchange,
-        // compared at the first step, not trusted from the saved bytes
-        held: false,
+        // found at the first step, not trusted from the saved bytes
+        idle: super::valve::IdleWindow::EMPTY,
     };
     check_contents(&valve, at)?;
     Ok(valve)

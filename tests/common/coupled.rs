@@ -71,18 +71,30 @@ pub struct Trace {
     pub seconds: f64,
 }
 
-pub fn run(scn: &Scenario, drive: Drive, h: f64, tolerance: f64) -> Result<Trace, String> {
+/// The inputs' value references, in `INPUTS` order.
+pub fn input_vrs() -> Vec<u32> {
+    INPUTS.iter().map(|s| vr(s.name)).collect()
+}
+
+/// What a master sets in initialisation mode for the scenario: its parameters, its start
+/// values and its inputs at 0 s.
+pub fn start_values(scn: &Scenario) -> Vec<(u32, f64)> {
     let mut start: Vec<(u32, f64)> = scn
         .parameters
         .iter()
         .chain(scn.start.iter())
         .map(|(k, v)| (vr(k), *v))
         .collect();
-    let input_vrs: Vec<u32> = INPUTS.iter().map(|s| vr(s.name)).collect();
+    start.extend(input_vrs().into_iter().zip(scn.inputs_at(0.0).values()));
+    start
+}
+
+pub fn run(scn: &Scenario, drive: Drive, h: f64, tolerance: f64) -> Result<Trace, String> {
+    let input_vrs = input_vrs();
     let with_inputs = |vals: [f64; NI]| -> Vec<(u32, f64)> {
         input_vrs.iter().copied().zip(vals).collect::<Vec<_>>()
     };
-    start.extend(with_inputs(scn.inputs_at(0.0).values()));
+    let start = start_values(scn);
     let name = format!("{}-{drive:?}-{h}-{tolerance}", scn.name);
     let mut m = Master::start(&name, tolerance, scn.stop_time, &start);
     let out_vrs: Vec<u32> = RECORDED.iter().map(|n| vr(n)).collect();
@@ -129,6 +141,70 @@ pub fn run(scn: &Scenario, drive: Drive, h: f64, tolerance: f64) -> Result<Trace
         counters: m.counters(),
         seconds,
     })
+}
+
+/// The scenario as a lean master drives it: at every point of the grid `k*h` `U` set, one
+/// step to the next point (as [`Grid::points`] places them), `p1` and `p2` read, through the
+/// three calls alone; all the inputs are set at the scenario's switches, which are to lie on
+/// the grid. `p2` at the end.
+pub fn run_lean(scn: &Scenario, h: f64, tolerance: f64) -> Result<f64, String> {
+    let input_vrs = input_vrs();
+    let mut inputs = scn.inputs_at(0.0).values();
+    let start = start_values(scn);
+    let m = Master::start(
+        &format!("{}-lean", scn.name),
+        tolerance,
+        scn.stop_time,
+        &start,
+    );
+    let c = m.component();
+    let calls = super::master::PointCalls::new();
+    let (set, get) = ([vr("U")], [vr("p1"), vr("p2")]);
+    let mut out = [0.0; 2];
+    let n = (scn.stop_time / h).round() as u32;
+    if (f64::from(n) * h - scn.stop_time).abs() > 1e-9 {
+        return Err(format!(
+            "the stop time {} s is off the grid of {h} s",
+            scn.stop_time
+        ));
+    }
+    // the switches as the grid's indices, each point there the switch's own time (as
+    // `Grid::points` places it)
+    let mut switches = Vec::new();
+    for s in scn.switch_times() {
+        let k = (s / h).round();
+        if (k * h - s).abs() > 1e-9 {
+            return Err(format!("the switch at {s} s is off the grid of {h} s"));
+        }
+        switches.push((k as u32, s));
+    }
+    let mut ahead = switches.iter().copied().filter(|(k, _)| *k > 0).peekable();
+    let mut t = 0.0;
+    for k in 1..=n {
+        if let Some((_, s)) = ahead.next_if(|(at, _)| *at == k - 1) {
+            inputs = scn.inputs_at(s).values();
+            // SAFETY: arrays of the announced length; c is live.
+            let status = unsafe { (calls.set_real)(c, input_vrs.as_ptr(), NI, inputs.as_ptr()) };
+            if status != fmi2Status::OK {
+                return Err(format!("fmi2SetReal at t = {t}: {status:?}\n{}", m.log()));
+            }
+        }
+        let to = match ahead.peek() {
+            Some(&(at, s)) if at == k => s,
+            _ => f64::from(k) * h,
+        };
+        // SAFETY: as above.
+        let ok = unsafe {
+            (calls.set_real)(c, set.as_ptr(), 1, &inputs[NI - 1]) == fmi2Status::OK
+                && (calls.do_step)(c, t, to - t, 1) == fmi2Status::OK
+                && (calls.get_real)(c, get.as_ptr(), 2, out.as_mut_ptr()) == fmi2Status::OK
+        };
+        if !ok {
+            return Err(format!("the point at t = {t} failed\n{}", m.log()));
+        }
+        t = to;
+    }
+    Ok(out[1])
 }
 
 impl Trace {

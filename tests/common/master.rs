@@ -58,9 +58,40 @@ pub fn vr_of(name: &str, ty: VarType) -> u32 {
         .unwrap_or_else(|| panic!("no {ty:?} variable {name}"))
 }
 
+/// `fmi2SetReal`, `fmi2DoStep` and `fmi2GetReal` as an importer holds them: pointers the
+/// compiler cannot see through (an importer's come from `dlsym`), so that the release build's
+/// LTO inlines none of them into a master here, and a bench counts the functions as shipped.
+#[derive(Clone, Copy)]
+pub struct PointCalls {
+    pub set_real: unsafe extern "C" fn(
+        fmi2Component,
+        *const fmi2ValueReference,
+        usize,
+        *const fmi2Real,
+    ) -> fmi2Status,
+    pub do_step: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
+    pub get_real: unsafe extern "C" fn(
+        fmi2Component,
+        *const fmi2ValueReference,
+        usize,
+        *mut fmi2Real,
+    ) -> fmi2Status,
+}
+
+impl PointCalls {
+    pub fn new() -> Self {
+        std::hint::black_box(PointCalls {
+            set_real: fmi2SetReal,
+            do_step: fmi2DoStep,
+            get_real: fmi2GetReal,
+        })
+    }
+}
+
 /// One FMU instance driven through the C API.
 pub struct Master {
     c: fmi2Component,
+    calls: PointCalls,
     messages: Box<Messages>,
     /// the master's clock: the last communication point reached
     pub t: f64,
@@ -146,6 +177,7 @@ impl Master {
         assert!(!c.is_null(), "fmi2Instantiate failed");
         Master {
             c,
+            calls: PointCalls::new(),
             messages,
             t: 0.0,
         }
@@ -167,13 +199,13 @@ impl Master {
         let vrs: Vec<u32> = values.iter().map(|v| v.0).collect();
         let vals: Vec<f64> = values.iter().map(|v| v.1).collect();
         // SAFETY: arrays of the announced length.
-        unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+        unsafe { (self.calls.set_real)(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
     }
 
     pub fn get(&self, vrs: &[u32]) -> Vec<f64> {
         let mut out = vec![f64::NAN; vrs.len()];
         // SAFETY: arrays of the announced length.
-        let s = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let s = unsafe { (self.calls.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         assert_eq!(s, fmi2Status::OK, "{}", self.log());
         out
     }
@@ -227,7 +259,7 @@ impl Master {
     pub fn try_get(&self, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
         let mut out = vec![f64::NAN; vrs.len()];
         // SAFETY: arrays of the announced length.
-        let s = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let s = unsafe { (self.calls.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         (s, out)
     }
 
@@ -256,7 +288,7 @@ impl Master {
     /// `fmi2DoStep(t, h)`; the clock moves on when it returns OK.
     pub fn step(&mut self, h: f64) -> fmi2Status {
         // SAFETY: c is a live instance.
-        let s = unsafe { fmi2DoStep(self.c, self.t, h, 1) };
+        let s = unsafe { (self.calls.do_step)(self.c, self.t, h, 1) };
         if s == fmi2Status::OK {
             self.t += h;
         }

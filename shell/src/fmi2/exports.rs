@@ -200,12 +200,32 @@ pub unsafe fn input_derivatives<M: Model>(c: fmi2Component, nvr: usize) -> fmi2S
     unsafe { call(c, Call::SetRealInputDerivatives, f) }.into()
 }
 
+#[inline(always)]
 pub unsafe fn fmi2DoStep<M: Model>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
 ) -> fmi2Status {
-    let f = |inst: &mut Instance<M>| inst.do_step(currentCommunicationPoint, communicationStepSize);
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    let quiet = unsafe {
+        ffi::quick::<M>(c, |inst| {
+            inst.step_quietly(currentCommunicationPoint, communicationStepSize)
+        })
+    };
+    if quiet {
+        return fmi2Status::OK;
+    }
+    // SAFETY: as above.
+    unsafe { do_step_checked::<M>(c, currentCommunicationPoint, communicationStepSize) }
+}
+
+/// [`fmi2DoStep`] the whole way.
+///
+/// # Safety
+/// As for [`fmi2DoStep`].
+#[inline(never)]
+unsafe fn do_step_checked<M: Model>(c: fmi2Component, tc: fmi2Real, h: fmi2Real) -> fmi2Status {
+    let f = |inst: &mut Instance<M>| inst.do_step(tc, h);
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, Call::DoStep, f) }.into()
 }
