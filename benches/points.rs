@@ -25,6 +25,10 @@ const CASE: &str = "PV_POINTS_CASE";
 const FASTEST: f64 = 1e-5;
 
 fn run_case(case: &str) {
+    if case == "grid3" {
+        run_fmi3_grid();
+        return;
+    }
     let tolerance = if case == "fastest" { FASTEST } else { 1e-6 };
     let m = Master::start("points", tolerance, 20.0, &[]);
     let c = m.component();
@@ -85,6 +89,70 @@ fn run_case(case: &str) {
     );
 }
 
+/// The "grid" case through the FMU's FMI 3.0 functions (its FMI 3.0 crate linked in): the
+/// same fill-up, tolerance and points, `fmi3SetFloat64` of `U`, `fmi3DoStep`,
+/// `fmi3GetFloat64` of `p1` and `p2`, through pointers as in the FMI 2.0 cases.
+fn run_fmi3_grid() {
+    use fmi_shell::fmi3::types::{fmi3Boolean, fmi3Float64, fmi3Instance, fmi3Status};
+    use protection_valve::fmi::variables::GUID;
+    use protection_valve_fmi3::exports as x;
+    type Values<T> = unsafe extern "C" fn(fmi3Instance, *const u32, usize, T, usize) -> fmi3Status;
+    type Step = unsafe extern "C" fn(
+        fmi3Instance,
+        fmi3Float64,
+        fmi3Float64,
+        fmi3Boolean,
+        *mut fmi3Boolean,
+        *mut fmi3Boolean,
+        *mut fmi3Boolean,
+        *mut fmi3Float64,
+    ) -> fmi3Status;
+    let (set_float64, do_step, get_float64): (Values<*const f64>, Step, Values<*mut f64>) =
+        std::hint::black_box((x::fmi3SetFloat64, x::fmi3DoStep, x::fmi3GetFloat64));
+    let token = std::ffi::CString::new(GUID).unwrap_or_default();
+    // SAFETY: live strings for the call; no logger (logging off), no callbacks.
+    let c = unsafe {
+        x::fmi3InstantiateCoSimulation(
+            c"points3".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        )
+    };
+    assert!(!c.is_null(), "fmi3InstantiateCoSimulation failed");
+    // SAFETY: c is live.
+    unsafe {
+        assert_eq!(
+            x::fmi3EnterInitializationMode(c, 1, 1e-6, 0.0, 1, 20.0),
+            fmi3Status::OK
+        );
+        assert_eq!(x::fmi3ExitInitializationMode(c), fmi3Status::OK);
+    }
+    let (set, get) = ([vr("U")], [vr("p1"), vr("p2")]);
+    let mut out = [0.0; 2];
+    let (mut event, mut stop, mut early, mut last) = (0, 0, 0, 0.0);
+    for k in 0..20_000u32 {
+        let t = f64::from(k) * 1e-3;
+        // SAFETY: arrays of the announced lengths, live flags; c is live.
+        unsafe {
+            set_float64(c, set.as_ptr(), 1, [0.0].as_ptr(), 1);
+            do_step(c, t, 1e-3, 1, &mut event, &mut stop, &mut early, &mut last);
+            get_float64(c, get.as_ptr(), 2, out.as_mut_ptr(), 2);
+        }
+    }
+    println!("grid3: p2(20 s) = {} Pa, the clock at {last} s", out[1]);
+    // SAFETY: c is live and not used again.
+    unsafe { x::fmi3FreeInstance(c) };
+}
+
 fn instructions(case: &str) -> Option<u64> {
     common::callgrind::instructions(CASE, case)
 }
@@ -106,6 +174,16 @@ const SOLVER_STEP: &str = "hybrid_solver::integrator::Integrator*::step";
 fn each_call(case: &str) -> Option<[u64; 3]> {
     let one = |f: &[&str]| common::callgrind::instructions_toggled(CASE, case, f);
     Some([one(&[SET])?, one(&[STEP, SOLVER_STEP])?, one(&[GET])?])
+}
+
+/// As [`each_call`] through FMI 3.0's functions (the "grid3" case).
+fn each_call_fmi3() -> Option<[u64; 3]> {
+    let one = |f: &[&str]| common::callgrind::instructions_toggled(CASE, "grid3", f);
+    Some([
+        one(&["fmi3SetFloat64"])?,
+        one(&["fmi3DoStep", SOLVER_STEP])?,
+        one(&["fmi3GetFloat64"])?,
+    ])
 }
 
 /// The first `fmi2Instantiate` of a process: nothing of the FMU ran before it, and only what
@@ -135,6 +213,7 @@ fn main() {
         calls_beyond_solver("importer"),
         each_call("grid"),
     );
+    let each3 = each_call_fmi3();
     let (fastest_calls, fastest_solver) = (
         calls_beyond_solver("fastest"),
         common::callgrind::instructions_toggled(CASE, "fastest", &[SOLVER_STEP]),
@@ -149,6 +228,7 @@ fn main() {
         Some(lean_calls),
         Some(importer_calls),
         Some([set, step, get_two]),
+        Some([set3, step3, get3]),
         Some(fastest_calls),
         Some(fastest_solver),
     ) = (
@@ -161,6 +241,7 @@ fn main() {
         lean_calls,
         importer_calls,
         each,
+        each3,
         fastest_calls,
         fastest_solver,
     )
@@ -185,6 +266,13 @@ fn main() {
         per(set),
         per(step),
         per(get_two)
+    );
+    println!(
+        "  the same through FMI 3.0 (fmi3SetFloat64, fmi3DoStep, fmi3GetFloat64): {:.0} per point (set {:.0}, step {:.0}, get {:.0})",
+        per(set3 + step3 + get3),
+        per(set3),
+        per(step3),
+        per(get3)
     );
     println!("  20 000 importer's points of 1 ms      {:>12}", importer);
     println!(

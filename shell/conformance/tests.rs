@@ -650,3 +650,30 @@ fn the_calls_of_a_point_keep_the_phase_rules_with_logging_off<A: Api>() {
     }
 }
 }
+
+both! {
+/// A get of a known and an unknown reference is refused with Error on the quick path
+/// (logging off) as on the whole way (logging on), and leaves the values as the whole way
+/// leaves them: FMI 3.0's get, which finds every reference first, writes none; FMI 2.0's
+/// writes those before the unknown one.
+fn a_refused_get_writes_what_the_whole_way_writes<A: Api>() {
+    let written = |logging: u8| {
+        let name = format!("refused-get-{logging}");
+        let c = super::support::instantiate_logging::<A>(&name, Kind::CoSimulation, logging);
+        assert!(!c.is_null());
+        let mut out = [-1.0, -1.0];
+        // SAFETY: a live instance; arrays of two elements.
+        unsafe {
+            into_phase::<A>(c, 2);
+            let s = A::get_real(c, [fmu::OUTPUT, 0x7fff_fff0].as_ptr(), 2, out.as_mut_ptr());
+            assert_eq!(s, Status::Error, "logging {logging}");
+            A::free(c);
+        }
+        assert_eq!(out[1].to_bits(), (-1.0f64).to_bits(), "logging {logging}");
+        out[0].to_bits() != (-1.0f64).to_bits()
+    };
+    let (quick, whole) = (written(0), written(7));
+    assert_eq!(quick, whole, "the value before the unknown reference");
+    assert_eq!(whole, A::PREFIX == "fmi2", "the value before the unknown reference");
+}
+}

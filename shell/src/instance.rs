@@ -780,8 +780,10 @@ impl<M: Model> Instance<M> {
                 && !(M::EVENT_MODE && self.event_mode && self.early_return)
                 && self.logger.quiet()
                 && self.pending.is_empty(),
-            // FMI 3.0's getter reads from its own table
-            get: allowed(Call::GetReal) && self.standard == Standard::Fmi2,
+            // FMI 3.0's `time` and event indicators are not in the table (the packaging
+            // refuses a table that uses their references): the quick get finds no row for
+            // them and leaves them to the whole way
+            get: allowed(Call::GetReal),
         };
     }
 
@@ -997,12 +999,18 @@ impl<M: Model> Instance<M> {
         true
     }
 
-    /// [`Instance::get_real`] of values all there and finite (FMI 2.0's table): `false` sends
-    /// the call the whole way, which reads them again from the start and says what is wrong.
-    /// Reading logs nothing.
+    /// [`Instance::get_real`] of values all in the variable table and finite (FMI 3.0's
+    /// `time` and event indicators are not): `false` sends the call the whole way, which
+    /// reads them again from the start and says what is wrong. Reading logs nothing.
     #[inline(always)]
     pub fn read_all(&self, vrs: &[u32], out: &mut [f64]) -> bool {
         if !self.quick.get {
+            return false;
+        }
+        // FMI 3.0's get finds every reference before it writes a value (FMI 2.0's writes each
+        // as it reads it): so does its quick path, so that a call the whole way refuses finds
+        // `out` as the importer left it
+        if self.standard == Standard::Fmi3 && !vrs.iter().all(|vr| self.index.real(*vr).is_some()) {
             return false;
         }
         let bindings = vrs

@@ -328,9 +328,62 @@ pub unsafe fn fmi3GetOutputDerivatives<M: Model>(
 /// `eventHandlingNeeded` and `earlyReturn`, with the event's time in `lastSuccessfulTime`;
 /// otherwise the step handles its events and reaches its end. After a discarded step
 /// `lastSuccessfulTime` is where the FMU stays, and `terminateSimulation` says whether
-/// nothing can go on from there.
+/// nothing can go on from there. A step that needs no solver step, with nothing to log,
+/// takes FMI 2.0's quick path ([`Instance::step_quietly`]) and writes the flags of a whole
+/// step.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub unsafe fn fmi3DoStep<M: Model>(
+    instance: fmi3Instance,
+    currentCommunicationPoint: fmi3Float64,
+    communicationStepSize: fmi3Float64,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut fmi3Float64,
+) -> fmi3Status {
+    let flags = [eventHandlingNeeded, terminateSimulation, earlyReturn];
+    if flags.iter().all(|f| !f.is_null()) && !lastSuccessfulTime.is_null() {
+        let step = |inst: &mut Instance<M>| {
+            if !inst.step_quietly(currentCommunicationPoint, communicationStepSize) {
+                return false;
+            }
+            // SAFETY: each is non-NULL and valid for one value (the FMI contract).
+            unsafe {
+                *eventHandlingNeeded = 0;
+                *earlyReturn = 0;
+                *terminateSimulation = u8::from(inst.core.terminated);
+                *lastSuccessfulTime = inst.core.last_successful_time;
+            }
+            true
+        };
+        // SAFETY: instance is NULL or an instance of this FMU (the FMI contract).
+        let quiet = unsafe { ffi::quick::<M>(instance, step) };
+        if quiet {
+            return fmi3Status::OK;
+        }
+    }
+    // SAFETY: the caller keeps this function's contract.
+    unsafe {
+        do_step_checked::<M>(
+            instance,
+            currentCommunicationPoint,
+            communicationStepSize,
+            eventHandlingNeeded,
+            terminateSimulation,
+            earlyReturn,
+            lastSuccessfulTime,
+        )
+    }
+}
+
+/// [`fmi3DoStep`] the whole way.
+///
+/// # Safety
+/// As for [`fmi3DoStep`].
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+unsafe fn do_step_checked<M: Model>(
     instance: fmi3Instance,
     currentCommunicationPoint: fmi3Float64,
     communicationStepSize: fmi3Float64,
