@@ -994,8 +994,7 @@ impl<M: Model> Instance<M> {
             return false;
         }
         self.returned_early = false;
-        self.core.time = req.to;
-        self.core.last_successful_time = req.to;
+        self.clock_to(req.to);
         true
     }
 
@@ -1051,9 +1050,15 @@ impl<M: Model> Instance<M> {
     #[inline(always)]
     fn stepped(&mut self, end: f64) -> Outcome<M> {
         self.log().2.send_due(end);
+        self.clock_to(end);
+        Ok(Status::Ok)
+    }
+
+    /// The clock at the end of a step that stands (the quick one included).
+    #[inline(always)]
+    fn clock_to(&mut self, end: f64) {
         self.core.time = end;
         self.core.last_successful_time = end;
-        Ok(Status::Ok)
     }
 
     /// A step that failed: the instance keeps its clock, and ends if the model says so.

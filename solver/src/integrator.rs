@@ -407,26 +407,18 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         }
     }
 
-    /// [`Integrator::mode_at`] and [`Integrator::quadrature_at`] with one look for the segment,
-    /// and where `t` lies: its [`Segment::position`] in [`Integrator::last_segment`], or `None`
-    /// at the current state (what a reader of `t` finds without looking again).
+    /// [`Integrator::quadrature_at`] and where `t` lies, with one look for the segment: its
+    /// [`Segment::position`] in [`Integrator::last_segment`], or `None` at the current state
+    /// (what a reader of `t` finds without looking again).
     #[inline(always)]
-    pub fn mode_quadrature_and_place_at(&self, t: f64, k: usize) -> Option<(Mo, f64, Option<f64>)> {
+    pub fn quadrature_and_place_at(&self, t: f64, k: usize) -> Option<(f64, Option<f64>)> {
         match self.segment_for(t) {
             Some(seg) => {
                 let s = seg.position(t);
-                Some((seg.mode, seg.quadrature_at_position(s, k)?, Some(s)))
+                Some((seg.quadrature_at_position(s, k)?, Some(s)))
             }
-            None => Some((self.state.mode, *self.state.z.get(k)?, None)),
+            None => Some((*self.state.z.get(k)?, None)),
         }
-    }
-
-    /// [`Integrator::quadrature_at`] and the place of `t` as
-    /// [`Integrator::mode_quadrature_and_place_at`] gives it.
-    #[inline]
-    pub fn quadrature_and_place_at(&self, t: f64, k: usize) -> Option<(f64, Option<f64>)> {
-        self.mode_quadrature_and_place_at(t, k)
-            .map(|(_, z, at)| (z, at))
     }
 
     /// The last accepted step, which the places above are positions in.

@@ -68,7 +68,7 @@ pub struct Valve {
     /// it interpolated already (the next step starts from it)
     pub lazy_circuit: f64,
     /// with `lazy` (`None` whenever `lazy` is): where that time lies in the solver's last step
-    /// ([`hybrid_solver::integrator::Integrator::mode_quadrature_and_place_at`]), which the
+    /// ([`hybrid_solver::integrator::Integrator::quadrature_and_place_at`]), which the
     /// step that set it found already: a get finds the state's components without looking
     pub lazy_at: Option<f64>,
     /// the mean flow through the circuit port over the last communication step
