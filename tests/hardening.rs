@@ -479,15 +479,46 @@ fn a_logger_may_call_back_into_the_instance<A: Api>() {
 }
 
 both! {
-fn a_circuit_port_other_than_by_flow_or_by_pressure_is_refused_at_initialisation<A: Api>() {
+/// `circuitPort` is an Integer (INTERFACE.md): a value other than 1 or 2 is refused when it
+/// is set, alone and with Discard, and the port keeps its kind; it is no Real.
+fn a_circuit_port_other_than_by_flow_or_by_pressure_is_refused_when_set<A: Api>() {
     let (m, _) = Run::<A>::initialising("port-kind", 1e-6);
-    assert_eq!(m.set(&[(vr("circuitPort"), 1.5)]), Status::Ok);
-    assert_eq!(m.exit_initialization(), Status::Error);
+    let port = vr_of("circuitPort", VarType::Integer);
+    // SAFETY: a live instance; arrays of the announced length.
+    unsafe {
+        assert_eq!(A::set_integer(m.c, [port].as_ptr(), 1, [3].as_ptr()), Status::Discard);
+        let mut kind = 0;
+        assert_eq!(A::get_integer(m.c, [port].as_ptr(), 1, &mut kind), Status::Ok);
+        assert_eq!(kind, 1);
+        assert_eq!(A::set_integer(m.c, [port].as_ptr(), 1, [2].as_ptr()), Status::Ok);
+        assert_eq!(A::get_integer(m.c, [port].as_ptr(), 1, &mut kind), Status::Ok);
+        assert_eq!(kind, 2);
+    }
+    let discarded = m.logged_with(Status::Discard);
+    assert!(
+        discarded.iter().any(|e| e.contains("circuitPort = 3 must be <= 2")),
+        "{discarded:?}"
+    );
+    assert_eq!(m.exit_initialization(), Status::Ok);
+    assert_eq!(m.set(&[(port, 1.0)]), Status::Error);
+}
+}
+
+both! {
+/// An FMU state saved by the binaries before `circuitPort` became an Integer (commit
+/// 65dfbe3, an instance stepped to 0.1 s) belongs to another GUID: it is refused with the
+/// reason.
+fn a_state_saved_before_the_integer_port_is_refused<A: Api>() {
+    let bytes = include_bytes!("fixtures/valve-state-65dfbe3.bin");
+    let m = Run::<A>::start("old-state", 1e-6, &[]);
+    let mut state: api::State = std::ptr::null_mut();
+    // SAFETY: a live instance; the buffer holds the bytes announced.
+    let s = unsafe { A::deserialize(m.c, bytes.as_ptr(), bytes.len(), &mut state) };
+    assert_eq!(s, Status::Error);
+    assert!(state.is_null());
     let errors = m.logged_with(Status::Error);
     assert!(
-        errors
-            .iter()
-            .any(|e| e.contains("circuitPort = 1.5") && e.contains("by pressure")),
+        errors.iter().any(|e| e.contains("serialised state belongs to FMU {4407c33b-cd5f-9267-dee3-6587218d2207}")),
         "{errors:?}"
     );
 }

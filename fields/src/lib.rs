@@ -7,6 +7,39 @@
 //! [`Field`]s.
 #![deny(clippy::unwrap_used, clippy::panic, clippy::indexing_slicing)]
 
+/// A value chosen from named items (an enumeration): its type's name, and each item's name,
+/// value and meaning.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub items: &'static [EnumItem],
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EnumItem {
+    pub name: &'static str,
+    pub value: i32,
+    pub description: &'static str,
+}
+
+impl EnumType {
+    /// The item of value `value`.
+    pub fn item(&self, value: i32) -> Option<&EnumItem> {
+        self.items.iter().find(|i| i.value == value)
+    }
+
+    /// The items as `1 = flow, 2 = pressure`, for messages.
+    pub fn listing(&self) -> String {
+        let items: Vec<String> = self
+            .items
+            .iter()
+            .map(|i| format!("{} = {}", i.value, i.name))
+            .collect();
+        items.join(", ")
+    }
+}
+
 /// What a value is to the model's user.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Role {
@@ -18,10 +51,24 @@ pub enum Role {
     State,
 }
 
+/// What kind of value a field holds. The struct keeps every value as an `f64` (a whole number,
+/// or 0 and 1 for a Boolean, exactly): the tables, saved states and bound checks stay one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Type {
+    Real,
+    /// a whole number within the declared bounds
+    Integer,
+    /// 0 (false) or 1 (true)
+    Boolean,
+    /// the value of one of the type's items
+    Enumeration(&'static EnumType),
+}
+
 /// One declared value: what a variable table needs of it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Field {
     pub role: Role,
+    pub ty: Type,
     /// the name users see (in the model description)
     pub name: &'static str,
     /// SI unit as written in the model description ("" = dimensionless)
@@ -46,6 +93,7 @@ impl Field {
     ) -> Self {
         Field {
             role,
+            ty: Type::Real,
             name,
             unit,
             start,
@@ -70,6 +118,10 @@ impl Field {
     }
     pub const fn display(mut self, unit: &'static str) -> Self {
         self.display_unit = Some(unit);
+        self
+    }
+    pub const fn of_type(mut self, ty: Type) -> Self {
+        self.ty = ty;
         self
     }
 
@@ -102,7 +154,22 @@ impl Field {
                 ));
             }
         }
-        None
+        match self.ty {
+            Type::Real => None,
+            _ if value.fract() != 0.0 => {
+                Some(format!("{kind} {name} = {value} must be a whole number"))
+            }
+            Type::Integer => None,
+            Type::Boolean => (value != 0.0 && value != 1.0)
+                .then(|| format!("{kind} {name} = {value} must be 0 (false) or 1 (true)")),
+            Type::Enumeration(t) => t.item(value as i32).is_none().then(|| {
+                format!(
+                    "{kind} {name} = {value} is no item of {}: expected one of {}",
+                    t.name,
+                    t.listing()
+                )
+            }),
+        }
     }
 }
 
@@ -133,8 +200,9 @@ pub fn violations(fields: &[Field], values: &[f64]) -> Vec<String> {
 /// assert_eq!(g.to_array(), [12.5e5, 11e5]);
 /// ```
 ///
-/// Each line: the field, its [`Role`], the name users see, the unit, `=` the start value,
-/// then any of `min`, `max`, `nominal`, `display` (a display unit), and `=>` the description.
+/// Each line: the field, its [`Role`], its [`Type`] if not Real (`Integer`, `Boolean`,
+/// `Enumeration(&TYPE)`), the name users see, the unit, `=` the start value, then any of
+/// `min`, `max`, `nominal`, `display` (a display unit), and `=>` the description.
 /// The order of the lines is the order of [`Field`]s, of `to_array` and of saved states.
 #[macro_export]
 macro_rules! fields {
@@ -143,8 +211,8 @@ macro_rules! fields {
         $vis:vis struct $ty:ident {
             $(
                 $(#[$fmeta:meta])*
-                $field:ident : $role:ident $name:literal $unit:literal = $start:expr
-                    $(, $attr:ident $val:expr)* => $text:literal;
+                $field:ident : $role:ident $($kind:ident $(($enum:expr))?)? $name:literal
+                    $unit:literal = $start:expr $(, $attr:ident $val:expr)* => $text:literal;
             )+
         }
     ) => {
@@ -162,6 +230,7 @@ macro_rules! fields {
             /// The declared values, in declaration order.
             pub const FIELDS: [$crate::Field; Self::N] = [$(
                 $crate::Field::new($crate::Role::$role, $name, $unit, $start, $text)
+                    $(.of_type($crate::Type::$kind $(($enum))?))?
                     $(.$attr($val))*
             ),+];
 
@@ -219,21 +288,60 @@ mod tests {
         struct Pair {
             a: Input "alpha" "m" = 1.5, min 0.0, nominal 2.0 => "first";
             b: Parameter "beta" "Pa" = 3e5, min 1e5, max 9e5, display "bar" => "second";
+            c: Parameter Integer "gamma" "" = 2.0, min 1.0, max 3.0 => "third";
+            e: Input Boolean "eps" "" = 0.0 => "fourth";
+            k: Parameter Enumeration(&KIND) "kind" "" = 1.0 => "fifth";
         }
+    }
+
+    const KIND: crate::EnumType = crate::EnumType {
+        name: "Kind",
+        description: "two kinds",
+        items: &[
+            crate::EnumItem {
+                name: "one",
+                value: 1,
+                description: "the first",
+            },
+            crate::EnumItem {
+                name: "five",
+                value: 5,
+                description: "the second",
+            },
+        ],
+    };
+
+    #[test]
+    fn whole_numbers_booleans_and_items_are_checked() {
+        let mut p = Pair::start();
+        assert_eq!(Pair::FIELDS[2].ty, crate::Type::Integer);
+        assert_eq!(Pair::FIELDS[4].ty, crate::Type::Enumeration(&KIND));
+        assert!(p.violations().is_empty(), "{:?}", p.violations());
+        (p.c, p.e, p.k) = (2.5, 2.0, 3.0);
+        assert_eq!(
+            p.violations(),
+            [
+                "parameter gamma = 2.5 must be a whole number",
+                "input eps = 2 must be 0 (false) or 1 (true)",
+                "parameter kind = 3 is no item of Kind: expected one of 1 = one, 5 = five"
+            ]
+        );
+        p.k = 5.0;
+        assert_eq!(p.violations().len(), 2);
     }
 
     #[test]
     fn the_declaration_gives_struct_table_and_order() {
         let mut p = Pair::start();
         assert_eq!((p.a, p.b), (1.5, 3e5));
-        assert_eq!(Pair::N, 2);
+        assert_eq!(Pair::N, 5);
         assert_eq!(Pair::FIELDS[0].nominal, Some(2.0));
         assert_eq!(Pair::FIELDS[1].display_unit, Some("bar"));
         assert_eq!(Pair::FIELDS[1].max, Some(9e5));
         assert!(p.set(1, 4e5));
-        assert!(!p.set(2, 0.0));
+        assert!(!p.set(5, 0.0));
         assert_eq!(p.get(1), Some(4e5));
-        assert_eq!(p.get(2), None);
+        assert_eq!(p.get(5), None);
         assert_eq!(Pair::from_array(p.to_array()), p);
         assert!(p.violations().is_empty());
         p.b = 1e6;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{25374e5d-96e8-f266-a106-4fbe81337bdc}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{4c5286b2-3006-59f2-73c0-d83600c767ae}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BrakeCircuit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -139,7 +139,7 @@
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="valvePort" valueReference="25" description="how the valve is connected (structural): 1 = by flow (input p2, output sigmaSStep; the circuit holds the pipe), 2 = by pressure (input sigmaValve, the valve&apos;s mean flow over the step, output pReservoir; the valve holds the line, its circuitPort = 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1.0" start="1.0"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="sigmaValve" valueReference="26" description="with valvePort = 2: the flow the valve gives the circuit, as its mean over the step (connect the valve&apos;s sigmaCircuitStep: the circuit then receives exactly the air that left the valve); &lt; 0: back-flow" causality="input" variability="continuous">

@@ -5,7 +5,8 @@ use crate::units;
 use fmi_shell::logger::all_categories;
 use fmi_shell::model::{Exchange, Info};
 use fmi_shell::variable::{
-    indicator_name, Causality, Initial, VarType, Variability, Variable, INDICATOR_VR0, TIME_VR,
+    indicator_name, Causality, EnumType, Initial, VarType, Variability, Variable, INDICATOR_VR0,
+    TIME_VR,
 };
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -109,6 +110,77 @@ fn real_attributes<B>(v: &Variable<B>) -> Vec<(&'static str, String)> {
     ta
 }
 
+/// An Integer's, Boolean's or Enumeration's declared type, range and start: alike in both
+/// standards (the element's name is each standard's).
+fn discrete_attributes<B>(v: &Variable<B>) -> Vec<(&'static str, String)> {
+    let mut ta = Vec::new();
+    if let Some(t) = v.declared {
+        ta.push(("declaredType", s(t.name)));
+    }
+    if v.ty == VarType::Integer {
+        for (name, value) in [("min", v.min), ("max", v.max)] {
+            if let Some(value) = value {
+                ta.push((name, format!("{}", value as i64)));
+            }
+        }
+    }
+    if let Some(st) = v.start {
+        let text = match v.ty {
+            VarType::Boolean => s(if st != 0.0 { "true" } else { "false" }),
+            _ => format!("{}", st as i64),
+        };
+        ta.push(("start", text));
+    }
+    ta
+}
+
+/// The enumeration types the table declares, each once, in table order of first use.
+fn enumeration_types<B>(vars: &[Variable<B>]) -> Vec<&'static EnumType> {
+    let mut types: Vec<&'static EnumType> = Vec::new();
+    for t in vars.iter().filter_map(|v| v.declared) {
+        if !types.iter().any(|u| u.name == t.name) {
+            types.push(t);
+        }
+    }
+    types
+}
+
+/// `<TypeDefinitions>` of the enumerations, if any: FMI 2.0 wraps each in a `SimpleType`,
+/// FMI 3.0 names it an `EnumerationType`.
+fn type_definitions<B>(x: &mut Xml, vars: &[Variable<B>], fmi3: bool) -> Result<(), String> {
+    let types = enumeration_types(vars);
+    if types.is_empty() {
+        return Ok(());
+    }
+    x.open("TypeDefinitions", &[])?;
+    for t in types {
+        let attrs = [("name", s(t.name)), ("description", s(t.description))];
+        if fmi3 {
+            x.open("EnumerationType", &attrs)?;
+        } else {
+            x.open("SimpleType", &attrs)?;
+            x.open("Enumeration", &[])?;
+        }
+        for item in t.items {
+            x.empty(
+                "Item",
+                &[
+                    ("name", s(item.name)),
+                    ("value", item.value.to_string()),
+                    ("description", s(item.description)),
+                ],
+            )?;
+        }
+        if fmi3 {
+            x.close("EnumerationType")?;
+        } else {
+            x.close("Enumeration")?;
+            x.close("SimpleType")?;
+        }
+    }
+    x.close("TypeDefinitions")
+}
+
 struct Xml(Writer<Vec<u8>>);
 
 impl Xml {
@@ -195,6 +267,7 @@ fn common_parts<B>(
     info: &Info,
     vars: &[Variable<B>],
     extra_units: &[&'static str],
+    fmi3: bool,
 ) -> Result<(), String> {
     // Units: every one the table uses, in table order of first use.
     let mut used: Vec<&str> = extra_units.to_vec();
@@ -230,6 +303,7 @@ fn common_parts<B>(
         x.close("Unit")?;
     }
     x.close("UnitDefinitions")?;
+    type_definitions(x, vars, fmi3)?;
 
     x.open("LogCategories", &[])?;
     for c in all_categories(info.log_categories) {
@@ -318,7 +392,7 @@ pub fn generate<B>(
         x.empty(element, &attrs)?;
     }
 
-    common_parts(&mut x, info, vars, &[])?;
+    common_parts(&mut x, info, vars, &[], false)?;
 
     x.open("ModelVariables", &[])?;
     for (i, v) in vars.iter().enumerate() {
@@ -341,11 +415,9 @@ pub fn generate<B>(
                 }
                 x.empty("Real", &ta)?;
             }
-            VarType::Integer => {
-                if let Some(st) = v.start {
-                    ta.push(("start", format!("{}", st as i64)));
-                }
-                x.empty("Integer", &ta)?;
+            VarType::Integer | VarType::Boolean | VarType::Enumeration => {
+                ta.extend(discrete_attributes(v));
+                x.empty(&format!("{:?}", v.ty), &ta)?;
             }
         }
         x.close("ScalarVariable")?;
@@ -447,7 +519,7 @@ pub fn generate3<B>(
     ]);
     x.empty("CoSimulation", &cosimulation)?;
     // `time` (FMI 3.0's independent variable) is in seconds.
-    common_parts(&mut x, info, vars, &["s"])?;
+    common_parts(&mut x, info, vars, &["s"], true)?;
 
     let vr_of = |name: &str| vars.iter().find(|w| w.name == name).map(|w| w.vr);
     x.open("ModelVariables", &[])?;
@@ -485,11 +557,14 @@ pub fn generate3<B>(
                 }
                 x.empty("Float64", &attrs)?;
             }
-            VarType::Integer => {
-                if let Some(st) = v.start {
-                    attrs.push(("start", format!("{}", st as i64)));
-                }
-                x.empty("Int32", &attrs)?;
+            VarType::Integer | VarType::Boolean | VarType::Enumeration => {
+                attrs.extend(discrete_attributes(v));
+                let element = match v.ty {
+                    VarType::Integer => "Int32",
+                    VarType::Boolean => "Boolean",
+                    _ => "Enumeration",
+                };
+                x.empty(element, &attrs)?;
             }
         }
     }

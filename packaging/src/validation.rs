@@ -55,10 +55,12 @@ pub fn validate<B>(vars: &[Variable<B>]) -> Vec<String> {
             if w.name == v.name {
                 bad(format!("name repeated at index {}", j + 1));
             }
-            if w.vr == v.vr && w.ty == v.ty {
+            // FMI 3.0 wants every value reference unique, whatever the type (FMI 2.0 only
+            // within one type's functions): both descriptions come from this table.
+            if w.vr == v.vr {
                 bad(format!(
-                    "valueReference {} shared with \"{}\" of the same type",
-                    v.vr, w.name
+                    "valueReference {} shared with \"{}\" ({:?}; FMI 3.0 needs it unique)",
+                    v.vr, w.name, w.ty
                 ));
             }
         }
@@ -101,8 +103,49 @@ pub fn validate<B>(vars: &[Variable<B>]) -> Vec<String> {
                 bad(format!("nominal {n} must be finite and positive"));
             }
         }
-        if v.ty == VarType::Integer && v.variability == Variability::Continuous {
-            bad("an Integer cannot be continuous".into());
+        if v.ty != VarType::Real && v.variability == Variability::Continuous {
+            bad(format!("an {:?} cannot be continuous", v.ty));
+        }
+        if v.ty != VarType::Real && (!v.unit.is_empty() || v.nominal.is_some()) {
+            bad(format!("an {:?} has no unit or nominal", v.ty));
+        }
+        if let Some(s) = v
+            .start
+            .filter(|s| v.ty != VarType::Real && s.fract() != 0.0)
+        {
+            bad(format!(
+                "start value {s} of an {:?} is not a whole number",
+                v.ty
+            ));
+        }
+        match (v.ty, v.declared) {
+            (VarType::Enumeration, None) => bad("an Enumeration needs its declared type".into()),
+            (VarType::Enumeration, Some(t)) => {
+                if t.items.is_empty() {
+                    bad(format!("enumeration type {} has no items", t.name));
+                }
+                let start = v.start.map(|s| s as i64);
+                if let Some(why) = start.and_then(|s| v.discrete_violation(s)) {
+                    bad(format!("start value: {why}"));
+                }
+                if let Some(other) = vars
+                    .iter()
+                    .filter_map(|w| w.declared)
+                    .find(|o| o.name == t.name && *o != t)
+                {
+                    bad(format!(
+                        "enumeration type {} declared twice with other items ({} against {})",
+                        t.name,
+                        t.listing(),
+                        other.listing()
+                    ));
+                }
+            }
+            (_, Some(t)) => bad(format!(
+                "only an Enumeration has a declared type, not this {:?} ({})",
+                v.ty, t.name
+            )),
+            (_, None) => {}
         }
         if v.ty == VarType::Real && !v.unit.is_empty() && units::find(v.unit).is_none() {
             bad(format!(
@@ -216,6 +259,7 @@ mod tests {
             description: String::new(),
             depends_on: Vec::new(),
             derivative_of: None,
+            declared: None,
             binding: Binding::Counter(Counter::Steps),
         });
         // An input whose start lies outside its declared bounds.

@@ -130,6 +130,16 @@ pub trait Api {
     unsafe fn get_real(c: Instance, vr: *const u32, n: usize, v: *mut f64) -> Status;
     unsafe fn set_real(c: Instance, vr: *const u32, n: usize, v: *const f64) -> Status;
     unsafe fn get_integer(c: Instance, vr: *const u32, n: usize, v: *mut i32) -> Status;
+    /// fmi2SetInteger, fmi3SetInt32.
+    unsafe fn set_integer(c: Instance, vr: *const u32, n: usize, v: *const i32) -> Status;
+    /// Enumerations: fmi2GetInteger (widened), fmi3GetInt64.
+    unsafe fn get_enumeration(c: Instance, vr: *const u32, n: usize, v: *mut i64) -> Status;
+    /// Enumerations: fmi2SetInteger (a value outside 32 bits as i32::MAX), fmi3SetInt64.
+    unsafe fn set_enumeration(c: Instance, vr: *const u32, n: usize, v: *const i64) -> Status;
+    /// Booleans, each as the standard's own type holds it: 0 false, anything else true
+    /// (`fmi2Boolean` a C int, `fmi3Boolean` a byte).
+    unsafe fn get_boolean(c: Instance, vr: *const u32, n: usize, v: *mut i32) -> Status;
+    unsafe fn set_boolean(c: Instance, vr: *const u32, n: usize, v: *const i32) -> Status;
     unsafe fn get_state(c: Instance, s: *mut State) -> Status;
     unsafe fn set_state(c: Instance, s: State) -> Status;
     unsafe fn free_state(c: Instance, s: *mut State) -> Status;

@@ -156,6 +156,43 @@ impl Api for Fmi2 {
         // SAFETY: the trait's contract.
         st(unsafe { fmi2GetInteger(c, vr, n, v) })
     }
+    unsafe fn set_integer(c: Instance, vr: *const u32, n: usize, v: *const i32) -> Status {
+        // SAFETY: the trait's contract.
+        st(unsafe { fmi2SetInteger(c, vr, n, v) })
+    }
+    unsafe fn get_enumeration(c: Instance, vr: *const u32, n: usize, v: *mut i64) -> Status {
+        let mut got = vec![0i32; n];
+        let out = if v.is_null() {
+            v.cast()
+        } else {
+            got.as_mut_ptr()
+        };
+        // SAFETY: the trait's contract; `out` holds n values or is the caller's NULL.
+        let status = st(unsafe { fmi2GetInteger(c, vr, n, out) });
+        for (k, g) in got.iter().enumerate().filter(|_| !v.is_null()) {
+            // SAFETY: v holds n values.
+            unsafe { *v.add(k) = i64::from(*g) };
+        }
+        status
+    }
+    unsafe fn set_enumeration(c: Instance, vr: *const u32, n: usize, v: *const i64) -> Status {
+        let vals: Vec<i32> = (0..n)
+            .filter(|_| !v.is_null())
+            // SAFETY: v holds n values.
+            .map(|k| i32::try_from(unsafe { *v.add(k) }).unwrap_or(i32::MAX))
+            .collect();
+        let p = if v.is_null() { v.cast() } else { vals.as_ptr() };
+        // SAFETY: the trait's contract; `p` holds n values or is the caller's NULL.
+        st(unsafe { fmi2SetInteger(c, vr, n, p) })
+    }
+    unsafe fn get_boolean(c: Instance, vr: *const u32, n: usize, v: *mut i32) -> Status {
+        // SAFETY: the trait's contract (fmi2Boolean is a C int).
+        st(unsafe { fmi2GetBoolean(c, vr, n, v) })
+    }
+    unsafe fn set_boolean(c: Instance, vr: *const u32, n: usize, v: *const i32) -> Status {
+        // SAFETY: the trait's contract.
+        st(unsafe { fmi2SetBoolean(c, vr, n, v) })
+    }
     unsafe fn get_state(c: Instance, s: *mut State) -> Status {
         // SAFETY: the trait's contract.
         st(unsafe { fmi2GetFMUstate(c, s) })

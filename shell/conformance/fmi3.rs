@@ -187,6 +187,44 @@ impl Api for Fmi3 {
         // SAFETY: the trait's contract.
         st(unsafe { fmi3GetInt32(c, vr, n, v, n) })
     }
+    unsafe fn set_integer(c: Instance, vr: *const u32, n: usize, v: *const i32) -> Status {
+        // SAFETY: the trait's contract.
+        st(unsafe { fmi3SetInt32(c, vr, n, v, n) })
+    }
+    unsafe fn get_enumeration(c: Instance, vr: *const u32, n: usize, v: *mut i64) -> Status {
+        // SAFETY: the trait's contract.
+        st(unsafe { fmi3GetInt64(c, vr, n, v, n) })
+    }
+    unsafe fn set_enumeration(c: Instance, vr: *const u32, n: usize, v: *const i64) -> Status {
+        // SAFETY: the trait's contract.
+        st(unsafe { fmi3SetInt64(c, vr, n, v, n) })
+    }
+    unsafe fn get_boolean(c: Instance, vr: *const u32, n: usize, v: *mut i32) -> Status {
+        let mut got = vec![0u8; n];
+        let out = if v.is_null() {
+            v.cast()
+        } else {
+            got.as_mut_ptr()
+        };
+        // SAFETY: the trait's contract; `out` holds n values or is the caller's NULL.
+        let status = st(unsafe { fmi3GetBoolean(c, vr, n, out, n) });
+        for (k, g) in got.iter().enumerate().filter(|_| !v.is_null()) {
+            // SAFETY: v holds n values.
+            unsafe { *v.add(k) = i32::from(*g) };
+        }
+        status
+    }
+    unsafe fn set_boolean(c: Instance, vr: *const u32, n: usize, v: *const i32) -> Status {
+        // Any byte but 0 is true: 7 stands for an importer's odd true.
+        let vals: Vec<u8> = (0..n)
+            .filter(|_| !v.is_null())
+            // SAFETY: v holds n values.
+            .map(|k| if unsafe { *v.add(k) } == 0 { 0 } else { 7 })
+            .collect();
+        let p = if v.is_null() { v.cast() } else { vals.as_ptr() };
+        // SAFETY: the trait's contract; `p` holds n values or is the caller's NULL.
+        st(unsafe { fmi3SetBoolean(c, vr, n, p, n) })
+    }
     unsafe fn get_state(c: Instance, s: *mut State) -> Status {
         // SAFETY: the trait's contract.
         st(unsafe { fmi3GetFMUState(c, s) })

@@ -677,3 +677,136 @@ fn a_refused_get_writes_what_the_whole_way_writes<A: Api>() {
     assert_eq!(whole, A::PREFIX == "fmi2", "the value before the unknown reference");
 }
 }
+
+/// A value of `v`'s declared domain other than `start`, and one outside it (none for a
+/// Boolean, whose every C value is true or false).
+fn other_and_outside(
+    v: &fmi_shell::Variable<<fmu::Model as fmi_shell::Model>::Binding>,
+    start: i64,
+) -> (i64, Option<i64>) {
+    match (v.ty, v.declared) {
+        (_, Some(t)) => {
+            let other = t
+                .items
+                .iter()
+                .map(|i| i64::from(i.value))
+                .find(|x| *x != start);
+            let past = t
+                .items
+                .iter()
+                .map(|i| i64::from(i.value))
+                .max()
+                .unwrap_or(0)
+                + 1;
+            (other.unwrap_or(start), Some(past))
+        }
+        (VarType::Boolean, None) => (1 - start, None),
+        _ => {
+            let (lo, hi) = (v.min.map(|m| m as i64), v.max.map(|m| m as i64));
+            let other = if hi.is_none_or(|hi| start < hi) {
+                start + 1
+            } else {
+                start - 1
+            };
+            (other, hi.map(|h| h + 1).or(lo.map(|l| l - 1)))
+        }
+    }
+}
+
+both! {
+/// Every Integer, Boolean and Enumeration the FMU may set: its start value read back, another
+/// value of its domain taken, a value outside the domain refused alone with Discard (the
+/// variable keeps its value and the log says why), and the calculated ones refused with
+/// Error; through the functions of its type only.
+fn discrete_values_are_set_within_their_domains<A: Api>() {
+    let vars = fmu::Model::variables();
+    // SAFETY: a live instance; every array holds the one element announced.
+    unsafe {
+        let c = instantiate::<A>("discrete", Kind::CoSimulation);
+        assert_eq!(A::enter_initialization(c, None, 0.0, None), Status::Ok);
+        let get = |vr: u32, ty: VarType| -> (Status, i64) {
+            let vr = [vr];
+            match ty {
+                VarType::Boolean => {
+                    let mut x = -1;
+                    (A::get_boolean(c, vr.as_ptr(), 1, &mut x), i64::from(x))
+                }
+                VarType::Enumeration => {
+                    let mut x = -1;
+                    (A::get_enumeration(c, vr.as_ptr(), 1, &mut x), x)
+                }
+                _ => {
+                    let mut x = -1;
+                    (A::get_integer(c, vr.as_ptr(), 1, &mut x), i64::from(x))
+                }
+            }
+        };
+        let set = |vr: u32, ty: VarType, x: i64| -> Status {
+            let vr = [vr];
+            match ty {
+                VarType::Boolean => A::set_boolean(c, vr.as_ptr(), 1, [x as i32].as_ptr()),
+                VarType::Enumeration => A::set_enumeration(c, vr.as_ptr(), 1, [x].as_ptr()),
+                _ => A::set_integer(c, vr.as_ptr(), 1, [x as i32].as_ptr()),
+            }
+        };
+        for v in vars.iter().filter(|v| v.ty != VarType::Real) {
+            let Some(start) = v.start.map(|s| s as i64) else {
+                continue;
+            };
+            assert_eq!(get(v.vr, v.ty), (Status::Ok, start), "{}", v.name);
+            let (other, outside) = other_and_outside(v, start);
+            assert_eq!(set(v.vr, v.ty, other), Status::Ok, "{}", v.name);
+            assert_eq!(get(v.vr, v.ty), (Status::Ok, other), "{}", v.name);
+            if let Some(outside) = outside {
+                assert_eq!(set(v.vr, v.ty, outside), Status::Discard, "{} = {outside}", v.name);
+                assert_eq!(get(v.vr, v.ty), (Status::Ok, other), "{}", v.name);
+                assert!(
+                    logged_by::<A>("discrete", &format!("{} = {outside}", v.name)),
+                    "{} = {outside}",
+                    v.name
+                );
+            }
+            // Back to the start for the initialisation below.
+            assert_eq!(set(v.vr, v.ty, start), Status::Ok, "{}", v.name);
+        }
+        assert_eq!(A::exit_initialization(c), Status::Ok);
+        // No function of another type reaches a variable (the refusals leave the instance
+        // in the error state, where values are still read).
+        for v in vars.iter().filter(|v| v.ty != VarType::Real) {
+            for ty in [VarType::Boolean, VarType::Integer, VarType::Enumeration] {
+                let fmi2_alike = A::PREFIX == "fmi2" && ty.integer_like() && v.ty.integer_like();
+                if ty == v.ty || fmi2_alike {
+                    continue;
+                }
+                assert_eq!(get(v.vr, ty).0, Status::Error, "{} as {ty:?}", v.name);
+            }
+            let mut x = 0.0;
+            assert_eq!(A::get_real(c, [v.vr].as_ptr(), 1, &mut x), Status::Error, "{}", v.name);
+        }
+        A::free(c);
+        // Each refusal with Error on an instance of its own (Error ends in the error state):
+        // a calculated one is the FMU's, a fixed one is set before initialisation only.
+        for v in vars.iter().filter(|v| v.ty != VarType::Real) {
+            let ty = if v.ty == VarType::Enumeration { VarType::Enumeration } else { VarType::Integer };
+            let c = match (v.start, v.causality) {
+                (None, _) => {
+                    let c = instantiate::<A>("calculated", Kind::CoSimulation);
+                    assert_eq!(A::enter_initialization(c, None, 0.0, None), Status::Ok);
+                    c
+                }
+                (Some(_), Causality::Parameter) => ready::<A>("calculated"),
+                _ => continue,
+            };
+            let vr = [v.vr];
+            let status = match (v.ty, ty) {
+                (VarType::Boolean, _) => A::set_boolean(c, vr.as_ptr(), 1, [1].as_ptr()),
+                (_, VarType::Enumeration) => A::set_enumeration(c, vr.as_ptr(), 1, [1].as_ptr()),
+                _ => A::set_integer(c, vr.as_ptr(), 1, [1].as_ptr()),
+            };
+            assert_eq!(status, Status::Error, "{}", v.name);
+            assert!(logged_by::<A>("calculated", v.name), "{}", v.name);
+            A::free(c);
+        }
+    }
+}
+}

@@ -122,6 +122,10 @@ pub enum Call {
     GetContinuousStates,
     GetNominalsOfContinuousStates,
     // FMI 3.0 only
+    /// `fmi3GetInt64`, which reads the Enumerations
+    GetInt64,
+    /// `fmi3SetInt64`, which sets the Enumerations
+    SetInt64,
     EnterStepMode,
     GetAdjointDerivative,
     GetNumberOfEventIndicators,
@@ -204,6 +208,8 @@ impl Call {
             Call::GetContinuousStates => "fmi3GetContinuousStates",
             Call::GetNominalsOfContinuousStates => "fmi3GetNominalsOfContinuousStates",
             Call::EnterStepMode => "fmi3EnterStepMode",
+            Call::GetInt64 => "fmi3GetInt64",
+            Call::SetInt64 => "fmi3SetInt64",
             Call::GetAdjointDerivative => "fmi3GetAdjointDerivative",
             Call::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
             Call::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
@@ -264,6 +270,8 @@ impl Call {
             Call::GetOther(name) | Call::SetOther(name) | Call::Unavailable(name) => name,
             // FMI 3.0 only: never called through FMI 2.0
             Call::EnterStepMode => "fmi3EnterStepMode",
+            Call::GetInt64 => "fmi3GetInt64",
+            Call::SetInt64 => "fmi3SetInt64",
             Call::GetAdjointDerivative => "fmi3GetAdjointDerivative",
             Call::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
             Call::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
@@ -345,8 +353,8 @@ impl Call {
             Call::EnterStepMode => &[EventMode],
             Call::GetAdjointDerivative => GET,
             Call::GetNumberOfEventIndicators | Call::GetNumberOfContinuousStates => ANY,
-            Call::GetOther(_) => GET,
-            Call::SetOther(_) => SET,
+            Call::GetOther(_) | Call::GetInt64 => GET,
+            Call::SetOther(_) | Call::SetInt64 => SET,
             _ => self.allowed_fmi2(),
         }
     }
@@ -392,6 +400,8 @@ impl Call {
             Call::Unavailable(_) => ANY,
             // FMI 3.0 only
             Call::EnterStepMode
+            | Call::GetInt64
+            | Call::SetInt64
             | Call::GetAdjointDerivative
             | Call::GetNumberOfEventIndicators
             | Call::GetNumberOfContinuousStates

@@ -486,6 +486,54 @@ pub unsafe fn get_integer<M: Model>(
     unsafe { call(c, Call::GetInteger, f) }
 }
 
+/// `fmi3GetInt64`: the Enumerations.
+///
+/// # Safety
+/// As for [`get_real`].
+pub unsafe fn get_int64<M: Model>(
+    c: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut i64,
+    n_values: usize,
+) -> Status {
+    let f = |inst: &mut Instance<M>| {
+        scalars(nvr, n_values)?;
+        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
+        let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        inst.get_enumeration(vrs, out)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::GetInt64, f) }
+}
+
+/// A get of Booleans into the face's C type (`fmi2Boolean` is a C `int`, `fmi3Boolean` a
+/// byte): the values are written only when every reference passed.
+///
+/// # Safety
+/// As for [`get_real`].
+pub unsafe fn get_boolean<M: Model, T: From<bool>>(
+    c: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut T,
+    n_values: usize,
+) -> Status {
+    let f = |inst: &mut Instance<M>| {
+        scalars(nvr, n_values)?;
+        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
+        let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        let mut got = vec![false; vrs.len()];
+        let status = inst.get_boolean(vrs, &mut got)?;
+        for (o, g) in out.iter_mut().zip(got) {
+            *o = T::from(g);
+        }
+        Ok(status)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::GetBoolean, f) }
+}
+
 /// A getter of a type the FMU has no variables of.
 ///
 /// # Safety
@@ -608,6 +656,71 @@ unsafe fn set_real_checked<M: Model>(
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, Call::SetReal, f) }
+}
+
+/// `fmi2SetInteger`, `fmi3SetInt32`.
+///
+/// # Safety
+/// As for [`set_real`].
+pub unsafe fn set_integer<M: Model>(
+    c: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    value: *const i32,
+    n_values: usize,
+) -> Status {
+    let f = |inst: &mut Instance<M>| {
+        scalars(nvr, n_values)?;
+        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
+        let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        inst.set_integer(vrs, vals)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::SetInteger, f) }
+}
+
+/// `fmi3SetInt64`: the Enumerations.
+///
+/// # Safety
+/// As for [`set_real`].
+pub unsafe fn set_int64<M: Model>(
+    c: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    value: *const i64,
+    n_values: usize,
+) -> Status {
+    let f = |inst: &mut Instance<M>| {
+        scalars(nvr, n_values)?;
+        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
+        let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        inst.set_enumeration(vrs, vals)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::SetInt64, f) }
+}
+
+/// A set of Booleans from the face's C type: any value other than zero is true, as C's
+/// `int` and FMI 3.0's byte both read (an importer's `true` may be any non-zero value).
+///
+/// # Safety
+/// As for [`set_real`].
+pub unsafe fn set_boolean<M: Model, T: Copy + Default + PartialEq>(
+    c: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    value: *const T,
+    n_values: usize,
+) -> Status {
+    let f = |inst: &mut Instance<M>| {
+        scalars(nvr, n_values)?;
+        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
+        let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        let vals: Vec<bool> = vals.iter().map(|v| *v != T::default()).collect();
+        inst.set_boolean(vrs, &vals)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, Call::SetBoolean, f) }
 }
 
 /// A setter of a type nothing of which is settable.

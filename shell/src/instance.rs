@@ -726,17 +726,125 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
+    /// `fmi2GetInteger` (Integers and Enumerations), `fmi3GetInt32` (Integers): every
+    /// reference is checked before any value is written.
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome<M> {
         self.require(Call::GetInteger)?;
+        self.get_discrete(VarType::Integer, vrs, out, |m, b, c| m.integer(b, c))
+    }
+
+    /// `fmi3GetInt64`: the Enumerations (FMI 3.0 gives them as 64-bit integers).
+    pub fn get_enumeration(&mut self, vrs: &[u32], out: &mut [i64]) -> Outcome<M> {
+        self.require(Call::GetInt64)?;
+        let get = |m: &M, b, c: &mut M::Cache<'_>| i64::from(m.integer(b, c));
+        self.get_discrete(VarType::Enumeration, vrs, out, get)
+    }
+
+    /// `fmi2GetBoolean`, `fmi3GetBoolean`.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Outcome<M> {
+        self.require(Call::GetBoolean)?;
+        self.get_discrete(VarType::Boolean, vrs, out, |m, b, c| m.boolean(b, c))
+    }
+
+    fn get_discrete<T>(
+        &self,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        get: impl Fn(&M, M::Binding, &mut M::Cache<'_>) -> T,
+    ) -> Outcome<M> {
         for vr in vrs {
-            self.lookup(*vr, VarType::Integer)?;
+            self.discrete(*vr, ty)?;
         }
         let mut cache = self.core.model.cache(vrs.len());
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let v = self.lookup(*vr, VarType::Integer)?;
-            *slot = self.core.model.integer(v.binding, &mut cache);
+            let v = self.discrete(*vr, ty)?;
+            *slot = get(&self.core.model, v.binding, &mut cache);
         }
         Ok(Status::Ok)
+    }
+
+    /// The row of the variable at `vr` that the functions of `ty` read and set: FMI 2.0's
+    /// Integer functions serve Integers and Enumerations, FMI 3.0's `Int32` functions
+    /// Integers and its `Int64` ones Enumerations.
+    fn discrete(&self, vr: u32, ty: VarType) -> Result<&Variable<M::Binding>, Fail<M::Error>> {
+        let v = self.lookup(vr, ty)?;
+        let fits = match (self.standard, ty) {
+            (Standard::Fmi2, VarType::Integer) => v.ty.integer_like(),
+            _ => v.ty == ty,
+        };
+        if fits {
+            return Ok(v);
+        }
+        let functions = match v.ty {
+            VarType::Enumeration => "fmi3GetInt64/fmi3SetInt64",
+            _ => "fmi3GetInt32/fmi3SetInt32",
+        };
+        Err(CallError::Argument(format!(
+            "{} (value reference {vr}) is {:?} {}: expected {:?}; it is read and set with {functions}",
+            v.name,
+            v.ty,
+            v.declared.map_or("", |t| t.name),
+            ty
+        ))
+        .into())
+    }
+
+    /// `fmi2SetInteger` (Integers and Enumerations), `fmi3SetInt32` (Integers).
+    pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Outcome<M> {
+        self.require(Call::SetInteger)?;
+        let vals: Vec<i64> = vals.iter().map(|v| i64::from(*v)).collect();
+        self.set_discrete(VarType::Integer, vrs, &vals)
+    }
+
+    /// `fmi3SetInt64`: the Enumerations.
+    pub fn set_enumeration(&mut self, vrs: &[u32], vals: &[i64]) -> Outcome<M> {
+        self.require(Call::SetInt64)?;
+        self.set_discrete(VarType::Enumeration, vrs, vals)
+    }
+
+    /// `fmi2SetBoolean`, `fmi3SetBoolean`.
+    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[bool]) -> Outcome<M> {
+        self.require(Call::SetBoolean)?;
+        let vals: Vec<i64> = vals.iter().map(|v| i64::from(*v)).collect();
+        self.set_discrete(VarType::Boolean, vrs, &vals)
+    }
+
+    /// References, phases and types are checked before any value is written: a call with an
+    /// error writes none. A value outside its variable's declared domain (`min`/`max`, an
+    /// enumeration's items) is refused alone with Discard and the variable keeps its value,
+    /// as a Real input's is.
+    fn set_discrete(&mut self, ty: VarType, vrs: &[u32], vals: &[i64]) -> Outcome<M> {
+        for vr in vrs {
+            let v = self.discrete(*vr, ty)?;
+            self.settable(v)?;
+        }
+        let mut refused = Vec::new();
+        for (vr, val) in vrs.iter().zip(vals) {
+            let v = self.discrete(*vr, ty)?;
+            let b = v.binding;
+            if let Some(why) = v.discrete_violation(*val) {
+                refused.push(why);
+                continue;
+            }
+            match (v.ty, i32::try_from(*val)) {
+                (VarType::Boolean, _) => self.core.model.set_boolean(b, *val != 0),
+                (_, Ok(x)) => self.core.model.set_integer(b, x),
+                (_, Err(_)) => refused.push(format!(
+                    "{} = {val} is outside the 32-bit range the FMU holds",
+                    v.name
+                )),
+            }
+        }
+        if refused.is_empty() {
+            Ok(Status::Ok)
+        } else {
+            Err(CallError::Refused {
+                status: Status::Discard,
+                reason: refused.join("; "),
+            }
+            .into())
+        }
     }
 
     /// Whether `v` may be set now (FMI 2.0.5 table of section 4.2.4; inputs also before
@@ -870,22 +978,17 @@ impl<M: Model> Instance<M> {
         .into()
     }
 
-    /// `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: the FMU has no variable these may
-    /// set.
+    /// `fmi2SetString` and FMI 3.0's setters of types the shell has no variables of: the
+    /// FMU has no variable these may set.
     pub fn set_other(&mut self, call: Call, vrs: &[u32]) -> Outcome<M> {
         self.require(call)?;
         match vrs.first() {
             None => Ok(Status::Ok),
-            Some(vr) => match self.vars.iter().find(|v| v.vr == *vr) {
-                Some(v) if v.ty == VarType::Integer => {
-                    Err(CallError::Calculated { name: v.name }.into())
-                }
-                _ => Err(CallError::NoSuchVariables { vr: *vr }.into()),
-            },
+            Some(vr) => Err(CallError::NoSuchVariables { vr: *vr }.into()),
         }
     }
 
-    /// `fmi2GetBoolean`, `fmi2GetString`: the FMU has no such variables.
+    /// `fmi2GetString` and FMI 3.0's getters of types the shell has no variables of.
     pub fn get_other(&mut self, call: Call, vrs: &[u32]) -> Outcome<M> {
         self.require(call)?;
         match vrs.first() {

@@ -282,11 +282,33 @@ pub trait Model: Clone + Debug + PartialEq + Send + Sized + 'static {
     /// The value of a Real; `NaN` or an infinity is refused by the shell with an error.
     fn real(&self, b: Self::Binding, cache: &mut Self::Cache<'_>) -> f64;
 
-    /// The value of an Integer (a model without Integer variables is never asked).
+    /// The value of an Integer or an Enumeration (a model without such variables is never
+    /// asked).
     fn integer(&self, b: Self::Binding, cache: &mut Self::Cache<'_>) -> i32 {
         let _ = cache;
         debug_assert!(false, "{b:?} is not an Integer");
         0
+    }
+
+    /// Write an Integer's or an Enumeration's value: one the shell found settable now and
+    /// inside the variable's declared domain (`min`/`max`, the enumeration's items). A model
+    /// without settable ones is never asked.
+    fn set_integer(&mut self, b: Self::Binding, value: i32) {
+        let _ = value;
+        debug_assert!(false, "{b:?} is no settable Integer");
+    }
+
+    /// The value of a Boolean (a model without Boolean variables is never asked).
+    fn boolean(&self, b: Self::Binding, cache: &mut Self::Cache<'_>) -> bool {
+        let _ = cache;
+        debug_assert!(false, "{b:?} is not a Boolean");
+        false
+    }
+
+    /// Write a Boolean's value, one the shell found settable now.
+    fn set_boolean(&mut self, b: Self::Binding, value: bool) {
+        let _ = value;
+        debug_assert!(false, "{b:?} is no settable Boolean");
     }
 
     /// The value to take for `value` if the variable may take it (an input's domain), else the

@@ -26,11 +26,26 @@ pub enum Initial {
     Calculated,
 }
 
+/// A variable's base type. FMI 2.0 reads and sets an `Enumeration` with the Integer
+/// functions; FMI 3.0 with `fmi3GetInt64`/`fmi3SetInt64`, and an `Integer` is its `Int32`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum VarType {
     Real,
     Integer,
+    Boolean,
+    Enumeration,
 }
+
+impl VarType {
+    /// Read and set through the Integer functions of FMI 2.0 (`fmi2GetInteger`).
+    pub fn integer_like(self) -> bool {
+        matches!(self, VarType::Integer | VarType::Enumeration)
+    }
+}
+
+/// An enumeration's type (`TypeDefinitions` in the model description) and its items: the
+/// declaration's own, which knows nothing of FMI.
+pub use model_fields::{EnumItem, EnumType};
 
 /// One row of the table; `B` says where the model keeps the value.
 #[derive(Clone, Debug, PartialEq)]
@@ -55,6 +70,8 @@ pub struct Variable<B> {
     pub depends_on: Vec<&'static str>,
     /// a state derivative: the name of its continuous state (`derivative=` in the XML)
     pub derivative_of: Option<&'static str>,
+    /// an `Enumeration`'s type: its items are the values it may take
+    pub declared: Option<&'static EnumType>,
     pub binding: B,
 }
 
@@ -89,8 +106,36 @@ impl<B> Variable<B> {
             description: description.into(),
             depends_on: Vec::new(),
             derivative_of: None,
+            declared: None,
             binding,
         }
+    }
+
+    /// Why a value of an Integer, Boolean or Enumeration variable (as an `i64`; a Boolean 0
+    /// or 1) lies outside the variable's declared domain (`min`/`max`, an enumeration's
+    /// items), or `None`.
+    pub fn discrete_violation(&self, value: i64) -> Option<String> {
+        let name = self.name;
+        if let Some(t) = self.declared {
+            let known = i32::try_from(value).ok().and_then(|v| t.item(v)).is_some();
+            return (!known).then(|| {
+                format!(
+                    "{name} = {value} is no item of {}: expected one of {}",
+                    t.name,
+                    t.listing()
+                )
+            });
+        }
+        if self.ty == VarType::Integer {
+            let x = value as f64;
+            if let Some(min) = self.min.filter(|min| x < *min) {
+                return Some(format!("{name} = {value} must be >= {min}"));
+            }
+            if let Some(max) = self.max.filter(|max| x > *max) {
+                return Some(format!("{name} = {value} must be <= {max}"));
+            }
+        }
+        None
     }
 }
 
@@ -165,6 +210,20 @@ pub fn field_rows<B>(
                 Variable::real(kind, f.name, vr(k), f.start, f.unit, f.description, bind(k));
             (row.min, row.max, row.nominal) = (f.min, f.max, f.nominal);
             row.display_unit = f.display_unit;
+            (row.ty, row.declared) = match f.ty {
+                model_fields::Type::Real => return row,
+                model_fields::Type::Integer => (VarType::Integer, None),
+                model_fields::Type::Boolean => (VarType::Boolean, None),
+                model_fields::Type::Enumeration(t) => (VarType::Enumeration, Some(t)),
+            };
+            // A whole number, a truth or an item changes at events only, and has no unit.
+            if row.variability == Variability::Continuous {
+                row.variability = Variability::Discrete;
+            }
+            row.nominal = None;
+            if row.ty != VarType::Integer {
+                (row.min, row.max) = (None, None);
+            }
             row
         })
         .collect()
@@ -191,6 +250,11 @@ pub fn canonical_text<B>(vars: &[Variable<B>]) -> String {
             // Only rows that have it: the others hash as before.
             v.derivative_of
                 .map_or_else(String::new, |s| format!("|derivative of {s}"))
+                + &v.declared.map_or_else(String::new, |t| format!(
+                    "|{} = {{{}}}",
+                    t.name,
+                    t.listing()
+                ))
         ));
     }
     s
@@ -231,22 +295,24 @@ pub fn indicator_name(k: usize) -> String {
     format!("eventIndicator{}", k + 1)
 }
 
-/// A Real variable as the get and set calls need it: where its value lives, its row in the
+/// A variable as the get and set calls need it: where its value lives, its row in the
 /// table (for messages), and the phases it may be set in (a bit per [`crate::call::Phase`]).
 #[derive(Clone, Copy, Debug)]
-pub struct RealSlot<B> {
+pub struct Slot<B> {
     pub binding: B,
     pub row: u16,
     pub settable_in: u8,
 }
 
-/// Positions in the variable table by value reference, one dense table per type: every get
-/// and set looks up through it (the references are small and dense, so a table beats hashing).
-/// A Real's entry carries what a get or a set needs, so that the hot calls read one entry
-/// and not the whole row.
+/// Positions in the variable table by value reference, one dense table per namespace of the
+/// functions (Real; Integer and Enumeration, which FMI 2.0 reads alike; Boolean): every get
+/// and set looks up through it (the references are small and dense, so a table beats
+/// hashing). An entry carries what a get or a set needs, so that the hot calls read one
+/// entry and not the whole row.
 pub struct VrIndex<B> {
-    real: Vec<Option<RealSlot<B>>>,
-    integer: Vec<Option<u16>>,
+    real: Vec<Option<Slot<B>>>,
+    integer: Vec<Option<Slot<B>>>,
+    boolean: Vec<Option<Slot<B>>>,
 }
 
 impl<B: Copy> VrIndex<B> {
@@ -254,54 +320,55 @@ impl<B: Copy> VrIndex<B> {
         let mut ix = VrIndex {
             real: Vec::new(),
             integer: Vec::new(),
+            boolean: Vec::new(),
         };
         for (i, v) in vars.iter().enumerate() {
             let at = v.vr as usize;
             let Ok(row) = u16::try_from(i) else {
                 continue;
             };
-            match v.ty {
-                VarType::Real => {
-                    if ix.real.len() <= at {
-                        ix.real.resize(at + 1, None);
-                    }
-                    if let Some(slot) = ix.real.get_mut(at) {
-                        *slot = Some(RealSlot {
-                            binding: v.binding,
-                            row,
-                            settable_in: crate::call::settable_phases(v.causality, v.initial),
-                        });
-                    }
-                }
-                VarType::Integer => {
-                    if ix.integer.len() <= at {
-                        ix.integer.resize(at + 1, None);
-                    }
-                    if let Some(slot) = ix.integer.get_mut(at) {
-                        *slot = Some(row);
-                    }
-                }
+            let table = match v.ty {
+                VarType::Real => &mut ix.real,
+                VarType::Integer | VarType::Enumeration => &mut ix.integer,
+                VarType::Boolean => &mut ix.boolean,
+            };
+            if table.len() <= at {
+                table.resize(at + 1, None);
+            }
+            if let Some(slot) = table.get_mut(at) {
+                *slot = Some(Slot {
+                    binding: v.binding,
+                    row,
+                    settable_in: crate::call::settable_phases(v.causality, v.initial),
+                });
             }
         }
         ix
     }
 
+    /// The row of the variable at `vr` among those read with the functions of `ty` (an
+    /// Integer's and an Enumeration's alike).
     #[inline]
     pub fn get(&self, vr: u32, ty: VarType) -> Option<usize> {
-        match ty {
-            VarType::Real => self.real(vr).map(|s| usize::from(s.row)),
-            VarType::Integer => self
-                .integer
-                .get(usize::try_from(vr).ok()?)
-                .copied()
-                .flatten()
-                .map(usize::from),
-        }
+        self.slot(vr, ty).map(|s| usize::from(s.row))
+    }
+
+    /// The slot at `vr` in the namespace of `ty`.
+    #[inline]
+    pub fn slot(&self, vr: u32, ty: VarType) -> Option<&Slot<B>> {
+        let table = match ty {
+            VarType::Real => &self.real,
+            VarType::Integer | VarType::Enumeration => &self.integer,
+            VarType::Boolean => &self.boolean,
+        };
+        table
+            .get(usize::try_from(vr).ok()?)
+            .and_then(Option::as_ref)
     }
 
     /// The Real at `vr`.
     #[inline(always)]
-    pub fn real(&self, vr: u32) -> Option<&RealSlot<B>> {
+    pub fn real(&self, vr: u32) -> Option<&Slot<B>> {
         self.real.get(vr as usize).and_then(Option::as_ref)
     }
 }

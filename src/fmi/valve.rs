@@ -804,10 +804,22 @@ impl Model for Valve {
                 debug_assert!(s.is_some(), "hybrid item {k}");
                 s.unwrap_or(-1)
             }
+            // a structural selector (the circuit port): a whole number the shell checked
+            Binding::Param(k) => self.params.to_array().get(k).map_or(-1, |x| *x as i32),
             _ => {
                 debug_assert!(false, "no Integer value for {b:?}");
                 -1
             }
+        }
+    }
+
+    fn set_integer(&mut self, b: Binding, value: i32) {
+        debug_assert!(
+            matches!(b, Binding::Param(_)),
+            "{b:?} is no Integer parameter"
+        );
+        if let Binding::Param(k) = b {
+            self.set_param(k, f64::from(value));
         }
     }
 

@@ -5,7 +5,7 @@
 
 use super::built;
 use crate::model::outputs::{LOCALS, OUTPUTS};
-use crate::model::params::{Params, PARAMETERS};
+use crate::model::params::{Params, Rule, PARAMETERS};
 use crate::model::state::{d, q, INPUTS};
 use crate::model::structure::PORT_FLOWS;
 use crate::simulation::valve::Port;
@@ -369,6 +369,10 @@ pub fn table() -> Vec<Variable> {
             Binding::Param(k),
         );
         (row.min, row.max) = spec.rule.bounds();
+        // A selector of a structure: a whole number (INTERFACE.md's Integer `circuitPort`).
+        if spec.rule == Rule::PortKind {
+            row.ty = VarType::Integer;
+        }
         v.push(row);
     }
     // Integers the FMU computes: solver counters and hybrid-state indices.

@@ -118,7 +118,7 @@ impl Master {
     ) -> Master {
         let (m, setup) = Self::initialising_as(fmu_type, name, tolerance, stop);
         assert_eq!(setup, fmi2Status::OK, "{}", m.log());
-        assert_eq!(m.set(values), fmi2Status::OK, "{}", m.log());
+        assert_eq!(m.set_start_values(values), fmi2Status::OK, "{}", m.log());
         // SAFETY: c is a live instance.
         let s = unsafe { fmi2ExitInitializationMode(m.c) };
         assert_eq!(s, fmi2Status::OK, "{}", m.log());
@@ -193,6 +193,26 @@ impl Master {
         // SAFETY: c is a live instance; no category list.
         let s = unsafe { fmi2SetDebugLogging(self.c, 1, 0, std::ptr::null()) };
         assert_eq!(s, fmi2Status::OK);
+    }
+
+    /// Start values and parameters as an importer sets them by name: each through the
+    /// function of its variable's type (the Integers, such as `circuitPort`, by
+    /// `fmi2SetInteger`), the Reals in one call.
+    pub fn set_start_values(&self, values: &[(u32, f64)]) -> fmi2Status {
+        let integer = |vr: u32| {
+            table()
+                .iter()
+                .any(|v| v.vr == vr && v.ty == VarType::Integer)
+        };
+        let (ints, reals): (Vec<_>, Vec<_>) = values.iter().partition(|(vr, _)| integer(*vr));
+        for (vr, x) in ints {
+            // SAFETY: one value reference and one value.
+            let s = unsafe { fmi2SetInteger(self.c, [vr].as_ptr(), 1, [x as i32].as_ptr()) };
+            if s != fmi2Status::OK {
+                return s;
+            }
+        }
+        self.set(&reals)
     }
 
     pub fn set(&self, values: &[(u32, f64)]) -> fmi2Status {

@@ -63,7 +63,7 @@ model_fields::fields! {
             => "time of the first scheduled brake application";
         v_port: Parameter "VPort" "m3" = 0.001, min 0.0
             => "volume of the chamber that feeds the port (the valve's output chamber, its V2): over each communication step the circuit draws the pipe's flow from a chamber of this volume, as the valve's chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step; valvePort = 1 only)";
-        valve_port: Parameter "valvePort" "" = 1.0, min 1.0
+        valve_port: Parameter Integer "valvePort" "" = 1.0, min 1.0, max 2.0
             => "how the valve is connected (structural): 1 = by flow (input p2, output sigmaSStep; the circuit holds the pipe), 2 = by pressure (input sigmaValve, the valve's mean flow over the step, output pReservoir; the valve holds the line, its circuitPort = 2)";
     }
 }
@@ -336,15 +336,9 @@ impl Circuit {
         .map(|(v, start)| start * v / (R_AIR * p.t_circuit))
     }
 
+    /// Parameters outside their declared domains (`valvePort` a whole number in 1..=2).
     fn broken(&self) -> Vec<String> {
-        let mut broken = self.system.params.violations();
-        let port = self.system.params.valve_port;
-        if !(port == 1.0 || port == 2.0) {
-            broken.push(format!(
-                "valvePort = {port} must be 1 (by flow) or 2 (by pressure)"
-            ));
-        }
-        broken
+        self.system.params.violations()
     }
 }
 
@@ -516,6 +510,19 @@ impl Model for Circuit {
             Binding::Vented => self.z[1],
             Binding::Param(k) => s.params.get(k).unwrap_or(f64::NAN),
         }
+    }
+
+    fn integer(&self, b: Binding, _: &mut ()) -> i32 {
+        let value = match b {
+            Binding::Param(k) => self.system.params.get(k),
+            _ => None,
+        };
+        debug_assert!(value.is_some(), "{b:?} is no Integer");
+        value.map_or(-1, |x| x as i32)
+    }
+
+    fn set_integer(&mut self, b: Binding, value: i32) {
+        self.set_real(b, f64::from(value));
     }
 
     fn set_real(&mut self, b: Binding, value: f64) {

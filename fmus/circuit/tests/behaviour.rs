@@ -138,17 +138,17 @@ fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
     const VALVE_PORT: u32 = 25;
     const SIGMA_VALVE: u32 = 26;
     // An instance with valvePort set, and whether it initialised.
-    let with_port = |port: f64| {
+    let with_port = |port: i32| {
         let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
         let mut i = Instance::<Circuit>::new(logger);
         let ok = i
             .setup_experiment(None, 0.0, None)
             .and_then(|_| i.enter_initialization_mode())
-            .and_then(|_| i.set_real(&[VALVE_PORT], &[port]))
+            .and_then(|_| i.set_integer(&[VALVE_PORT], &[port]))
             .and_then(|_| i.exit_initialization_mode());
         (i, ok.is_ok())
     };
-    let (mut i, ok) = with_port(2.0);
+    let (mut i, ok) = with_port(2);
     assert!(ok);
     // A different flow at every step, brake released: the reservoir gains exactly the air
     // handed, m = p*V/(R*T), and mTaken is the sum of the flows times the step.
@@ -172,6 +172,35 @@ fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
         "{gained} {handed} {vented}"
     );
     assert!(p_res > p_start + 3e4, "{p_res}");
-    // A valvePort other than 1 or 2 is refused at initialisation.
-    assert!(!with_port(3.0).1);
+    // valvePort is an Integer: a value other than 1 or 2 is refused when it is set, and the
+    // parameter keeps its value (by flow).
+    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
+    let mut i = Instance::<Circuit>::new(logger);
+    let refused = i
+        .set_integer(&[VALVE_PORT], &[3])
+        .err()
+        .map(|e| e.to_string());
+    assert_eq!(refused.as_deref(), Some("valvePort = 3 must be <= 2"));
+    let mut port = [0];
+    assert!(i.enter_initialization_mode().is_ok());
+    assert!(i.get_integer(&[VALVE_PORT], &mut port).is_ok());
+    assert_eq!(port, [1]);
+    assert!(!with_port(0).1);
+    // It is no Real.
+    assert!(i.set_real(&[VALVE_PORT], &[2.0]).is_err());
+}
+
+/// A saved state of the circuit before valvePort became an Integer (commit 65dfbe3): its
+/// GUID is another table's, and it is refused with the reason.
+#[test]
+fn a_state_saved_before_the_integer_selector_is_refused() {
+    let bytes = include_bytes!("fixtures/circuit-state-65dfbe3.bin");
+    let i = instance();
+    let r = fmi_shell::state::deserialize::<Circuit>(bytes, i.guid());
+    let why = r.err().map(|e| e.to_string()).unwrap_or_default();
+    let expected = format!(
+        "serialised state belongs to FMU {{25374e5d-96e8-f266-a106-4fbe81337bdc}}, this is {}",
+        i.guid()
+    );
+    assert_eq!(why, expected);
 }

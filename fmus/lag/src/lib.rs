@@ -1,5 +1,7 @@
 //! `FirstOrderLag`: `T dy/dt = K u - y`, stepped exactly over each held input. The shell's
-//! second model: what any FMU of the workspace must provide, and no more.
+//! second model: what any FMU of the workspace must provide, and no more, with one variable of
+//! each discrete type the shell serves (the Boolean input `hold`, the Enumeration parameter
+//! `initialization`) so that its tests reach them.
 #![deny(
     clippy::unwrap_used,
     clippy::panic,
@@ -10,7 +12,7 @@
 use fmi_shell::logger::{Category, LogCategory};
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
-use fmi_shell::variable::{field_rows, Variable};
+use fmi_shell::variable::{field_rows, EnumItem, EnumType, Variable};
 use fmi_shell::Status;
 use fmi_shell::{Experiment, Fail, Model, ModelError};
 
@@ -22,8 +24,31 @@ model_fields::fields! {
         y: State "y" "" = 0.0, nominal 1.0 => "output (state)";
         k: Parameter "K" "" = 1.0 => "gain";
         t: Parameter "T" "s" = 0.1, min T_MIN => "time constant";
+        hold: Input Boolean "hold" "" = 0.0
+            => "true: the output holds its value over the steps, whatever the input";
+        start_from: Parameter Enumeration(&START) "initialization" "" = 1.0
+            => "where the output starts";
     }
 }
+
+/// The shell's Enumeration, declared where the model is.
+const START: EnumType = EnumType {
+    name: "LagInitialization",
+    description: "where the lag's output starts",
+    items: &[
+        EnumItem {
+            name: "startValue",
+            value: 1,
+            description: "from the start value of y",
+        },
+        EnumItem {
+            name: "steadyState",
+            value: 2,
+            description: "at rest with the input at the start: y = K u",
+        },
+    ],
+};
+const STEADY_STATE: f64 = 2.0;
 
 #[derive(Debug)]
 pub struct BadTimeConstant(pub f64);
@@ -73,7 +98,8 @@ impl Model for Lag {
         },
         tolerance_range: (1e-12, 1e-2),
         state_magic: *b"LAGFMUs\0",
-        state_version: 1,
+        // 2: with hold and initialization
+        state_version: 2,
     };
 
     fn variables() -> Vec<Variable<usize>> {
@@ -90,11 +116,29 @@ impl Model for Lag {
         _: &mut (),
         _: &mut Log<'_>,
     ) -> Result<(), BadTimeConstant> {
-        if self.t >= T_MIN {
-            Ok(())
-        } else {
-            Err(BadTimeConstant(self.t))
+        if self.t < T_MIN {
+            return Err(BadTimeConstant(self.t));
         }
+        if self.start_from == STEADY_STATE {
+            self.y = self.k * self.u;
+        }
+        Ok(())
+    }
+
+    fn integer(&self, b: usize, _: &mut ()) -> i32 {
+        self.get(b).map_or(-1, |x| x as i32)
+    }
+
+    fn set_integer(&mut self, b: usize, value: i32) {
+        self.set(b, f64::from(value));
+    }
+
+    fn boolean(&self, b: usize, _: &mut ()) -> bool {
+        self.get(b).is_some_and(|x| x != 0.0)
+    }
+
+    fn set_boolean(&mut self, b: usize, value: bool) {
+        self.set(b, f64::from(u8::from(value)));
     }
 
     fn real(&self, b: usize, _: &mut ()) -> f64 {
@@ -111,8 +155,10 @@ impl Model for Lag {
         _: &mut (),
         log: &mut Log<'_>,
     ) -> Result<(), Fail<BadTimeConstant>> {
-        let target = self.k * self.u;
-        self.y = target + (self.y - target) * (-(r.to - r.from) / self.t).exp();
+        if self.hold == 0.0 {
+            let target = self.k * self.u;
+            self.y = target + (self.y - target) * (-(r.to - r.from) / self.t).exp();
+        }
         log.debug(
             STEP,
             &format!("t = {} s: u = {}, y = {}", r.to, self.u, self.y),
@@ -128,6 +174,13 @@ impl Model for Lag {
         let lag = Lag::from_array(r.fs("value")?);
         if at.running() && lag.t < T_MIN {
             return Err(StateError::Contents(BadTimeConstant(lag.t).to_string()));
+        }
+        // hold and initialization as their sets admit them, whatever the phase
+        let [.., hold, start_from] = Lag::FIELDS;
+        for (f, x) in [(hold, lag.hold), (start_from, lag.start_from)] {
+            if let Some(why) = f.violation(x) {
+                return Err(StateError::Contents(why));
+            }
         }
         Ok(lag)
     }

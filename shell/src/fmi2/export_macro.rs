@@ -103,14 +103,13 @@ macro_rules! export_fmi2 {
         $crate::export_fmi2!(@array fmi2GetReal, *mut fmi2Real, get_real::<$model>());
         $crate::export_fmi2!(@array fmi2GetInteger, *mut fmi2Integer, get_integer::<$model>());
         $crate::export_fmi2!(@array fmi2GetBoolean, *mut fmi2Boolean,
-            get_none::<$model, fmi2Boolean>(__Call::GetBoolean));
+            get_boolean::<$model, fmi2Boolean>());
         $crate::export_fmi2!(@array fmi2GetString, *mut fmi2String,
             get_none::<$model, fmi2String>(__Call::GetString));
         $crate::export_fmi2!(@array fmi2SetReal, *const fmi2Real, set_real::<$model>());
-        $crate::export_fmi2!(@array fmi2SetInteger, *const fmi2Integer,
-            set_none::<$model, fmi2Integer>(__Call::SetInteger));
+        $crate::export_fmi2!(@array fmi2SetInteger, *const fmi2Integer, set_integer::<$model>());
         $crate::export_fmi2!(@array fmi2SetBoolean, *const fmi2Boolean,
-            set_none::<$model, fmi2Boolean>(__Call::SetBoolean));
+            set_boolean::<$model, fmi2Boolean>());
         $crate::export_fmi2!(@array fmi2SetString, *const fmi2String,
             set_none::<$model, fmi2String>(__Call::SetString));
 

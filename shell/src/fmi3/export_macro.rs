@@ -177,7 +177,7 @@ macro_rules! export_fmi3 {
         $crate::export_fmi3!(@values $model, fmi3GetFloat64, *mut fmi3Float64, get_real::<$model>());
         $crate::export_fmi3!(@values $model, fmi3GetInt32, *mut fmi3Int32, get_integer::<$model>());
         $crate::export_fmi3!(@values $model, fmi3GetBoolean, *mut fmi3Boolean,
-            get_none::<$model, fmi3Boolean>(__Call::GetBoolean));
+            get_boolean::<$model, fmi3Boolean>());
         $crate::export_fmi3!(@values $model, fmi3GetString, *mut fmi3String,
             get_none::<$model, fmi3String>(__Call::GetString));
         $crate::export_fmi3!(@get_none $model, fmi3GetFloat32, fmi3Float32);
@@ -186,14 +186,13 @@ macro_rules! export_fmi3 {
         $crate::export_fmi3!(@get_none $model, fmi3GetInt16, fmi3Int16);
         $crate::export_fmi3!(@get_none $model, fmi3GetUInt16, fmi3UInt16);
         $crate::export_fmi3!(@get_none $model, fmi3GetUInt32, fmi3UInt32);
-        $crate::export_fmi3!(@get_none $model, fmi3GetInt64, fmi3Int64);
+        $crate::export_fmi3!(@values $model, fmi3GetInt64, *mut fmi3Int64, get_int64::<$model>());
         $crate::export_fmi3!(@get_none $model, fmi3GetUInt64, fmi3UInt64);
 
         $crate::export_fmi3!(@values $model, fmi3SetFloat64, *const fmi3Float64, set_real::<$model>());
-        $crate::export_fmi3!(@values $model, fmi3SetInt32, *const fmi3Int32,
-            set_none::<$model, fmi3Int32>(__Call::SetInteger));
+        $crate::export_fmi3!(@values $model, fmi3SetInt32, *const fmi3Int32, set_integer::<$model>());
         $crate::export_fmi3!(@values $model, fmi3SetBoolean, *const fmi3Boolean,
-            set_none::<$model, fmi3Boolean>(__Call::SetBoolean));
+            set_boolean::<$model, fmi3Boolean>());
         $crate::export_fmi3!(@values $model, fmi3SetString, *const fmi3String,
             set_none::<$model, fmi3String>(__Call::SetString));
         $crate::export_fmi3!(@set_none $model, fmi3SetFloat32, fmi3Float32);
@@ -202,7 +201,7 @@ macro_rules! export_fmi3 {
         $crate::export_fmi3!(@set_none $model, fmi3SetInt16, fmi3Int16);
         $crate::export_fmi3!(@set_none $model, fmi3SetUInt16, fmi3UInt16);
         $crate::export_fmi3!(@set_none $model, fmi3SetUInt32, fmi3UInt32);
-        $crate::export_fmi3!(@set_none $model, fmi3SetInt64, fmi3Int64);
+        $crate::export_fmi3!(@values $model, fmi3SetInt64, *const fmi3Int64, set_int64::<$model>());
         $crate::export_fmi3!(@set_none $model, fmi3SetUInt64, fmi3UInt64);
 
         $crate::export_fmi3!(@binary $model, fmi3GetBinary, *mut usize, *mut fmi3Binary, get_none, GetOther);
