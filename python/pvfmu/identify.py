@@ -335,7 +335,7 @@ def run_model(fmu_bytes, digest, problem, values, tolerance=None):
         s.setupExperiment(tolerance=tolerance or problem["tolerance"], startTime=float(t[0]),
                           stopTime=float(t[-1]))
         for k, v in {**problem["fixed"], **values}.items():
-            s.setReal([vr[k]], [float(v)])
+            fmu.set(s, k, v)
         s.enterInitializationMode()
         names = list(problem["inputs"])
         in_vrs = [vr[k] for k in names]
@@ -400,7 +400,7 @@ def check_bounds(spec, fmu_bytes, digest):
                 entry["used"] = True
                 s.setupExperiment(tolerance=spec.tolerance, startTime=0.0)
                 for name, v in {**fixed, **guess, k: bound}.items():
-                    s.setReal([fmu.vr[name]], [float(v)])
+                    fmu.set(s, name, v)
                 s.enterInitializationMode()
                 s.exitInitializationMode()
                 s.terminate()

@@ -165,7 +165,7 @@ def _instance_at(fmu, values):
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     for k, v in values.items():
-        s.setReal([fmu.vr[k]], [v])
+        fmu.set(s, k, v)
     s.exitInitializationMode()
     return s
 

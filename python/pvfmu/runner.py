@@ -141,6 +141,9 @@ class Fmi3Slave:
     def getInteger(self, vr):
         return self._s.getInt32(vr)
 
+    def setInteger(self, vr, value):
+        return self._s.setInt32(vr, value)
+
     def getRealOutputDerivatives(self, vr, order):
         return self._s.getOutputDerivatives(vr, order)
 
@@ -166,6 +169,20 @@ class Fmu:
     def fmi3(self):
         return self.md.fmiVersion.startswith("3")
 
+    def set(self, s, name, value):
+        """Set the parameter, start value or input `name` of instance `s` through the function
+        of its type: the structural selectors (`circuitPort`, `valvePort`) are Integers, whose
+        value must be whole."""
+        v = self.vars[name]
+        if v.type in ("Integer", "Int32"):
+            if value != int(value):
+                raise ValueError(f"{name} is an Integer: {value!r} is not a whole number")
+            s.setInteger([v.valueReference], [int(value)])
+        elif v.type == "Boolean":
+            s.setBoolean([v.valueReference], [bool(value)])
+        else:
+            s.setReal([v.valueReference], [float(value)])
+
     def slave(self, name="pv", log=None, logging_on=False):
         log = log or Log()
         if self.fmi3:
@@ -189,10 +206,8 @@ def start_slave(fmu, scn, rtol=None, name="pv", log=None, logging_on=False, stop
     """Instantiate and initialise an instance for a scenario."""
     s = fmu.slave(name, log, logging_on)
     s.setupExperiment(tolerance=rtol, startTime=0.0, stopTime=scn.stop_time if stop else None)
-    for k, v in scn.parameters.items():
-        s.setReal([fmu.vr[k]], [v])
-    for k, v in scn.start.items():
-        s.setReal([fmu.vr[k]], [v])
+    for k, v in {**scn.parameters, **scn.start}.items():
+        fmu.set(s, k, v)
     s.enterInitializationMode()
     u0 = scn.inputs_at(0.0)
     s.setReal([fmu.vr[k] for k in u0], list(u0.values()))

@@ -245,7 +245,7 @@ def _simulate(entry, experiment, values):
         else:
             fixed[k] = v
     for k, v in fixed.items():
-        s.setReal([vr[k]], [v])
+        fmu.set(s, k, v)
     s.enterInitializationMode()
     s.setReal([vr[k] for k in inputs], [sig.at(0.0) for sig in inputs.values()])
     s.exitInitializationMode()

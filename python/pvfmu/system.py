@@ -78,13 +78,23 @@ def load(ssp):
     for c in system.find("ssd:Elements", NS).findall("ssd:Component", NS):
         name = c.get("name")
         components[name] = root / c.get("source")
-        starts[name] = {p.get("name"): float(p.find("ssv:Real", NS).get("value"))
-                        for p in c.iter(f"{{{NS['ssv']}}}Parameter")}
+        starts[name] = {p.get("name"): binding_value(p) for p in c.iter(f"{{{NS['ssv']}}}Parameter")}
     connections = [(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
                    for c in system.find("ssd:Connections", NS).findall("ssd:Connection", NS)]
     exp = doc.find("ssd:DefaultExperiment", NS)
     stop = float(exp.get("stopTime")) if exp is not None else 10.0
     return System(root, components, starts, connections, stop, doc.get("name", ""), tmp)
+
+
+def binding_value(parameter):
+    """The value of an `ssv:Parameter`: a float of `ssv:Real`, an int of `ssv:Integer`, a bool
+    of `ssv:Boolean`; any other kind is refused by name."""
+    for kind, read in (("Real", float), ("Integer", int), ("Boolean", lambda v: v == "true")):
+        e = parameter.find(f"ssv:{kind}", NS)
+        if e is not None:
+            return read(e.get("value"))
+    kinds = [child.tag.split("}")[-1] for child in parameter]
+    raise ValueError(f"parameter {parameter.get('name')!r}: ssv:{kinds} is not read here (Real, Integer, Boolean)")
 
 
 # fmpy's type names of a Real: FMI 2.0's and FMI 3.0's
@@ -111,7 +121,7 @@ class FmuComponent:
         for var, value in starts.items():
             if var not in self.fmu.vr:
                 raise ValueError(f"{self.slave.instanceName}: no variable {var!r}")
-            s.setReal([self.fmu.vr[var]], [value])
+            self.set(var, value)
         s.exitInitializationMode()
 
     def get(self, var):
@@ -123,7 +133,8 @@ class FmuComponent:
         return float(self.slave.getInteger([v.valueReference])[0])
 
     def set(self, var, value):
-        self.slave.setReal([self.fmu.vr[var]], [value])
+        """Set `var` through the function of its type (an Integer's value must be whole)."""
+        self.fmu.set(self.slave, var, value)
 
     def rate(self, var):
         """d var/dt from the FMU's output derivatives, or None where it gives none."""

@@ -262,8 +262,17 @@ fn random_call_sequences_never_panic<A: Api>() {
                     A::get_real(c, vr.as_ptr(), 1, v.as_mut_ptr())
                 }
                 9 => {
-                    let mut v = [0];
-                    A::get_integer(c, vr.as_ptr(), 1, v.as_mut_ptr())
+                    // the discrete types' calls, with values in and out of any domain
+                    let x = rng.below(7) as i32 - 3;
+                    let (mut v, mut w) = ([0], [0i64]);
+                    match rng.below(6) {
+                        0 => A::get_integer(c, vr.as_ptr(), 1, v.as_mut_ptr()),
+                        1 => A::set_integer(c, vr.as_ptr(), 1, [x].as_ptr()),
+                        2 => A::get_boolean(c, vr.as_ptr(), 1, v.as_mut_ptr()),
+                        3 => A::set_boolean(c, vr.as_ptr(), 1, [x].as_ptr()),
+                        4 => A::get_enumeration(c, vr.as_ptr(), 1, w.as_mut_ptr()),
+                        _ => A::set_enumeration(c, vr.as_ptr(), 1, [i64::from(x)].as_ptr()),
+                    }
                 }
                 10 => A::get_state(c, &mut state),
                 11 => {

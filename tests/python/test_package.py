@@ -32,7 +32,7 @@ def test_archive_layout(fmu_path):
 
 def test_every_variable_has_a_description_and_reals_have_units(fmu_path):
     md = read_model_description(str(fmu_path))
-    dimensionless = {"alphaMV", "alphaPV", "alphaS", "alphaLine", "circuitPort", "kappa", "N", "zetaPVlim", "zetaMVlim"}
+    dimensionless = {"alphaMV", "alphaPV", "alphaS", "alphaLine", "kappa", "N", "zetaPVlim", "zetaMVlim"}
     for v in md.modelVariables:
         assert v.description, v.name
         if v.type == "Real" and v.name not in dimensionless:
