@@ -125,6 +125,29 @@ impl Field {
         self
     }
 
+    /// The value to take for the finite `value` set from outside: itself inside the declared
+    /// bounds, the nearest bound within round-off of it (8 ulp of the larger of the bound
+    /// and the nominal), or why not: what a set of an input answers.
+    pub fn admit(&self, value: f64) -> Result<f64, String> {
+        let round_off =
+            |bound: f64| 8.0 * f64::EPSILON * self.nominal.unwrap_or(0.0).abs().max(bound.abs());
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        let refusal = |side: &str, bound: f64| {
+            format!("{} = {value:e}{unit} is {side} {bound:e}{unit}", self.name)
+        };
+        match (self.min, self.max) {
+            (Some(lo), _) if value < lo && lo - value <= round_off(lo) => Ok(lo),
+            (Some(lo), _) if value < lo => Err(refusal("below its minimum", lo)),
+            (_, Some(hi)) if value > hi && value - hi <= round_off(hi) => Ok(hi),
+            (_, Some(hi)) if value > hi => Err(refusal("above its maximum", hi)),
+            _ => Ok(value),
+        }
+    }
+
     /// Why `value` breaks the declared bounds, or `None`: NaN breaks every bound.
     pub fn violation(&self, value: f64) -> Option<String> {
         let name = self.name;
@@ -170,6 +193,15 @@ impl Field {
                 )
             }),
         }
+    }
+}
+
+/// [`Field::admit`] of field `k` of `fields` when it is an input (the others are checked
+/// when the run starts); a position past the end takes `value` as it is.
+pub fn admit_input(fields: &[Field], k: usize, value: f64) -> Result<f64, String> {
+    match fields.get(k) {
+        Some(f) if f.role == Role::Input => f.admit(value),
+        _ => Ok(value),
     }
 }
 
@@ -310,6 +342,23 @@ mod tests {
             },
         ],
     };
+
+    #[test]
+    fn a_set_takes_values_inside_snaps_round_off_and_refuses_the_rest() {
+        let a = Pair::FIELDS[0];
+        assert_eq!(a.admit(1.0), Ok(1.0));
+        assert_eq!(a.admit(-1e-16), Ok(0.0));
+        assert_eq!(
+            a.admit(-1e-3),
+            Err("alpha = -1e-3 m is below its minimum 0e0 m".into())
+        );
+        let b = Pair::FIELDS[1];
+        assert_eq!(
+            b.admit(1e6),
+            Err("beta = 1e6 Pa is above its maximum 9e5 Pa".into())
+        );
+        assert_eq!(b.admit(9e5 * (1.0 + f64::EPSILON)), Ok(9e5));
+    }
 
     #[test]
     fn whole_numbers_booleans_and_items_are_checked() {

@@ -819,3 +819,42 @@ fn discrete_values_are_set_within_their_domains<A: Api>() {
     }
 }
 }
+
+both! {
+/// Every Real input with a declared bound: a value past it by more than round-off is refused
+/// alone with Discard and the input keeps its value; one past it by round-off is taken as
+/// the bound.
+fn real_inputs_outside_their_declared_domain_are_refused<A: Api>() {
+    let vars = fmu::Model::variables();
+    let bounded = vars.iter().filter(|v| {
+        v.ty == VarType::Real && v.causality == Causality::Input && (v.min.is_some() || v.max.is_some())
+    });
+    // SAFETY: a live instance; every array holds the one element announced.
+    unsafe {
+        let c = instantiate::<A>("domain", Kind::CoSimulation);
+        assert_eq!(A::enter_initialization(c, None, 0.0, None), Status::Ok);
+        let get = |vr: u32| {
+            let mut x = f64::NAN;
+            assert_eq!(A::get_real(c, [vr].as_ptr(), 1, &mut x), Status::Ok);
+            x
+        };
+        for v in bounded {
+            let before = get(v.vr);
+            let sides = [(v.min, -1.0, "below its minimum"), (v.max, 1.0, "above its maximum")];
+            for (bound, sign, side) in sides {
+                let Some(bound) = bound else { continue };
+                let scale = bound.abs().max(v.nominal.unwrap_or(1.0));
+                let far = bound + sign * 1e-3 * scale;
+                assert_eq!(A::set_real(c, [v.vr].as_ptr(), 1, [far].as_ptr()), Status::Discard, "{}", v.name);
+                assert_eq!(get(v.vr), before, "{}", v.name);
+                assert!(logged_by::<A>("domain", &format!("{} = ", v.name)) && logged_by::<A>("domain", side), "{} {side}", v.name);
+                let near = bound + sign * 2.0 * f64::EPSILON * scale;
+                assert_eq!(A::set_real(c, [v.vr].as_ptr(), 1, [near].as_ptr()), Status::Ok, "{}", v.name);
+                assert_eq!(get(v.vr), bound, "{}", v.name);
+                assert_eq!(A::set_real(c, [v.vr].as_ptr(), 1, [before].as_ptr()), Status::Ok, "{}", v.name);
+            }
+        }
+        A::free(c);
+    }
+}
+}

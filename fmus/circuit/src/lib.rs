@@ -525,6 +525,14 @@ impl Model for Circuit {
         self.set_real(b, f64::from(value));
     }
 
+    /// An input's declared domain, as the valve's (round-off of a bound taken as the bound).
+    fn admit(&self, b: Binding, value: f64) -> Result<f64, String> {
+        match b {
+            Binding::Input(k) => model_fields::admit_input(&Inputs::FIELDS, k, value),
+            _ => Ok(value),
+        }
+    }
+
     fn set_real(&mut self, b: Binding, value: f64) {
         let s = &mut self.system;
         match b {

@@ -145,6 +145,10 @@ impl Model for Lag {
         self.get(b).unwrap_or(f64::NAN)
     }
 
+    fn admit(&self, b: usize, value: f64) -> Result<f64, String> {
+        model_fields::admit_input(&Lag::FIELDS, b, value)
+    }
+
     fn set_real(&mut self, b: usize, value: f64) {
         self.set(b, value);
     }

@@ -191,6 +191,14 @@ impl Model for Limiter {
         }
     }
 
+    /// An input's declared domain, as the valve's (round-off of a bound taken as the bound).
+    fn admit(&self, b: Binding, value: f64) -> Result<f64, String> {
+        match b {
+            Binding::Input(k) => model_fields::admit_input(&Inputs::FIELDS, k, value),
+            _ => Ok(value),
+        }
+    }
+
     fn set_real(&mut self, b: Binding, value: f64) {
         match b {
             Binding::Input(k) => {
