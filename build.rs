@@ -4,6 +4,13 @@
 //! GUID, as the packaging step wrote it into `modelDescription/modelDescription.xml` (a hash
 //! of the variable table; `fmi::variables`'s tests check that it is the table's). Writes
 //! `$OUT_DIR/built.rs`, which `src/fmi/built.rs` includes.
+// A build script stops the build by panicking, with the reason: that is its error path.
+#![allow(
+    clippy::panic,
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing
+)]
 
 use std::fmt::Write as _;
 use valve_model::structure;

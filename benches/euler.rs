@@ -3,6 +3,13 @@
 //! `tests/common/euler.rs`). For each `h` of a ladder, with and without the contact damping (`zetaPVlim`, `zetaMVlim`), prints whether the first 0.2 s complete and
 //! whether the piston stays on its seat (it should: `p1` stays below the opening pressure),
 //! with the largest stroke reached and the rise of `p2`.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 #[path = "../tests/common/mod.rs"]
 mod common;

@@ -4,6 +4,13 @@
 //! their switches and with inputs that change at every point. Prints the wall time (median of
 //! repeats, one core), the solver counters, and the largest deviation of p2 from the same run
 //! at rtol 1e-10, relative to its range.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 #[path = "../tests/common/mod.rs"]
 mod common;

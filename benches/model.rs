@@ -1,4 +1,11 @@
 //! Prints the cost of one right-hand side and of one full Jacobian (`cargo bench --bench model`).
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 use protection_valve::model::state::start_state;
 use protection_valve::model::{rhs, rhs_and_jacobian, Inputs, Mode, Params};

@@ -10,6 +10,13 @@
 //! point is counted twice: as what the 20 000 points add to the single call (the master's loop
 //! and any difference in the solver's work included), and as what runs inside the three calls
 //! less the solver's steps (callgrind's `--toggle-collect`), the FMU's own part.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 #[path = "../tests/common/mod.rs"]
 mod common;

@@ -4,6 +4,13 @@
 //! right-hand sides) and the error (largest difference of p2 relative to its range, of xPV
 //! relative to xPVmax) with the located events against the tight run's, and writes
 //! `results/work-precision.csv` for `python/plot_precision.py`.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 #[path = "../tests/common/mod.rs"]
 mod common;

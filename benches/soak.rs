@@ -2,6 +2,13 @@
 //! the C API in 10 ms steps, `U` switched at every point while the reservoir is above target
 //! (`PV_SOAK_SECONDS` sets the duration). Prints the figures; `tests/soak.rs` asserts them on
 //! two minutes.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 #[path = "../tests/common/mod.rs"]
 mod common;

@@ -2,6 +2,13 @@
 //! (median of repeats, 1 ms communication grid, one core), work counters, events, and the
 //! largest deviation of p1 and p2 from an rtol 1e-11 run, relative to the reference's range
 //! (pointwise, and for p2 also forgiving a 1 us shift of the valve's snap opening).
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 use protection_valve::model::mode::Mode;
 use protection_valve::model::state::Inputs;

@@ -1,12 +1,5 @@
 //! Electronically actuated protection valve of a truck air-brake system: the model of record,
 //! its stiff hybrid integrator and (in later layers) the FMI 2.0 co-simulation shell.
-#![deny(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::panic,
-    clippy::indexing_slicing,
-    clippy::undocumented_unsafe_blocks
-)]
 
 pub mod fmi;
 /// The model of record, a crate of its own so that the build script can use it (`build.rs`).

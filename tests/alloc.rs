@@ -1,6 +1,13 @@
 //! A communication point allocates nothing: `fmi2SetReal`, `fmi2DoStep` and `fmi2GetReal` on
 //! the fill-up's 1 ms grid, with logging off, counted by a global allocator that counts on the test's thread. The
 //! solver steps those points take (one every 16 points or so) must not allocate either.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 mod common;
 

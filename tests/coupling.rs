@@ -4,6 +4,13 @@
 //! kinds of input) completes without Discard, stays physical and agrees with the same run at
 //! a ten times smaller tolerance. Also the input domains: round-off taken as the bound, a real
 //! violation refused with Discard while the instance goes on.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 mod common;
 

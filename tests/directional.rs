@@ -2,6 +2,13 @@
 //! the Jacobians of the state derivatives and of the outputs with respect to the states and
 //! the inputs, against central differences of the FMU's own outputs and derivatives, at 1000
 //! random points covering every hybrid state; and its refusals.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 #![allow(clippy::needless_range_loop)]
 
 mod common;

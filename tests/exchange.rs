@@ -2,6 +2,13 @@
 //! the continuous states and their derivatives, the event indicators, the hybrid mode at
 //! events, and refusals with the reason. The whole run against co-simulation is in
 //! `tests/python/test_exchange.py` (fmpy's CVode).
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 mod common;
 

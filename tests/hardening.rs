@@ -1,6 +1,13 @@
 //! Inputs, states and sequences that once hung, aborted or fooled the FMU: each gets a clear
 //! answer within a second, never OK with a wrong or non-finite value. The cases through the
 //! C API run in both standards, over the faces of the shell's conformance tests.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 #[path = "common/valve_faces.rs"]
 mod fmu;

@@ -3,6 +3,13 @@
 //! the scenario, the inputs, the restarts and the events on the way. A model that lost or
 //! made mass (or a quadrature integrated apart from the state) would be off by the solver's
 //! tolerance, 1e-6, not by round-off.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 mod common;
 

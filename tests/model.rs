@@ -1,5 +1,12 @@
 //! Acceptance tests of the model of record (MODEL.md): Jacobian, static equilibria,
 //! conservation identities, orifice properties, parameter validation.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 #![allow(clippy::field_reassign_with_default, clippy::needless_range_loop)]
 
 use protection_valve::model::mode::{HybridReport, N_HYBRID_STATES};

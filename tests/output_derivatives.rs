@@ -2,6 +2,13 @@
 //! every Real output at the end of a step, with the inputs held, against differences of the
 //! outputs over short steps taken from a saved FMU state (extrapolated to O(h^2)); bad
 //! arguments refused with the reason.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 mod common;
 

@@ -2,6 +2,13 @@
 //! in 10 ms steps (`cargo bench --bench soak` runs the hour). Every output finite and physical,
 //! the pressures within the bands the governor and the limiter hold, the valve's mass balance
 //! to 5e-11, resident memory flat after the warm-up.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 mod common;
 

@@ -1,6 +1,13 @@
 //! Acceptance tests of the stiff hybrid integrator: the paper's scenarios against MODEL.md's
 //! check points, convergence, independence from the communication grid, save and restore,
 //! the method's order, and event handling on synthetic problems.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 #![allow(clippy::needless_range_loop)]
 
 use nalgebra::{SMatrix, SVector};

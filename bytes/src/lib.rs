@@ -3,7 +3,6 @@
 //! own behind their length. [`Reader`] checks every read: that the bytes are there, that a
 //! number meant to be finite is, that a flag is 0 or 1 and a code names something. Each user
 //! turns a [`ReadError`] into its own error type.
-#![deny(clippy::unwrap_used, clippy::panic, clippy::indexing_slicing)]
 
 /// A value that writes itself in this format and reads itself back, checked (a model's
 /// hybrid mode in the solver's snapshot and in the model's own part of an FMU state).

@@ -5,7 +5,6 @@
 //! name, and the variable table, the start values and the state layout all follow the one
 //! list, in its order. The crate knows nothing of FMI: the FMI layer makes variables of
 //! [`Field`]s.
-#![deny(clippy::unwrap_used, clippy::panic, clippy::indexing_slicing)]
 
 /// A value chosen from named items (an enumeration): its type's name, and each item's name,
 /// value and meaning.

@@ -12,14 +12,6 @@
 //! | exact Jacobian | [`jacobian`] (dual numbers from [`scalar`]) |
 //! | directional derivatives, `ModelStructure` dependencies | [`linear`], [`structure`] |
 
-#![deny(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::panic,
-    clippy::indexing_slicing,
-    clippy::undocumented_unsafe_blocks
-)]
-
 /// Compressible orifice flow and dual numbers: shared with the other FMUs of the workspace.
 pub use pneumatics::{orifice, scalar};
 

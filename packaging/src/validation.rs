@@ -169,7 +169,7 @@ pub fn validate<B>(vars: &[Variable<B>]) -> Vec<String> {
     }
     for (index, deps) in &st.outputs {
         let name = vars.get(index - 1).map_or("?", |v| v.name);
-        if deps.windows(2).any(|w| w[0] >= w[1]) {
+        if !deps.is_sorted_by(|a, b| a < b) {
             problems.push(format!(
                 "Outputs/Unknown {name}: dependencies not ascending"
             ));

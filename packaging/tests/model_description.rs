@@ -1,5 +1,12 @@
 //! The committed model descriptions (FMI 2.0 and 3.0) are what the variable table generates,
 //! and the archive is reproducible.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 use fmi_shell::Model;
 use packaging::{archive, model_description};

@@ -4,13 +4,6 @@
 //! table) under one face per standard ([`fmi2`], [`fmi3`]: the C types and the functions,
 //! written once). A model implements [`model::Model`]; its `cdylib` crate invokes
 //! [`export_fmi2!`] or [`export_fmi3!`].
-#![deny(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::panic,
-    clippy::indexing_slicing,
-    clippy::undocumented_unsafe_blocks
-)]
 
 pub mod call;
 pub mod error;

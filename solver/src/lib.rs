@@ -3,13 +3,6 @@
 //! points reached exactly.
 //!
 //! The solver knows nothing of valves: a model enters through [`System`].
-#![deny(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::panic,
-    clippy::indexing_slicing,
-    clippy::undocumented_unsafe_blocks
-)]
 
 pub mod cosim;
 pub mod events;

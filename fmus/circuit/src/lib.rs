@@ -15,12 +15,6 @@
 //! to the valve, whose own solver integrates the line (its `circuitPort = 2`); by flow (1,
 //! the default), the circuit holds the pipe itself, takes `p2` and gives the flow: how it
 //! couples to the valve's output chamber without ringing at a 10 ms step: [`Circuit::step`].
-#![deny(
-    clippy::unwrap_used,
-    clippy::panic,
-    clippy::indexing_slicing,
-    clippy::undocumented_unsafe_blocks
-)]
 
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};

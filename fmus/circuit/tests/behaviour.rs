@@ -1,5 +1,12 @@
 //! The circuit fills from the valve, the brake chamber follows the brake valve, and the mass
 //! balance holds to round-off.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 use brake_circuit::Circuit;
 use fmi_shell::logger::Logger;

@@ -5,12 +5,6 @@
 //! polytropic compression temperature, partly cooled by the delivery line. The governor
 //! unloads the compressor at the cut-out pressure and loads it again at the cut-in pressure,
 //! judged at each communication point on the delivery pressure (an input, held over a step).
-#![deny(
-    clippy::unwrap_used,
-    clippy::panic,
-    clippy::indexing_slicing,
-    clippy::undocumented_unsafe_blocks
-)]
 
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};

@@ -1,5 +1,12 @@
 //! The compressor's delivery, temperature and governor, against the relations of
 //! docs/compressor.md worked by hand.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 use air_compressor::Compressor;
 use fmi_shell::logger::Logger;

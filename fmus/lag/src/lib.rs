@@ -2,12 +2,6 @@
 //! second model: what any FMU of the workspace must provide, and no more, with one variable of
 //! each discrete type the shell serves (the Boolean input `hold`, the Enumeration parameter
 //! `initialization`) so that its tests reach them.
-#![deny(
-    clippy::unwrap_used,
-    clippy::panic,
-    clippy::indexing_slicing,
-    clippy::undocumented_unsafe_blocks
-)]
 
 use fmi_shell::logger::{Category, LogCategory};
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};

@@ -1,5 +1,12 @@
 //! The lag's discrete variables at work: `initialization = steadyState` starts it at rest,
 //! `hold` stops it following its input.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 use first_order_lag::Lag;
 use fmi_shell::logger::Logger;

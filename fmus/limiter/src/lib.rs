@@ -10,12 +10,6 @@
 //! there) and reads the decision exactly one period later (the output at the end of the step
 //! that ends there), where a controller applying its decision at once would act on a pressure
 //! one communication step old, and so behave differently at every step.
-#![deny(
-    clippy::unwrap_used,
-    clippy::panic,
-    clippy::indexing_slicing,
-    clippy::undocumented_unsafe_blocks
-)]
 
 use fmi_shell::logger::{Category, LogCategory};
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};

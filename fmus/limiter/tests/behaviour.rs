@@ -1,5 +1,12 @@
 //! The limiter decides at its sample instants only, whatever the communication step, with its
 //! hysteresis band.
+// A test or bench fails loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
 use fmi_shell::logger::Logger;
 use fmi_shell::{Instance, Model};
