@@ -394,77 +394,8 @@ pub fn generate<B>(
 
     common_parts(&mut x, info, vars, &[], false)?;
 
-    x.open("ModelVariables", &[])?;
-    for (i, v) in vars.iter().enumerate() {
-        x.0.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
-            " index {} ",
-            i + 1
-        ))))
-        .map_err(|e| e.to_string())?;
-        x.open("ScalarVariable", &variable_attributes(v))?;
-        let mut ta = Vec::new();
-        match v.ty {
-            VarType::Real => {
-                ta.extend(real_attributes(v));
-                if let Some(state) = v.derivative_of {
-                    let i = vars
-                        .iter()
-                        .position(|w| w.name == state)
-                        .ok_or_else(|| format!("{}: no state {state:?}", v.name))?;
-                    ta.push(("derivative", (i + 1).to_string()));
-                }
-                x.empty("Real", &ta)?;
-            }
-            VarType::Integer | VarType::Boolean | VarType::Enumeration => {
-                ta.extend(discrete_attributes(v));
-                x.empty(&format!("{:?}", v.ty), &ta)?;
-            }
-        }
-        x.close("ScalarVariable")?;
-    }
-    x.close("ModelVariables")?;
-
-    let st = structure(vars);
-    x.open("ModelStructure", &[])?;
-    for (list, unknowns) in [("Outputs", &st.outputs), ("Derivatives", &st.derivatives)] {
-        if unknowns.is_empty() {
-            continue;
-        }
-        x.open(list, &[])?;
-        for (index, deps) in unknowns {
-            let mut attrs = vec![
-                ("index", index.to_string()),
-                (
-                    "dependencies",
-                    deps.iter()
-                        .map(|d| d.to_string())
-                        .collect::<Vec<_>>()
-                        .join(" "),
-                ),
-            ];
-            if !deps.is_empty() {
-                attrs.push((
-                    "dependenciesKind",
-                    deps.iter()
-                        .map(|_| "dependent")
-                        .collect::<Vec<_>>()
-                        .join(" "),
-                ));
-            }
-            x.empty("Unknown", &attrs)?;
-        }
-        x.close(list)?;
-    }
-    // The schema wants at least one Unknown in a list that is there.
-    if !st.initial_unknowns.is_empty() {
-        x.open("InitialUnknowns", &[])?;
-        for index in &st.initial_unknowns {
-            // No dependencies attribute: "may depend on all knowns", never a wrong list.
-            x.empty("Unknown", &[("index", index.to_string())])?;
-        }
-        x.close("InitialUnknowns")?;
-    }
-    x.close("ModelStructure")?;
+    model_variables2(&mut x, vars)?;
+    model_structure(&mut x, vars, false, 0)?;
     x.close("fmiModelDescription")?;
     let mut text = String::from_utf8(x.0.into_inner()).map_err(|e| e.to_string())?;
     text.push('\n');
@@ -521,6 +452,51 @@ pub fn generate3<B>(
     // `time` (FMI 3.0's independent variable) is in seconds.
     common_parts(&mut x, info, vars, &["s"], true)?;
 
+    model_variables3(&mut x, vars, indicators)?;
+    model_structure(&mut x, vars, true, indicators)?;
+    x.close("fmiModelDescription")?;
+    let mut text = String::from_utf8(x.0.into_inner()).map_err(|e| e.to_string())?;
+    text.push('\n');
+    Ok(text)
+}
+
+/// FMI 2.0's `<ModelVariables>`: a `ScalarVariable` each, its type's element inside, after a
+/// comment with its index (what `ModelStructure` names it by).
+fn model_variables2<B>(x: &mut Xml, vars: &[Variable<B>]) -> Result<(), String> {
+    x.open("ModelVariables", &[])?;
+    for (i, v) in vars.iter().enumerate() {
+        x.0.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
+            " index {} ",
+            i + 1
+        ))))
+        .map_err(|e| e.to_string())?;
+        x.open("ScalarVariable", &variable_attributes(v))?;
+        let mut ta = Vec::new();
+        match v.ty {
+            VarType::Real => {
+                ta.extend(real_attributes(v));
+                if let Some(state) = v.derivative_of {
+                    let i = vars
+                        .iter()
+                        .position(|w| w.name == state)
+                        .ok_or_else(|| format!("{}: no state {state:?}", v.name))?;
+                    ta.push(("derivative", (i + 1).to_string()));
+                }
+                x.empty("Real", &ta)?;
+            }
+            VarType::Integer | VarType::Boolean | VarType::Enumeration => {
+                ta.extend(discrete_attributes(v));
+                x.empty(&format!("{:?}", v.ty), &ta)?;
+            }
+        }
+        x.close("ScalarVariable")?;
+    }
+    x.close("ModelVariables")
+}
+
+/// FMI 3.0's `<ModelVariables>`: the independent variable `time`, a typed element each, and
+/// model exchange's event indicators as variables.
+fn model_variables3<B>(x: &mut Xml, vars: &[Variable<B>], indicators: usize) -> Result<(), String> {
     let vr_of = |name: &str| vars.iter().find(|w| w.name == name).map(|w| w.vr);
     x.open("ModelVariables", &[])?;
     let reserved =
@@ -586,51 +562,75 @@ pub fn generate3<B>(
             ],
         )?;
     }
-    x.close("ModelVariables")?;
+    x.close("ModelVariables")
+}
 
-    // The structure by value reference (FMI 2.0 writes indices).
-    let vr_at = |index: usize| vars.get(index - 1).map(|v| v.vr);
+/// `<ModelStructure>`, written once for both standards: FMI 2.0 names each unknown and
+/// dependency by its 1-based index in `ModelVariables` inside the lists `Outputs`,
+/// `Derivatives` and `InitialUnknowns`; FMI 3.0 by its value reference, an element per
+/// unknown (`Output`, `ContinuousStateDerivative`, `InitialUnknown`, `EventIndicator`).
+fn model_structure<B>(
+    x: &mut Xml,
+    vars: &[Variable<B>],
+    fmi3: bool,
+    indicators: usize,
+) -> Result<(), String> {
+    let name = |index: usize| -> Result<String, String> {
+        if !fmi3 {
+            return Ok(index.to_string());
+        }
+        let v = index.checked_sub(1).and_then(|i| vars.get(i));
+        v.map(|v| v.vr.to_string())
+            .ok_or_else(|| "an unknown outside the table".to_string())
+    };
+    let key = if fmi3 { "valueReference" } else { "index" };
     let st = structure(vars);
     x.open("ModelStructure", &[])?;
-    for (element, unknowns) in [
-        ("Output", &st.outputs),
-        ("ContinuousStateDerivative", &st.derivatives),
-    ] {
+    let lists = [
+        ("Outputs", "Output", &st.outputs),
+        ("Derivatives", "ContinuousStateDerivative", &st.derivatives),
+    ];
+    for (list, element, unknowns) in lists {
+        // The schema wants at least one Unknown in a list that is there.
+        if unknowns.is_empty() {
+            continue;
+        }
+        let element = if fmi3 { element } else { "Unknown" };
+        if !fmi3 {
+            x.open(list, &[])?;
+        }
         for (index, deps) in unknowns {
-            let vr = vr_at(*index).ok_or("an unknown outside the table")?;
-            let deps: Vec<String> = deps
+            let deps = deps
                 .iter()
-                .filter_map(|d| vr_at(*d))
-                .map(|d| d.to_string())
-                .collect();
-            let mut attrs = vec![
-                ("valueReference", vr.to_string()),
-                ("dependencies", deps.join(" ")),
-            ];
+                .map(|d| name(*d))
+                .collect::<Result<Vec<_>, _>>()?;
+            let mut attrs = vec![(key, name(*index)?), ("dependencies", deps.join(" "))];
             if !deps.is_empty() {
-                attrs.push((
-                    "dependenciesKind",
-                    deps.iter()
-                        .map(|_| "dependent")
-                        .collect::<Vec<_>>()
-                        .join(" "),
-                ));
+                let kinds = vec!["dependent"; deps.len()];
+                attrs.push(("dependenciesKind", kinds.join(" ")));
             }
             x.empty(element, &attrs)?;
         }
+        if !fmi3 {
+            x.close(list)?;
+        }
     }
-    for index in &st.initial_unknowns {
-        let vr = vr_at(*index).ok_or("an unknown outside the table")?;
-        // No dependencies attribute: "may depend on all knowns", never a wrong list.
-        x.empty("InitialUnknown", &[("valueReference", vr.to_string())])?;
+    if !st.initial_unknowns.is_empty() {
+        let element = if fmi3 { "InitialUnknown" } else { "Unknown" };
+        if !fmi3 {
+            x.open("InitialUnknowns", &[])?;
+        }
+        for index in &st.initial_unknowns {
+            // No dependencies attribute: "may depend on all knowns", never a wrong list.
+            x.empty(element, &[(key, name(*index)?)])?;
+        }
+        if !fmi3 {
+            x.close("InitialUnknowns")?;
+        }
     }
     for k in 0..indicators {
         let vr = INDICATOR_VR0 + k as u32;
         x.empty("EventIndicator", &[("valueReference", vr.to_string())])?;
     }
-    x.close("ModelStructure")?;
-    x.close("fmiModelDescription")?;
-    let mut text = String::from_utf8(x.0.into_inner()).map_err(|e| e.to_string())?;
-    text.push('\n');
-    Ok(text)
+    x.close("ModelStructure")
 }

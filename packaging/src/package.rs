@@ -31,40 +31,54 @@ pub struct Product<'a, B> {
     pub offers: model_description::Offers,
 }
 
+/// What the command line asks.
+#[derive(Default)]
+struct Args {
+    /// binaries given by `--binary PLATFORM=PATH`, in order (a later one wins)
+    given: Vec<(String, PathBuf)>,
+    out: Option<PathBuf>,
+    extra: Option<PathBuf>,
+    write_md: bool,
+    fmi3: bool,
+}
+
+impl Args {
+    fn parse() -> Result<Args, String> {
+        let mut a = Args::default();
+        let mut args = std::env::args().skip(1);
+        while let Some(arg) = args.next() {
+            match arg.as_str() {
+                "--binary" => {
+                    let v = args.next().ok_or("--binary needs PLATFORM=PATH")?;
+                    let (p, path) = v
+                        .split_once('=')
+                        .ok_or_else(|| format!("--binary {v:?}: expected PLATFORM=PATH"))?;
+                    if binaries::platform(p).is_none() {
+                        return Err(format!(
+                            "--binary {v:?}: unknown platform {p:?}; the FMU ships {:?}",
+                            binaries::PLATFORMS.map(|p| p.dir)
+                        ));
+                    }
+                    a.given.push((p.to_string(), path.into()));
+                }
+                "--out" => a.out = Some(args.next().ok_or("--out needs a path")?.into()),
+                "--fmi3" => a.fmi3 = true,
+                "--extra" => a.extra = Some(args.next().ok_or("--extra needs a folder")?.into()),
+                "--write-model-description" => a.write_md = true,
+                other => return Err(format!("unknown argument {other:?}")),
+            }
+        }
+        Ok(a)
+    }
+}
+
 /// Package `product` as the command line asks; the error says what is wrong.
 pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .ok_or("no workspace root")?
         .to_path_buf();
-    let mut given: Vec<(String, PathBuf)> = Vec::new();
-    let mut out: Option<PathBuf> = None;
-    let mut extra: Option<PathBuf> = None;
-    let mut write_md = false;
-    let mut fmi3 = false;
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        match a.as_str() {
-            "--binary" => {
-                let v = args.next().ok_or("--binary needs PLATFORM=PATH")?;
-                let (p, path) = v
-                    .split_once('=')
-                    .ok_or_else(|| format!("--binary {v:?}: expected PLATFORM=PATH"))?;
-                if binaries::platform(p).is_none() {
-                    return Err(format!(
-                        "--binary {v:?}: unknown platform {p:?}; the FMU ships {:?}",
-                        binaries::PLATFORMS.map(|p| p.dir)
-                    ));
-                }
-                given.push((p.to_string(), path.into()));
-            }
-            "--out" => out = Some(args.next().ok_or("--out needs a path")?.into()),
-            "--fmi3" => fmi3 = true,
-            "--extra" => extra = Some(args.next().ok_or("--extra needs a folder")?.into()),
-            "--write-model-description" => write_md = true,
-            other => return Err(format!("unknown argument {other:?}")),
-        }
-    }
+    let args = Args::parse()?;
     let vars = &product.vars;
     let problems = validation::validate(vars);
     if !problems.is_empty() {
@@ -77,10 +91,70 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
     let guid = fmi_shell::variable::guid(vars);
     let md2 = model_description::generate(product.info, vars, &guid, product.offers)?;
     let md3 = model_description::generate3(product.info, vars, &guid, product.offers)?;
-    let committed2 = root.join(product.model_description);
-    let committed3 = fmi3_description(&committed2)?;
-    for (committed, md) in [(&committed2, &md2), (&committed3, &md3)] {
-        if write_md {
+    committed_descriptions(
+        &root.join(product.model_description),
+        [&md2, &md3],
+        args.write_md,
+    )?;
+    if args.write_md && args.given.is_empty() {
+        return Ok(());
+    }
+    let (md, lib, exports, default_out) = if args.fmi3 {
+        (
+            md3,
+            format!("{}_fmi3", product.lib),
+            &fmi_shell::fmi3::exports::EXPORTS[..],
+            format!("target/fmu/fmi3/{}.fmu", product.info.identifier),
+        )
+    } else {
+        (
+            md2,
+            product.lib.to_string(),
+            &fmi_shell::fmi2::exports::EXPORTS[..],
+            format!("target/fmu/{}.fmu", product.info.identifier),
+        )
+    };
+    let out = args.out.clone().unwrap_or_else(|| root.join(default_out));
+    let mut entries = vec![("modelDescription.xml".to_string(), md.into_bytes())];
+    entries.extend(binary_entries(product, &root, &args, &lib, exports)?);
+    let model_text = product
+        .model_text
+        .and_then(|p| std::fs::read_to_string(root.join(p)).ok());
+    let page = docs::index_html(
+        product.info,
+        vars,
+        &guid,
+        product.about,
+        model_text.as_deref(),
+        &product.platforms,
+    );
+    entries.push(("documentation/index.html".to_string(), page.into_bytes()));
+    if let Some(dir) = &args.extra {
+        collect(dir, dir, "extra", &mut entries)?;
+    }
+    let bytes = archive::build(&entries)?;
+    if let Some(parent) = out.parent() {
+        std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
+    }
+    std::fs::write(&out, bytes).map_err(|e| format!("{}: {e}", out.display()))?;
+    println!(
+        "wrote {} ({} variables, GUID {guid})",
+        out.display(),
+        vars.len()
+    );
+    Ok(())
+}
+
+/// Both standards' descriptions against the committed copies (the FMI 3.0 one in the `fmi3/`
+/// folder beside the FMI 2.0 one), or written there with `--write-model-description`.
+fn committed_descriptions(
+    fmi2: &Path,
+    [md2, md3]: [&String; 2],
+    write: bool,
+) -> Result<(), String> {
+    let fmi3 = fmi3_description(fmi2)?;
+    for (committed, md) in [(fmi2, md2), (fmi3.as_path(), md3)] {
+        if write {
             if let Some(dir) = committed.parent() {
                 std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
             }
@@ -96,34 +170,27 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
             }
         }
     }
-    let (md, lib, exports, out) = if fmi3 {
-        (
-            md3,
-            format!("{}_fmi3", product.lib),
-            &fmi_shell::fmi3::exports::EXPORTS[..],
-            out.unwrap_or_else(|| {
-                root.join(format!("target/fmu/fmi3/{}.fmu", product.info.identifier))
-            }),
-        )
-    } else {
-        (
-            md2,
-            product.lib.to_string(),
-            &fmi_shell::fmi2::exports::EXPORTS[..],
-            out.unwrap_or_else(|| root.join(format!("target/fmu/{}.fmu", product.info.identifier))),
-        )
-    };
-    if write_md && given.is_empty() {
-        return Ok(());
-    }
-    let mut entries = vec![("modelDescription.xml".to_string(), md.into_bytes())];
+    Ok(())
+}
+
+/// The binary of every platform the product ships, each checked before it is packed: none is
+/// packed unless all pass.
+fn binary_entries<B>(
+    product: &Product<'_, B>,
+    root: &Path,
+    args: &Args,
+    lib: &str,
+    exports: &[&str],
+) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let mut entries = Vec::new();
     let mut problems = Vec::new();
     for platform in &product.platforms {
-        let path = given
+        let path = args
+            .given
             .iter()
             .rev()
             .find(|(p, _)| p == platform.dir)
-            .map_or_else(|| root.join(platform.built(&lib)), |(_, path)| path.clone());
+            .map_or_else(|| root.join(platform.built(lib)), |(_, path)| path.clone());
         let bytes = match std::fs::read(&path) {
             Ok(b) => b,
             Err(e) => {
@@ -136,7 +203,11 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
             }
         };
         problems.extend(binaries::check(platform, &path, exports));
-        let dir = if fmi3 { platform.dir3 } else { platform.dir };
+        let dir = if args.fmi3 {
+            platform.dir3
+        } else {
+            platform.dir
+        };
         entries.push((
             format!(
                 "binaries/{dir}/{}.{}",
@@ -151,32 +222,7 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
             problems.join("\n")
         ));
     }
-    let model_text = product
-        .model_text
-        .and_then(|p| std::fs::read_to_string(root.join(p)).ok());
-    let page = docs::index_html(
-        product.info,
-        vars,
-        &guid,
-        product.about,
-        model_text.as_deref(),
-        &product.platforms,
-    );
-    entries.push(("documentation/index.html".to_string(), page.into_bytes()));
-    if let Some(dir) = extra {
-        collect(&dir, &dir, "extra", &mut entries)?;
-    }
-    let bytes = archive::build(&entries)?;
-    if let Some(parent) = out.parent() {
-        std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
-    }
-    std::fs::write(&out, bytes).map_err(|e| format!("{}: {e}", out.display()))?;
-    println!(
-        "wrote {} ({} variables, GUID {guid})",
-        out.display(),
-        vars.len()
-    );
-    Ok(())
+    Ok(entries)
 }
 
 /// Where the FMI 3.0 model description is committed: in `fmi3/` beside the FMI 2.0 one.

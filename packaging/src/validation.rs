@@ -45,115 +45,135 @@ pub fn validate<B>(vars: &[Variable<B>]) -> Vec<String> {
     for (i, v) in vars.iter().enumerate() {
         let at = format!("variable \"{}\" (index {})", v.name, i + 1);
         let mut bad = |msg: String| problems.push(format!("{at}: {msg}"));
-        if !structured_name_ok(v.name) {
-            bad("name does not follow variableNamingConvention=\"structured\"".into());
+        row_problems(vars, i, v, &mut bad);
+        type_problems(vars, v, &mut bad);
+    }
+    problems.extend(structure_problems(vars));
+    problems
+}
+
+/// What fmpy and fmusim check of one row: its name, description, value reference, the
+/// causality, variability and initial together, its start value and its bounds.
+fn row_problems<B>(vars: &[Variable<B>], i: usize, v: &Variable<B>, bad: &mut impl FnMut(String)) {
+    if !structured_name_ok(v.name) {
+        bad("name does not follow variableNamingConvention=\"structured\"".into());
+    }
+    if v.description.trim().is_empty() {
+        bad("has no description".into());
+    }
+    for (j, w) in vars.iter().enumerate().skip(i + 1) {
+        if w.name == v.name {
+            bad(format!("name repeated at index {}", j + 1));
         }
-        if v.description.trim().is_empty() {
-            bad("has no description".into());
-        }
-        for (j, w) in vars.iter().enumerate().skip(i + 1) {
-            if w.name == v.name {
-                bad(format!("name repeated at index {}", j + 1));
-            }
-            // FMI 3.0 wants every value reference unique, whatever the type (FMI 2.0 only
-            // within one type's functions): both descriptions come from this table.
-            if w.vr == v.vr {
-                bad(format!(
-                    "valueReference {} shared with \"{}\" ({:?}; FMI 3.0 needs it unique)",
-                    v.vr, w.name, w.ty
-                ));
-            }
-        }
-        if !combination_ok(v.causality, v.variability, v.initial) {
+        // FMI 3.0 wants every value reference unique, whatever the type (FMI 2.0 only
+        // within one type's functions): both descriptions come from this table.
+        if w.vr == v.vr {
             bad(format!(
-                "causality {:?}, variability {:?}, initial {:?} is not a legal combination",
-                v.causality, v.variability, v.initial
-            ));
-        }
-        let needs_start = v.causality == Causality::Input || v.initial == Initial::Exact;
-        if needs_start && v.start.is_none() {
-            bad("needs a start value".into());
-        }
-        if v.initial == Initial::Calculated && v.start.is_some() {
-            bad("initial=\"calculated\" must not have a start value".into());
-        }
-        if let Some(s) = v.start {
-            if !s.is_finite() {
-                bad(format!("start value {s} is not finite"));
-            }
-        }
-        // fmpy's rules: min <= max, and a start value within them.
-        if let (Some(lo), Some(hi)) = (v.min, v.max) {
-            if lo > hi {
-                bad(format!("min {lo} is greater than max {hi}"));
-            }
-        }
-        if let (Some(s), Some(lo)) = (v.start, v.min) {
-            if s < lo {
-                bad(format!("start value {s} is below min {lo}"));
-            }
-        }
-        if let (Some(s), Some(hi)) = (v.start, v.max) {
-            if s > hi {
-                bad(format!("start value {s} is above max {hi}"));
-            }
-        }
-        if let Some(n) = v.nominal {
-            if !(n.is_finite() && n > 0.0) {
-                bad(format!("nominal {n} must be finite and positive"));
-            }
-        }
-        if v.ty != VarType::Real && v.variability == Variability::Continuous {
-            bad(format!("an {:?} cannot be continuous", v.ty));
-        }
-        if v.ty != VarType::Real && (!v.unit.is_empty() || v.nominal.is_some()) {
-            bad(format!("an {:?} has no unit or nominal", v.ty));
-        }
-        if let Some(s) = v
-            .start
-            .filter(|s| v.ty != VarType::Real && s.fract() != 0.0)
-        {
-            bad(format!(
-                "start value {s} of an {:?} is not a whole number",
-                v.ty
-            ));
-        }
-        match (v.ty, v.declared) {
-            (VarType::Enumeration, None) => bad("an Enumeration needs its declared type".into()),
-            (VarType::Enumeration, Some(t)) => {
-                if t.items.is_empty() {
-                    bad(format!("enumeration type {} has no items", t.name));
-                }
-                let start = v.start.map(|s| s as i64);
-                if let Some(why) = start.and_then(|s| v.discrete_violation(s)) {
-                    bad(format!("start value: {why}"));
-                }
-                if let Some(other) = vars
-                    .iter()
-                    .filter_map(|w| w.declared)
-                    .find(|o| o.name == t.name && *o != t)
-                {
-                    bad(format!(
-                        "enumeration type {} declared twice with other items ({} against {})",
-                        t.name,
-                        t.listing(),
-                        other.listing()
-                    ));
-                }
-            }
-            (_, Some(t)) => bad(format!(
-                "only an Enumeration has a declared type, not this {:?} ({})",
-                v.ty, t.name
-            )),
-            (_, None) => {}
-        }
-        if v.ty == VarType::Real && !v.unit.is_empty() && units::find(v.unit).is_none() {
-            bad(format!(
-                "unit \"{}\" is not defined in UnitDefinitions",
-                v.unit
+                "valueReference {} shared with \"{}\" ({:?}; FMI 3.0 needs it unique)",
+                v.vr, w.name, w.ty
             ));
         }
     }
+    if !combination_ok(v.causality, v.variability, v.initial) {
+        bad(format!(
+            "causality {:?}, variability {:?}, initial {:?} is not a legal combination",
+            v.causality, v.variability, v.initial
+        ));
+    }
+    let needs_start = v.causality == Causality::Input || v.initial == Initial::Exact;
+    if needs_start && v.start.is_none() {
+        bad("needs a start value".into());
+    }
+    if v.initial == Initial::Calculated && v.start.is_some() {
+        bad("initial=\"calculated\" must not have a start value".into());
+    }
+    if let Some(s) = v.start {
+        if !s.is_finite() {
+            bad(format!("start value {s} is not finite"));
+        }
+    }
+    // fmpy's rules: min <= max, and a start value within them.
+    if let (Some(lo), Some(hi)) = (v.min, v.max) {
+        if lo > hi {
+            bad(format!("min {lo} is greater than max {hi}"));
+        }
+    }
+    if let (Some(s), Some(lo)) = (v.start, v.min) {
+        if s < lo {
+            bad(format!("start value {s} is below min {lo}"));
+        }
+    }
+    if let (Some(s), Some(hi)) = (v.start, v.max) {
+        if s > hi {
+            bad(format!("start value {s} is above max {hi}"));
+        }
+    }
+    if let Some(n) = v.nominal {
+        if !(n.is_finite() && n > 0.0) {
+            bad(format!("nominal {n} must be finite and positive"));
+        }
+    }
+}
+
+/// The rules of a row's type: no continuous or dimensioned whole numbers, an Enumeration
+/// with its declared type and a start among its items.
+fn type_problems<B>(vars: &[Variable<B>], v: &Variable<B>, bad: &mut impl FnMut(String)) {
+    if v.ty != VarType::Real && v.variability == Variability::Continuous {
+        bad(format!("an {:?} cannot be continuous", v.ty));
+    }
+    if v.ty != VarType::Real && (!v.unit.is_empty() || v.nominal.is_some()) {
+        bad(format!("an {:?} has no unit or nominal", v.ty));
+    }
+    if let Some(s) = v
+        .start
+        .filter(|s| v.ty != VarType::Real && s.fract() != 0.0)
+    {
+        bad(format!(
+            "start value {s} of an {:?} is not a whole number",
+            v.ty
+        ));
+    }
+    match (v.ty, v.declared) {
+        (VarType::Enumeration, None) => bad("an Enumeration needs its declared type".into()),
+        (VarType::Enumeration, Some(t)) => {
+            if t.items.is_empty() {
+                bad(format!("enumeration type {} has no items", t.name));
+            }
+            let start = v.start.map(|s| s as i64);
+            if let Some(why) = start.and_then(|s| v.discrete_violation(s)) {
+                bad(format!("start value: {why}"));
+            }
+            if let Some(other) = vars
+                .iter()
+                .filter_map(|w| w.declared)
+                .find(|o| o.name == t.name && *o != t)
+            {
+                bad(format!(
+                    "enumeration type {} declared twice with other items ({} against {})",
+                    t.name,
+                    t.listing(),
+                    other.listing()
+                ));
+            }
+        }
+        (_, Some(t)) => bad(format!(
+            "only an Enumeration has a declared type, not this {:?} ({})",
+            v.ty, t.name
+        )),
+        (_, None) => {}
+    }
+    if v.ty == VarType::Real && !v.unit.is_empty() && units::find(v.unit).is_none() {
+        bad(format!(
+            "unit \"{}\" is not defined in UnitDefinitions",
+            v.unit
+        ));
+    }
+}
+
+/// `ModelStructure`: exactly the outputs, ascending dependencies on knowns only, derivatives
+/// of continuous Reals, and the calculated outputs and derivatives as initial unknowns.
+fn structure_problems<B>(vars: &[Variable<B>]) -> Vec<String> {
+    let mut problems = Vec::new();
     let st = structure(vars);
     let outputs: Vec<usize> = vars
         .iter()
