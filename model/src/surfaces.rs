@@ -118,3 +118,29 @@ pub fn mode_side(mode: Mode, k: usize) -> bool {
         _ => mode.mv.index() > k - 2,
     }
 }
+
+/// The mode of the state `x` reached at an event from `mode`: each located surface the state
+/// has reached (to within 1e-10 of the stroke's range, where an importer's root finder leaves
+/// it) and is moving across is crossed; the others keep their side.
+pub fn mode_at_event(x: &State, mode: Mode, p: &Params) -> Mode {
+    let z = located_indicators(x, p);
+    let mut m = mode;
+    for (k, zk) in z.iter().enumerate() {
+        let (range, speed) = if k < 2 {
+            (p.xPVmax, x[q::VPV])
+        } else {
+            (p.xMVmax, x[q::VMV])
+        };
+        let eps = 1e-10 * range;
+        let upper = mode_side(m, k);
+        let crossed = if upper {
+            *zk < -eps || (zk.abs() <= eps && speed < 0.0)
+        } else {
+            *zk > eps || (zk.abs() <= eps && speed > 0.0)
+        };
+        if crossed {
+            m = mode_after_crossing(m, k, !upper);
+        }
+    }
+    m
+}

@@ -3,6 +3,8 @@
 //! shell's [`export_fmi2!`](fmi_shell::export_fmi2) (and, in `fmi3/valve`, `export_fmi3!`).
 
 pub mod built;
+mod circuit_port;
+mod idle;
 pub mod valve;
 pub mod valve_state;
 pub mod variables;

@@ -1,23 +1,21 @@
 //! The valve as a model of the FMI shell: what its variables are bound to, how it starts and
 //! steps, and what it logs. The state machine, argument checks and C functions are the shell's.
 
+pub use super::idle::{Cache, IdleWindow};
 use crate::fmi::variables::{self, Binding, Variable};
 use crate::model::equations::chamber_temperature;
 use crate::model::mode::{HybridReport, Mode, HYBRID_ITEMS, LOCATED_ITEMS};
 use crate::model::params::{Params, Violation};
 use crate::model::state::{
-    check_inputs, check_state, d, q, Inputs, InvalidState, State, INPUTS, ND, NI, NQ,
+    check_inputs, check_state, q, Inputs, InvalidState, State, INPUTS, ND, NI, NQ,
 };
-use crate::model::surfaces::{
-    located_indicators, mode_after_crossing, mode_side, N_LOCATED, SURFACES,
-};
+use crate::model::surfaces::{located_indicators, mode_at_event, N_LOCATED, SURFACES};
 use crate::model::{evaluate, linear, outputs, Evaluation};
-use crate::simulation::valve::{Port, NZ};
+use crate::simulation::valve::{port_flows, Port, NZ};
 use crate::simulation::ValveSystem;
-use crate::solver::integrator::Segment;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
 use fmi_shell::logger::{Category, LogCategory};
-use fmi_shell::model::{read_with_cache, DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
 use fmi_shell::Status;
 use fmi_shell::{CallError, EventUpdate, Exchange, Experiment, Fail, Model, ModelError};
@@ -88,51 +86,6 @@ pub struct Valve {
     /// start value set, or a failed step), so a point inside the last step need compare no
     /// input; an empty window (the solver's own path) is always safe.
     pub idle: IdleWindow,
-}
-
-/// The targets `lo <= t < hi` of [`Valve::idle`]; empty unless the valve stepped.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IdleWindow {
-    lo: f64,
-    hi: f64,
-}
-
-impl IdleWindow {
-    pub const EMPTY: IdleWindow = IdleWindow {
-        lo: f64::INFINITY,
-        hi: f64::NEG_INFINITY,
-    };
-
-    /// The window of the running solver: its last step, up to where it stopped.
-    fn of(running: Option<&Running>) -> IdleWindow {
-        running
-            .and_then(|r| r.integrator.last_span())
-            .map_or(IdleWindow::EMPTY, |(lo, hi)| IdleWindow { lo, hi })
-    }
-
-    #[inline(always)]
-    fn holds(&self, t: f64) -> bool {
-        t >= self.lo && t < self.hi
-    }
-}
-
-/// What one get call computes at most once: where the clock lies in the solver's last step
-/// (when the state is read from there), the whole state at the clock (for a call of more
-/// than [`Cache::ALONE`] values) and the model's evaluation there.
-#[derive(Default)]
-pub struct Cache<'a> {
-    at: Option<(&'a Segment<NQ, Mode, NZ>, f64)>,
-    /// the call's states are interpolated component by component, not as the whole state
-    alone: bool,
-    x: Option<State>,
-    evaluation: Option<Evaluation<f64>>,
-}
-
-impl Cache<'_> {
-    /// The most values a call reads with its states interpolated alone: a point that reads
-    /// `p1` and `p2` costs two components, one that reads eleven values (temperatures among
-    /// them, two states each) one state.
-    const ALONE: usize = 2;
 }
 
 /// Why the valve refused or could not do what was asked.
@@ -239,7 +192,7 @@ impl Valve {
     /// State `q[k]` as the API serves it: at the FMU's clock once initialised (or in model
     /// exchange), the start state (masses from temperatures) before.
     #[inline(always)]
-    fn state_value(&self, k: usize) -> Option<f64> {
+    pub(super) fn state_value(&self, k: usize) -> Option<f64> {
         if self.running.is_some() || self.exchange {
             self.state_component(k)
         } else {
@@ -254,7 +207,7 @@ impl Valve {
     }
 
     /// The mass through port `p` at the FMU's clock, alone.
-    fn port_component(&self, p: Port) -> Option<f64> {
+    pub(super) fn port_component(&self, p: Port) -> Option<f64> {
         match (self.lazy, &self.running) {
             (Some(t), Some(r)) => r.integrator.quadrature_at(t, p as usize),
             _ => self.ports.get(p as usize).copied(),
@@ -263,7 +216,7 @@ impl Valve {
 
     /// The state values are served from: the start state (masses from temperatures) before
     /// initialisation is done, the state at the communication point afterwards.
-    fn current(&self) -> (State, Mode) {
+    pub(super) fn current(&self) -> (State, Mode) {
         if self.running.is_some() || self.exchange {
             (self.x_now(), self.mode)
         } else {
@@ -407,83 +360,6 @@ impl Valve {
         }
     }
 
-    /// The solver's last step and the clock's place in it, as the step to the clock left
-    /// it (`None` when the state at the clock is not read from there).
-    #[inline(always)]
-    fn place(&self) -> Option<(&Segment<NQ, Mode, NZ>, f64)> {
-        let s = self.lazy_at?;
-        self.running
-            .as_ref()?
-            .integrator
-            .last_segment()
-            .map(|seg| (seg, s))
-    }
-
-    /// The mass through the circuit port at the clock `from`: the step that moved the clock
-    /// there interpolated it already.
-    #[inline(always)]
-    fn circuit_at_clock(&self, from: f64) -> f64 {
-        match self.lazy {
-            Some(t) if t == from => self.lazy_circuit,
-            _ => self.port_component(Port::Circuit).unwrap_or(0.0),
-        }
-    }
-
-    /// After a step to `req.to` in `mode`: the state stays in the solver until a value is
-    /// read (at the place `at` there), and the circuit port's accounting moves on from
-    /// `before`, its air at the step's start, to `through`, at its end.
-    #[inline(always)]
-    fn account(
-        &mut self,
-        req: &StepRequest,
-        mode: Mode,
-        before: f64,
-        (through, at): (f64, Option<f64>),
-    ) {
-        let h = req.to - req.from;
-        self.circuit_step = (through - before) / h;
-        // What sigmaCircuitNext handed the circuit for this step, as read at its start.
-        self.circuit_handed += self.circuit_next * h;
-        (self.lazy, self.lazy_circuit, self.lazy_at) = (Some(req.to), through, at);
-        self.mode = mode;
-        // sigmaCircuitNext: the port's flow now, and the air the circuit was handed too
-        // little so far, spread over the step
-        self.circuit_next = self.port_flow_now() + (through - self.circuit_handed) / h;
-    }
-
-    /// The mass through the circuit port at `t` in the running solver (0 before it runs),
-    /// and where `t` lies there.
-    #[inline(always)]
-    fn port_in_solver(&self, t: f64) -> (f64, Option<f64>) {
-        self.running
-            .as_ref()
-            .and_then(|r| {
-                r.integrator
-                    .quadrature_and_place_at(t, Port::Circuit as usize)
-            })
-            .unwrap_or((0.0, None))
-    }
-
-    /// The circuit port's flow at the FMU's clock with the inputs the solver holds: by flow
-    /// the input itself (never the one `used_by` sets aside), with no evaluation on the
-    /// step's path.
-    #[inline(always)]
-    fn port_flow_now(&self) -> f64 {
-        if self.params.port_by_pressure() {
-            self.port_flow_by_pressure()
-        } else {
-            self.inputs.d[d::SIGMA_S]
-        }
-    }
-
-    /// The circuit port's flow by pressure, at the clock with the inputs the solver holds.
-    #[inline(never)]
-    fn port_flow_by_pressure(&self) -> f64 {
-        let inputs = self.inputs.used_by(&self.params);
-        let (x, mode) = self.current();
-        evaluate(&self.params, &x, &inputs.d, inputs.u, mode).sigma_s
-    }
-
     fn evaluated<'c>(&self, cache: &'c mut Cache<'_>) -> &'c Evaluation<f64> {
         let read = cache.x.filter(|_| self.running.is_some() || self.exchange);
         cache.evaluation.get_or_insert_with(|| {
@@ -493,33 +369,6 @@ impl Valve {
             };
             evaluate(&self.params, &x, &self.inputs.d, self.inputs.u, mode)
         })
-    }
-
-    /// State `q[k]` as [`Valve::state_value`] serves it, for one get call: a call of few
-    /// values interpolates each component it reads alone, a call of more the whole state once.
-    #[inline(always)]
-    fn state_read(&self, k: usize, cache: &mut Cache<'_>) -> Option<f64> {
-        if cache.alone {
-            return match cache.at {
-                Some((seg, s)) => seg.component_at_position(s, k),
-                None => self.state_value(k),
-            };
-        }
-        if let Some(x) = &cache.x {
-            return x.get(k).copied();
-        }
-        self.state_whole(k, cache)
-    }
-
-    #[inline(never)]
-    fn state_whole(&self, k: usize, cache: &mut Cache<'_>) -> Option<f64> {
-        let x = match cache.at {
-            Some((seg, s)) => seg.at_position(s),
-            None if self.running.is_some() || self.exchange => self.x_now(),
-            None => self.start_state(),
-        };
-        cache.x = Some(x);
-        x.get(k).copied()
     }
 
     pub fn start_state(&self) -> State {
@@ -562,43 +411,6 @@ impl Valve {
         }
         memo.last_report = Some(now);
     }
-}
-
-/// The flows through the [`Port`]s: the derivatives of the masses through them (the
-/// circuit's is the input `sigmaS` by flow, the line's by pressure: `e.sigma_s` either way).
-fn port_flows(e: &Evaluation<f64>, inputs: &Inputs) -> [f64; NZ] {
-    [
-        inputs.d[d::SIGMA_C],
-        e.sigma_s,
-        e.sigma_mv_exh,
-        e.sigma_leak,
-    ]
-}
-
-/// The mode of the state `x` reached at an event from `mode`: each located surface the state
-/// has reached (to within 1e-10 of the stroke's range, where an importer's root finder leaves
-/// it) and is moving across is crossed; the others keep their side.
-fn mode_at_event(x: &State, mode: Mode, p: &Params) -> Mode {
-    let z = located_indicators(x, p);
-    let mut m = mode;
-    for (k, zk) in z.iter().enumerate() {
-        let (range, speed) = if k < 2 {
-            (p.xPVmax, x[q::VPV])
-        } else {
-            (p.xMVmax, x[q::VMV])
-        };
-        let eps = 1e-10 * range;
-        let upper = mode_side(m, k);
-        let crossed = if upper {
-            *zk < -eps || (zk.abs() <= eps && speed < 0.0)
-        } else {
-            *zk > eps || (zk.abs() <= eps && speed > 0.0)
-        };
-        if crossed {
-            m = mode_after_crossing(m, k, !upper);
-        }
-    }
-    m
 }
 
 /// The `logEvents` line of a located event.
@@ -746,35 +558,14 @@ impl Model for Valve {
     }
 
     /// A state of a call of few values (a point's `p1` and `p2`) is interpolated straight
-    /// from the solver's last step; from the first other value on, the call goes on with a
-    /// cache, out of the way (the loop of states alone keeps to few registers).
+    /// from the solver's last step ([`Valve::read_point`]).
     #[inline(always)]
     fn read_reals<'b>(
         &self,
-        mut bindings: impl Iterator<Item = Option<&'b Binding>>,
+        bindings: impl Iterator<Item = Option<&'b Binding>>,
         out: &mut [f64],
     ) -> bool {
-        let place = self.place().filter(|_| out.len() <= Cache::ALONE);
-        let Some((seg, s)) = place else {
-            return read_with_cache(self, bindings, out);
-        };
-        for i in 0..out.len() {
-            let v = match bindings.next() {
-                Some(Some(Binding::State(k))) => seg.component_at_position(s, *k),
-                Some(Some(b)) => {
-                    let rest = std::iter::once(Some(b)).chain(bindings);
-                    return out
-                        .get_mut(i..)
-                        .is_some_and(|out| read_with_cache(self, rest, out));
-                }
-                _ => None,
-            };
-            match (v, out.get_mut(i)) {
-                (Some(v), Some(slot)) if v.is_finite() => *slot = v,
-                _ => return false,
-            }
-        }
-        true
+        self.read_point(bindings, out)
     }
 
     // Inlined into the shell's loop over the values of a get, for the values a point reads
@@ -885,6 +676,12 @@ impl Model for Valve {
         }
     }
 
+    /// Inside the solver's last step with the inputs held ([`Valve::idle_to`]).
+    #[inline(always)]
+    fn idle_step(&mut self, req: &StepRequest) -> bool {
+        self.idle_to(req)
+    }
+
     #[inline(always)]
     fn step(
         &mut self,
@@ -897,29 +694,6 @@ impl Model for Valve {
             return Ok(());
         }
         self.step_through(req, memo, log)
-    }
-
-    /// Most points of a fine grid land inside the solver's last step with the inputs held:
-    /// they cost the mode there and the port's accounting.
-    #[inline(always)]
-    fn idle_step(&mut self, req: &StepRequest) -> bool {
-        // Inside the window the clock is where the solver's step or the last idle one left
-        // it (`lazy`), with the port's air there; a valve settled since takes the solver's path.
-        if !self.idle.holds(req.to) || self.lazy.is_none() {
-            return false;
-        }
-        debug_assert_eq!(self.lazy, Some(req.from));
-        let port = Port::Circuit as usize;
-        let Some((mode, through, at)) = self
-            .running
-            .as_mut()
-            .and_then(|r| r.idle_within(req.to, port))
-        else {
-            return false;
-        };
-        let before = self.lazy_circuit;
-        self.account(req, mode, before, (through, at));
-        true
     }
 
     fn write_state(&self, w: &mut Writer) {

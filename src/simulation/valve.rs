@@ -31,6 +31,18 @@ impl Port {
 /// The solver's quadratures: the mass through each [`Port`], in that order.
 pub const NZ: usize = Port::ALL.len();
 
+/// The flows through the [`Port`]s: the derivatives of the masses through them (the
+/// circuit's is the input `sigmaS` by flow, the line's by pressure: `e.sigma_s` either way).
+#[inline(always)]
+pub fn port_flows(e: &crate::model::Evaluation<f64>, inputs: &Inputs) -> [f64; NZ] {
+    [
+        inputs.d[d::SIGMA_C],
+        e.sigma_s,
+        e.sigma_mv_exh,
+        e.sigma_leak,
+    ]
+}
+
 /// The model with its parameters and the inputs held over the current interval.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ValveSystem {
@@ -116,7 +128,7 @@ impl System<NQ, N_LOCATED, NZ> for ValveSystem {
     fn rhs_and_quadratures(&self, x: &State, mode: Mode) -> (State, [f64; NZ]) {
         let i = &self.inputs;
         let e = evaluate_with(&self.params, &self.gas, x, &i.d, i.u, mode);
-        let flows = [i.d[d::SIGMA_C], e.sigma_s, e.sigma_mv_exh, e.sigma_leak];
+        let flows = port_flows(&e, i);
         (e.dq, flows)
     }
 
