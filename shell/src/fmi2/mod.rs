@@ -3,4 +3,5 @@
 
 mod export_macro;
 pub mod exports;
+mod status;
 pub mod types;

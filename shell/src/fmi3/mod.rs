@@ -4,4 +4,5 @@
 
 mod export_macro;
 pub mod exports;
+mod extras;
 pub mod types;
