@@ -10,6 +10,13 @@
 // arrays, odd booleans, callbacks and names freed by the importer right after instantiation,
 // FMU states, random call sequences and (with the `panic-injection` feature) a panic inside a
 // call.
+// Tests fail loudly: the workspace's deny list is for what ships.
+#![allow(
+    clippy::indexing_slicing,
+    clippy::panic,
+    clippy::unwrap_used,
+    clippy::expect_used
+)]
 
 #[macro_use]
 pub mod support;

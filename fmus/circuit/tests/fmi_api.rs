@@ -1,12 +1,5 @@
 //! The BrakeCircuit FMU's C boundary: the shell's conformance tests
 //! (`shell/conformance/`), which every FMU of the workspace runs in both standards, for the circuit.
-// A test or bench fails loudly: the workspace's deny list is for what ships.
-#![allow(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::panic,
-    clippy::indexing_slicing
-)]
 
 mod fmu {
     pub use brake_circuit::exports as fmi2;
