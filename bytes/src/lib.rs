@@ -11,6 +11,26 @@ pub trait Code: Sized {
     fn read(r: &mut Reader<'_>) -> Result<Self, ReadError>;
 }
 
+/// How values of a type `T` that does not write itself are written and read back: the
+/// codec a user of the format supplies where `T` belongs to a crate that knows nothing of
+/// bytes (a model's hybrid mode, written by the FMU-state layer).
+pub trait Codec<T> {
+    fn write(value: &T, w: &mut Writer);
+    fn read(r: &mut Reader<'_>) -> Result<T, ReadError>;
+}
+
+/// The codec of a type that writes itself ([`Code`]).
+pub struct Own;
+
+impl<T: Code> Codec<T> for Own {
+    fn write(value: &T, w: &mut Writer) {
+        value.write(w);
+    }
+    fn read(r: &mut Reader<'_>) -> Result<T, ReadError> {
+        T::read(r)
+    }
+}
+
 /// A system with a single mode has nothing to write.
 impl Code for () {
     fn write(&self, _: &mut Writer) {}

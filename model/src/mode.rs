@@ -5,7 +5,6 @@ use super::equations::evaluate;
 use super::params::Params;
 use super::state::{q, Inputs, State};
 use serde::{Deserialize, Serialize};
-use state_bytes::{Code, ReadError, Reader, Writer};
 
 /// Protection valve piston region: cross-section (2 states) and stroke limiter (3 states) change
 /// on the same two surfaces `xPV = 0` and `xPV = xPVmax`.
@@ -97,20 +96,6 @@ impl MvRegion {
     }
     pub fn index(self) -> usize {
         self as usize
-    }
-}
-
-/// The hybrid mode as two codes, piston region then magnet valve region: in the valve's part
-/// of an FMU state and in the solver's snapshot alike.
-impl Code for Mode {
-    fn write(&self, w: &mut Writer) {
-        w.b(self.pv.index() as u8);
-        w.b(self.mv.index() as u8);
-    }
-    fn read(r: &mut Reader<'_>) -> Result<Self, ReadError> {
-        let pv = r.code("piston region code", &PvRegion::ALL)?;
-        let mv = r.code("magnet valve region code", &MvRegion::ALL)?;
-        Ok(Mode { pv, mv })
     }
 }
 

@@ -2,13 +2,14 @@
 //! format, every field checked when read back. A model that saves its state (an FMU's
 //! serialised state) embeds the bytes whole and never writes the solver's fields itself; a
 //! change of the solver's state changes [`FORMAT`], not the model's code. The hybrid mode is
-//! the model's: it says how it is written through [`Code`].
+//! the model's: the caller names how it is written, a [`Codec`] (or [`Own`], for a mode that
+//! writes itself through [`Code`]).
 
 use super::integrator::{Controller, MODE_MEMORY};
 use super::{Config, Integrator, IntegratorState, Method, Segment, Stats, StepControl};
 /// The byte format a snapshot is written in (the FMI shell's FMU states use it too), and how
 /// the model's mode writes itself into it.
-pub use state_bytes::{Code, ReadError, Reader, Writer};
+pub use state_bytes::{Code, Codec, Own, ReadError, Reader, Writer};
 
 type R<T> = Result<T, SnapshotError>;
 
@@ -83,7 +84,10 @@ fn read_config(r: &mut Reader<'_>) -> R<Config> {
     })
 }
 
-fn write_segment<const N: usize, Mo: Code, const Q: usize>(g: &Segment<N, Mo, Q>, w: &mut Writer) {
+fn write_segment<const N: usize, Mo, C: Codec<Mo>, const Q: usize>(
+    g: &Segment<N, Mo, Q>,
+    w: &mut Writer,
+) {
     w.fs(&[g.t0, g.h, g.t_end]);
     w.fs(&g.y0);
     w.fs(&g.y1);
@@ -95,10 +99,10 @@ fn write_segment<const N: usize, Mo: Code, const Q: usize>(g: &Segment<N, Mo, Q>
     for d in &g.dense_z {
         w.fs(d);
     }
-    g.mode.write(w);
+    C::write(&g.mode, w);
 }
 
-fn read_segment<const N: usize, Mo: Code, const Q: usize>(
+fn read_segment<const N: usize, Mo, C: Codec<Mo>, const Q: usize>(
     r: &mut Reader<'_>,
 ) -> R<Segment<N, Mo, Q>> {
     let [t0, h, t_end] = r.fs::<3>("segment time")?;
@@ -119,13 +123,13 @@ fn read_segment<const N: usize, Mo: Code, const Q: usize>(
             r.fs("segment quadrature")?,
             r.fs("segment quadrature")?,
         ],
-        mode: Mo::read(r)?,
+        mode: C::read(r)?,
     })
 }
 
-impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
+impl<const N: usize, Mo: Copy, const Q: usize> Integrator<N, Mo, Q> {
     /// The settings and state as bytes of format [`FORMAT`].
-    pub fn snapshot(&self) -> Vec<u8> {
+    pub fn snapshot<C: Codec<Mo>>(&self) -> Vec<u8> {
         let mut w = Writer::with_capacity(64 * N + 512);
         w.u32(FORMAT);
         write_config(&self.config, &mut w);
@@ -133,14 +137,14 @@ impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
         w.f(s.t);
         w.fs(&s.x);
         w.fs(&s.z);
-        s.mode.write(&mut w);
+        C::write(&s.mode, &mut w);
         w.f(s.h);
         w.fs(&[s.controller.h_old, s.controller.err_old]);
         w.flag(s.controller.first);
         w.flag(s.controller.rejected_last);
         w.flag(s.segment.is_some());
         if let Some(g) = &s.segment {
-            write_segment(g, &mut w);
+            write_segment::<N, Mo, C, Q>(g, &mut w);
         }
         let st = &s.stats;
         for v in [
@@ -160,7 +164,7 @@ impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
         for entry in &s.mode_steps {
             w.flag(entry.is_some());
             let (m, h) = entry.unwrap_or((s.mode, 0.0));
-            m.write(&mut w);
+            C::write(&m, &mut w);
             w.f(h);
         }
         w.into_bytes()
@@ -169,7 +173,7 @@ impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
     /// The integrator of a [`Integrator::snapshot`], every field checked: finite numbers,
     /// codes and flags that exist, settings in range, a last step that covers its end, a
     /// non-negative step size, the whole buffer used.
-    pub fn from_snapshot(bytes: &[u8]) -> Result<Self, SnapshotError> {
+    pub fn from_snapshot<C: Codec<Mo>>(bytes: &[u8]) -> Result<Self, SnapshotError> {
         let mut r = Reader::new(bytes);
         let format = u32::from_le_bytes(r.arr()?);
         if format != FORMAT {
@@ -182,7 +186,7 @@ impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
         let t = r.finite("solver time")?;
         let x = r.fs("solver state")?;
         let z = r.fs("solver quadrature")?;
-        let mode = Mo::read(&mut r)?;
+        let mode = C::read(&mut r)?;
         let h = r.finite("step size")?;
         if h < 0.0 {
             return Err(SnapshotError::Inconsistent("negative step size"));
@@ -195,7 +199,7 @@ impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
             rejected_last: r.flag("controller rejected")?,
         };
         let segment = if r.flag("segment")? {
-            Some(read_segment(&mut r)?)
+            Some(read_segment::<N, Mo, C, Q>(&mut r)?)
         } else {
             None
         };
@@ -217,7 +221,7 @@ impl<const N: usize, Mo: Code + Copy, const Q: usize> Integrator<N, Mo, Q> {
         let mut mode_steps = [None; MODE_MEMORY];
         for slot in mode_steps.iter_mut() {
             let used = r.flag("mode step")?;
-            let m = Mo::read(&mut r)?;
+            let m = C::read(&mut r)?;
             let hm = r.finite("mode step size")?;
             *slot = used.then_some((m, hm));
         }
@@ -286,23 +290,26 @@ mod tests {
     #[test]
     fn a_snapshot_reads_back_exactly() {
         let i = stepped();
-        assert_eq!(Integrator::from_snapshot(&i.snapshot()), Ok(i));
+        assert_eq!(
+            Integrator::from_snapshot::<Own>(&i.snapshot::<Own>()),
+            Ok(i)
+        );
     }
 
     #[test]
     fn every_truncation_and_a_foreign_format_are_refused() {
-        let bytes = stepped().snapshot();
+        let bytes = stepped().snapshot::<Own>();
         for n in 0..bytes.len() {
             let cut = bytes.get(..n).unwrap_or_default();
             assert!(
-                Integrator::<2, Two, 1>::from_snapshot(cut).is_err(),
+                Integrator::<2, Two, 1>::from_snapshot::<Own>(cut).is_err(),
                 "cut at {n}"
             );
         }
         let mut longer = bytes.clone();
         longer.push(0);
         assert_eq!(
-            Integrator::<2, Two, 1>::from_snapshot(&longer),
+            Integrator::<2, Two, 1>::from_snapshot::<Own>(&longer),
             Err(SnapshotError::TrailingBytes(1))
         );
         let mut other = bytes;
@@ -310,7 +317,7 @@ mod tests {
             *b = 9;
         }
         assert_eq!(
-            Integrator::<2, Two, 1>::from_snapshot(&other),
+            Integrator::<2, Two, 1>::from_snapshot::<Own>(&other),
             Err(SnapshotError::Format {
                 found: 9,
                 expected: FORMAT
@@ -337,7 +344,7 @@ mod tests {
         for (forge, needle) in forgeries {
             let mut i = stepped();
             forge(&mut i);
-            let read = Integrator::<2, Two, 1>::from_snapshot(&i.snapshot());
+            let read = Integrator::<2, Two, 1>::from_snapshot::<Own>(&i.snapshot::<Own>());
             let why = read.err().map(|e| e.to_string()).unwrap_or_default();
             assert!(why.contains(needle), "a forged {needle}: {why:?}");
         }

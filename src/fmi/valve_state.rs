@@ -3,15 +3,32 @@
 //! checks what it is given.
 
 use super::valve::{solver_config, Running, Valve};
-use crate::model::mode::Mode;
+use crate::model::mode::{Mode, MvRegion, PvRegion};
 use crate::model::params::{Params, NP};
 use crate::model::state::{check_inputs, check_state, Inputs, NQ};
 use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
-use crate::solver::snapshot::Code;
+use crate::solver::snapshot::{Codec, ReadError};
 use crate::solver::Integrator;
 use fmi_shell::state::{Reader, StateError, Writer, R};
 use fmi_shell::{Phase, Restore};
+
+/// The hybrid mode's byte code, the FMU-state layer's (the model of record knows nothing of
+/// bytes): two codes, piston region then magnet valve region, in the valve's part of an FMU
+/// state and in the solver's snapshot alike.
+pub struct ModeBytes;
+
+impl Codec<Mode> for ModeBytes {
+    fn write(mode: &Mode, w: &mut Writer) {
+        w.b(mode.pv.index() as u8);
+        w.b(mode.mv.index() as u8);
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Mode, ReadError> {
+        let pv = r.code("piston region code", &PvRegion::ALL)?;
+        let mv = r.code("magnet valve region code", &MvRegion::ALL)?;
+        Ok(Mode { pv, mv })
+    }
+}
 
 pub fn write(c: &Valve, w: &mut Writer) {
     w.fs(&c.params.to_array());
@@ -21,7 +38,7 @@ pub fn write(c: &Valve, w: &mut Writer) {
     w.fs(&c.x_now());
     w.fs(&c.ports_now());
     w.fs(&[c.circuit_step, c.circuit_next, c.circuit_handed]);
-    c.mode.write(w);
+    ModeBytes::write(&c.mode, w);
     w.b(u8::from(c.running.is_some()));
     if let Some(r) = &c.running {
         write_running(r, w);
@@ -33,7 +50,7 @@ fn write_running(r: &Running, w: &mut Writer) {
     w.fs(&r.system.inputs.d);
     w.f(r.system.inputs.u);
     w.b(u8::from(r.changing));
-    w.part(&r.integrator.snapshot());
+    w.part(&r.integrator.snapshot::<ModeBytes>());
 }
 
 pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
@@ -50,7 +67,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
     let x: [f64; NQ] = r.fs("state")?;
     let ports: [f64; NZ] = r.fs("mass through a port")?;
     let [circuit_step, circuit_next, circuit_handed] = r.fs("circuit port accounting")?;
-    let mode = Mode::read(r)?;
+    let mode = ModeBytes::read(r)?;
     let running = if r.flag("running")? {
         Some(read_running(r, &params)?)
     } else {
@@ -86,9 +103,11 @@ fn read_running(r: &mut Reader<'_>, params: &Params) -> R<Running> {
     };
     let changing = r.flag("inputs changing")?;
     let integrator =
-        Integrator::from_snapshot(r.part("solver state")?).map_err(|e| StateError::Part {
-            part: "solver state",
-            why: e.to_string(),
+        Integrator::from_snapshot::<ModeBytes>(r.part("solver state")?).map_err(|e| {
+            StateError::Part {
+                part: "solver state",
+                why: e.to_string(),
+            }
         })?;
     Ok(Running {
         system: ValveSystem::new(params.clone(), sys_inputs),
