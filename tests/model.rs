@@ -632,9 +632,9 @@ fn declared_dependencies_are_what_the_equations_give() {
     );
 }
 
-/// The model of record knows no FMI type and no solver: its crate (`model/`) depends on
-/// neither the FMI shell nor the integrator (the variable table, the FMU's, lives in
-/// `src/fmi/`).
+/// The model of record knows no FMI type, no solver and no byte format: its crate (`model/`)
+/// depends on neither the FMI shell, the integrator nor the FMU state's bytes (the variable
+/// table and the mode's byte code, the FMU's, live in `src/fmi/`).
 #[test]
 fn the_model_of_record_depends_on_no_fmi_shell_or_solver() {
     let manifest = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("model/Cargo.toml");
@@ -648,7 +648,7 @@ fn the_model_of_record_depends_on_no_fmi_shell_or_solver() {
         .collect();
     assert_eq!(
         deps,
-        ["pneumatics", "serde", "state-bytes"],
+        ["pneumatics", "serde"],
         "{}",
         manifest.display()
     );
