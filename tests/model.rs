@@ -646,10 +646,5 @@ fn the_model_of_record_depends_on_no_fmi_shell_or_solver() {
         .lines()
         .filter_map(|l| l.split_once('=').map(|(name, _)| name.trim()))
         .collect();
-    assert_eq!(
-        deps,
-        ["pneumatics", "serde"],
-        "{}",
-        manifest.display()
-    );
+    assert_eq!(deps, ["pneumatics", "serde"], "{}", manifest.display());
 }

@@ -172,6 +172,38 @@ pub struct Segment<const N: usize, Mo, const Q: usize = 0> {
 }
 
 impl<const N: usize, Mo, const Q: usize> Segment<N, Mo, Q> {
+    /// The accepted step `res` of size `h` from time `t`, state and quadratures `(x, z)`, in
+    /// `mode`: its end and dense output (to its whole length; an event cuts `t_end` later).
+    #[inline(always)]
+    fn of_step(
+        t: f64,
+        h: f64,
+        (x, z): ([f64; N], [f64; Q]),
+        res: &rodas::StepResult<N, Q>,
+        mode: Mo,
+    ) -> Self {
+        Segment {
+            t0: t,
+            h,
+            t_end: t + h,
+            y0: x,
+            y1: r_into(&res.y1),
+            dense: [
+                r_into(&res.dense[0]),
+                r_into(&res.dense[1]),
+                r_into(&res.dense[2]),
+            ],
+            z0: z,
+            z1: r_into(&(SVector::from(z) + res.dz)),
+            dense_z: [
+                r_into(&res.dense_z[0]),
+                r_into(&res.dense_z[1]),
+                r_into(&res.dense_z[2]),
+            ],
+            mode,
+        }
+    }
+
     #[inline(always)]
     fn s(&self, t: f64) -> f64 {
         ((t - self.t0) / self.h).clamp(0.0, 1.0)
@@ -515,6 +547,84 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         (self.state.t - target).abs() <= slack
     }
 
+    /// The end of a step cut at the event located at `s_e` of it on surface `k`: the state
+    /// there, the mode across every surface crossed at that instant, the chattering count,
+    /// and a fresh start of the step-size control.
+    #[inline(always)]
+    fn take_event<S, const M: usize>(
+        &mut self,
+        sys: &S,
+        seg: Segment<N, Mo, Q>,
+        (s_e, k): (f64, usize),
+        t_next: f64,
+        h_min: f64,
+    ) -> Result<Option<Event<Mo>>, SolverError>
+    where
+        S: System<N, M, Q, Mode = Mo>,
+    {
+        let (t, h_acc, mode) = (seg.t0, seg.h, seg.mode);
+        let st = &mut self.state;
+        let cfg = self.config;
+        let t_e = t + s_e * h_acc;
+        let x_e = if s_e >= 1.0 { seg.y1 } else { seg.at(t_e) };
+        let z_e = if s_e >= 1.0 { seg.z1 } else { seg.z_at(t_e) };
+        let mut new_mode = st.mode;
+        let g = sys.indicators(&x_e);
+        let upward = !sys.mode_side(mode, k);
+        new_mode = sys.mode_after(new_mode, k, upward);
+        // Surfaces crossed at the same instant: settle every indicator's side.
+        for _ in 0..2 * M {
+            let mut changed = false;
+            for (j, gj) in g.iter().enumerate() {
+                if *gj != 0.0 && (*gj > 0.0) != sys.mode_side(new_mode, j) {
+                    new_mode = sys.mode_after(new_mode, j, *gj > 0.0);
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        st.stats.events += 1;
+        st.before_last_event = (st.chatter_count, st.last_event_t);
+        let close = t_e - st.last_event_t <= cfg.chatter_dt_rel * t_e.abs().max(1.0);
+        st.chatter_count = if close { st.chatter_count + 1 } else { 0 };
+        st.last_event_t = t_e;
+        if st.chatter_count >= cfg.max_chatter_events {
+            return Err(SolverError::Chattering {
+                t: t_e,
+                surface: sys.surface_name(k),
+                events: st.chatter_count,
+            });
+        }
+        let mut seg = seg;
+        seg.t_end = t_e;
+        st.t = if s_e >= 1.0 { t_next } else { t_e };
+        st.x = x_e;
+        st.z = z_e;
+        st.mode = new_mode;
+        st.segment = Some(seg);
+        // A fresh start after the event: the dynamics on the other side differ, and a
+        // mode visited before (a body landing on its limiter again) needs no larger a
+        // first step than it took there.
+        st.h = st.h.min(h_acc.max(h_min * 10.0));
+        if let Some(h_mode) = cfg
+            .mode_memory
+            .then(|| recalled(&st.mode_steps, new_mode))
+            .flatten()
+        {
+            st.h = st.h.min(h_mode);
+        }
+        st.controller = Controller::default();
+        Ok(Some(Event {
+            t: t_e,
+            surface: k,
+            upward,
+            before: mode,
+            after: new_mode,
+        }))
+    }
+
     /// One accepted step (with its rejections), cut short at the first located event.
     fn step<S, const M: usize>(
         &mut self,
@@ -531,26 +641,14 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         sys.check(&st.x)
             .map_err(|reason| SolverError::InvalidState { t, reason })?;
         let mode = st.mode;
-        let (f0, jac, g0, grad) = sys.rhs_jacobian_and_quadratures(&st.x, mode);
+        let lin = Linearised::at(sys, &st.x, mode);
         st.stats.rhs += 1;
         st.stats.jacobians += 1;
-        let y0 = SVector::<f64, N>::from_column_slice(&st.x);
-        let f0v = SVector::<f64, N>::from_column_slice(&f0);
-        // from_fn hands out i, j < N, the array's sizes: the indexing cannot fail (and a row
-        // iterator costs several times as much here, at every step).
-        #[allow(clippy::indexing_slicing)]
-        let jm = SMatrix::<f64, N, N>::from_fn(|i, j| jac[i][j]);
-        let g0 = SVector::<f64, Q>::from_column_slice(&g0);
-        #[allow(clippy::indexing_slicing)]
-        let grad = SMatrix::<f64, Q, N>::from_fn(|i, j| grad[i][j]);
         let atol = sys.atol(cfg.rtol);
         let h_min = cfg.h_min_rel * t.abs().max(1.0);
         let span = limit - t;
-        let mut h = if st.h > 0.0 {
-            st.h
-        } else {
-            initial_step(&st.x, &f0, &atol, cfg.rtol).min(span)
-        };
+        let first = || initial_step(&st.x, &lin.f0, &atol, cfg.rtol).min(span);
+        let mut h = if st.h > 0.0 { st.h } else { first() };
         // Why the last attempt failed; a message is only made when the step gives up, so
         // that a step allocates nothing.
         let mut last_failure = Failure::ErrorTest(f64::NAN);
@@ -562,100 +660,27 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
                 });
             }
             *attempts += 1;
-            h = h.min(cfg.h_max);
-            // Land on the limit exactly: stretch a step that nearly reaches it, split one
-            // that overshoots by less than a step into two halves rather than leave a sliver.
-            let mut lands = false;
-            if h >= span * (1.0 - 1e-12) || h * 1.1 >= span {
-                h = span;
-                lands = true;
-            } else if 2.0 * h > span {
-                h = 0.5 * span;
-            }
+            let lands;
+            (h, lands) = landing(h.min(cfg.h_max), span);
             if h < h_min {
-                return Err(SolverError::StepTooSmall {
-                    t,
-                    h,
-                    invalid_state: matches!(last_failure, Failure::Invalid(_) | Failure::NonFinite),
-                    reason: last_failure.message(sys),
-                });
+                return Err(last_failure.too_small(sys, t, h));
             }
-            let attempt = rodas::step(
-                cfg.method.tableau(),
-                |y: &SVector<f64, N>| {
-                    let a: [f64; N] = (*y).into();
-                    let (f, g) = sys.rhs_and_quadratures(&a, mode);
-                    (SVector::from(f), SVector::from(g))
-                },
-                |y: &SVector<f64, N>| {
-                    let a: [f64; N] = (*y).into();
-                    sys.is_valid(&a)
-                },
-                &y0,
-                &f0v,
-                &jm,
-                rodas::Quadratures {
-                    g0: &g0,
-                    grad: &grad,
-                },
-                h,
-            );
+            let attempt = lin.attempt(sys, cfg.method.tableau(), mode, h);
             st.stats.lu += 1;
-            let stage_rhs = cfg.method.tableau().stages as u64 - 1;
+            st.stats.rhs += cfg.method.tableau().stages as u64 - 1;
             match attempt {
                 Err(fail) => {
-                    st.stats.rhs += stage_rhs;
                     st.stats.rejected += 1;
-                    last_failure = match fail {
-                        StepFailure::Singular => Failure::Singular,
-                        StepFailure::Invalid(y) => Failure::Invalid(y.into()),
-                        StepFailure::NonFiniteDerivative => Failure::NonFinite,
-                    };
+                    last_failure = Failure::of(fail);
                     h *= 0.25;
                     st.controller.rejected_last = true;
                 }
                 Ok(r) => {
-                    st.stats.rhs += stage_rhs;
-                    let sc = self_scale(&atol, cfg.rtol, &st.x, &r.y1);
-                    let err = (r
-                        .err
-                        .iter()
-                        .zip(sc.iter())
-                        .map(|(e, s)| (e / s) * (e / s))
-                        .sum::<f64>()
-                        / N as f64)
-                        .sqrt();
+                    let err = error_norm(&r.err, &self_scale(&atol, cfg.rtol, &st.x, &r.y1));
                     let c = &mut st.controller;
-                    let expo = 1.0 / cfg.method.tableau().order as f64;
-                    let mut fac = (err.powf(expo) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
+                    let fac = c.factor(&cfg, err, h);
                     if err <= 1.0 {
-                        if !c.first {
-                            fac = match cfg.step_control {
-                                StepControl::Predictive => {
-                                    let pred = (c.h_old / h
-                                        * (err * err / c.err_old.max(1e-2)).powf(expo)
-                                        / SAFE)
-                                        .clamp(FAC_GROW, FAC_SHRINK);
-                                    fac.max(pred)
-                                }
-                                StepControl::H211b => {
-                                    let e = err.max(1e-10);
-                                    let b = H211B_B;
-                                    ((e * c.err_old).powf(expo / b) * (h / c.h_old).powf(1.0 / b)
-                                        / SAFE)
-                                        .clamp(FAC_GROW, FAC_SHRINK)
-                                }
-                            };
-                        }
-                        let mut h_new = h / fac;
-                        if c.rejected_last {
-                            h_new = h_new.min(h);
-                        }
-                        c.first = false;
-                        c.h_old = h;
-                        c.err_old = err.max(1e-10);
-                        c.rejected_last = false;
-                        st.h = h_new;
+                        st.h = c.accepted(h, fac, err);
                         let h_acc = if lands { span } else { h };
                         break (r, h_acc);
                     }
@@ -670,95 +695,15 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         if cfg.mode_memory {
             remember(&mut st.mode_steps, mode, h_acc);
         }
-        let seg = Segment {
-            t0: t,
-            h: h_acc,
-            t_end: t + h_acc,
-            y0: st.x,
-            y1: r_into(&res.y1),
-            dense: [
-                r_into(&res.dense[0]),
-                r_into(&res.dense[1]),
-                r_into(&res.dense[2]),
-            ],
-            z0: st.z,
-            z1: r_into(&(SVector::from(st.z) + res.dz)),
-            dense_z: [
-                r_into(&res.dense_z[0]),
-                r_into(&res.dense_z[1]),
-                r_into(&res.dense_z[2]),
-            ],
-            mode,
-        };
+        let seg = Segment::of_step(t, h_acc, (st.x, st.z), &res, mode);
         let t_next = if h_acc == span { limit } else { t + h_acc };
         match find_event(sys, &seg) {
             None => {
-                st.t = t_next;
-                st.x = seg.y1;
-                st.z = seg.z1;
+                (st.t, st.x, st.z) = (t_next, seg.y1, seg.z1);
                 st.segment = Some(seg);
                 Ok(None)
             }
-            Some((s_e, k)) => {
-                let t_e = t + s_e * h_acc;
-                let x_e = if s_e >= 1.0 { seg.y1 } else { seg.at(t_e) };
-                let z_e = if s_e >= 1.0 { seg.z1 } else { seg.z_at(t_e) };
-                let mut new_mode = st.mode;
-                let g = sys.indicators(&x_e);
-                let upward = !sys.mode_side(mode, k);
-                new_mode = sys.mode_after(new_mode, k, upward);
-                // Surfaces crossed at the same instant: settle every indicator's side.
-                for _ in 0..2 * M {
-                    let mut changed = false;
-                    for (j, gj) in g.iter().enumerate() {
-                        if *gj != 0.0 && (*gj > 0.0) != sys.mode_side(new_mode, j) {
-                            new_mode = sys.mode_after(new_mode, j, *gj > 0.0);
-                            changed = true;
-                        }
-                    }
-                    if !changed {
-                        break;
-                    }
-                }
-                st.stats.events += 1;
-                st.before_last_event = (st.chatter_count, st.last_event_t);
-                let close = t_e - st.last_event_t <= cfg.chatter_dt_rel * t_e.abs().max(1.0);
-                st.chatter_count = if close { st.chatter_count + 1 } else { 0 };
-                st.last_event_t = t_e;
-                if st.chatter_count >= cfg.max_chatter_events {
-                    return Err(SolverError::Chattering {
-                        t: t_e,
-                        surface: sys.surface_name(k),
-                        events: st.chatter_count,
-                    });
-                }
-                let mut seg = seg;
-                seg.t_end = t_e;
-                st.t = if s_e >= 1.0 { t_next } else { t_e };
-                st.x = x_e;
-                st.z = z_e;
-                st.mode = new_mode;
-                st.segment = Some(seg);
-                // A fresh start after the event: the dynamics on the other side differ, and a
-                // mode visited before (a body landing on its limiter again) needs no larger a
-                // first step than it took there.
-                st.h = st.h.min(h_acc.max(h_min * 10.0));
-                if let Some(h_mode) = cfg
-                    .mode_memory
-                    .then(|| recalled(&st.mode_steps, new_mode))
-                    .flatten()
-                {
-                    st.h = st.h.min(h_mode);
-                }
-                st.controller = Controller::default();
-                Ok(Some(Event {
-                    t: t_e,
-                    surface: k,
-                    upward,
-                    before: mode,
-                    after: new_mode,
-                }))
-            }
+            Some((s_e, k)) => self.take_event(sys, seg, (s_e, k), t_next, h_min),
         }
     }
 }
@@ -798,6 +743,33 @@ enum Failure<const N: usize> {
 }
 
 impl<const N: usize> Failure<N> {
+    /// The error of a step that would have to be smaller than the smallest the solver takes,
+    /// with why the attempt before failed.
+    #[cold]
+    fn too_small<S: System<N, M, Q>, const M: usize, const Q: usize>(
+        self,
+        sys: &S,
+        t: f64,
+        h: f64,
+    ) -> SolverError {
+        SolverError::StepTooSmall {
+            t,
+            h,
+            invalid_state: matches!(self, Failure::Invalid(_) | Failure::NonFinite),
+            reason: self.message(sys),
+        }
+    }
+
+    /// Why an attempt of the Rosenbrock step failed.
+    #[inline(always)]
+    fn of(fail: StepFailure<N>) -> Self {
+        match fail {
+            StepFailure::Singular => Failure::Singular,
+            StepFailure::Invalid(y) => Failure::Invalid(y.into()),
+            StepFailure::NonFiniteDerivative => Failure::NonFinite,
+        }
+    }
+
     fn message<S: System<N, M, Q>, const M: usize, const Q: usize>(self, sys: &S) -> String {
         match self {
             Failure::ErrorTest(err) => format!("error test failed with norm {err:.3e}"),
@@ -808,6 +780,143 @@ impl<const N: usize> Failure<N> {
                 .unwrap_or_else(|| "a stage left the valid region".into()),
             Failure::NonFinite => "non-finite derivative".into(),
         }
+    }
+}
+
+/// The model at a step's start: its state, right-hand side, Jacobian and the quadratures'
+/// rates with their gradients, which every attempt of the step reuses.
+struct Linearised<const N: usize, const Q: usize> {
+    y0: SVector<f64, N>,
+    f0: [f64; N],
+    f0v: SVector<f64, N>,
+    jm: SMatrix<f64, N, N>,
+    g0: SVector<f64, Q>,
+    grad: SMatrix<f64, Q, N>,
+}
+
+impl<const N: usize, const Q: usize> Linearised<N, Q> {
+    #[inline(always)]
+    fn at<S, const M: usize>(sys: &S, x: &[f64; N], mode: S::Mode) -> Self
+    where
+        S: System<N, M, Q>,
+    {
+        let (f0, jac, g0, grad) = sys.rhs_jacobian_and_quadratures(x, mode);
+        // from_fn hands out i, j < N, the array's sizes: the indexing cannot fail (and a row
+        // iterator costs several times as much here, at every step).
+        #[allow(clippy::indexing_slicing)]
+        let jm = SMatrix::<f64, N, N>::from_fn(|i, j| jac[i][j]);
+        #[allow(clippy::indexing_slicing)]
+        let grad = SMatrix::<f64, Q, N>::from_fn(|i, j| grad[i][j]);
+        Linearised {
+            y0: SVector::<f64, N>::from_column_slice(x),
+            f0,
+            f0v: SVector::<f64, N>::from_column_slice(&f0),
+            jm,
+            g0: SVector::<f64, Q>::from_column_slice(&g0),
+            grad,
+        }
+    }
+
+    /// One Rosenbrock attempt of step `h` from here, in `mode`.
+    #[inline(always)]
+    fn attempt<S, const M: usize>(
+        &self,
+        sys: &S,
+        tableau: &rodas::Tableau,
+        mode: S::Mode,
+        h: f64,
+    ) -> Result<rodas::StepResult<N, Q>, StepFailure<N>>
+    where
+        S: System<N, M, Q>,
+    {
+        rodas::step(
+            tableau,
+            |y: &SVector<f64, N>| {
+                let a: [f64; N] = (*y).into();
+                let (f, g) = sys.rhs_and_quadratures(&a, mode);
+                (SVector::from(f), SVector::from(g))
+            },
+            |y: &SVector<f64, N>| {
+                let a: [f64; N] = (*y).into();
+                sys.is_valid(&a)
+            },
+            &self.y0,
+            &self.f0v,
+            &self.jm,
+            rodas::Quadratures {
+                g0: &self.g0,
+                grad: &self.grad,
+            },
+            h,
+        )
+    }
+}
+
+/// A step `h` towards a limit `span` away, landing on it exactly: a step that nearly reaches
+/// it stretches to it (`true`), one that overshoots by less than a step is split into two
+/// halves rather than leave a sliver.
+#[inline(always)]
+fn landing(h: f64, span: f64) -> (f64, bool) {
+    if h >= span * (1.0 - 1e-12) || h * 1.1 >= span {
+        (span, true)
+    } else if 2.0 * h > span {
+        (0.5 * span, false)
+    } else {
+        (h, false)
+    }
+}
+
+/// The root-mean-square of the error estimate `err`, each component over its scale `sc`.
+#[inline(always)]
+fn error_norm<const N: usize>(err: &SVector<f64, N>, sc: &[f64; N]) -> f64 {
+    (err.iter()
+        .zip(sc.iter())
+        .map(|(e, s)| (e / s) * (e / s))
+        .sum::<f64>()
+        / N as f64)
+        .sqrt()
+}
+
+impl Controller {
+    /// The factor an attempt of step `h` with error norm `err` divides the step by: the
+    /// elementary controller's, and for an accepted step after the first the predictive
+    /// (Gustafsson) or H211b controller's.
+    #[inline(always)]
+    fn factor(&self, cfg: &Config, err: f64, h: f64) -> f64 {
+        let expo = 1.0 / cfg.method.tableau().order as f64;
+        let fac = (err.powf(expo) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
+        if err > 1.0 || self.first {
+            return fac;
+        }
+        match cfg.step_control {
+            StepControl::Predictive => {
+                let pred = (self.h_old / h * (err * err / self.err_old.max(1e-2)).powf(expo)
+                    / SAFE)
+                    .clamp(FAC_GROW, FAC_SHRINK);
+                fac.max(pred)
+            }
+            StepControl::H211b => {
+                let e = err.max(1e-10);
+                let b = H211B_B;
+                ((e * self.err_old).powf(expo / b) * (h / self.h_old).powf(1.0 / b) / SAFE)
+                    .clamp(FAC_GROW, FAC_SHRINK)
+            }
+        }
+    }
+
+    /// The step after an accepted one of size `h`, error norm `err` and factor `fac` (no
+    /// larger than `h` right after a rejection), remembered for the next prediction.
+    #[inline(always)]
+    fn accepted(&mut self, h: f64, fac: f64, err: f64) -> f64 {
+        let mut h_new = h / fac;
+        if self.rejected_last {
+            h_new = h_new.min(h);
+        }
+        self.first = false;
+        self.h_old = h;
+        self.err_old = err.max(1e-10);
+        self.rejected_last = false;
+        h_new
     }
 }
 
