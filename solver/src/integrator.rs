@@ -174,7 +174,7 @@ pub struct Segment<const N: usize, Mo, const Q: usize = 0> {
 impl<const N: usize, Mo, const Q: usize> Segment<N, Mo, Q> {
     /// The accepted step `res` of size `h` from time `t`, state and quadratures `(x, z)`, in
     /// `mode`: its end and dense output (to its whole length; an event cuts `t_end` later).
-    #[inline(always)]
+    #[inline]
     fn of_step(
         t: f64,
         h: f64,
@@ -647,17 +647,14 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         let atol = sys.atol(cfg.rtol);
         let h_min = cfg.h_min_rel * t.abs().max(1.0);
         let span = limit - t;
-        let first = || initial_step(&st.x, &lin.f0, &atol, cfg.rtol).min(span);
+        let first = || initial_step(&st.x, &r_into(&lin.f0v), &atol, cfg.rtol).min(span);
         let mut h = if st.h > 0.0 { st.h } else { first() };
         // Why the last attempt failed; a message is only made when the step gives up, so
         // that a step allocates nothing.
         let mut last_failure = Failure::ErrorTest(f64::NAN);
         let (res, h_acc) = loop {
             if *attempts >= cfg.max_steps_per_call {
-                return Err(SolverError::TooManySteps {
-                    t,
-                    steps: *attempts,
-                });
+                return Err(too_many_steps(t, *attempts));
             }
             *attempts += 1;
             let lands;
@@ -699,7 +696,9 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         let t_next = if h_acc == span { limit } else { t + h_acc };
         match find_event(sys, &seg) {
             None => {
-                (st.t, st.x, st.z) = (t_next, seg.y1, seg.z1);
+                st.t = t_next;
+                st.x = seg.y1;
+                st.z = seg.z1;
                 st.segment = Some(seg);
                 Ok(None)
             }
@@ -761,7 +760,7 @@ impl<const N: usize> Failure<N> {
     }
 
     /// Why an attempt of the Rosenbrock step failed.
-    #[inline(always)]
+    #[inline]
     fn of(fail: StepFailure<N>) -> Self {
         match fail {
             StepFailure::Singular => Failure::Singular,
@@ -787,7 +786,6 @@ impl<const N: usize> Failure<N> {
 /// rates with their gradients, which every attempt of the step reuses.
 struct Linearised<const N: usize, const Q: usize> {
     y0: SVector<f64, N>,
-    f0: [f64; N],
     f0v: SVector<f64, N>,
     jm: SMatrix<f64, N, N>,
     g0: SVector<f64, Q>,
@@ -795,7 +793,7 @@ struct Linearised<const N: usize, const Q: usize> {
 }
 
 impl<const N: usize, const Q: usize> Linearised<N, Q> {
-    #[inline(always)]
+    #[inline]
     fn at<S, const M: usize>(sys: &S, x: &[f64; N], mode: S::Mode) -> Self
     where
         S: System<N, M, Q>,
@@ -809,7 +807,6 @@ impl<const N: usize, const Q: usize> Linearised<N, Q> {
         let grad = SMatrix::<f64, Q, N>::from_fn(|i, j| grad[i][j]);
         Linearised {
             y0: SVector::<f64, N>::from_column_slice(x),
-            f0,
             f0v: SVector::<f64, N>::from_column_slice(&f0),
             jm,
             g0: SVector::<f64, Q>::from_column_slice(&g0),
@@ -818,7 +815,7 @@ impl<const N: usize, const Q: usize> Linearised<N, Q> {
     }
 
     /// One Rosenbrock attempt of step `h` from here, in `mode`.
-    #[inline(always)]
+    #[inline]
     fn attempt<S, const M: usize>(
         &self,
         sys: &S,
@@ -852,10 +849,16 @@ impl<const N: usize, const Q: usize> Linearised<N, Q> {
     }
 }
 
+/// The error of a call that used up its budget of step attempts.
+#[cold]
+fn too_many_steps(t: f64, steps: u64) -> SolverError {
+    SolverError::TooManySteps { t, steps }
+}
+
 /// A step `h` towards a limit `span` away, landing on it exactly: a step that nearly reaches
 /// it stretches to it (`true`), one that overshoots by less than a step is split into two
 /// halves rather than leave a sliver.
-#[inline(always)]
+#[inline]
 fn landing(h: f64, span: f64) -> (f64, bool) {
     if h >= span * (1.0 - 1e-12) || h * 1.1 >= span {
         (span, true)
@@ -867,7 +870,7 @@ fn landing(h: f64, span: f64) -> (f64, bool) {
 }
 
 /// The root-mean-square of the error estimate `err`, each component over its scale `sc`.
-#[inline(always)]
+#[inline]
 fn error_norm<const N: usize>(err: &SVector<f64, N>, sc: &[f64; N]) -> f64 {
     (err.iter()
         .zip(sc.iter())
@@ -881,7 +884,7 @@ impl Controller {
     /// The factor an attempt of step `h` with error norm `err` divides the step by: the
     /// elementary controller's, and for an accepted step after the first the predictive
     /// (Gustafsson) or H211b controller's.
-    #[inline(always)]
+    #[inline]
     fn factor(&self, cfg: &Config, err: f64, h: f64) -> f64 {
         let expo = 1.0 / cfg.method.tableau().order as f64;
         let fac = (err.powf(expo) / SAFE).clamp(FAC_GROW, FAC_SHRINK);
@@ -906,7 +909,7 @@ impl Controller {
 
     /// The step after an accepted one of size `h`, error norm `err` and factor `fac` (no
     /// larger than `h` right after a rejection), remembered for the next prediction.
-    #[inline(always)]
+    #[inline]
     fn accepted(&mut self, h: f64, fac: f64, err: f64) -> f64 {
         let mut h_new = h / fac;
         if self.rejected_last {
