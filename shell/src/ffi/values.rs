@@ -30,14 +30,16 @@ unsafe fn get_real_checked<M: Model>(
     value: *mut f64,
     n_values: usize,
 ) -> Status {
-    let f = |inst: &mut Instance<M>| {
-        scalars(nvr, n_values)?;
-        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
-        let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
-        inst.get_real(vrs, out)
-    };
-    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
-    unsafe { call(c, Call::GetReal, f) }
+    // SAFETY: the contract of this function.
+    unsafe {
+        get_values(
+            c,
+            Call::GetReal,
+            (vr, nvr),
+            (value, n_values),
+            |i: &mut Instance<M>, v, o| i.get_real(v, o),
+        )
+    }
 }
 
 /// # Safety
@@ -49,14 +51,16 @@ pub unsafe fn get_integer<M: Model>(
     value: *mut i32,
     n_values: usize,
 ) -> Status {
-    let f = |inst: &mut Instance<M>| {
-        scalars(nvr, n_values)?;
-        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
-        let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
-        inst.get_integer(vrs, out)
-    };
-    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
-    unsafe { call(c, Call::GetInteger, f) }
+    // SAFETY: the contract of this function.
+    unsafe {
+        get_values(
+            c,
+            Call::GetInteger,
+            (vr, nvr),
+            (value, n_values),
+            |i: &mut Instance<M>, v, o| i.get_integer(v, o),
+        )
+    }
 }
 
 /// `fmi3GetInt64`: the Enumerations.
@@ -70,14 +74,16 @@ pub unsafe fn get_int64<M: Model>(
     value: *mut i64,
     n_values: usize,
 ) -> Status {
-    let f = |inst: &mut Instance<M>| {
-        scalars(nvr, n_values)?;
-        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
-        let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
-        inst.get_enumeration(vrs, out)
-    };
-    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
-    unsafe { call(c, Call::GetInt64, f) }
+    // SAFETY: the contract of this function.
+    unsafe {
+        get_values(
+            c,
+            Call::GetInt64,
+            (vr, nvr),
+            (value, n_values),
+            |i: &mut Instance<M>, v, o| i.get_enumeration(v, o),
+        )
+    }
 }
 
 /// A get of Booleans into the face's C type (`fmi2Boolean` is a C `int`, `fmi3Boolean` a
@@ -92,19 +98,23 @@ pub unsafe fn get_boolean<M: Model, T: From<bool>>(
     value: *mut T,
     n_values: usize,
 ) -> Status {
-    let f = |inst: &mut Instance<M>| {
-        scalars(nvr, n_values)?;
-        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
-        let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
-        let mut got = vec![false; vrs.len()];
-        let status = inst.get_boolean(vrs, &mut got)?;
-        for (o, g) in out.iter_mut().zip(got) {
-            *o = T::from(g);
-        }
-        Ok(status)
-    };
-    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
-    unsafe { call(c, Call::GetBoolean, f) }
+    // SAFETY: the contract of this function.
+    unsafe {
+        get_values(
+            c,
+            Call::GetBoolean,
+            (vr, nvr),
+            (value, n_values),
+            |i: &mut Instance<M>, v, o: &mut [T]| {
+                let mut got = vec![false; v.len()];
+                let status = i.get_boolean(v, &mut got)?;
+                for (o, g) in o.iter_mut().zip(got) {
+                    *o = T::from(g);
+                }
+                Ok(status)
+            },
+        )
+    }
 }
 
 /// A getter of a type the FMU has no variables of.
@@ -214,10 +224,7 @@ unsafe fn set_real_checked<M: Model>(
     value: *const f64,
     n_values: usize,
 ) -> Status {
-    let f = |inst: &mut Instance<M>| {
-        scalars(nvr, n_values)?;
-        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
-        let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+    let set = |inst: &mut Instance<M>, vrs: &[u32], vals: &[f64]| {
         #[cfg(feature = "panic-injection")]
         if vrs.contains(&PANIC_VR) {
             #[allow(clippy::panic)]
@@ -227,8 +234,8 @@ unsafe fn set_real_checked<M: Model>(
         }
         inst.set_real(vrs, vals)
     };
-    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
-    unsafe { call(c, Call::SetReal, f) }
+    // SAFETY: the contract of this function.
+    unsafe { set_values(c, Call::SetReal, (vr, nvr), (value, n_values), set) }
 }
 
 /// `fmi2SetInteger`, `fmi3SetInt32`.
@@ -242,14 +249,16 @@ pub unsafe fn set_integer<M: Model>(
     value: *const i32,
     n_values: usize,
 ) -> Status {
-    let f = |inst: &mut Instance<M>| {
-        scalars(nvr, n_values)?;
-        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
-        let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
-        inst.set_integer(vrs, vals)
-    };
-    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
-    unsafe { call(c, Call::SetInteger, f) }
+    // SAFETY: the contract of this function.
+    unsafe {
+        set_values(
+            c,
+            Call::SetInteger,
+            (vr, nvr),
+            (value, n_values),
+            |i: &mut Instance<M>, v, x| i.set_integer(v, x),
+        )
+    }
 }
 
 /// `fmi3SetInt64`: the Enumerations.
@@ -263,14 +272,16 @@ pub unsafe fn set_int64<M: Model>(
     value: *const i64,
     n_values: usize,
 ) -> Status {
-    let f = |inst: &mut Instance<M>| {
-        scalars(nvr, n_values)?;
-        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
-        let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
-        inst.set_enumeration(vrs, vals)
-    };
-    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
-    unsafe { call(c, Call::SetInt64, f) }
+    // SAFETY: the contract of this function.
+    unsafe {
+        set_values(
+            c,
+            Call::SetInt64,
+            (vr, nvr),
+            (value, n_values),
+            |i: &mut Instance<M>, v, x| i.set_enumeration(v, x),
+        )
+    }
 }
 
 /// A set of Booleans from the face's C type: any value other than zero is true, as C's
@@ -285,15 +296,19 @@ pub unsafe fn set_boolean<M: Model, T: Copy + Default + PartialEq>(
     value: *const T,
     n_values: usize,
 ) -> Status {
-    let f = |inst: &mut Instance<M>| {
-        scalars(nvr, n_values)?;
-        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
-        let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
-        let vals: Vec<bool> = vals.iter().map(|v| *v != T::default()).collect();
-        inst.set_boolean(vrs, &vals)
-    };
-    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
-    unsafe { call(c, Call::SetBoolean, f) }
+    // SAFETY: the contract of this function.
+    unsafe {
+        set_values(
+            c,
+            Call::SetBoolean,
+            (vr, nvr),
+            (value, n_values),
+            |i: &mut Instance<M>, v, x: &[T]| {
+                let x: Vec<bool> = x.iter().map(|b| *b != T::default()).collect();
+                i.set_boolean(v, &x)
+            },
+        )
+    }
 }
 
 /// A setter of a type nothing of which is settable.
@@ -315,6 +330,52 @@ pub unsafe fn set_none<M: Model, T>(
         // SAFETY: as above; only checked, nothing is read.
         unsafe { slice::<T, _>(value, nvr, "value") }?;
         inst.set_other(which, vrs)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, which, f) }
+}
+
+/// A get of `nvr` values of C type `T` at `vr` into `value` through `get`, after the checks
+/// every get makes of its arrays.
+///
+/// # Safety
+/// As for [`get_real`].
+#[inline(always)]
+unsafe fn get_values<M: Model, T>(
+    c: *mut c_void,
+    which: Call,
+    (vr, nvr): (*const u32, usize),
+    (value, n_values): (*mut T, usize),
+    get: impl FnOnce(&mut Instance<M>, &[u32], &mut [T]) -> Outcome<M>,
+) -> Status {
+    let f = |inst: &mut Instance<M>| {
+        scalars(nvr, n_values)?;
+        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
+        let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        get(inst, vrs, out)
+    };
+    // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
+    unsafe { call(c, which, f) }
+}
+
+/// A set of `nvr` values of C type `T` at `vr` from `value` through `set`, after the checks
+/// every set makes of its arrays.
+///
+/// # Safety
+/// As for [`set_real`].
+#[inline(always)]
+unsafe fn set_values<M: Model, T>(
+    c: *mut c_void,
+    which: Call,
+    (vr, nvr): (*const u32, usize),
+    (value, n_values): (*const T, usize),
+    set: impl FnOnce(&mut Instance<M>, &[u32], &[T]) -> Outcome<M>,
+) -> Status {
+    let f = |inst: &mut Instance<M>| {
+        scalars(nvr, n_values)?;
+        // SAFETY: vr and value are NULL or point to nvr elements (the FMI contract).
+        let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        set(inst, vrs, vals)
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, which, f) }
