@@ -135,7 +135,7 @@ pub unsafe fn get_none<M: Model, T>(
         let vrs = unsafe { slice(vr, nvr, "vr") }?;
         // SAFETY: as above; only checked, nothing is written.
         unsafe { slice_mut::<T, _>(value, nvr, "value") }?;
-        inst.get_other(which, vrs)
+        inst.no_such_values(which, vrs)
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, which, f) }
@@ -329,7 +329,7 @@ pub unsafe fn set_none<M: Model, T>(
         let vrs = unsafe { slice(vr, nvr, "vr") }?;
         // SAFETY: as above; only checked, nothing is read.
         unsafe { slice::<T, _>(value, nvr, "value") }?;
-        inst.set_other(which, vrs)
+        inst.no_such_values(which, vrs)
     };
     // SAFETY: c is NULL or an instance of this FMU (the FMI contract).
     unsafe { call(c, which, f) }

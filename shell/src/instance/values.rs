@@ -239,18 +239,9 @@ impl<M: Model> Instance<M> {
         .into()
     }
 
-    /// `fmi2SetString` and FMI 3.0's setters of types the shell has no variables of: the
-    /// FMU has no variable these may set.
-    pub fn set_other(&mut self, call: Call, vrs: &[u32]) -> Outcome<M> {
-        self.require(call)?;
-        match vrs.first() {
-            None => Ok(Status::Ok),
-            Some(vr) => Err(CallError::NoSuchVariables { vr: *vr }.into()),
-        }
-    }
-
-    /// `fmi2GetString` and FMI 3.0's getters of types the shell has no variables of.
-    pub fn get_other(&mut self, call: Call, vrs: &[u32]) -> Outcome<M> {
+    /// `fmi2GetString`, `fmi2SetString` and FMI 3.0's getters and setters of types the shell
+    /// has no variables of: every reference is unknown.
+    pub fn no_such_values(&mut self, call: Call, vrs: &[u32]) -> Outcome<M> {
         self.require(call)?;
         match vrs.first() {
             None => Ok(Status::Ok),
