@@ -48,6 +48,22 @@ pub enum Role {
     Parameter,
     /// a state of the model, with a start value that may be set before the run
     State,
+    /// computed by the model from its values, read from outside
+    Output,
+    /// computed by the model, shown for inspection
+    Local,
+}
+
+/// A declared value as other declarations name it (`depends [Inputs::speed]`): a misspelt
+/// symbol does not compile, where a misspelt name would be dropped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Symbol(pub &'static str);
+
+impl Symbol {
+    /// The name users see.
+    pub const fn name(self) -> &'static str {
+        self.0
+    }
 }
 
 /// What kind of value a field holds. The struct keeps every value as an `f64` (a whole number,
@@ -80,6 +96,10 @@ pub struct Field {
     /// the unit tools show the value in
     pub display_unit: Option<&'static str>,
     pub description: &'static str,
+    /// an output's or a local's direct dependencies: the inputs and states it is computed from
+    pub depends: &'static [Symbol],
+    /// a Real value that changes at events only (a sampled output)
+    pub discrete: bool,
 }
 
 impl Field {
@@ -101,6 +121,8 @@ impl Field {
             nominal: None,
             display_unit: None,
             description,
+            depends: &[],
+            discrete: false,
         }
     }
     pub const fn min(mut self, min: f64) -> Self {
@@ -117,6 +139,14 @@ impl Field {
     }
     pub const fn display(mut self, unit: &'static str) -> Self {
         self.display_unit = Some(unit);
+        self
+    }
+    pub const fn depends(mut self, on: &'static [Symbol]) -> Self {
+        self.depends = on;
+        self
+    }
+    pub const fn discrete(mut self, discrete: bool) -> Self {
+        self.discrete = discrete;
         self
     }
     pub const fn of_type(mut self, ty: Type) -> Self {
@@ -160,6 +190,8 @@ impl Field {
             Role::Parameter => "parameter",
             Role::Input => "input",
             Role::State => "start value",
+            Role::Output => "output",
+            Role::Local => "local",
         };
         if let Some(min) = self.min {
             // NaN compares as neither: it breaks the bound
@@ -195,15 +227,6 @@ impl Field {
     }
 }
 
-/// [`Field::admit`] of field `k` of `fields` when it is an input (the others are checked
-/// when the run starts); a position past the end takes `value` as it is.
-pub fn admit_input(fields: &[Field], k: usize, value: f64) -> Result<f64, String> {
-    match fields.get(k) {
-        Some(f) if f.role == Role::Input => f.admit(value),
-        _ => Ok(value),
-    }
-}
-
 /// Every value of `values` that breaks its field's bounds, as a message each.
 pub fn violations(fields: &[Field], values: &[f64]) -> Vec<String> {
     fields
@@ -223,18 +246,24 @@ pub fn violations(fields: &[Field], values: &[f64]) -> Vec<String> {
 ///             => "delivery pressure at which the governor unloads the compressor";
 ///         cut_in: Parameter "pCutIn" "Pa" = 11e5, min 1e5
 ///             => "delivery pressure at which it loads it again";
+///         margin: Output "pMargin" "Pa" depends [Governor::cut_out]
+///             => "how far below the cut-out the delivery is";
 ///     }
 /// }
 /// let g = Governor::start();
 /// assert_eq!(g.cut_out, 12.5e5);
 /// assert_eq!(Governor::FIELDS[1].name, "pCutIn");
-/// assert_eq!(g.to_array(), [12.5e5, 11e5]);
+/// assert_eq!(Governor::FIELDS[2].depends, [Governor::cut_out]);
+/// assert_eq!(g.to_array(), [12.5e5, 11e5, 0.0]);
 /// ```
 ///
 /// Each line: the field, its [`Role`], its [`Type`] if not Real (`Integer`, `Boolean`,
-/// `Enumeration(&TYPE)`), the name users see, the unit, `=` the start value, then any of
-/// `min`, `max`, `nominal`, `display` (a display unit), and `=>` the description.
-/// The order of the lines is the order of [`Field`]s, of `to_array` and of saved states.
+/// `Enumeration(&TYPE)`), the name users see, the unit, `depends [..]` the symbols of the
+/// values an output is computed from directly, `=` the start value (0 if left out), then any
+/// of `min`, `max`, `nominal`, `display` (a display unit), `discrete` (a Real that changes at
+/// events only), and `=>` the description. The order of the lines is the order of
+/// [`Field`]s, of `to_array` and of saved states. Each field is also a [`Symbol`] of the
+/// struct (`Governor::cut_out`), what other lines name it by.
 #[macro_export]
 macro_rules! fields {
     (
@@ -243,7 +272,8 @@ macro_rules! fields {
             $(
                 $(#[$fmeta:meta])*
                 $field:ident : $role:ident $($kind:ident $(($enum:expr))?)? $name:literal
-                    $unit:literal = $start:expr $(, $attr:ident $val:expr)* => $text:literal;
+                    $unit:literal $(depends [$($dep:path),* $(,)?])? $(= $start:expr)?
+                    $(, $attr:ident $val:expr)* => $text:literal;
             )+
         }
     ) => {
@@ -253,21 +283,24 @@ macro_rules! fields {
             $( $(#[$fmeta])* pub $field: f64, )+
         }
 
-        #[allow(dead_code)]
+        #[allow(dead_code, non_upper_case_globals)]
         impl $ty {
             /// How many values.
             pub const N: usize = [$(stringify!($field)),+].len();
 
+            $( pub const $field: $crate::Symbol = $crate::Symbol($name); )+
+
             /// The declared values, in declaration order.
             pub const FIELDS: [$crate::Field; Self::N] = [$(
-                $crate::Field::new($crate::Role::$role, $name, $unit, $start, $text)
+                $crate::Field::new($crate::Role::$role, $name, $unit, $crate::start!($($start)?), $text)
                     $(.of_type($crate::Type::$kind $(($enum))?))?
+                    $(.depends(&[$($dep),*]))?
                     $(.$attr($val))*
             ),+];
 
             /// The values at their start values.
             pub fn start() -> Self {
-                $ty { $( $field: $start, )+ }
+                $ty { $( $field: $crate::start!($($start)?), )+ }
             }
 
             /// The values in declaration order.
@@ -311,6 +344,21 @@ macro_rules! fields {
         }
     };
 }
+
+/// A declared start value, 0 where the line gives none (an output's).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! start {
+    () => {
+        0.0
+    };
+    ($start:expr) => {
+        $start
+    };
+}
+
+pub mod declare;
+pub use declare::{Declared, Row};
 
 #[cfg(test)]
 mod tests {

@@ -24,5 +24,7 @@ pub use model::{
     clock_slack, DefaultExperiment, EventUpdate, Exchange, Experiment, Info, Log, Model, Restore,
     StepRequest,
 };
+/// The declaration crate, for [`declared_values!`]'s expansion.
+pub use model_fields;
 pub use status::{Standard, Status};
 pub use variable::{Causality, Initial, VarType, Variability, Variable};

@@ -190,43 +190,119 @@ impl<B> Variable<B> {
     }
 }
 
-/// The rows of declared values `fields` (a [`model_fields::fields!`] struct's `FIELDS`), with
-/// the value references `vr` and the bindings `bind` of their positions.
-pub fn field_rows<B>(
-    fields: &[model_fields::Field],
-    vr: impl Fn(usize) -> u32,
-    bind: impl Fn(usize) -> B,
-) -> Vec<Variable<B>> {
-    fields
-        .iter()
-        .enumerate()
-        .map(|(k, f)| {
-            let kind = match f.role {
-                model_fields::Role::Input => Kind::Input,
-                model_fields::Role::Parameter => Kind::Parameter,
-                model_fields::Role::State => Kind::State,
-            };
-            let mut row =
-                Variable::real(kind, f.name, vr(k), f.start, f.unit, f.description, bind(k));
-            (row.min, row.max, row.nominal) = (f.min, f.max, f.nominal);
-            row.display_unit = f.display_unit;
-            (row.ty, row.declared) = match f.ty {
-                model_fields::Type::Real => return row,
-                model_fields::Type::Integer => (VarType::Integer, None),
-                model_fields::Type::Boolean => (VarType::Boolean, None),
-                model_fields::Type::Enumeration(t) => (VarType::Enumeration, Some(t)),
-            };
-            // A whole number, a truth or an item changes at events only, and has no unit.
-            if row.variability == Variability::Continuous {
-                row.variability = Variability::Discrete;
-            }
-            row.nominal = None;
-            if row.ty != VarType::Integer {
-                (row.min, row.max) = (None, None);
-            }
-            row
-        })
+/// The rows of a model's declaration ([`model_fields::declare!`]), in its order.
+pub fn declared_rows<B: Copy>(rows: &[model_fields::Row<B>]) -> Vec<Variable<B>> {
+    rows.iter()
+        .map(|r| declared_row(&r.field, r.vr, r.binding))
         .collect()
+}
+
+/// The row of one declared value.
+fn declared_row<B>(f: &model_fields::Field, vr: u32, binding: B) -> Variable<B> {
+    use model_fields::Role;
+    let mut row = match f.role {
+        Role::Input => Variable::real(
+            Kind::Input,
+            f.name,
+            vr,
+            f.start,
+            f.unit,
+            f.description,
+            binding,
+        ),
+        Role::Parameter => Variable::real(
+            Kind::Parameter,
+            f.name,
+            vr,
+            f.start,
+            f.unit,
+            f.description,
+            binding,
+        ),
+        Role::State => Variable::real(
+            Kind::State,
+            f.name,
+            vr,
+            f.start,
+            f.unit,
+            f.description,
+            binding,
+        ),
+        Role::Output => Variable::output(f.name, vr, f.unit, f.description, binding),
+        Role::Local => {
+            let mut row = Variable::output(f.name, vr, f.unit, f.description, binding);
+            row.causality = Causality::Local;
+            row
+        }
+    };
+    (row.min, row.max, row.nominal) = (f.min, f.max, f.nominal);
+    row.display_unit = f.display_unit;
+    row.depends_on = f.depends.iter().map(|s| s.name()).collect();
+    if f.discrete && row.variability == Variability::Continuous {
+        row.variability = Variability::Discrete;
+    }
+    (row.ty, row.declared) = match f.ty {
+        model_fields::Type::Real => return row,
+        model_fields::Type::Integer => (VarType::Integer, None),
+        model_fields::Type::Boolean => (VarType::Boolean, None),
+        model_fields::Type::Enumeration(t) => (VarType::Enumeration, Some(t)),
+    };
+    // A whole number, a truth or an item changes at events only, and has no unit.
+    if row.variability == Variability::Continuous {
+        row.variability = Variability::Discrete;
+    }
+    row.nominal = None;
+    if row.ty != VarType::Integer {
+        (row.min, row.max) = (None, None);
+    }
+    row
+}
+
+/// The accessors of [`Model`](crate::Model) for a model whose variables are declared with
+/// [`model_fields::declare!`]: its rows, and every get and set by binding through
+/// [`model_fields::Declared`] (an Integer is a whole `f64`, a Boolean 0 or 1). Invoked inside
+/// `impl Model`; `after_set = path` names a function `fn(&mut Self, Self::Binding)` called
+/// after each set.
+#[macro_export]
+macro_rules! declared_values {
+    () => {
+        $crate::declared_values!(after_set = |_: &mut Self, _: Self::Binding| {});
+    };
+    (after_set = $after:expr) => {
+        fn variables() -> Vec<$crate::Variable<Self::Binding>> {
+            $crate::variable::declared_rows(&<Self as $crate::model_fields::Declared>::rows())
+        }
+
+        fn real(&self, b: Self::Binding, _: &mut Self::Cache<'_>) -> f64 {
+            $crate::model_fields::Declared::value(self, b).unwrap_or(f64::NAN)
+        }
+
+        fn integer(&self, b: Self::Binding, _: &mut Self::Cache<'_>) -> i32 {
+            $crate::model_fields::Declared::value(self, b).map_or(-1, |x| x as i32)
+        }
+
+        fn boolean(&self, b: Self::Binding, _: &mut Self::Cache<'_>) -> bool {
+            $crate::model_fields::Declared::value(self, b).is_some_and(|x| x != 0.0)
+        }
+
+        fn admit(&self, b: Self::Binding, value: f64) -> Result<f64, String> {
+            <Self as $crate::model_fields::Declared>::admit(b, value)
+        }
+
+        fn set_real(&mut self, b: Self::Binding, value: f64) {
+            if $crate::model_fields::Declared::set_value(self, b, value) {
+                ($after)(self, b);
+            }
+        }
+
+        fn set_integer(&mut self, b: Self::Binding, value: i32) {
+            self.set_real(b, f64::from(value));
+        }
+
+        fn set_boolean(&mut self, b: Self::Binding, value: bool) {
+            self.set_real(b, f64::from(u8::from(value)));
+        }
+    };
 }
 
 /// The table as canonical text, one line per variable: what the GUID hashes.

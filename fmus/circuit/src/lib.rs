@@ -18,91 +18,92 @@
 
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
-use fmi_shell::variable::{field_rows, Variable};
 use fmi_shell::{CallError, Experiment, Fail, Model, ModelError};
 use hybrid_solver::{Config, Integrator, SolverError, System};
 use pneumatics::orifice::{orifice, Gas, Side};
 use pneumatics::scalar::{Dual, Scalar};
 
-model_fields::fields! {
-    /// The circuit's parameters.
-    pub struct Params {
-        v_reservoir: Parameter "VReservoir" "m3" = 0.02, min 1e-4
-            => "circuit reservoir volume";
-        v_brake: Parameter "VBrake" "m3" = 0.001, min 1e-5
-            => "brake chamber volume";
-        d_pipe: Parameter "dPipe" "m" = 0.008, min 1e-4
-            => "diameter of the pipe orifice between the valve's output port and the reservoir";
-        d_brake_valve: Parameter "dBrakeValve" "m" = 0.005, min 1e-4
-            => "diameter of the brake valve's ports (apply and vent)";
-        d_leak: Parameter "dLeak" "m" = 0.0, min 0.0
-            => "diameter of a leak from the reservoir to the environment (0 = none)";
-        alpha: Parameter "alpha" "" = 0.8, min 0.01
-            => "contraction coefficient of every orifice";
-        t_circuit: Parameter "TCircuit" "K" = 293.0, min 100.0
-            => "temperature of the air in the circuit";
-        p_env: Parameter "pEnv" "Pa" = 1e5, min 1e3, display "bar"
-            => "environment pressure";
-        dp_lam: Parameter "dpLam" "Pa" = 200.0, min 1.0, display "bar"
-            => "pressure difference below which orifice flow blends to laminar";
-        p_reservoir_start: Parameter "pReservoirStart" "Pa" = 6e5, min 1e4, display "bar"
-            => "reservoir pressure at the start";
-        p_brake_start: Parameter "pBrakeStart" "Pa" = 1e5, min 1e4, display "bar"
-            => "brake chamber pressure at the start";
-        brake_period: Parameter "brakePeriod" "s" = 0.0, min 0.0
-            => "period of scheduled brake applications (0 = none: brakeDemand alone)";
-        brake_duration: Parameter "brakeDuration" "s" = 1.0, min 0.0
-            => "length of each scheduled brake application";
-        brake_first: Parameter "brakeFirst" "s" = 5.0, min 0.0
-            => "time of the first scheduled brake application";
-        v_port: Parameter "VPort" "m3" = 0.001, min 0.0
-            => "volume of the chamber that feeds the port (the valve's output chamber, its V2): over each communication step the circuit draws the pipe's flow from a chamber of this volume, as the valve's chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step; valvePort = 1 only)";
-        valve_port: Parameter Integer "valvePort" "" = 1.0, min 1.0, max 2.0
-            => "how the valve is connected (structural): 1 = by flow (input p2, output sigmaSStep; the circuit holds the pipe), 2 = by pressure (input sigmaValve, the valve's mean flow over the step, output pReservoir; the valve holds the line, its circuitPort = 2)";
+model_fields::declare! {
+    /// Where each of the circuit's variables lives.
+    Circuit, pub enum Binding {
+        /// What the circuit is driven by, held over each communication step.
+        pub struct Inputs at 0 in (system.inputs) {
+            p2: Input "p2" "Pa" = 6e5, min 0.0, nominal 1e5, display "bar"
+                => "pressure at the valve's output port (its p2)";
+            t2: Input "T2" "K" = 293.0, min 1.0, max 1e4, nominal 293.0
+                => "temperature of the air the valve delivers (its T2)";
+            demand: Input "brakeDemand" "" = 0.0, min 0.0, max 1.0, nominal 1.0
+                => "brake valve position: 1 applies (reservoir to brake chamber), 0 releases (brake chamber to environment)";
+        }
+        /// What it gives ([`Circuit::outputs`]).
+        pub struct Outputs at 3 from (outputs) {
+            sigma_s: Output "sigmaS" "kg/s" depends [Inputs::p2, Inputs::t2]
+                => "flow from the valve's output chamber into the circuit (< 0: back-flow)";
+            t_s: Output "TS" "K" => "temperature of back-flow from the circuit into the valve";
+            p_reservoir: Output "pReservoir" "Pa", display "bar"
+                => "reservoir pressure, where the limiter's sensor sits";
+            p_brake: Output "pBrake" "Pa", display "bar" => "brake chamber pressure";
+            taken: Output "mTaken" "kg"
+                => "mass taken from the valve since the start (the integral of sigmaS)";
+            vented: Output "mVented" "kg"
+                => "mass vented by the brake valve and leaked since the start: the circuit's air changes by mTaken - mVented";
+            sigma_s_step: Output "sigmaSStep" "kg/s"
+                => "the flow to hand the valve for the next communication step in an explicit coupling: what the circuit expects to take from the valve over it, plus the air it took and has not yet been given (with VPort = 0: the mean of sigmaS over the last step)";
+        }
+        /// The circuit's parameters.
+        pub struct Params at 10 in (system.params) {
+            v_reservoir: Parameter "VReservoir" "m3" = 0.02, min 1e-4
+                => "circuit reservoir volume";
+            v_brake: Parameter "VBrake" "m3" = 0.001, min 1e-5
+                => "brake chamber volume";
+            d_pipe: Parameter "dPipe" "m" = 0.008, min 1e-4
+                => "diameter of the pipe orifice between the valve's output port and the reservoir";
+            d_brake_valve: Parameter "dBrakeValve" "m" = 0.005, min 1e-4
+                => "diameter of the brake valve's ports (apply and vent)";
+            d_leak: Parameter "dLeak" "m" = 0.0, min 0.0
+                => "diameter of a leak from the reservoir to the environment (0 = none)";
+            alpha: Parameter "alpha" "" = 0.8, min 0.01
+                => "contraction coefficient of every orifice";
+            t_circuit: Parameter "TCircuit" "K" = 293.0, min 100.0
+                => "temperature of the air in the circuit";
+            p_env: Parameter "pEnv" "Pa" = 1e5, min 1e3, display "bar"
+                => "environment pressure";
+            dp_lam: Parameter "dpLam" "Pa" = 200.0, min 1.0, display "bar"
+                => "pressure difference below which orifice flow blends to laminar";
+            p_reservoir_start: Parameter "pReservoirStart" "Pa" = 6e5, min 1e4, display "bar"
+                => "reservoir pressure at the start";
+            p_brake_start: Parameter "pBrakeStart" "Pa" = 1e5, min 1e4, display "bar"
+                => "brake chamber pressure at the start";
+            brake_period: Parameter "brakePeriod" "s" = 0.0, min 0.0
+                => "period of scheduled brake applications (0 = none: brakeDemand alone)";
+            brake_duration: Parameter "brakeDuration" "s" = 1.0, min 0.0
+                => "length of each scheduled brake application";
+            brake_first: Parameter "brakeFirst" "s" = 5.0, min 0.0
+                => "time of the first scheduled brake application";
+            v_port: Parameter "VPort" "m3" = 0.001, min 0.0
+                => "volume of the chamber that feeds the port (the valve's output chamber, its V2): over each communication step the circuit draws the pipe's flow from a chamber of this volume, as the valve's chamber gives it, and hands the valve in sigmaSStep what it will take over the next step, which keeps an explicit coupling from ringing (0: the port is a pressure source held over the step; valvePort = 1 only)";
+            valve_port: Parameter Integer "valvePort" "" = 1.0, min 1.0, max 2.0
+                => "how the valve is connected (structural): 1 = by flow (input p2, output sigmaSStep; the circuit holds the pipe), 2 = by pressure (input sigmaValve, the valve's mean flow over the step, output pReservoir; the valve holds the line, its circuitPort = 2)";
+        }
+        /// The input added after the parameters (its value reference follows theirs).
+        pub struct ValveInput at 26 in (system.valve) {
+            sigma_valve: Input "sigmaValve" "kg/s" = 0.0, nominal 0.01
+                => "with valvePort = 2: the flow the valve gives the circuit, as its mean over the step (connect the valve's sigmaCircuitStep: the circuit then receives exactly the air that left the valve); < 0: back-flow";
+        }
     }
 }
-
-model_fields::fields! {
-    /// What the circuit is driven by, held over each communication step.
-    pub struct Inputs {
-        p2: Input "p2" "Pa" = 6e5, min 0.0, nominal 1e5, display "bar"
-            => "pressure at the valve's output port (its p2)";
-        t2: Input "T2" "K" = 293.0, min 1.0, max 1e4, nominal 293.0
-            => "temperature of the air the valve delivers (its T2)";
-        demand: Input "brakeDemand" "" = 0.0, min 0.0, max 1.0, nominal 1.0
-            => "brake valve position: 1 applies (reservoir to brake chamber), 0 releases (brake chamber to environment)";
-        sigma_valve: Input "sigmaValve" "kg/s" = 0.0, nominal 0.01
-            => "with valvePort = 2: the flow the valve gives the circuit, as its mean over the step (connect the valve's sigmaCircuitStep: the circuit then receives exactly the air that left the valve); < 0: back-flow";
-    }
-}
-
-/// The value references of [`Inputs`], in its order.
-const INPUT_VRS: [u32; Inputs::N] = [0, 1, 2, 26];
 
 const KAPPA: f64 = 1.4;
 const R_AIR: f64 = 287.0;
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Binding {
-    /// input `k` of [`Inputs`]
-    Input(usize),
-    SigmaS,
-    TS,
-    PReservoir,
-    PBrake,
-    Taken,
-    Vented,
-    SigmaSStep,
-    Param(usize),
-}
 
 /// The circuit as the solver sees it: masses `[reservoir, brake chamber]`, with the inputs
 /// held over a step; quadratures: mass taken from the valve, mass vented and leaked.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CircuitSystem {
     pub params: Params,
-    /// by pressure, `sigma_valve` is the valve's mean flow over the step, into the reservoir
     pub inputs: Inputs,
+    /// by pressure, `sigma_valve` is the valve's mean flow over the step, into the reservoir
+    pub valve: ValveInput,
     /// the valve's own rate of change of the port pressure (from its inflow), estimated
     /// from the last step: Pa/s
     pub port_inflow: f64,
@@ -163,7 +164,7 @@ impl CircuitSystem {
         };
         let demand = self.inputs.demand.clamp(0.0, 1.0);
         let sigma_s = if self.by_pressure() {
-            S::cst(self.inputs.sigma_valve)
+            S::cst(self.valve.sigma_valve)
         } else {
             flow(Self::area(self.params.d_pipe), &port, &res)
         };
@@ -330,6 +331,29 @@ impl Circuit {
         .map(|(v, start)| start * v / (R_AIR * p.t_circuit))
     }
 
+    /// Its outputs now.
+    fn outputs(&self) -> Outputs {
+        let s = &self.system;
+        let [p_reservoir, p_brake] = s.pressures(&self.m);
+        let [mr, mb] = self.m;
+        Outputs {
+            sigma_s: s.flows(&[mr, mb, s.inputs.p2]).1[0],
+            t_s: s.params.t_circuit,
+            p_reservoir,
+            p_brake,
+            taken: self.z[0],
+            vented: self.z[1],
+            sigma_s_step: self.sigma_s_step,
+        }
+    }
+
+    /// A parameter set moves the start masses with it (the pressures read before the run).
+    fn after_set(&mut self, b: Binding) {
+        if let Binding::Params(_) = b {
+            self.m = self.start_masses();
+        }
+    }
+
     /// Parameters outside their declared domains (`valvePort` a whole number in 1..=2).
     fn broken(&self) -> Vec<String> {
         self.system.params.violations()
@@ -411,52 +435,17 @@ impl Model for Circuit {
         default_experiment: DefaultExperiment { start: 0.0, stop: 150.0, tolerance: 1e-6, step: 1e-2 },
         tolerance_range: (1e-12, 1e-2),
         state_magic: *b"BRKCst\0\0",
-        state_version: 3,
+        // 4: the declared values in declaration order (inputs, parameters, sigmaValve)
+        state_version: 4,
     };
 
-    fn variables() -> Vec<Variable<Binding>> {
-        let out = Variable::output;
-        let bar = |mut v: Variable<Binding>| {
-            v.display_unit = Some("bar");
-            v
-        };
-        let inputs = field_rows(
-            &Inputs::FIELDS,
-            |k| INPUT_VRS.get(k).copied().unwrap_or(u32::MAX),
-            Binding::Input,
-        );
-        let (head, sigma_valve) = inputs.split_at(3);
-        let mut sigma = out(
-            "sigmaS",
-            3,
-            "kg/s",
-            "flow from the valve's output chamber into the circuit (< 0: back-flow)",
-            Binding::SigmaS,
-        );
-        sigma.depends_on = vec!["p2", "T2"];
-        let mut v = head.to_vec();
-        v.extend([
-            sigma,
-            out("TS", 4, "K", "temperature of back-flow from the circuit into the valve", Binding::TS),
-            bar(out("pReservoir", 5, "Pa", "reservoir pressure, where the limiter's sensor sits", Binding::PReservoir)),
-            bar(out("pBrake", 6, "Pa", "brake chamber pressure", Binding::PBrake)),
-            out("mTaken", 7, "kg", "mass taken from the valve since the start (the integral of sigmaS)", Binding::Taken),
-            out("mVented", 8, "kg", "mass vented by the brake valve and leaked since the start: the circuit's air changes by mTaken - mVented", Binding::Vented),
-            out("sigmaSStep", 9, "kg/s", "the flow to hand the valve for the next communication step in an explicit coupling: what the circuit expects to take from the valve over it, plus the air it took and has not yet been given (with VPort = 0: the mean of sigmaS over the last step)", Binding::SigmaSStep),
-        ]);
-        v.extend(field_rows(
-            &Params::FIELDS,
-            |k| 10 + k as u32,
-            Binding::Param,
-        ));
-        v.extend_from_slice(sigma_valve);
-        v
-    }
+    fmi_shell::declared_values!(after_set = Self::after_set);
 
     fn new() -> Self {
         let system = CircuitSystem {
             params: Params::start(),
             inputs: Inputs::start(),
+            valve: ValveInput::start(),
             port_inflow: 0.0,
         };
         let mut c = Circuit {
@@ -485,60 +474,6 @@ impl Model for Circuit {
         (self.m, self.z, self.tolerance) = (self.start_masses(), [0.0; 2], exp.tolerance);
         (self.sigma_s_step, self.last, self.handed) = (0.0, [None; 2], 0.0);
         Ok(())
-    }
-
-    fn real(&self, b: Binding, _: &mut ()) -> f64 {
-        let s = &self.system;
-        let [pr, pb] = s.pressures(&self.m);
-        match b {
-            Binding::Input(k) => s.inputs.get(k).unwrap_or(f64::NAN),
-            Binding::SigmaS => {
-                let [mr, mb] = self.m;
-                s.flows(&[mr, mb, s.inputs.p2]).1[0]
-            }
-            Binding::TS => s.params.t_circuit,
-            Binding::PReservoir => pr,
-            Binding::PBrake => pb,
-            Binding::Taken => self.z[0],
-            Binding::SigmaSStep => self.sigma_s_step,
-            Binding::Vented => self.z[1],
-            Binding::Param(k) => s.params.get(k).unwrap_or(f64::NAN),
-        }
-    }
-
-    fn integer(&self, b: Binding, _: &mut ()) -> i32 {
-        let value = match b {
-            Binding::Param(k) => self.system.params.get(k),
-            _ => None,
-        };
-        debug_assert!(value.is_some(), "{b:?} is no Integer");
-        value.map_or(-1, |x| x as i32)
-    }
-
-    fn set_integer(&mut self, b: Binding, value: i32) {
-        self.set_real(b, f64::from(value));
-    }
-
-    /// An input's declared domain, as the valve's (round-off of a bound taken as the bound).
-    fn admit(&self, b: Binding, value: f64) -> Result<f64, String> {
-        match b {
-            Binding::Input(k) => model_fields::admit_input(&Inputs::FIELDS, k, value),
-            _ => Ok(value),
-        }
-    }
-
-    fn set_real(&mut self, b: Binding, value: f64) {
-        let s = &mut self.system;
-        match b {
-            Binding::Input(k) => {
-                s.inputs.set(k, value);
-            }
-            Binding::Param(k) => {
-                s.params.set(k, value);
-                self.m = self.start_masses();
-            }
-            _ => {}
-        }
     }
 
     /// A fresh integrator at every point: the circuit's state is its masses alone, so an FMU
@@ -589,9 +524,7 @@ impl Model for Circuit {
     }
 
     fn write_state(&self, w: &mut Writer) {
-        let s = &self.system;
-        w.fs(&s.params.to_array());
-        w.fs(&s.inputs.to_array());
+        w.fs(&self.stored());
         w.f(self.tolerance);
         w.fs(&self.m);
         w.fs(&self.z);
@@ -604,8 +537,8 @@ impl Model for Circuit {
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let params = Params::from_array(r.fs("parameter")?);
-        let inputs = Inputs::from_array(r.fs("input")?);
+        let mut declared = Circuit::new();
+        declared.restore(r.fs("declared value")?);
         let tolerance = r.finite("tolerance")?;
         let (m, z) = (r.fs::<2>("mass")?, r.fs::<2>("quadrature")?);
         let sigma_s_step = r.finite("mean flow")?;
@@ -620,11 +553,7 @@ impl Model for Circuit {
             sigma_s_step,
             last,
             handed,
-            system: CircuitSystem {
-                params,
-                inputs,
-                port_inflow: 0.0,
-            },
+            system: declared.system,
             m,
             z,
             tolerance,

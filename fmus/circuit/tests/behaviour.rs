@@ -198,16 +198,16 @@ fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
 }
 
 /// A saved state of the circuit before valvePort became an Integer (commit 65dfbe3): its
-/// GUID is another table's, and it is refused with the reason.
+/// GUID is another table's and its layout (format version 3: the parameters before the
+/// inputs) is not the declaration's, and it is refused with the first reason found.
 #[test]
 fn a_state_saved_before_the_integer_selector_is_refused() {
     let bytes = include_bytes!("fixtures/circuit-state-65dfbe3.bin");
     let i = instance();
     let r = fmi_shell::state::deserialize::<Circuit>(bytes, i.guid());
     let why = r.err().map(|e| e.to_string()).unwrap_or_default();
-    let expected = format!(
-        "serialised state belongs to FMU {{25374e5d-96e8-f266-a106-4fbe81337bdc}}, this is {}",
-        i.guid()
+    assert_eq!(
+        why,
+        "serialised state has format version 3, this FMU reads version 4"
     );
-    assert_eq!(why, expected);
 }

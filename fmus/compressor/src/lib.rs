@@ -8,55 +8,51 @@
 
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
-use fmi_shell::variable::{field_rows, Variable};
-use fmi_shell::{Causality as C, Initial as I, VarType, Variability as V};
 use fmi_shell::{Experiment, Fail, Model, Violations};
 
 /// Gas constant of air, J/(kg K).
 const R_AIR: f64 = 287.0;
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Binding {
-    /// input `k` of [`Inputs`]
-    Input(usize),
-    SigmaC,
-    TC,
-    Unloaded,
-    Delivered,
-    /// parameter `k` of [`Params`]
-    Param(usize),
-}
-
-model_fields::fields! {
-    /// What the compressor is driven by, held over each communication step.
-    pub struct Inputs {
-        p_delivery: Input "pDelivery" "Pa" = 6e5, min 0.0, nominal 1e5, display "bar"
-            => "delivery pressure (the valve's input chamber, p1)";
-        speed: Input "speed" "rad/s" = 1500.0 / 9.549_296_585_513_72, min 0.0, nominal 100.0,
-            display "rpm" => "crankshaft speed (engine-driven)";
-    }
-}
-
-model_fields::fields! {
-    /// The compressor's parameters (`docs/compressor.md`).
-    pub struct Params {
-        swept_volume: Parameter "sweptVolume" "m3" = 360e-6, min 1e-6
-            => "swept volume of the cylinder";
-        clearance_ratio: Parameter "clearanceRatio" "" = 0.05, min 0.0, max 0.5
-            => "clearance volume over swept volume";
-        polytropic_exponent: Parameter "polytropicExponent" "" = 1.3, min 1.0, max 1.4
-            => "exponent of compression and re-expansion";
-        fill_factor: Parameter "fillFactor" "" = 0.85, min 0.01, max 1.0
-            => "delivered over ideal mass per stroke: valve losses, suction heating, leakage";
-        p_suction: Parameter "pSuction" "Pa" = 1e5, min 1e3, display "bar"
-            => "suction pressure (the air filter's outlet)";
-        t_suction: Parameter "TSuction" "K" = 293.0, min 100.0 => "suction temperature";
-        line_cooling: Parameter "lineCooling" "" = 0.7, min 0.0, max 1.0
-            => "fraction of the compression's temperature rise the delivery line removes";
-        p_cut_out: Parameter "pCutOut" "Pa" = 12.5e5, min 1e5, display "bar"
-            => "delivery pressure at which the governor unloads the compressor";
-        p_cut_in: Parameter "pCutIn" "Pa" = 11.0e5, min 1e5, display "bar"
-            => "delivery pressure at which the governor loads it again";
+model_fields::declare! {
+    /// Where each of the compressor's variables lives.
+    Compressor, pub enum Binding {
+        /// What the compressor is driven by, held over each communication step.
+        pub struct Inputs at 0 in (inputs) {
+            p_delivery: Input "pDelivery" "Pa" = 6e5, min 0.0, nominal 1e5, display "bar"
+                => "delivery pressure (the valve's input chamber, p1)";
+            speed: Input "speed" "rad/s" = 1500.0 / 9.549_296_585_513_72, min 0.0, nominal 100.0,
+                display "rpm" => "crankshaft speed (engine-driven)";
+        }
+        /// What it delivers ([`Compressor::outputs`]).
+        pub struct Outputs at 2 from (outputs) {
+            sigma_c: Output "sigmaC" "kg/s" depends [Inputs::p_delivery, Inputs::speed]
+                => "delivered mass flow (0 while unloaded)";
+            t_c: Output "TC" "K" depends [Inputs::p_delivery]
+                => "temperature of the delivered air at the valve";
+            unloaded: Output Integer "unloaded" ""
+                => "governor state: 1 = unloaded (no delivery), 0 = loaded";
+            delivered: Output "mDelivered" "kg" => "mass delivered since the start";
+        }
+        /// The compressor's parameters (`docs/compressor.md`).
+        pub struct Params at 10 in (params) {
+            swept_volume: Parameter "sweptVolume" "m3" = 360e-6, min 1e-6
+                => "swept volume of the cylinder";
+            clearance_ratio: Parameter "clearanceRatio" "" = 0.05, min 0.0, max 0.5
+                => "clearance volume over swept volume";
+            polytropic_exponent: Parameter "polytropicExponent" "" = 1.3, min 1.0, max 1.4
+                => "exponent of compression and re-expansion";
+            fill_factor: Parameter "fillFactor" "" = 0.85, min 0.01, max 1.0
+                => "delivered over ideal mass per stroke: valve losses, suction heating, leakage";
+            p_suction: Parameter "pSuction" "Pa" = 1e5, min 1e3, display "bar"
+                => "suction pressure (the air filter's outlet)";
+            t_suction: Parameter "TSuction" "K" = 293.0, min 100.0 => "suction temperature";
+            line_cooling: Parameter "lineCooling" "" = 0.7, min 0.0, max 1.0
+                => "fraction of the compression's temperature rise the delivery line removes";
+            p_cut_out: Parameter "pCutOut" "Pa" = 12.5e5, min 1e5, display "bar"
+                => "delivery pressure at which the governor unloads the compressor";
+            p_cut_in: Parameter "pCutIn" "Pa" = 11.0e5, min 1e5, display "bar"
+                => "delivery pressure at which the governor loads it again";
+        }
     }
 }
 
@@ -89,6 +85,17 @@ impl Compressor {
             self.unloaded = true;
         } else if self.inputs.p_delivery <= self.params.p_cut_in {
             self.unloaded = false;
+        }
+    }
+
+    /// Its outputs now.
+    fn outputs(&self) -> Outputs {
+        let (sigma_c, t_c) = self.delivery();
+        Outputs {
+            sigma_c,
+            t_c,
+            unloaded: f64::from(u8::from(self.unloaded)),
+            delivered: self.delivered,
         }
     }
 
@@ -125,53 +132,7 @@ impl Model for Compressor {
         state_version: 2,
     };
 
-    fn variables() -> Vec<Variable<Binding>> {
-        let out = Variable::output;
-        let mut sigma = out(
-            "sigmaC",
-            2,
-            "kg/s",
-            "delivered mass flow (0 while unloaded)",
-            Binding::SigmaC,
-        );
-        sigma.depends_on = vec!["pDelivery", "speed"];
-        let mut t = out(
-            "TC",
-            3,
-            "K",
-            "temperature of the delivered air at the valve",
-            Binding::TC,
-        );
-        t.depends_on = vec!["pDelivery"];
-        let mut v = field_rows(&Inputs::FIELDS, |k| k as u32, Binding::Input);
-        v.extend([sigma, t]);
-        let unloaded_text = "governor state: 1 = unloaded (no delivery), 0 = loaded";
-        v.push(Variable::new(
-            "unloaded",
-            4,
-            VarType::Integer,
-            C::Output,
-            V::Discrete,
-            I::Calculated,
-            None,
-            "",
-            unloaded_text,
-            Binding::Unloaded,
-        ));
-        v.push(out(
-            "mDelivered",
-            5,
-            "kg",
-            "mass delivered since the start",
-            Binding::Delivered,
-        ));
-        v.extend(field_rows(
-            &Params::FIELDS,
-            |k| 10 + k as u32,
-            Binding::Param,
-        ));
-        v
-    }
+    fmi_shell::declared_values!();
 
     fn new() -> Self {
         Compressor {
@@ -195,45 +156,6 @@ impl Model for Compressor {
         Ok(())
     }
 
-    fn real(&self, b: Binding, _: &mut ()) -> f64 {
-        match b {
-            Binding::Input(k) => self.inputs.get(k).unwrap_or(f64::NAN),
-            Binding::SigmaC => self.delivery().0,
-            Binding::TC => self.delivery().1,
-            Binding::Delivered => self.delivered,
-            Binding::Param(k) => self.params.get(k).unwrap_or(f64::NAN),
-            Binding::Unloaded => {
-                debug_assert!(false, "unloaded is an Integer");
-                f64::NAN
-            }
-        }
-    }
-
-    fn integer(&self, b: Binding, _: &mut ()) -> i32 {
-        debug_assert!(b == Binding::Unloaded, "{b:?} is not an Integer");
-        i32::from(self.unloaded)
-    }
-
-    /// An input's declared domain, as the valve's (round-off of a bound taken as the bound).
-    fn admit(&self, b: Binding, value: f64) -> Result<f64, String> {
-        match b {
-            Binding::Input(k) => model_fields::admit_input(&Inputs::FIELDS, k, value),
-            _ => Ok(value),
-        }
-    }
-
-    fn set_real(&mut self, b: Binding, value: f64) {
-        match b {
-            Binding::Input(k) => {
-                self.inputs.set(k, value);
-            }
-            Binding::Param(k) => {
-                self.params.set(k, value);
-            }
-            _ => {}
-        }
-    }
-
     fn step(
         &mut self,
         r: &StepRequest,
@@ -247,19 +169,15 @@ impl Model for Compressor {
     }
 
     fn write_state(&self, w: &mut Writer) {
-        w.fs(&self.inputs.to_array());
-        w.fs(&self.params.to_array());
+        w.fs(&self.stored());
         w.f(self.delivered);
         w.b(u8::from(self.unloaded));
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let c = Compressor {
-            inputs: Inputs::from_array(r.fs("input")?),
-            params: Params::from_array(r.fs("parameter")?),
-            delivered: r.finite("mDelivered")?,
-            unloaded: r.flag("unloaded")?,
-        };
+        let mut c = Compressor::new();
+        c.restore(r.fs("declared value")?);
+        (c.delivered, c.unloaded) = (r.finite("mDelivered")?, r.flag("unloaded")?);
         if at.running() {
             if let Some(why) = c.broken().first() {
                 return Err(StateError::Contents(why.clone()));

@@ -6,23 +6,32 @@
 use fmi_shell::logger::{Category, LogCategory};
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
-use fmi_shell::variable::{field_rows, EnumItem, EnumType, Variable};
+use fmi_shell::variable::{EnumItem, EnumType};
 use fmi_shell::Status;
 use fmi_shell::{Experiment, Fail, Model, ModelError};
 
-model_fields::fields! {
-    /// The lag's values: its input, its state and its parameters, in value-reference order
-    /// (a variable's binding is its position here).
-    pub struct Lag {
-        u: Input "u" "" = 0.0 => "input";
-        y: State "y" "" = 0.0, nominal 1.0 => "output (state)";
-        k: Parameter "K" "" = 1.0 => "gain";
-        t: Parameter "T" "s" = 0.1, min T_MIN => "time constant";
-        hold: Input Boolean "hold" "" = 0.0
-            => "true: the output holds its value over the steps, whatever the input";
-        start_from: Parameter Enumeration(&START) "initialization" "" = 1.0
-            => "where the output starts";
+model_fields::declare! {
+    /// Where each of the lag's variables lives.
+    Lag, pub enum Binding {
+        /// The lag's values: its input, its state and its parameters, in value-reference
+        /// order.
+        pub struct Values at 0 in (v) {
+            u: Input "u" "" = 0.0 => "input";
+            y: State "y" "" = 0.0, nominal 1.0 => "output (state)";
+            k: Parameter "K" "" = 1.0 => "gain";
+            t: Parameter "T" "s" = 0.1, min T_MIN => "time constant";
+            hold: Input Boolean "hold" "" = 0.0
+                => "true: the output holds its value over the steps, whatever the input";
+            start_from: Parameter Enumeration(&START) "initialization" "" = 1.0
+                => "where the output starts";
+        }
     }
+}
+
+/// The lag: its declared values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lag {
+    pub v: Values,
 }
 
 /// The shell's Enumeration, declared where the model is.
@@ -72,7 +81,7 @@ const CATEGORIES: [LogCategory; 1] = [LogCategory {
 }];
 
 impl Model for Lag {
-    type Binding = usize;
+    type Binding = Binding;
     type Cache<'a> = ();
     type Memo = ();
     type Error = BadTimeConstant;
@@ -96,12 +105,10 @@ impl Model for Lag {
         state_version: 2,
     };
 
-    fn variables() -> Vec<Variable<usize>> {
-        field_rows(&Lag::FIELDS, |k| k as u32, |k| k)
-    }
+    fmi_shell::declared_values!();
 
     fn new() -> Self {
-        Lag::start()
+        Lag { v: Values::start() }
     }
 
     fn initialize(
@@ -110,41 +117,13 @@ impl Model for Lag {
         _: &mut (),
         _: &mut Log<'_>,
     ) -> Result<(), BadTimeConstant> {
-        if self.t < T_MIN {
-            return Err(BadTimeConstant(self.t));
+        if self.v.t < T_MIN {
+            return Err(BadTimeConstant(self.v.t));
         }
-        if self.start_from == STEADY_STATE {
-            self.y = self.k * self.u;
+        if self.v.start_from == STEADY_STATE {
+            self.v.y = self.v.k * self.v.u;
         }
         Ok(())
-    }
-
-    fn integer(&self, b: usize, _: &mut ()) -> i32 {
-        self.get(b).map_or(-1, |x| x as i32)
-    }
-
-    fn set_integer(&mut self, b: usize, value: i32) {
-        self.set(b, f64::from(value));
-    }
-
-    fn boolean(&self, b: usize, _: &mut ()) -> bool {
-        self.get(b).is_some_and(|x| x != 0.0)
-    }
-
-    fn set_boolean(&mut self, b: usize, value: bool) {
-        self.set(b, f64::from(u8::from(value)));
-    }
-
-    fn real(&self, b: usize, _: &mut ()) -> f64 {
-        self.get(b).unwrap_or(f64::NAN)
-    }
-
-    fn admit(&self, b: usize, value: f64) -> Result<f64, String> {
-        model_fields::admit_input(&Lag::FIELDS, b, value)
-    }
-
-    fn set_real(&mut self, b: usize, value: f64) {
-        self.set(b, value);
     }
 
     fn step(
@@ -153,29 +132,30 @@ impl Model for Lag {
         _: &mut (),
         log: &mut Log<'_>,
     ) -> Result<(), Fail<BadTimeConstant>> {
-        if self.hold == 0.0 {
-            let target = self.k * self.u;
-            self.y = target + (self.y - target) * (-(r.to - r.from) / self.t).exp();
+        if self.v.hold == 0.0 {
+            let target = self.v.k * self.v.u;
+            self.v.y = target + (self.v.y - target) * (-(r.to - r.from) / self.v.t).exp();
         }
         log.debug(
             STEP,
-            &format!("t = {} s: u = {}, y = {}", r.to, self.u, self.y),
+            &format!("t = {} s: u = {}, y = {}", r.to, self.v.u, self.v.y),
         );
         Ok(())
     }
 
     fn write_state(&self, w: &mut Writer) {
-        w.fs(&self.to_array());
+        w.fs(&self.stored());
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let lag = Lag::from_array(r.fs("value")?);
-        if at.running() && lag.t < T_MIN {
-            return Err(StateError::Contents(BadTimeConstant(lag.t).to_string()));
+        let mut lag = Lag::new();
+        lag.restore(r.fs("value")?);
+        if at.running() && lag.v.t < T_MIN {
+            return Err(StateError::Contents(BadTimeConstant(lag.v.t).to_string()));
         }
         // hold and initialization as their sets admit them, whatever the phase
-        let [.., hold, start_from] = Lag::FIELDS;
-        for (f, x) in [(hold, lag.hold), (start_from, lag.start_from)] {
+        let [.., hold, start_from] = Values::FIELDS;
+        for (f, x) in [(hold, lag.v.hold), (start_from, lag.v.start_from)] {
             if let Some(why) = f.violation(x) {
                 return Err(StateError::Contents(why));
             }

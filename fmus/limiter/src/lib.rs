@@ -14,37 +14,31 @@
 use fmi_shell::logger::{Category, LogCategory};
 use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
-use fmi_shell::variable::{field_rows, Variable};
-use fmi_shell::{Causality, Initial, VarType, Variability};
 use fmi_shell::{Experiment, Fail, Model, Violations};
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Binding {
-    /// input `k` of [`Inputs`]
-    Input(usize),
-    U,
-    /// parameter `k` of [`Params`]
-    Param(usize),
-}
-
-model_fields::fields! {
-    /// What the limiter reads.
-    pub struct Inputs {
-        measured: Input "pMeasured" "Pa" = 6e5, min 0.0, nominal 1e5, display "bar"
-            => "measured circuit pressure (the brake circuit reservoir), read at sample instants";
-    }
-}
-
-model_fields::fields! {
-    /// The controller's settings.
-    pub struct Params {
-        sample_period: Parameter "samplePeriod" "s" = 0.01, min 1e-6
-            => "sample period of the controller";
-        target: Parameter "target" "Pa" = 8.5e5, min 0.0, display "bar"
-            => "target circuit pressure";
-        band: Parameter "band" "Pa" = 0.1e5, min 0.0, display "bar"
-            => "half-width of the hysteresis band around the target";
-        u_on: Parameter "UOn" "V" = 24.0, min 0.0 => "voltage that energises the magnet valve";
+model_fields::declare! {
+    /// Where each of the limiter's variables lives.
+    Limiter, pub enum Binding {
+        /// What the limiter reads.
+        pub struct Inputs at 0 in (inputs) {
+            measured: Input "pMeasured" "Pa" = 6e5, min 0.0, nominal 1e5, display "bar"
+                => "measured circuit pressure (the brake circuit reservoir), read at sample instants";
+        }
+        /// What it decides ([`Limiter::outputs`]).
+        pub struct Outputs at 1 from (outputs) {
+            u: Output "U" "V", discrete true
+                => "magnet valve voltage: UOn (the valve shuts) or 0 (it lets air through), applied at sample instants, each the decision of the instant one period before";
+        }
+        /// The controller's settings.
+        pub struct Params at 2 in (params) {
+            sample_period: Parameter "samplePeriod" "s" = 0.01, min 1e-6
+                => "sample period of the controller";
+            target: Parameter "target" "Pa" = 8.5e5, min 0.0, display "bar"
+                => "target circuit pressure";
+            band: Parameter "band" "Pa" = 0.1e5, min 0.0, display "bar"
+                => "half-width of the hysteresis band around the target";
+            u_on: Parameter "UOn" "V" = 24.0, min 0.0 => "voltage that energises the magnet valve";
+        }
     }
 }
 
@@ -94,6 +88,10 @@ impl Limiter {
         }
     }
 
+    fn outputs(&self) -> Outputs {
+        Outputs { u: self.u }
+    }
+
     fn broken(&self) -> Vec<String> {
         self.params.violations()
     }
@@ -123,35 +121,7 @@ impl Model for Limiter {
         state_version: 3,
     };
 
-    fn variables() -> Vec<Variable<Binding>> {
-        let u_text = "magnet valve voltage: UOn (the valve shuts) or 0 (it lets air through), applied at sample instants, each the decision of the instant one period before";
-        let (c, v, i) = (
-            Causality::Output,
-            Variability::Discrete,
-            Initial::Calculated,
-        );
-        let mut u = Variable::new(
-            "U",
-            1,
-            VarType::Real,
-            c,
-            v,
-            i,
-            None,
-            "V",
-            u_text,
-            Binding::U,
-        );
-        u.depends_on = Vec::new();
-        let mut rows = field_rows(&Inputs::FIELDS, |k| k as u32, Binding::Input);
-        rows.push(u);
-        rows.extend(field_rows(
-            &Params::FIELDS,
-            |k| 2 + k as u32,
-            Binding::Param,
-        ));
-        rows
-    }
+    fmi_shell::declared_values!();
 
     fn new() -> Self {
         Limiter {
@@ -175,34 +145,6 @@ impl Model for Limiter {
         (self.t0, self.samples, self.applied) = (exp.start_time, 0, 0);
         (self.u, self.pending) = (0.0, 0.0);
         Ok(())
-    }
-
-    fn real(&self, b: Binding, _: &mut ()) -> f64 {
-        match b {
-            Binding::Input(k) => self.inputs.get(k).unwrap_or(f64::NAN),
-            Binding::U => self.u,
-            Binding::Param(k) => self.params.get(k).unwrap_or(f64::NAN),
-        }
-    }
-
-    /// An input's declared domain, as the valve's (round-off of a bound taken as the bound).
-    fn admit(&self, b: Binding, value: f64) -> Result<f64, String> {
-        match b {
-            Binding::Input(k) => model_fields::admit_input(&Inputs::FIELDS, k, value),
-            _ => Ok(value),
-        }
-    }
-
-    fn set_real(&mut self, b: Binding, value: f64) {
-        match b {
-            Binding::Input(k) => {
-                self.inputs.set(k, value);
-            }
-            Binding::U => {}
-            Binding::Param(k) => {
-                self.params.set(k, value);
-            }
-        }
     }
 
     fn step(
@@ -250,28 +192,19 @@ impl Model for Limiter {
     }
 
     fn write_state(&self, w: &mut Writer) {
-        w.fs(&self.inputs.to_array());
-        w.fs(&self.params.to_array());
+        w.fs(&self.stored());
         w.fs(&[self.u, self.t0, self.pending]);
         w.u(self.samples);
         w.u(self.applied);
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
-        let inputs = Inputs::from_array(r.fs("input")?);
-        let params = Params::from_array(r.fs("parameter")?);
+        let mut l = Limiter::new();
+        l.restore(r.fs("declared value")?);
         let [u, t0, pending] = r.fs::<3>("value")?;
         let (samples, applied) = (r.u()?, r.u()?);
-        let u_on = params.u_on;
-        let l = Limiter {
-            inputs,
-            params,
-            u,
-            t0,
-            samples,
-            applied,
-            pending,
-        };
+        (l.u, l.t0, l.pending, l.samples, l.applied) = (u, t0, pending, samples, applied);
+        let u_on = l.params.u_on;
         if at.running() {
             if let Some(why) = l.broken().first() {
                 return Err(StateError::Contents(why.clone()));
