@@ -153,9 +153,9 @@ impl Model for Lag {
         if at.running() && lag.v.t < T_MIN {
             return Err(StateError::Contents(BadTimeConstant(lag.v.t).to_string()));
         }
-        // hold and initialization as their sets admit them, whatever the phase
-        let [.., hold, start_from] = Values::FIELDS;
-        for (f, x) in [(hold, lag.v.hold), (start_from, lag.v.start_from)] {
+        // the discrete values as their sets admit them, whatever the phase
+        let discrete = Values::FIELDS.iter().zip(lag.v.to_array());
+        for (f, x) in discrete.filter(|(f, _)| f.ty != model_fields::Type::Real) {
             if let Some(why) = f.violation(x) {
                 return Err(StateError::Contents(why));
             }
