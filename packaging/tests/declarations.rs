@@ -13,7 +13,10 @@ const FORBIDDEN: [(&str, &str); 8] = [
     ("Variable::output", "a row built by hand"),
     ("Variable {", "a row built by hand"),
     ("fn variables(", "a variable table written by hand"),
-    ("declared_rows(", "rows made of another list than the model's declaration"),
+    (
+        "declared_rows(",
+        "rows made of another list than the model's declaration",
+    ),
     (".vr =", "a value reference set by hand"),
     ("vr: ", "a value reference written outside a group's `at`"),
 ];
@@ -89,11 +92,17 @@ fn every_companion_is_declared_and_served_from_its_declaration() {
 #[test]
 fn the_scan_catches_what_it_forbids() {
     let hand = "    let mut u = Variable::new(\"U\", 1, VarType::Real);\n    row.vr = 3;\n";
-    assert_eq!(problems("x.rs", hand).len(), 2, "{:?}", problems("x.rs", hand));
+    assert_eq!(
+        problems("x.rs", hand).len(),
+        2,
+        "{:?}",
+        problems("x.rs", hand)
+    );
     let literal = "rows.push(Row { field, vr: 26, binding });";
     assert_eq!(problems("x.rs", literal).len(), 1);
     let table = "    fn variables() -> Vec<Variable<Binding>> {";
     assert_eq!(problems("x.rs", table).len(), 1);
-    let declared = "        pub struct Inputs at 0 in (inputs) {\n    // Variable::new would be refused\n";
+    let declared =
+        "        pub struct Inputs at 0 in (inputs) {\n    // Variable::new would be refused\n";
     assert!(problems("x.rs", declared).is_empty());
 }

@@ -9,22 +9,14 @@
 )]
 
 use brake_circuit::Circuit;
-use fmi_shell::logger::Logger;
-use fmi_shell::Instance;
+use fmi_shell::{Instance, Status};
 
 const P2: u32 = 0;
 const DEMAND: u32 = 2;
 const OUT: [u32; 5] = [5, 6, 7, 8, 3]; // pReservoir, pBrake, mTaken, mVented, sigmaS
 
 fn instance() -> Instance<Circuit> {
-    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
-    let mut i = Instance::<Circuit>::new(logger);
-    let ok = i
-        .setup_experiment(None, 0.0, None)
-        .and_then(|_| i.enter_initialization_mode())
-        .and_then(|_| i.exit_initialization_mode());
-    assert!(ok.is_ok());
-    i
+    Instance::started(|_| Ok(Status::Ok)).unwrap()
 }
 
 fn get(i: &mut Instance<Circuit>) -> [f64; 5] {
@@ -79,8 +71,7 @@ fn the_reservoir_fills_the_brake_chamber_follows_and_the_mass_balance_holds() {
 fn coupled(v_port: f64, h: f64, secs: f64) -> (Vec<(f64, f64)>, f64, f64) {
     const V: f64 = 0.001;
     const C: f64 = 1.4 * 287.0 * 293.0 / V; // Pa per kg of an adiabatic 1 L chamber
-    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
-    let mut i = Instance::<Circuit>::new(logger);
+    let mut i = Instance::<Circuit>::silent();
     assert!(i.setup_experiment(None, 0.0, None).is_ok());
     assert!(i.enter_initialization_mode().is_ok());
     // VPort; the valve's chamber at 9 bar against the reservoir at 6 bar.
@@ -146,8 +137,7 @@ fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
     const SIGMA_VALVE: u32 = 26;
     // An instance with valvePort set, and whether it initialised.
     let with_port = |port: i32| {
-        let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
-        let mut i = Instance::<Circuit>::new(logger);
+        let mut i = Instance::<Circuit>::silent();
         let ok = i
             .setup_experiment(None, 0.0, None)
             .and_then(|_| i.enter_initialization_mode())
@@ -181,8 +171,7 @@ fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
     assert!(p_res > p_start + 3e4, "{p_res}");
     // valvePort is an Integer: a value other than 1 or 2 is refused when it is set, and the
     // parameter keeps its value (by flow).
-    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
-    let mut i = Instance::<Circuit>::new(logger);
+    let mut i = Instance::<Circuit>::silent();
     let refused = i
         .set_integer(&[VALVE_PORT], &[3])
         .err()

@@ -9,18 +9,10 @@
 )]
 
 use air_compressor::Compressor;
-use fmi_shell::logger::Logger;
-use fmi_shell::Instance;
+use fmi_shell::{Instance, Status};
 
 fn instance() -> Instance<Compressor> {
-    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
-    let mut i = Instance::<Compressor>::new(logger);
-    let ok = i
-        .setup_experiment(None, 0.0, None)
-        .and_then(|_| i.enter_initialization_mode())
-        .and_then(|_| i.exit_initialization_mode());
-    assert!(ok.is_ok());
-    i
+    Instance::started(|_| Ok(Status::Ok)).unwrap()
 }
 
 fn get(i: &mut Instance<Compressor>, vr: u32) -> f64 {

@@ -9,7 +9,6 @@
 )]
 
 use first_order_lag::Lag;
-use fmi_shell::logger::Logger;
 use fmi_shell::Instance;
 
 const U: u32 = 0;
@@ -19,16 +18,11 @@ const HOLD: u32 = 4;
 const INITIALIZATION: u32 = 5;
 
 fn instance(initialization: i32) -> Instance<Lag> {
-    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
-    let mut i = Instance::<Lag>::new(logger);
-    let ok = i
-        .setup_experiment(None, 0.0, None)
-        .and_then(|_| i.enter_initialization_mode())
-        .and_then(|_| i.set_real(&[U, K], &[2.0, 3.0]))
-        .and_then(|_| i.set_integer(&[INITIALIZATION], &[initialization]))
-        .and_then(|_| i.exit_initialization_mode());
-    assert!(ok.is_ok());
-    i
+    Instance::started(|i| {
+        i.set_real(&[U, K], &[2.0, 3.0])?;
+        i.set_integer(&[INITIALIZATION], &[initialization])
+    })
+    .unwrap()
 }
 
 fn y(i: &mut Instance<Lag>) -> f64 {
@@ -72,8 +66,7 @@ fn hold_keeps_the_output_whatever_the_input() {
 
 #[test]
 fn an_initialization_that_is_no_item_is_refused_and_the_item_kept() {
-    let logger = Logger::new(fmi_shell::logger::Callback::None, c"t".to_owned(), &[]);
-    let mut i = Instance::<Lag>::new(logger);
+    let mut i = Instance::<Lag>::silent();
     let why = i
         .set_integer(&[INITIALIZATION], &[3])
         .err()

@@ -8,23 +8,11 @@
     clippy::indexing_slicing
 )]
 
-use fmi_shell::logger::Logger;
-use fmi_shell::{Instance, Model};
+use fmi_shell::{Instance, Status};
 use pressure_limiter::Limiter;
 
 fn instance() -> Instance<Limiter> {
-    let logger = Logger::new(
-        fmi_shell::logger::Callback::None,
-        c"t".to_owned(),
-        Limiter::INFO.log_categories,
-    );
-    let mut i = Instance::<Limiter>::new(logger);
-    let ok = i
-        .setup_experiment(None, 0.0, None)
-        .and_then(|_| i.enter_initialization_mode())
-        .and_then(|_| i.exit_initialization_mode());
-    assert!(ok.is_ok());
-    i
+    Instance::started(|_| Ok(Status::Ok)).unwrap()
 }
 
 /// The times `U` switched when the pressure follows `p(t)`, sampled by the master every `h`.

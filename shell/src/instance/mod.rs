@@ -86,6 +86,29 @@ mod step;
 mod values;
 
 impl<M: Model> Instance<M> {
+    /// An instance that logs nowhere: a Rust program's (a test's, a bench's), which reads
+    /// what the calls return instead.
+    pub fn silent() -> Self {
+        let callback = crate::logger::Callback::None;
+        Self::new(Logger::new(
+            callback,
+            c"silent".to_owned(),
+            M::INFO.log_categories,
+        ))
+    }
+
+    /// A silent instance set up at time 0 with the model's default tolerance, `set` in
+    /// Initialization Mode (the values to start from), and initialised; or the first call's
+    /// failure.
+    pub fn started(set: impl FnOnce(&mut Self) -> Outcome<M>) -> Result<Self, Fail<M::Error>> {
+        let mut i = Self::silent();
+        i.setup_experiment(None, 0.0, None)?;
+        i.enter_initialization_mode()?;
+        set(&mut i)?;
+        i.exit_initialization_mode()?;
+        Ok(i)
+    }
+
     pub fn new(logger: Logger) -> Self {
         let vars = M::variables();
         let guid = M::guid(&vars);
