@@ -520,7 +520,7 @@ fn every_parameter_violation_is_reported_by_name() {
         ("k3", f64::INFINITY),
     ];
     for (name, v) in broken {
-        assert!(p.set(name, v), "{name}");
+        assert!(p.set_named(name, v), "{name}");
     }
     let v = p.validate();
     assert_eq!(v.len(), broken.len(), "{v:#?}");
@@ -634,7 +634,8 @@ fn declared_dependencies_are_what_the_equations_give() {
 
 /// The model of record knows no FMI type, no solver and no byte format: its crate (`model/`)
 /// depends on neither the FMI shell, the integrator nor the FMU state's bytes (the variable
-/// table and the mode's byte code, the FMU's, live in `src/fmi/`).
+/// table and the mode's byte code, the FMU's, live in `src/fmi/`), only on the declaration of
+/// named values (`fields/`, which knows no FMI either).
 #[test]
 fn the_model_of_record_depends_on_no_fmi_shell_or_solver() {
     let manifest = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("model/Cargo.toml");
@@ -646,5 +647,10 @@ fn the_model_of_record_depends_on_no_fmi_shell_or_solver() {
         .lines()
         .filter_map(|l| l.split_once('=').map(|(name, _)| name.trim()))
         .collect();
-    assert_eq!(deps, ["pneumatics", "serde"], "{}", manifest.display());
+    assert_eq!(
+        deps,
+        ["model-fields", "pneumatics", "serde"],
+        "{}",
+        manifest.display()
+    );
 }

@@ -191,7 +191,7 @@ macro_rules! group_set {
 #[macro_export]
 macro_rules! group_len {
     (in, $group:ident) => {
-        $group::N
+        $group::LEN
     };
     (from, $group:ident) => {
         0
@@ -213,7 +213,7 @@ macro_rules! group_values {
 #[macro_export]
 macro_rules! group_restore {
     ($s:ident, in ($($p:ident).+), $group:ident, $values:ident) => {
-        for k in 0..$group::N {
+        for k in 0..$group::LEN {
             if let Some(x) = $values.next() {
                 $s.$($p).+.set(k, x);
             }

@@ -92,6 +92,11 @@ pub struct Field {
     /// declared bounds: the run refuses values outside them (see [`Field::violation`])
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// a lower bound the value must exceed (`min` is inclusive, as the model description's):
+    /// checked, not declared
+    pub above: Option<f64>,
+    /// why the bounds are there, for messages
+    pub why: Option<&'static str>,
     pub nominal: Option<f64>,
     /// the unit tools show the value in
     pub display_unit: Option<&'static str>,
@@ -118,6 +123,8 @@ impl Field {
             start,
             min: None,
             max: None,
+            above: None,
+            why: None,
             nominal: None,
             display_unit: None,
             description,
@@ -131,6 +138,14 @@ impl Field {
     }
     pub const fn max(mut self, max: f64) -> Self {
         self.max = Some(max);
+        self
+    }
+    pub const fn above(mut self, bound: f64) -> Self {
+        self.above = Some(bound);
+        self
+    }
+    pub const fn why(mut self, why: &'static str) -> Self {
+        self.why = Some(why);
         self
     }
     pub const fn nominal(mut self, nominal: f64) -> Self {
@@ -193,26 +208,33 @@ impl Field {
             Role::Output => "output",
             Role::Local => "local",
         };
-        if let Some(min) = self.min {
-            // NaN compares as neither: it breaks the bound
-            if value.partial_cmp(&min).is_none_or(|o| o.is_lt()) {
-                return Some(format!(
-                    "{kind} {name} = {value}{unit} must be >= {min}{unit}"
-                ));
-            }
+        let broken = |bound: Option<f64>, holds: fn(std::cmp::Ordering) -> bool| {
+            // NaN compares as neither: it breaks every bound
+            bound.is_some_and(|b| value.partial_cmp(&b).is_none_or(|o| !holds(o)))
+        };
+        let bound = |side: &str, b: Option<f64>| {
+            let b = b.unwrap_or(f64::NAN);
+            format!("{kind} {name} = {value}{unit} must be {side} {b}{unit}")
+        };
+        let why = |message: String| match self.why {
+            Some(why) => format!("{message} ({why})"),
+            None => message,
+        };
+        if broken(self.min, |o| o.is_ge()) {
+            return Some(why(bound(">=", self.min)));
         }
-        if let Some(max) = self.max {
-            if value.partial_cmp(&max).is_none_or(|o| o.is_gt()) {
-                return Some(format!(
-                    "{kind} {name} = {value}{unit} must be <= {max}{unit}"
-                ));
-            }
+        if broken(self.above, |o| o.is_gt()) {
+            return Some(why(bound(">", self.above)));
+        }
+        if broken(self.max, |o| o.is_le()) {
+            return Some(why(bound("<=", self.max)));
         }
         match self.ty {
-            Type::Real => None,
-            _ if value.fract() != 0.0 => {
-                Some(format!("{kind} {name} = {value} must be a whole number"))
-            }
+            Type::Real => (!value.is_finite())
+                .then(|| why(format!("{kind} {name} = {value}{unit} must be finite"))),
+            _ if value.fract() != 0.0 => Some(why(format!(
+                "{kind} {name} = {value} must be a whole number"
+            ))),
             Type::Integer => None,
             Type::Boolean => (value != 0.0 && value != 1.0)
                 .then(|| format!("{kind} {name} = {value} must be 0 (false) or 1 (true)")),
@@ -260,8 +282,9 @@ pub fn violations(fields: &[Field], values: &[f64]) -> Vec<String> {
 /// Each line: the field, its [`Role`], its [`Type`] if not Real (`Integer`, `Boolean`,
 /// `Enumeration(&TYPE)`), the name users see, the unit, `depends [..]` the symbols of the
 /// values an output is computed from directly, `=` the start value (0 if left out), then any
-/// of `min`, `max`, `nominal`, `display` (a display unit), `discrete` (a Real that changes at
-/// events only), and `=>` the description. The order of the lines is the order of
+/// of `min`, `max` (inclusive, declared), `above` (a lower bound to exceed: checked, not
+/// declared), `why` (the bounds' reason, for messages), `nominal`, `display` (a display
+/// unit), `discrete` (a Real that changes at events only), and `=>` the description. The order of the lines is the order of
 /// [`Field`]s, of `to_array` and of saved states. Each field is also a [`Symbol`] of the
 /// struct (`Governor::cut_out`), what other lines name it by.
 #[macro_export]
@@ -283,15 +306,15 @@ macro_rules! fields {
             $( $(#[$fmeta])* pub $field: f64, )+
         }
 
-        #[allow(dead_code, non_upper_case_globals)]
+        #[allow(dead_code, non_upper_case_globals, non_snake_case)]
         impl $ty {
             /// How many values.
-            pub const N: usize = [$(stringify!($field)),+].len();
+            pub const LEN: usize = [$(stringify!($field)),+].len();
 
             $( pub const $field: $crate::Symbol = $crate::Symbol($name); )+
 
             /// The declared values, in declaration order.
-            pub const FIELDS: [$crate::Field; Self::N] = [$(
+            pub const FIELDS: [$crate::Field; Self::LEN] = [$(
                 $crate::Field::new($crate::Role::$role, $name, $unit, $crate::start!($($start)?), $text)
                     $(.of_type($crate::Type::$kind $(($enum))?))?
                     $(.depends(&[$($dep),*]))?
@@ -304,12 +327,12 @@ macro_rules! fields {
             }
 
             /// The values in declaration order.
-            pub fn to_array(&self) -> [f64; Self::N] {
+            pub fn to_array(&self) -> [f64; Self::LEN] {
                 [$( self.$field ),+]
             }
 
             /// The struct of values in declaration order (a saved state's).
-            pub fn from_array(values: [f64; Self::N]) -> Self {
+            pub fn from_array(values: [f64; Self::LEN]) -> Self {
                 let [$( $field ),+] = values;
                 $ty { $( $field ),+ }
             }
@@ -408,6 +431,32 @@ mod tests {
     }
 
     #[test]
+    fn exclusive_bounds_reasons_and_finiteness_are_checked() {
+        let f = crate::Field::new(crate::Role::Parameter, "V", "m3", 1.0, "a volume")
+            .above(0.0)
+            .max(10.0)
+            .why("no real chamber is outside");
+        assert_eq!(f.violation(1.0), None);
+        assert_eq!(
+            f.violation(0.0).as_deref(),
+            Some("parameter V = 0 m3 must be > 0 m3 (no real chamber is outside)")
+        );
+        assert_eq!(
+            f.violation(f64::NAN).as_deref(),
+            Some("parameter V = NaN m3 must be > 0 m3 (no real chamber is outside)")
+        );
+        assert!(f
+            .violation(11.0)
+            .is_some_and(|m| m.contains("must be <= 10 m3")));
+        let free = crate::Field::new(crate::Role::Parameter, "a", "rad", 0.0, "an angle");
+        assert_eq!(free.violation(-3.0), None);
+        assert_eq!(
+            free.violation(f64::INFINITY).as_deref(),
+            Some("parameter a = inf rad must be finite")
+        );
+    }
+
+    #[test]
     fn whole_numbers_booleans_and_items_are_checked() {
         let mut p = Pair::start();
         assert_eq!(Pair::FIELDS[2].ty, crate::Type::Integer);
@@ -430,7 +479,7 @@ mod tests {
     fn the_declaration_gives_struct_table_and_order() {
         let mut p = Pair::start();
         assert_eq!((p.a, p.b), (1.5, 3e5));
-        assert_eq!(Pair::N, 5);
+        assert_eq!(Pair::LEN, 5);
         assert_eq!(Pair::FIELDS[0].nominal, Some(2.0));
         assert_eq!(Pair::FIELDS[1].display_unit, Some("bar"));
         assert_eq!(Pair::FIELDS[1].max, Some(9e5));

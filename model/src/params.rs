@@ -1,170 +1,135 @@
 //! The model parameters (MODEL.md "Variables", Table 1 of the paper plus the leak orifice, the
 //! flow regularisation and the start temperatures) and their validation.
 //!
-//! The `parameters!` list below is the single place where a parameter's name, default, unit,
-//! validity rule and description are written; the FMU's variable table and
-//! `modelDescription.xml` are generated from it.
+//! The `fields!` list below is the single place where a parameter's name, default, unit,
+//! domain and description are written; the FMU's variable rows and `modelDescription.xml`
+//! are made from it.
 
 use serde::{Deserialize, Serialize};
 
-/// What a parameter must satisfy on its own.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Rule {
-    /// finite and > 0
-    Positive,
-    /// finite and >= 0
-    NonNegative,
-    /// in (0, 1]
-    Fraction,
-    /// finite and > 1
-    GreaterThanOne,
-    /// finite
-    Finite,
-    /// a chamber volume a real valve can have: [1e-7, 10] m3 (0.1 cm3 to 10 L); smaller ones
-    /// make the chamber's pressure dynamics so fast that a step would take minutes
-    Volume,
-    /// a moving body's mass a real valve can have: [1e-5, 10] kg
-    BodyMass,
-    /// how the circuit port is connected: 1 (by flow) or 2 (by pressure)
-    PortKind,
-}
-
-impl Rule {
-    pub fn holds(self, x: f64) -> bool {
-        x.is_finite()
-            && match self {
-                Rule::Positive => x > 0.0,
-                Rule::NonNegative => x >= 0.0,
-                Rule::Fraction => x > 0.0 && x <= 1.0,
-                Rule::GreaterThanOne => x > 1.0,
-                Rule::Finite => true,
-                Rule::Volume => (1e-7..=10.0).contains(&x),
-                Rule::BodyMass => (1e-5..=10.0).contains(&x),
-                Rule::PortKind => x == 1.0 || x == 2.0,
-            }
+model_fields::fields! {
+    /// All parameters, by their MODEL.md names, in SI units, in value-reference order: each
+    /// line its name, unit, default, domain and description (the FMU's rows and
+    /// `modelDescription.xml` are made from it). Every value must be finite; `above` is a
+    /// bound to exceed (undeclared: the model description's `min` is inclusive).
+    #[allow(non_snake_case)]
+    #[derive(Serialize, Deserialize)]
+    pub struct Params {
+        a1: Parameter "a1" "rad" = 0.0
+            => "pressure distribution parameter 1 of the protection valve (cone angle at zero speed)";
+        a2: Parameter "a2" "rad.s/m" = 0.0002
+            => "pressure distribution parameter 2 of the protection valve (cone angle per gas speed)";
+        A1: Parameter "A1" "m2" = 0.1, above 0.0
+            => "heat-transfer surface of the input chamber";
+        A2: Parameter "A2" "m2" = 0.01, above 0.0
+            => "heat-transfer surface of the output chamber";
+        A3: Parameter "A3" "m2" = 0.001, above 0.0
+            => "heat-transfer surface of the control chamber";
+        alphaMV: Parameter "alphaMV" "" = 0.7, above 0.0, max 1.0
+            => "contraction coefficient of the magnet valve ports";
+        alphaPV: Parameter "alphaPV" "" = 0.8, above 0.0, max 1.0
+            => "contraction coefficient of the protection valve";
+        cMV: Parameter "cMV" "N/m" = 1100.0, above 0.0
+            => "stiffness of the magnet valve spring";
+        cMVlim: Parameter "cMVlim" "N/m" = 1e7, above 0.0
+            => "stiffness of the magnet valve stroke limiter";
+        cPV: Parameter "cPV" "N/m" = 15000.0, above 0.0
+            => "stiffness of the protection valve spring";
+        cPVlim: Parameter "cPVlim" "N/m" = 2.8e8, above 0.0
+            => "stiffness of the protection valve stroke limiter";
+        d1: Parameter "d1" "m" = 0.023, above 0.0
+            => "diameter of the protection valve piston";
+        d2: Parameter "d2" "m" = 0.012, above 0.0
+            => "valve seat diameter of the protection valve";
+        dMB: Parameter "dMB" "m" = 0.008, above 0.0
+            => "magnet valve body diameter";
+        dMVin: Parameter "dMVin" "m" = 0.001, above 0.0
+            => "magnet valve inlet port diameter";
+        dMVexh: Parameter "dMVexh" "m" = 0.001, above 0.0
+            => "magnet valve exhaust port diameter";
+        k1: Parameter "k1" "W/(m2.K)" = 100.0, min 0.0
+            => "heat transfer coefficient of the input chamber";
+        k2: Parameter "k2" "W/(m2.K)" = 100.0, min 0.0
+            => "heat transfer coefficient of the output chamber";
+        k3: Parameter "k3" "W/(m2.K)" = 100.0, min 0.0
+            => "heat transfer coefficient of the control chamber";
+        kMV: Parameter "kMV" "N.s/m" = 10.0, min 0.0
+            => "damping coefficient of the magnet valve body";
+        kPV: Parameter "kPV" "N.s/m" = 50.0, min 0.0
+            => "damping coefficient of the protection valve piston";
+        kappa: Parameter "kappa" "" = 1.4, above 1.0
+            => "adiabatic exponent of air";
+        mMV: Parameter "mMV" "kg" = 0.002, min 1e-5, max 10.0, why BODY_MASS
+            => "mass of the magnet valve body";
+        mPV: Parameter "mPV" "kg" = 0.02, min 1e-5, max 10.0, why BODY_MASS
+            => "mass of the protection valve piston";
+        N: Parameter "N" "" = 2200.0, above 0.0
+            => "number of solenoid turns";
+        Rel: Parameter "Rel" "Ohm" = 30.0, above 0.0
+            => "electric resistance of the solenoid (Table 1's R)";
+        RMB: Parameter "RMB" "A/(V.s)" = 1e4, above 0.0
+            => "magnetic resistance of the valve body";
+        RMC1: Parameter "RMC1" "A/(V.s)" = 1.9e7, above 0.0
+            => "magnetic resistance of air clearance 1";
+        RMF: Parameter "RMF" "A/(V.s)" = 1e4, above 0.0
+            => "magnetic resistance of the magnet valve frame";
+        RMP: Parameter "RMP" "A/(V.s)" = 1e4, above 0.0
+            => "magnetic resistance of the plug part";
+        R: Parameter "R" "J/(kg.K)" = 287.14, above 0.0
+            => "specific gas constant of air";
+        V1: Parameter "V1" "m3" = 0.1, min 1e-7, max 10.0, why VOLUME
+            => "input chamber volume";
+        V2: Parameter "V2" "m3" = 0.001, min 1e-7, max 10.0, why VOLUME
+            => "output chamber volume";
+        V3: Parameter "V3" "m3" = 5e-6, min 1e-7, max 10.0, why VOLUME
+            => "control chamber volume (with the magnet valve's inner volume, A8)";
+        x0MV: Parameter "x0MV" "m" = 0.0025, above 0.0
+            => "spring preset stroke of the magnet valve (Table 1's x_MV0)";
+        xMVmax: Parameter "xMVmax" "m" = 0.0007, above 0.0
+            => "maximal magnet valve stroke (air gap when released)";
+        x0PV: Parameter "x0PV" "m" = 0.0125
+            => "spring preset stroke of the protection valve (Table 1's x_PV0)";
+        xPVmax: Parameter "xPVmax" "m" = 0.0025, above 0.0
+            => "maximal piston stroke";
+        alphaS: Parameter "alphaS" "" = 0.8, above 0.0, max 1.0
+            => "contraction coefficient of the leak orifice (circuit defect, 4.1.2)";
+        dS: Parameter "dS" "m" = 0.0, min 0.0
+            => "diameter of the leak orifice from the output chamber to the environment (0 = no leak)";
+        dpLam: Parameter "dpLam" "Pa" = 100.0, above 0.0
+            => "pressure difference below which orifice flows are blended to a finite slope";
+        T1_0: Parameter "T1_0" "K" = 293.0, above 0.0
+            => "input chamber temperature at the start";
+        T2_0: Parameter "T2_0" "K" = 293.0, above 0.0
+            => "output chamber temperature at the start";
+        T3_0: Parameter "T3_0" "K" = 293.0, above 0.0
+            => "control chamber temperature at the start";
+        circuitPort: Parameter Integer "circuitPort" "" = 1.0, min 1.0, max 2.0, why PORT_KIND
+            => "how the circuit port is connected (structural): 1 = by flow, the input sigmaS as in the paper; 2 = by pressure, the valve integrates the flow through the circuit line (dLine, alphaLine) from the output chamber to the input pCircuit itself (docs/model.md: beyond the paper)";
+        dLine: Parameter "dLine" "m" = 0.008, above 0.0
+            => "inner diameter of the circuit line's narrowest section (circuitPort = 2)";
+        alphaLine: Parameter "alphaLine" "" = 0.8, above 0.0, max 1.0
+            => "contraction coefficient of the circuit line (circuitPort = 2)";
+        zetaPVlim: Parameter "zetaPVlim" "" = 0.0, min 0.0
+            => "damping ratio of the protection valve piston's contact with its stroke limiters (seat and upper stop; docs/model.md: beyond the paper): in contact the limiter adds the damping force -2*zetaPVlim*sqrt(cPVlim*mPV)*vPV and never pulls; 0 = the paper's undamped limiter spring";
+        zetaMVlim: Parameter "zetaMVlim" "" = 0.0, min 0.0
+            => "damping ratio of the magnet valve body's contact with its stroke limiters (pulled in and released; docs/model.md: beyond the paper): in contact the limiter adds the damping force -2*zetaMVlim*sqrt(cMVlim*mMV)*vMV and never pulls; 0 = the paper's undamped limiter spring";
     }
-
-    /// The inclusive bounds the rule sets, for `modelDescription.xml` (an exclusive bound such
-    /// as `> 0` is not declared: `min` is inclusive).
-    pub fn bounds(self) -> (Option<f64>, Option<f64>) {
-        match self {
-            Rule::NonNegative => (Some(0.0), None),
-            Rule::Fraction => (None, Some(1.0)),
-            Rule::Volume => (Some(1e-7), Some(10.0)),
-            Rule::BodyMass => (Some(1e-5), Some(10.0)),
-            Rule::PortKind => (Some(1.0), Some(2.0)),
-            Rule::Positive | Rule::GreaterThanOne | Rule::Finite => (None, None),
-        }
-    }
-
-    pub fn text(self) -> &'static str {
-        match self {
-            Rule::Positive => "must be finite and > 0",
-            Rule::NonNegative => "must be finite and >= 0",
-            Rule::Fraction => "must lie in (0, 1]",
-            Rule::GreaterThanOne => "must be finite and > 1",
-            Rule::Finite => "must be finite",
-            Rule::Volume => {
-                "must lie in [1e-7, 10] m3 (0.1 cm3 to 10 L; no real valve chamber is outside)"
-            }
-            Rule::BodyMass => "must lie in [1e-5, 10] kg (no real valve body is outside)",
-            Rule::PortKind => "must be 1 (the circuit port by flow: input sigmaS) or 2 (by pressure: input pCircuit through the line)",
-        }
-    }
 }
 
-/// One row of the parameter list.
-#[derive(Clone, Copy, Debug)]
-pub struct ParamSpec {
-    pub name: &'static str,
-    pub default: f64,
-    /// unit as written in modelDescription.xml ("" = dimensionless)
-    pub unit: &'static str,
-    pub rule: Rule,
-    pub description: &'static str,
-}
-
-macro_rules! parameters {
-    ($( $field:ident = $default:expr, $unit:expr, $rule:ident, $desc:expr; )*) => {
-        /// All parameters, by their MODEL.md names, in SI units.
-        #[allow(non_snake_case)]
-        #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-        pub struct Params { $( pub $field: f64, )* }
-
-        /// The parameter list, in value-reference order.
-        pub const PARAMETERS: &[ParamSpec] = &[ $( ParamSpec {
-            name: stringify!($field), default: $default, unit: $unit, rule: Rule::$rule,
-            description: $desc,
-        }, )* ];
-
-        impl Default for Params {
-            fn default() -> Self { Params { $( $field: $default, )* } }
-        }
-
-        impl Params {
-            /// The values in `PARAMETERS` order.
-            pub fn to_array(&self) -> [f64; NP] { [ $( self.$field, )* ] }
-
-            /// Mutable access in `PARAMETERS` order.
-            pub fn slots_mut(&mut self) -> [&mut f64; NP] { [ $( &mut self.$field, )* ] }
-        }
-    };
-}
-
-parameters! {
-    a1 = 0.0, "rad", Finite, "pressure distribution parameter 1 of the protection valve (cone angle at zero speed)";
-    a2 = 0.0002, "rad.s/m", Finite, "pressure distribution parameter 2 of the protection valve (cone angle per gas speed)";
-    A1 = 0.1, "m2", Positive, "heat-transfer surface of the input chamber";
-    A2 = 0.01, "m2", Positive, "heat-transfer surface of the output chamber";
-    A3 = 0.001, "m2", Positive, "heat-transfer surface of the control chamber";
-    alphaMV = 0.7, "", Fraction, "contraction coefficient of the magnet valve ports";
-    alphaPV = 0.8, "", Fraction, "contraction coefficient of the protection valve";
-    cMV = 1100.0, "N/m", Positive, "stiffness of the magnet valve spring";
-    cMVlim = 1e7, "N/m", Positive, "stiffness of the magnet valve stroke limiter";
-    cPV = 15000.0, "N/m", Positive, "stiffness of the protection valve spring";
-    cPVlim = 2.8e8, "N/m", Positive, "stiffness of the protection valve stroke limiter";
-    d1 = 0.023, "m", Positive, "diameter of the protection valve piston";
-    d2 = 0.012, "m", Positive, "valve seat diameter of the protection valve";
-    dMB = 0.008, "m", Positive, "magnet valve body diameter";
-    dMVin = 0.001, "m", Positive, "magnet valve inlet port diameter";
-    dMVexh = 0.001, "m", Positive, "magnet valve exhaust port diameter";
-    k1 = 100.0, "W/(m2.K)", NonNegative, "heat transfer coefficient of the input chamber";
-    k2 = 100.0, "W/(m2.K)", NonNegative, "heat transfer coefficient of the output chamber";
-    k3 = 100.0, "W/(m2.K)", NonNegative, "heat transfer coefficient of the control chamber";
-    kMV = 10.0, "N.s/m", NonNegative, "damping coefficient of the magnet valve body";
-    kPV = 50.0, "N.s/m", NonNegative, "damping coefficient of the protection valve piston";
-    kappa = 1.4, "", GreaterThanOne, "adiabatic exponent of air";
-    mMV = 0.002, "kg", BodyMass, "mass of the magnet valve body";
-    mPV = 0.02, "kg", BodyMass, "mass of the protection valve piston";
-    N = 2200.0, "", Positive, "number of solenoid turns";
-    Rel = 30.0, "Ohm", Positive, "electric resistance of the solenoid (Table 1's R)";
-    RMB = 1e4, "A/(V.s)", Positive, "magnetic resistance of the valve body";
-    RMC1 = 1.9e7, "A/(V.s)", Positive, "magnetic resistance of air clearance 1";
-    RMF = 1e4, "A/(V.s)", Positive, "magnetic resistance of the magnet valve frame";
-    RMP = 1e4, "A/(V.s)", Positive, "magnetic resistance of the plug part";
-    R = 287.14, "J/(kg.K)", Positive, "specific gas constant of air";
-    V1 = 0.1, "m3", Volume, "input chamber volume";
-    V2 = 0.001, "m3", Volume, "output chamber volume";
-    V3 = 5e-6, "m3", Volume, "control chamber volume (with the magnet valve's inner volume, A8)";
-    x0MV = 0.0025, "m", Positive, "spring preset stroke of the magnet valve (Table 1's x_MV0)";
-    xMVmax = 0.0007, "m", Positive, "maximal magnet valve stroke (air gap when released)";
-    x0PV = 0.0125, "m", Finite, "spring preset stroke of the protection valve (Table 1's x_PV0)";
-    xPVmax = 0.0025, "m", Positive, "maximal piston stroke";
-    alphaS = 0.8, "", Fraction, "contraction coefficient of the leak orifice (circuit defect, 4.1.2)";
-    dS = 0.0, "m", NonNegative, "diameter of the leak orifice from the output chamber to the environment (0 = no leak)";
-    dpLam = 100.0, "Pa", Positive, "pressure difference below which orifice flows are blended to a finite slope";
-    T1_0 = 293.0, "K", Positive, "input chamber temperature at the start";
-    T2_0 = 293.0, "K", Positive, "output chamber temperature at the start";
-    T3_0 = 293.0, "K", Positive, "control chamber temperature at the start";
-    circuitPort = 1.0, "", PortKind, "how the circuit port is connected (structural): 1 = by flow, the input sigmaS as in the paper; 2 = by pressure, the valve integrates the flow through the circuit line (dLine, alphaLine) from the output chamber to the input pCircuit itself (docs/model.md: beyond the paper)";
-    dLine = 0.008, "m", Positive, "inner diameter of the circuit line's narrowest section (circuitPort = 2)";
-    alphaLine = 0.8, "", Fraction, "contraction coefficient of the circuit line (circuitPort = 2)";
-    zetaPVlim = 0.0, "", NonNegative, "damping ratio of the protection valve piston's contact with its stroke limiters (seat and upper stop; docs/model.md: beyond the paper): in contact the limiter adds the damping force -2*zetaPVlim*sqrt(cPVlim*mPV)*vPV and never pulls; 0 = the paper's undamped limiter spring";
-    zetaMVlim = 0.0, "", NonNegative, "damping ratio of the magnet valve body's contact with its stroke limiters (pulled in and released; docs/model.md: beyond the paper): in contact the limiter adds the damping force -2*zetaMVlim*sqrt(cMVlim*mMV)*vMV and never pulls; 0 = the paper's undamped limiter spring";
-}
+/// Why the chamber volumes are bounded.
+// (a smaller one makes the chamber's pressure dynamics so fast that a step takes minutes)
+const VOLUME: &str = "0.1 cm3 to 10 L: no real valve chamber is outside";
+/// Why the moving bodies' masses are bounded.
+const BODY_MASS: &str = "no real valve body is outside";
+/// What the circuit port's kinds are.
+const PORT_KIND: &str =
+    "1: the circuit port by flow, input sigmaS; 2: by pressure, input pCircuit through the line";
 
 /// Number of parameters.
-pub const NP: usize = PARAMETERS.len();
+pub const NP: usize = Params::LEN;
+
+/// The parameters' declared domains and texts, in value-reference order.
+pub const PARAMETERS: [model_fields::Field; NP] = Params::FIELDS;
 
 /// Vacuum permeability, Vs/(Am) (a constant, not a parameter: MODEL.md errata).
 pub const MU0: f64 = 4.0 * std::f64::consts::PI * 1e-7;
@@ -195,32 +160,28 @@ impl Params {
     }
 
     /// Set a parameter by name; false if there is no such parameter.
-    pub fn set(&mut self, name: &str, value: f64) -> bool {
-        match Self::index_of(name).and_then(|i| self.slots_mut().into_iter().nth(i)) {
-            Some(slot) => {
-                *slot = value;
-                true
-            }
-            None => false,
-        }
+    pub fn set_named(&mut self, name: &str, value: f64) -> bool {
+        Self::index_of(name).is_some_and(|k| self.set(k, value))
     }
 
     /// Get a parameter by name.
-    pub fn get(&self, name: &str) -> Option<f64> {
-        Self::index_of(name).and_then(|i| self.to_array().get(i).copied())
+    pub fn get_named(&self, name: &str) -> Option<f64> {
+        Self::index_of(name).and_then(|k| self.get(k))
     }
 
-    /// Every violated rule, each naming its parameter and the rule; empty when valid.
+    /// Every broken domain and relation, each naming its parameter and why; empty when valid.
     pub fn validate(&self) -> Vec<Violation> {
-        let mut out = Vec::new();
-        for (spec, value) in PARAMETERS.iter().zip(self.to_array()) {
-            if !spec.rule.holds(value) {
-                out.push(Violation {
-                    parameter: spec.name,
-                    message: format!("parameter {} = {} {}", spec.name, value, spec.rule.text()),
-                });
-            }
-        }
+        let mut out: Vec<Violation> = PARAMETERS
+            .iter()
+            .zip(self.to_array())
+            .filter_map(|(f, value)| {
+                let message = f.violation(value)?;
+                Some(Violation {
+                    parameter: f.name,
+                    message,
+                })
+            })
+            .collect();
         // The relations between parameters; only meaningful on finite values.
         let mut relation = |ok: bool, parameter: &'static str, message: String| {
             if !ok {

@@ -352,10 +352,9 @@ impl Valve {
     /// Parameter `k` set: out of the inputs' path, since its table of slots is long.
     #[inline(never)]
     fn set_param(&mut self, k: usize, value: f64) {
-        let slot = self.params.slots_mut().into_iter().nth(k);
-        debug_assert!(slot.is_some(), "parameter {k} is not in the table");
-        if let Some(slot) = slot {
-            *slot = value;
+        let known = self.params.set(k, value);
+        debug_assert!(known, "parameter {k} is not in the table");
+        if known {
             self.idle = IdleWindow::EMPTY;
         }
     }

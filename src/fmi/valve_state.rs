@@ -55,10 +55,7 @@ fn write_running(r: &Running, w: &mut Writer) {
 
 pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
     let values: [f64; NP] = r.fs("parameter")?;
-    let mut params = Params::default();
-    for (slot, v) in params.slots_mut().into_iter().zip(values) {
-        *slot = v;
-    }
+    let params = Params::from_array(values);
     let start: [f64; NQ] = r.fs("start value")?;
     let inputs = Inputs {
         d: r.fs("input")?,

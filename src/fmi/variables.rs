@@ -5,7 +5,7 @@
 
 use super::built;
 use crate::model::outputs::{LOCALS, OUTPUTS};
-use crate::model::params::{Params, Rule, PARAMETERS};
+use crate::model::params::{Params, PARAMETERS};
 use crate::model::state::{d, q, INPUTS};
 use crate::model::structure::PORT_FLOWS;
 use crate::simulation::valve::Port;
@@ -357,24 +357,18 @@ pub fn table() -> Vec<Variable> {
         (row.min, row.display_unit) = (Some(0.0), Some("bar"));
         v.push(row);
     }
-    for (k, spec) in PARAMETERS.iter().enumerate() {
-        let vr = VR_PARAM + k as u32;
-        let mut row = Variable::real(
-            Kind::Parameter,
-            spec.name,
-            vr,
-            spec.default,
-            spec.unit,
-            spec.description,
-            Binding::Param(k),
-        );
-        (row.min, row.max) = spec.rule.bounds();
-        // A selector of a structure: a whole number (INTERFACE.md's Integer `circuitPort`).
-        if spec.rule == Rule::PortKind {
-            row.ty = VarType::Integer;
-        }
-        v.push(row);
-    }
+    // The parameters' rows are their declaration's (a selector such as circuitPort an Integer).
+    let params = PARAMETERS
+        .iter()
+        .zip(0u32..)
+        .map(|(field, k)| fmi_shell::model_fields::Row {
+            field: *field,
+            vr: VR_PARAM + k,
+            binding: Binding::Param(k as usize),
+        });
+    v.extend(fmi_shell::variable::declared_rows(
+        &params.collect::<Vec<_>>(),
+    ));
     // Integers the FMU computes: solver counters and hybrid-state indices.
     let integer = |name, vr, description: String, binding| {
         let (c, var, init) = (Causality::Local, Variability::Discrete, Initial::Calculated);

@@ -152,7 +152,7 @@ impl Scenario {
     pub fn params(&self) -> Result<Params, String> {
         let mut p = Params::default();
         for (k, v) in &self.parameters {
-            if !p.set(k, *v) {
+            if !p.set_named(k, *v) {
                 return Err(format!("unknown parameter {k:?}"));
             }
         }
