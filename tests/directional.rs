@@ -82,7 +82,11 @@ fn directional_derivatives_equal_central_differences_over_every_hybrid_state() {
         scale[..6].copy_from_slice(&x[..6]);
         (scale[q::XPV], scale[q::XMV]) = (p.xPVmax, p.xMVmax);
         let mut seed: Vec<f64> = scale.iter().map(|s| s * rng.uniform(-1.0, 1.0)).collect();
-        seed.extend(INPUTS.iter().map(|i| i.nominal * rng.uniform(-1.0, 1.0)));
+        seed.extend(
+            INPUTS
+                .iter()
+                .map(|i| i.nominal.unwrap_or(1.0) * rng.uniform(-1.0, 1.0)),
+        );
         let shifted = |step: f64| {
             let mut y = x;
             for k in 0..NQ {

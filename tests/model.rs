@@ -601,7 +601,10 @@ fn declared_dependencies_are_what_the_equations_give() {
         };
         for (k, spec) in INPUTS.iter().enumerate() {
             let mut moved = inputs;
-            moved.set(k, inputs.get(k).unwrap_or(0.0) + 1e-3 * spec.nominal);
+            moved.set(
+                k,
+                inputs.get(k).unwrap_or(0.0) + 1e-3 * spec.nominal.unwrap_or(1.0),
+            );
             record(&evaluate(p, &x, &moved.d, moved.u, mode), spec.name);
         }
         for k in 0..NQ {

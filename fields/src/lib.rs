@@ -172,23 +172,33 @@ impl Field {
     /// The value to take for the finite `value` set from outside: itself inside the declared
     /// bounds, the nearest bound within round-off of it (8 ulp of the larger of the bound
     /// and the nominal), or why not: what a set of an input answers.
+    /// Nothing is allocated unless the value is refused: a set of an input in every
+    /// communication point takes this path.
+    #[inline]
     pub fn admit(&self, value: f64) -> Result<f64, String> {
         let round_off =
             |bound: f64| 8.0 * f64::EPSILON * self.nominal.unwrap_or(0.0).abs().max(bound.abs());
+        match (self.min, self.max) {
+            (Some(lo), _) if value < lo && lo - value <= round_off(lo) => Ok(lo),
+            (Some(lo), _) if value < lo => Err(self.refusal(value, "below its minimum", lo)),
+            (_, Some(hi)) if value > hi && value - hi <= round_off(hi) => Ok(hi),
+            (_, Some(hi)) if value > hi => Err(self.refusal(value, "above its maximum", hi)),
+            _ => Ok(value),
+        }
+    }
+
+    #[cold]
+    fn refusal(&self, value: f64, side: &str, bound: f64) -> String {
+        // " Pa" after a number; nothing for a dimensionless value
         let unit = if self.unit.is_empty() {
             String::new()
         } else {
             format!(" {}", self.unit)
         };
-        let refusal = |side: &str, bound: f64| {
-            format!("{} = {value:e}{unit} is {side} {bound:e}{unit}", self.name)
-        };
-        match (self.min, self.max) {
-            (Some(lo), _) if value < lo && lo - value <= round_off(lo) => Ok(lo),
-            (Some(lo), _) if value < lo => Err(refusal("below its minimum", lo)),
-            (_, Some(hi)) if value > hi && value - hi <= round_off(hi) => Ok(hi),
-            (_, Some(hi)) if value > hi => Err(refusal("above its maximum", hi)),
-            _ => Ok(value),
+        let message = format!("{} = {value:e}{unit} is {side} {bound:e}{unit}", self.name);
+        match self.why {
+            Some(why) => format!("{message} ({why})"),
+            None => message,
         }
     }
 

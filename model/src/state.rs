@@ -2,6 +2,7 @@
 //! validity check the solver and the FMU apply to a state.
 
 use super::params::Params;
+use model_fields::{Field, Role};
 
 /// Number of states.
 pub const NQ: usize = 11;
@@ -114,158 +115,57 @@ impl Inputs {
 /// Number of inputs: the disturbances and the voltage.
 pub const NI: usize = ND + 1;
 
-/// One input of the FMU with its domain. This list is the one place where an input's name,
-/// unit, start value, bounds and nominal are written: `modelDescription.xml` declares them,
-/// `fmi2SetReal` and the start check enforce them.
-#[derive(Clone, Copy, Debug)]
-pub struct InputSpec {
-    pub name: &'static str,
-    pub unit: &'static str,
-    pub description: &'static str,
-    pub start: f64,
-    /// smallest value the model takes (inclusive)
-    pub min: Option<f64>,
-    /// largest value the model takes (inclusive)
-    pub max: Option<f64>,
-    /// typical magnitude: the scale of round-off and of the solver's restart rule
-    pub nominal: f64,
-    /// why the bounds are there, for messages
-    pub why: &'static str,
-}
+/// The inputs of the FMU in the order of (38) and (39), each with its domain: the one place
+/// where an input's name, unit, start value, bounds, nominal (the scale of round-off and of
+/// the solver's restart rule) and the bounds' reason are written. `modelDescription.xml`
+/// declares them, a set and the start check enforce them ([`Field::admit`]).
+pub const INPUTS: [Field; NI] = [
+    Field::new(Role::Input, "sigmaC", "kg/s", 0.01, "compressor flow into the input chamber (>= 0, assumption A6)")
+        .min(0.0)
+        .nominal(0.01)
+        .why("the compressor only delivers (assumption A6)"),
+    Field::new(Role::Input, "TC", "K", 293.0, "temperature of the compressor flow")
+        .min(1.0)
+        .max(1e4)
+        .nominal(293.0)
+        .why(GAS_TEMPERATURE),
+    Field::new(Role::Input, "sigmaS", "kg/s", 0.0, "flow out of the output chamber into the brake system (< 0: back-flow)")
+        .nominal(0.01),
+    Field::new(Role::Input, "TS", "K", 293.0, "temperature of back-flow from the brake system")
+        .min(1.0)
+        .max(1e4)
+        .nominal(293.0)
+        .why(GAS_TEMPERATURE),
+    Field::new(Role::Input, "Tenv", "K", 293.0, "environment temperature")
+        .min(1.0)
+        .max(1e4)
+        .nominal(293.0)
+        .why(GAS_TEMPERATURE),
+    Field::new(Role::Input, "penv", "Pa", 1e5, "environment pressure")
+        .min(1.0)
+        .max(1e7)
+        .nominal(1e5)
+        .why(ABSOLUTE_PRESSURE),
+    Field::new(Role::Input, "pCircuit", "Pa", 1e5, "pressure at the far end of the circuit line (circuitPort = 2: the circuit's reservoir; the valve integrates the line's flow itself); unused with circuitPort = 1")
+        .min(1.0)
+        .max(1e7)
+        .nominal(1e5)
+        .why(ABSOLUTE_PRESSURE),
+    Field::new(Role::Input, "U", "V", 0.0, "magnet valve (solenoid) voltage")
+        .nominal(24.0),
+];
 
 const GAS_TEMPERATURE: &str =
     "a gas temperature is positive; the bound above keeps every flow and energy term finite";
+const ABSOLUTE_PRESSURE: &str =
+    "an absolute pressure is positive; 100 bar is ten times the valve's working pressures";
 
-/// The inputs in the order of (38) and (39).
-pub const INPUTS: [InputSpec; NI] = [
-    InputSpec {
-        name: "sigmaC",
-        unit: "kg/s",
-        description: "compressor flow into the input chamber (>= 0, assumption A6)",
-        start: 0.01,
-        min: Some(0.0),
-        max: None,
-        nominal: 0.01,
-        why: "the compressor only delivers (assumption A6)",
-    },
-    InputSpec {
-        name: "TC",
-        unit: "K",
-        description: "temperature of the compressor flow",
-        start: 293.0,
-        min: Some(1.0),
-        max: Some(1e4),
-        nominal: 293.0,
-        why: GAS_TEMPERATURE,
-    },
-    InputSpec {
-        name: "sigmaS",
-        unit: "kg/s",
-        description: "flow out of the output chamber into the brake system (< 0: back-flow)",
-        start: 0.0,
-        min: None,
-        max: None,
-        nominal: 0.01,
-        why: "",
-    },
-    InputSpec {
-        name: "TS",
-        unit: "K",
-        description: "temperature of back-flow from the brake system",
-        start: 293.0,
-        min: Some(1.0),
-        max: Some(1e4),
-        nominal: 293.0,
-        why: GAS_TEMPERATURE,
-    },
-    InputSpec {
-        name: "Tenv",
-        unit: "K",
-        description: "environment temperature",
-        start: 293.0,
-        min: Some(1.0),
-        max: Some(1e4),
-        nominal: 293.0,
-        why: GAS_TEMPERATURE,
-    },
-    InputSpec {
-        name: "penv",
-        unit: "Pa",
-        description: "environment pressure",
-        start: 1e5,
-        min: Some(1.0),
-        max: Some(1e7),
-        nominal: 1e5,
-        why: "an absolute pressure is positive; 100 bar is ten times the valve's working pressures",
-    },
-    InputSpec {
-        name: "pCircuit",
-        unit: "Pa",
-        description: "pressure at the far end of the circuit line (circuitPort = 2: the circuit's reservoir; the valve integrates the line's flow itself); unused with circuitPort = 1",
-        start: 1e5,
-        min: Some(1.0),
-        max: Some(1e7),
-        nominal: 1e5,
-        why: "an absolute pressure is positive; 100 bar is ten times the valve's working pressures",
-    },
-    InputSpec {
-        name: "U",
-        unit: "V",
-        description: "magnet valve (solenoid) voltage",
-        start: 0.0,
-        min: None,
-        max: None,
-        nominal: 24.0,
-        why: "",
-    },
-];
-
-/// Why a value lies outside an input's domain.
-#[derive(Clone, Debug, PartialEq)]
-pub struct OutOfDomain(pub String);
-
-impl InputSpec {
-    /// How far outside a bound a value may lie and still count as round-off of the bound (a
-    /// coupled FMU's `0` arriving as `-1e-18`): a few ulps of the nominal or the bound.
-    pub fn round_off(&self, bound: f64) -> f64 {
-        8.0 * f64::EPSILON * self.nominal.abs().max(bound.abs())
-    }
-
-    /// The value the model takes for `v`: `v` itself inside the domain, the nearest bound
-    /// within round-off of it, a reason otherwise. `v` must be finite.
-    #[inline]
-    pub fn admit(&self, v: f64) -> Result<f64, OutOfDomain> {
-        if let Some(lo) = self.min {
-            if v < lo {
-                return if lo - v <= self.round_off(lo) {
-                    Ok(lo)
-                } else {
-                    Err(self.refusal(v, "below its minimum", lo))
-                };
-            }
-        }
-        if let Some(hi) = self.max {
-            if v > hi {
-                return if v - hi <= self.round_off(hi) {
-                    Ok(hi)
-                } else {
-                    Err(self.refusal(v, "above its maximum", hi))
-                };
-            }
-        }
-        Ok(v)
-    }
-
-    fn refusal(&self, v: f64, side: &str, bound: f64) -> OutOfDomain {
-        OutOfDomain(format!(
-            "{} = {v:e} {} is {side} {bound:e} {} ({})",
-            self.name, self.unit, self.unit, self.why
-        ))
-    }
+/// An input's nominal (each has one).
+#[inline]
+pub fn nominal(spec: &Field) -> f64 {
+    spec.nominal.unwrap_or(1.0)
 }
 
-/// Chamber masses from pressure and temperature, `m_i = p_i*V_i/(R*T_i)`, as MODEL.md asks for
-/// every start state.
 pub fn with_consistent_masses(mut x: State, p: &Params, t0: [f64; 3]) -> State {
     let v = [p.V1, p.V2, p.V3];
     // The state starts with the (mass, pressure) pairs of the three chambers.
@@ -391,10 +291,10 @@ pub fn check_inputs(i: &Inputs) -> Result<(), InvalidState> {
         }
         let inside = spec.min.is_none_or(|lo| v >= lo) && spec.max.is_none_or(|hi| v <= hi);
         if !inside {
-            let msg = spec.admit(v).err().map_or_else(
-                || format!("input {} = {v} is outside its domain", spec.name),
-                |e| e.0,
-            );
+            let msg = spec
+                .admit(v)
+                .err()
+                .unwrap_or_else(|| format!("input {} = {v} is outside its domain", spec.name));
             return Err(InvalidState(format!("input {msg}")));
         }
     }

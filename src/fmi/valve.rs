@@ -622,7 +622,7 @@ impl Model for Valve {
                 Some(spec) => spec.admit(value).map_err(|why| {
                     format!(
                         "{}; {} keeps {:e} {}",
-                        why.0,
+                        why,
                         spec.name,
                         self.inputs.get(k).unwrap_or(f64::NAN),
                         spec.unit

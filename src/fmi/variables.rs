@@ -10,6 +10,8 @@ use crate::model::state::{d, q, INPUTS};
 use crate::model::structure::PORT_FLOWS;
 use crate::simulation::valve::Port;
 
+use fmi_shell::model_fields::Row;
+use fmi_shell::variable::declared_rows;
 pub use fmi_shell::variable::{Causality, Initial, VarType, Variability};
 
 /// A row of the valve's table.
@@ -167,24 +169,17 @@ pub fn table() -> Vec<Variable> {
     let defaults = Params::default();
     let start_values = start_defaults(&defaults);
     let mut v = Vec::new();
-    for (k, spec) in INPUTS.iter().enumerate() {
-        let vr = match k {
+    // The inputs' rows are their declaration's, with the value references of the groups.
+    let inputs = INPUTS.iter().enumerate().map(|(k, field)| Row {
+        field: *field,
+        vr: match k {
             d::P_CIRCUIT => VR_P_CIRCUIT,
             k if k > d::P_CIRCUIT => VR_INPUT + k as u32 - 1,
             k => VR_INPUT + k as u32,
-        };
-        let mut row = Variable::real(
-            Kind::Input,
-            spec.name,
-            vr,
-            spec.start,
-            spec.unit,
-            spec.description,
-            Binding::Input(k),
-        );
-        (row.min, row.max, row.nominal) = (spec.min, spec.max, Some(spec.nominal));
-        v.push(row);
-    }
+        },
+        binding: Binding::Input(k),
+    });
+    v.extend(declared_rows(&inputs.collect::<Vec<_>>()));
     let states = q::NAMES
         .iter()
         .zip(start_values)

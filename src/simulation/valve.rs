@@ -208,7 +208,8 @@ impl Driven<NQ, N_LOCATED, NZ> for ValveSystem {
             .iter()
             .zip(a.iter().zip(b.iter()))
             .any(|(spec, (x, y))| {
-                (x - y).abs() > ROUND_OFF * x.abs().max(y.abs()).max(spec.nominal)
+                (x - y).abs()
+                    > ROUND_OFF * x.abs().max(y.abs()).max(crate::model::state::nominal(spec))
             })
     }
 }
