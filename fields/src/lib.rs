@@ -39,6 +39,20 @@ impl EnumType {
     }
 }
 
+/// A unit as written after a number: " Pa", and nothing for a dimensionless value (made
+/// only when a message is).
+struct AfterNumber(&'static str);
+
+impl std::fmt::Display for AfterNumber {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.0.is_empty() {
+            Ok(())
+        } else {
+            write!(f, " {}", self.0)
+        }
+    }
+}
+
 /// What a value is to the model's user.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Role {
@@ -189,12 +203,7 @@ impl Field {
 
     #[cold]
     fn refusal(&self, value: f64, side: &str, bound: f64) -> String {
-        // " Pa" after a number; nothing for a dimensionless value
-        let unit = if self.unit.is_empty() {
-            String::new()
-        } else {
-            format!(" {}", self.unit)
-        };
+        let unit = AfterNumber(self.unit);
         let message = format!("{} = {value:e}{unit} is {side} {bound:e}{unit}", self.name);
         match self.why {
             Some(why) => format!("{message} ({why})"),
@@ -204,13 +213,7 @@ impl Field {
 
     /// Why `value` breaks the declared bounds, or `None`: NaN breaks every bound.
     pub fn violation(&self, value: f64) -> Option<String> {
-        let name = self.name;
-        // " Pa" after a number; nothing for a dimensionless value
-        let unit = if self.unit.is_empty() {
-            String::new()
-        } else {
-            format!(" {}", self.unit)
-        };
+        let (name, unit) = (self.name, AfterNumber(self.unit));
         let kind = match self.role {
             Role::Parameter => "parameter",
             Role::Input => "input",

@@ -129,7 +129,7 @@ const PORT_KIND: &str =
 pub const NP: usize = Params::LEN;
 
 /// The parameters' declared domains and texts, in value-reference order.
-pub const PARAMETERS: [model_fields::Field; NP] = Params::FIELDS;
+pub static PARAMETERS: [model_fields::Field; NP] = Params::FIELDS;
 
 /// Vacuum permeability, Vs/(Am) (a constant, not a parameter: MODEL.md errata).
 pub const MU0: f64 = 4.0 * std::f64::consts::PI * 1e-7;

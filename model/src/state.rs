@@ -119,7 +119,7 @@ pub const NI: usize = ND + 1;
 /// where an input's name, unit, start value, bounds, nominal (the scale of round-off and of
 /// the solver's restart rule) and the bounds' reason are written. `modelDescription.xml`
 /// declares them, a set and the start check enforce them ([`Field::admit`]).
-pub const INPUTS: [Field; NI] = [
+pub static INPUTS: [Field; NI] = [
     Field::new(Role::Input, "sigmaC", "kg/s", 0.01, "compressor flow into the input chamber (>= 0, assumption A6)")
         .min(0.0)
         .nominal(0.01)

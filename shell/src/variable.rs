@@ -197,8 +197,8 @@ pub fn declared_rows<B: Copy>(rows: &[model_fields::Row<B>]) -> Vec<Variable<B>>
         .collect()
 }
 
-/// The row of one declared value.
-fn declared_row<B>(f: &model_fields::Field, vr: u32, binding: B) -> Variable<B> {
+/// The row of one declared value: field `f`, value reference `vr`, binding `binding`.
+pub fn declared_row<B>(f: &model_fields::Field, vr: u32, binding: B) -> Variable<B> {
     use model_fields::Role;
     let mut row = match f.role {
         Role::Input => Variable::real(

@@ -10,8 +10,7 @@ use crate::model::state::{d, q, INPUTS};
 use crate::model::structure::PORT_FLOWS;
 use crate::simulation::valve::Port;
 
-use fmi_shell::model_fields::Row;
-use fmi_shell::variable::declared_rows;
+use fmi_shell::variable::declared_row;
 pub use fmi_shell::variable::{Causality, Initial, VarType, Variability};
 
 /// A row of the valve's table.
@@ -170,16 +169,14 @@ pub fn table() -> Vec<Variable> {
     let start_values = start_defaults(&defaults);
     let mut v = Vec::new();
     // The inputs' rows are their declaration's, with the value references of the groups.
-    let inputs = INPUTS.iter().enumerate().map(|(k, field)| Row {
-        field: *field,
-        vr: match k {
+    v.extend(INPUTS.iter().enumerate().map(|(k, field)| {
+        let vr = match k {
             d::P_CIRCUIT => VR_P_CIRCUIT,
             k if k > d::P_CIRCUIT => VR_INPUT + k as u32 - 1,
             k => VR_INPUT + k as u32,
-        },
-        binding: Binding::Input(k),
-    });
-    v.extend(declared_rows(&inputs.collect::<Vec<_>>()));
+        };
+        declared_row(field, vr, Binding::Input(k))
+    }));
     let states = q::NAMES
         .iter()
         .zip(start_values)
@@ -353,17 +350,8 @@ pub fn table() -> Vec<Variable> {
         v.push(row);
     }
     // The parameters' rows are their declaration's (a selector such as circuitPort an Integer).
-    let params = PARAMETERS
-        .iter()
-        .zip(0u32..)
-        .map(|(field, k)| fmi_shell::model_fields::Row {
-            field: *field,
-            vr: VR_PARAM + k,
-            binding: Binding::Param(k as usize),
-        });
-    v.extend(fmi_shell::variable::declared_rows(
-        &params.collect::<Vec<_>>(),
-    ));
+    let params = PARAMETERS.iter().zip(0u32..);
+    v.extend(params.map(|(f, k)| declared_row(f, VR_PARAM + k, Binding::Param(k as usize))));
     // Integers the FMU computes: solver counters and hybrid-state indices.
     let integer = |name, vr, description: String, binding| {
         let (c, var, init) = (Causality::Local, Variability::Discrete, Initial::Calculated);
