@@ -580,7 +580,7 @@ fn declared_dependencies_are_what_the_equations_give() {
             let moved = |a: f64, b: f64| (a - b).abs() > 1e-12 * a.abs().max(b.abs()).max(1e-300);
             for o in OUTPUTS {
                 if moved((o.get)(&base), (o.get)(e)) {
-                    found.insert((o.name.to_string(), known));
+                    found.insert((o.field.name.to_string(), known));
                 }
             }
             for k in 0..NQ {

@@ -23,10 +23,93 @@ pub mod q {
     pub const XMV: usize = 8;
     pub const VMV: usize = 9;
     pub const I: usize = 10;
-    pub const NAMES: [&str; super::NQ] = [
-        "m1", "p1", "m2", "p2", "m3", "p3", "xPV", "vPV", "xMV", "vMV", "I",
-    ];
+    /// The states' names, in the order of (37): [`STATES`](super::STATES)' own.
+    pub const NAMES: [&str; super::NQ] = {
+        let mut names = [""; super::NQ];
+        let mut k = 0;
+        while k < super::NQ {
+            // const evaluation: an index out of range fails the build
+            #[allow(clippy::indexing_slicing)]
+            {
+                names[k] = super::STATES[k].field.name;
+            }
+            k += 1;
+        }
+        names
+    };
 }
+
+/// A state of (37) as users see it: its declaration (name, unit, description; its start
+/// value follows from the parameters, [`start_with`]) and its time derivative's.
+#[derive(Clone, Copy, Debug)]
+pub struct StateSpec {
+    pub field: Field,
+    pub derivative: Field,
+}
+
+const fn state(
+    name: &'static str,
+    unit: &'static str,
+    derivative: &'static str,
+    derivative_unit: &'static str,
+    description: &'static str,
+) -> StateSpec {
+    StateSpec {
+        field: Field::new(Role::State, name, unit, 0.0, description),
+        derivative: Field::new(Role::Local, derivative, derivative_unit, 0.0, ""),
+    }
+}
+
+/// The states in the order of (37).
+pub const STATES: [StateSpec; NQ] = [
+    state(
+        "m1",
+        "kg",
+        "der(m1)",
+        "kg/s",
+        "gas mass in the input chamber; at the start p1*V1/(R*T1_0)",
+    ),
+    state("p1", "Pa", "der(p1)", "Pa/s", "input chamber pressure"),
+    state(
+        "m2",
+        "kg",
+        "der(m2)",
+        "kg/s",
+        "gas mass in the output chamber; at the start p2*V2/(R*T2_0)",
+    ),
+    state("p2", "Pa", "der(p2)", "Pa/s", "output chamber pressure"),
+    state(
+        "m3",
+        "kg",
+        "der(m3)",
+        "kg/s",
+        "gas mass in the control chamber; at the start p3*V3/(R*T3_0)",
+    ),
+    state("p3", "Pa", "der(p3)", "Pa/s", "control chamber pressure"),
+    state(
+        "xPV",
+        "m",
+        "der(xPV)",
+        "m/s",
+        "protection valve piston stroke (0 = seated, xPVmax = full opening)",
+    ),
+    state(
+        "vPV",
+        "m/s",
+        "der(vPV)",
+        "m/s2",
+        "protection valve piston speed",
+    ),
+    state(
+        "xMV",
+        "m",
+        "der(xMV)",
+        "m/s",
+        "magnet valve air gap (0 = pulled in: inlet open, exhaust shut; xMVmax = released)",
+    ),
+    state("vMV", "m/s", "der(vMV)", "m/s2", "magnet valve body speed"),
+    state("I", "A", "der(I)", "A/s", "solenoid current"),
+];
 
 /// Indices into the disturbance vector `d = [sigmaC, TC, sigmaS, TS, Tenv, penv]` (38) and
 /// `pCircuit`, the pressure at the far end of the circuit line (`circuitPort = 2`).

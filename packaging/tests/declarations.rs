@@ -1,6 +1,7 @@
 //! Every companion FMU's variable rows come from its one declaration (`model_fields::declare!`
 //! with `fmi_shell::declared_values!`): no row built by hand, no value reference written as a
-//! number outside a group's `at`.
+//! number outside a group's `at`. The valve's rows are each made from a declared field too
+//! (`fmi_shell::variable::declared_row`), in the order its table gives them.
 // A test fails loudly: the workspace's deny list is for what ships.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -27,7 +28,8 @@ fn problems(file: &str, text: &str) -> Vec<String> {
     for (n, line) in text.lines().enumerate() {
         let code = line.split("//").next().unwrap_or("");
         for (pattern, why) in FORBIDDEN {
-            if code.contains(pattern) {
+            // a function returning a row is no row built
+            if code.contains(pattern) && !code.contains(&format!("-> {pattern}")) {
                 out.push(format!("{file}:{}: {why}: {}", n + 1, line.trim()));
             }
         }
@@ -88,6 +90,26 @@ fn every_companion_is_declared_and_served_from_its_declaration() {
     }
 }
 
+/// The valve's crate builds no row by hand either: its table (`fmi::variables::table`, what
+/// its `fn variables` returns) makes each row of a declared field.
+#[test]
+fn the_valve_builds_no_row_by_hand() {
+    let mut files = Vec::new();
+    sources(&root().join("src"), &mut files);
+    sources(&root().join("fmi3/valve/src"), &mut files);
+    let mut found = Vec::new();
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap();
+        let name = f.display().to_string();
+        found.extend(problems(&name, &text).into_iter().filter(|p| {
+            !(name.ends_with("src/fmi/valve.rs") && p.contains("fn variables() -> Vec<Variable> {"))
+        }));
+    }
+    assert!(found.is_empty(), "{}", found.join("\n"));
+    let valve = std::fs::read_to_string(root().join("src/fmi/valve.rs")).unwrap();
+    assert!(valve.contains("fn variables() -> Vec<Variable> {\n        variables::table()"));
+}
+
 /// The scan finds each kind of hand-made row and value reference, and passes a declaration.
 #[test]
 fn the_scan_catches_what_it_forbids() {
@@ -102,6 +124,10 @@ fn the_scan_catches_what_it_forbids() {
     assert_eq!(problems("x.rs", literal).len(), 1);
     let table = "    fn variables() -> Vec<Variable<Binding>> {";
     assert_eq!(problems("x.rs", table).len(), 1);
+    let literal = "    let row = Variable { name, vr: 3, ..row };";
+    assert_eq!(problems("x.rs", literal).len(), 2);
+    let returned = "fn derivative_row(field: &Field) -> Variable {";
+    assert!(problems("x.rs", returned).is_empty());
     let declared =
         "        pub struct Inputs at 0 in (inputs) {\n    // Variable::new would be refused\n";
     assert!(problems("x.rs", declared).is_empty());

@@ -4,12 +4,14 @@
 //! hash of its text.
 
 use super::built;
+use crate::model::mode::{HYBRID_ITEMS, HYBRID_VARIABLES};
 use crate::model::outputs::{LOCALS, OUTPUTS};
 use crate::model::params::{Params, PARAMETERS};
-use crate::model::state::{d, q, INPUTS};
+use crate::model::state::{d, q, INPUTS, NQ, STATES};
 use crate::model::structure::PORT_FLOWS;
 use crate::simulation::valve::Port;
 
+use fmi_shell::model_fields::{Field, Role, Type};
 use fmi_shell::variable::declared_row;
 pub use fmi_shell::variable::{Causality, Initial, VarType, Variability};
 
@@ -68,24 +70,22 @@ impl Counter {
         Counter::Jacobians,
     ];
 
-    pub fn name(self) -> &'static str {
+    /// The counter's declaration (its row).
+    pub fn field(self) -> Field {
+        let counter = |name, description| {
+            Field::new(Role::Local, name, "", 0.0, description).of_type(Type::Integer)
+        };
         match self {
-            Counter::Steps => "solverSteps",
-            Counter::Rejected => "solverRejected",
-            Counter::Events => "solverEvents",
-            Counter::Rhs => "solverRhs",
-            Counter::Jacobians => "solverJacobians",
+            Counter::Steps => counter("solverSteps", "accepted steps of the internal solver so far (all work, including steps past a communication point that a later input change discarded)"),
+            Counter::Rejected => counter("solverRejected", "rejected step attempts of the internal solver so far (all work)"),
+            Counter::Events => counter("solverEvents", "located hybrid events (switching-surface crossings) so far that stand: an event past a communication point that an input change there undid is not counted"),
+            Counter::Rhs => counter("solverRhs", "right-hand side evaluations of the internal solver so far (all work)"),
+            Counter::Jacobians => counter("solverJacobians", "Jacobian evaluations of the internal solver so far (all work)"),
         }
     }
 
-    pub fn description(self) -> &'static str {
-        match self {
-            Counter::Steps => "accepted steps of the internal solver so far (all work, including steps past a communication point that a later input change discarded)",
-            Counter::Rejected => "rejected step attempts of the internal solver so far (all work)",
-            Counter::Events => "located hybrid events (switching-surface crossings) so far that stand: an event past a communication point that an input change there undid is not counted",
-            Counter::Rhs => "right-hand side evaluations of the internal solver so far (all work)",
-            Counter::Jacobians => "Jacobian evaluations of the internal solver so far (all work)",
-        }
+    pub fn name(self) -> &'static str {
+        self.field().name
     }
 
     /// The counter's value in the solver's statistics.
@@ -117,58 +117,99 @@ pub const VR_PARAM: u32 = 100;
 pub const VR_COUNTER: u32 = 200;
 pub const VR_HYBRID: u32 = 220;
 
-const STATE_UNITS: [&str; 11] = [
-    "kg", "Pa", "kg", "Pa", "kg", "Pa", "m", "m/s", "m", "m/s", "A",
+/// The mass through a port since the start (`Binding::Port`, an output that model exchange
+/// integrates as a state of its own, starting at 0) and its time derivative, the port's flow.
+macro_rules! port {
+    ($name:literal, $derivative:literal, $text:literal) => {
+        (
+            Field::new(
+                Role::Output,
+                $name,
+                "kg",
+                0.0,
+                concat!(
+                    $text,
+                    ": the chamber masses change by mSupply - mCircuit - mExhaust - mLeak"
+                ),
+            ),
+            Field::new(Role::Local, $derivative, "kg/s", 0.0, ""),
+        )
+    };
+}
+
+/// The ports in `Port::ALL` order.
+const PORTS: [(Field, Field); 4] = [
+    port!("mSupply", "der(mSupply)", "mass into the input chamber through the supply port (sigmaC) since the start"),
+    port!("mCircuit", "der(mCircuit)", "mass out of the output chamber into the brake circuit since the start (sigmaS by flow, the line's flow sigmaCircuit by pressure)"),
+    port!("mExhaust", "der(mExhaust)", "mass out of the control chamber through the magnet valve's exhaust (sigmaMVexh) since the start"),
+    port!("mLeak", "der(mLeak)", "mass out of the output chamber through the leak (sigmaLeak) since the start"),
 ];
-const DERIVATIVE_UNITS: [&str; 11] = [
-    "kg/s", "Pa/s", "kg/s", "Pa/s", "kg/s", "Pa/s", "m/s", "m/s2", "m/s", "m/s2", "A/s",
+
+/// The circuit port's step outputs: what the last step handed over, fixed when it ended, so
+/// no known of the present point moves them (no direct dependency).
+const CIRCUIT_STEP: Field = Field::new(Role::Output, "sigmaCircuitStep", "kg/s", 0.0, "mean flow into the brake circuit over the last communication step (the change of mCircuit over the step, divided by it; 0 before the first step; the current sigmaCircuit in model exchange): hand it to a circuit model by flow, and it receives exactly the air that left the valve, a step late with a Jacobi-type master");
+const CIRCUIT_NEXT: Field = Field::new(Role::Output, "sigmaCircuitNext", "kg/s", 0.0, "flow to hand the brake circuit for the next communication step, fixed at the end of the last one: the port's flow then plus the air the circuit has been handed too little so far through this output (mCircuit less the integral of this output over the steps taken, spread over a step as long as the last), so that a circuit fed by it receives exactly the valve's air, less one step's forecast error in transit, without lagging a step behind as sigmaCircuitStep does (model exchange: sigmaCircuit)");
+
+/// A chamber pressure's start value as a parameter (`Binding::Start`), for importers that
+/// set start values of parameters only.
+macro_rules! start_parameter {
+    ($state:literal) => {
+        Field::new(
+            Role::Parameter,
+            concat!($state, "Start"),
+            "Pa",
+            0.0,
+            concat!(
+                "start value of ", $state, ", as a parameter: the same value as ", $state,
+                "'s own start (set either); for importers that set start values of parameters and inputs only, such as libcosim from an SSP"
+            ),
+        )
+        .min(0.0)
+        .display("bar")
+    };
+}
+
+const STARTS: [(usize, Field); 3] = [
+    (q::P1, start_parameter!("p1")),
+    (q::P2, start_parameter!("p2")),
+    (q::P3, start_parameter!("p3")),
 ];
-const DERIVATIVE_NAMES: [&str; 11] = [
-    "der(m1)", "der(p1)", "der(m2)", "der(p2)", "der(m3)", "der(p3)", "der(xPV)", "der(vPV)",
-    "der(xMV)", "der(vMV)", "der(I)",
-];
-const STATE_TEXT: [&str; 11] = [
-    "gas mass in the input chamber; at the start p1*V1/(R*T1_0)",
-    "input chamber pressure",
-    "gas mass in the output chamber; at the start p2*V2/(R*T2_0)",
-    "output chamber pressure",
-    "gas mass in the control chamber; at the start p3*V3/(R*T3_0)",
-    "control chamber pressure",
-    "protection valve piston stroke (0 = seated, xPVmax = full opening)",
-    "protection valve piston speed",
-    "magnet valve air gap (0 = pulled in: inlet open, exhaust shut; xMVmax = released)",
-    "magnet valve body speed",
-    "solenoid current",
-];
-/// The row of `der(state)`: a calculated continuous local, `Binding::Derivative(k)`, with the
+
+/// The row of a time derivative (`der(state)`): the declared local with its state and the
 /// knowns it depends on.
 fn derivative_row(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    text: String,
-    state: &'static str,
+    field: &Field,
+    reference: u32,
     k: usize,
-    depends_on: Vec<&'static str>,
+    state: &'static str,
+    text: String,
+    depends_on: &[&'static str],
 ) -> Variable {
-    let (c, var, init) = (
-        Causality::Local,
-        Variability::Continuous,
-        Initial::Calculated,
-    );
-    let b = Binding::Derivative(k);
-    let mut row = Variable::new(name, vr, VarType::Real, c, var, init, None, unit, text, b);
-    (row.derivative_of, row.depends_on) = (Some(state), depends_on);
+    let mut row = declared_row(field, reference, Binding::Derivative(k));
+    (row.description, row.derivative_of) = (text, Some(state));
+    row.depends_on = depends_on.to_vec();
     row
 }
 
-/// The whole table, in `ModelVariables` order.
+/// The whole table, in `ModelVariables` order: every row made from a declared [`Field`] (of
+/// the model of record: inputs, states, outputs, parameters; of the FMU: ports, step
+/// outputs, start parameters, counters, hybrid items), with the value references of the
+/// groups and what the model's structure analysis gives (`built`: direct dependencies).
 pub fn table() -> Vec<Variable> {
-    use fmi_shell::variable::Kind;
-    let defaults = Params::default();
-    let start_values = start_defaults(&defaults);
-    let mut v = Vec::new();
-    // The inputs' rows are their declaration's, with the value references of the groups.
+    // Room for every row at once: the table is built at each instantiation, and a row is
+    // large enough that growing the list row by row would copy it several times over.
+    let rows = INPUTS.len()
+        + 2 * NQ
+        + OUTPUTS.len()
+        + LOCALS.len()
+        + 2 * PORTS.len()
+        + 2
+        + STARTS.len()
+        + PARAMETERS.len()
+        + Counter::ALL.len()
+        + HYBRID_VARIABLES.len();
+    let mut v = Vec::with_capacity(rows);
+    // The inputs' value references: 20.. in order, pCircuit (added later) 19.
     v.extend(INPUTS.iter().enumerate().map(|(k, field)| {
         let vr = match k {
             d::P_CIRCUIT => VR_P_CIRCUIT,
@@ -177,230 +218,119 @@ pub fn table() -> Vec<Variable> {
         };
         declared_row(field, vr, Binding::Input(k))
     }));
-    let states = q::NAMES
-        .iter()
-        .zip(start_values)
-        .zip(STATE_UNITS.iter().zip(STATE_TEXT.iter()));
-    for (k, ((name, start), (unit, text))) in states.enumerate() {
-        let text = format!("{text} (state)");
-        let mut row = Variable::real(
-            Kind::State,
-            name,
-            VR_STATE + k as u32,
-            start,
-            unit,
-            &text,
-            Binding::State(k),
-        );
-        // Masses follow from pressure and temperature: calculated, never set.
-        if matches!(k, q::M1 | q::M2 | q::M3) {
-            (row.initial, row.start) = (Initial::Calculated, None);
-        }
-        // An output that is a state depends on itself.
-        row.depends_on = vec![name];
-        v.push(row);
-    }
-    for (k, (name, unit)) in DERIVATIVE_NAMES.iter().zip(DERIVATIVE_UNITS).enumerate() {
-        let state = q::NAMES.get(k).copied().unwrap_or("?");
-        let text = format!("time derivative of {state} (the model's right-hand side at the current point and hybrid mode)");
-        let deps = built::DERIVATIVES
-            .get(k)
-            .copied()
-            .unwrap_or_default()
-            .to_vec();
-        v.push(derivative_row(
-            name,
-            VR_DERIVATIVE + k as u32,
-            unit,
-            text,
-            state,
-            k,
-            deps,
-        ));
-    }
-    let algebraic = |o: &crate::model::outputs::OutputSpec, vr: u32, causality, binding| {
-        let (ty, var, init) = (VarType::Real, Variability::Continuous, Initial::Calculated);
-        Variable::new(
-            o.name,
-            vr,
-            ty,
-            causality,
-            var,
-            init,
-            None,
-            o.unit,
-            o.description,
-            binding,
-        )
-    };
-    for (k, o) in OUTPUTS.iter().enumerate() {
-        let mut row = algebraic(
-            o,
-            VR_OUTPUT + k as u32,
-            Causality::Output,
-            Binding::Output(k),
-        );
-        row.depends_on = built::OUTPUTS.get(k).copied().unwrap_or_default().to_vec();
-        v.push(row);
-    }
-    for (k, o) in LOCALS.iter().enumerate() {
-        v.push(algebraic(
-            o,
-            VR_LOCAL + k as u32,
-            Causality::Local,
-            Binding::Local(k),
-        ));
-    }
-    for (k, port) in Port::ALL.into_iter().enumerate() {
-        let (name, text) = match port {
-            Port::Supply => ("mSupply", "mass into the input chamber through the supply port (sigmaC) since the start"),
-            Port::Circuit => ("mCircuit", "mass out of the output chamber into the brake circuit since the start (sigmaS by flow, the line's flow sigmaCircuit by pressure)"),
-            Port::Exhaust => ("mExhaust", "mass out of the control chamber through the magnet valve's exhaust (sigmaMVexh) since the start"),
-            Port::Leak => ("mLeak", "mass out of the output chamber through the leak (sigmaLeak) since the start"),
-        };
-        let text =
-            format!("{text}: the chamber masses change by mSupply - mCircuit - mExhaust - mLeak");
-        let (ty, var, init) = (VarType::Real, Variability::Continuous, Initial::Calculated);
-        let (vr, b) = (VR_PORT + k as u32, Binding::Port(port));
-        let mut row = Variable::new(
-            name,
-            vr,
-            ty,
-            Causality::Output,
-            var,
-            init,
-            None,
-            "kg",
-            text,
-            b,
-        );
-        // A state of its own (model exchange integrates it), starting at 0.
-        row.depends_on = vec![name];
-        v.push(row);
-    }
-    // The circuit port's step outputs: what the last step handed over, fixed when it ended,
-    // so no known of the present point moves them (no direct dependency).
-    let step_outputs = [
-        ("sigmaCircuitStep", VR_CIRCUIT_STEP, Binding::CircuitStep, "mean flow into the brake circuit over the last communication step (the change of mCircuit over the step, divided by it; 0 before the first step; the current sigmaCircuit in model exchange): hand it to a circuit model by flow, and it receives exactly the air that left the valve, a step late with a Jacobi-type master"),
-        ("sigmaCircuitNext", VR_CIRCUIT_NEXT, Binding::CircuitNext, "flow to hand the brake circuit for the next communication step, fixed at the end of the last one: the port's flow then plus the air the circuit has been handed too little so far through this output (mCircuit less the integral of this output over the steps taken, spread over a step as long as the last), so that a circuit fed by it receives exactly the valve's air, less one step's forecast error in transit, without lagging a step behind as sigmaCircuitStep does (model exchange: sigmaCircuit)"),
-    ];
-    for (name, vr, binding, text) in step_outputs {
-        let (c, var, init) = (
-            Causality::Output,
-            Variability::Continuous,
-            Initial::Calculated,
-        );
-        v.push(Variable::new(
-            name,
-            vr,
-            VarType::Real,
-            c,
-            var,
-            init,
-            None,
-            "kg/s",
-            text,
-            binding,
-        ));
-    }
-    // The supply flow is the input sigmaC itself; the other ports' flows are the model's.
-    let port_flows = [("sigmaC", &["sigmaC"][..])].into_iter().chain(
-        PORT_FLOWS
-            .iter()
-            .zip(built::PORT_FLOWS)
-            .map(|((flow, _), deps)| (*flow, deps)),
-    );
-    for (k, (port, (flow, deps))) in Port::ALL.into_iter().zip(port_flows).enumerate() {
-        let (name, state) = match port {
-            Port::Supply => ("der(mSupply)", "mSupply"),
-            Port::Circuit => ("der(mCircuit)", "mCircuit"),
-            Port::Exhaust => ("der(mExhaust)", "mExhaust"),
-            Port::Leak => ("der(mLeak)", "mLeak"),
-        };
-        let deps = deps.to_vec();
-        let (vr, text) = (
-            VR_PORT_DERIVATIVE + k as u32,
-            format!("time derivative of {state}: the flow {flow}"),
-        );
-        v.push(derivative_row(
-            name,
-            vr,
-            "kg/s",
-            text,
-            state,
-            crate::model::state::NQ + k,
-            deps,
-        ));
-    }
-    let starts = [(q::P1, "p1Start"), (q::P2, "p2Start"), (q::P3, "p3Start")];
-    for (n, (k, name)) in starts.into_iter().enumerate() {
-        let state = q::NAMES.get(k).copied().unwrap_or("?");
-        let text = format!("start value of {state}, as a parameter: the same value as {state}'s own start (set either); for importers that set start values of parameters and inputs only, such as libcosim from an SSP");
-        let start = start_values.get(k).copied().unwrap_or(f64::NAN);
-        let mut row = Variable::real(
-            Kind::Parameter,
-            name,
-            VR_START + n as u32,
-            start,
-            "Pa",
-            &text,
-            Binding::Start(k),
-        );
-        (row.min, row.display_unit) = (Some(0.0), Some("bar"));
+    state_rows(&mut v);
+    let outputs = OUTPUTS.iter().zip(built::OUTPUTS).zip(0u32..);
+    v.extend(outputs.map(|((o, depends_on), k)| {
+        let mut row = declared_row(&o.field, VR_OUTPUT + k, Binding::Output(k as usize));
+        row.depends_on = depends_on.to_vec();
+        row
+    }));
+    let locals = LOCALS.iter().zip(0u32..);
+    v.extend(locals.map(|(o, k)| declared_row(&o.field, VR_LOCAL + k, Binding::Local(k as usize))));
+    port_rows(&mut v);
+    v.push(declared_row(
+        &CIRCUIT_STEP,
+        VR_CIRCUIT_STEP,
+        Binding::CircuitStep,
+    ));
+    v.push(declared_row(
+        &CIRCUIT_NEXT,
+        VR_CIRCUIT_NEXT,
+        Binding::CircuitNext,
+    ));
+    port_derivative_rows(&mut v);
+    let start_values = start_defaults(&Params::default());
+    for ((k, field), n) in STARTS.iter().zip(0u32..) {
+        let mut row = declared_row(field, VR_START + n, Binding::Start(*k));
+        row.start = start_values.get(*k).copied();
         v.push(row);
     }
     // The parameters' rows are their declaration's (a selector such as circuitPort an Integer).
     let params = PARAMETERS.iter().zip(0u32..);
     v.extend(params.map(|(f, k)| declared_row(f, VR_PARAM + k, Binding::Param(k as usize))));
-    // Integers the FMU computes: solver counters and hybrid-state indices.
-    let integer = |name, vr, description: String, binding| {
-        let (c, var, init) = (Causality::Local, Variability::Discrete, Initial::Calculated);
-        Variable::new(
-            name,
-            vr,
-            VarType::Integer,
-            c,
-            var,
-            init,
-            None,
-            "",
-            description,
-            binding,
-        )
-    };
-    for (k, c) in Counter::ALL.into_iter().enumerate() {
-        v.push(integer(
-            c.name(),
-            VR_COUNTER + k as u32,
-            c.description().into(),
-            Binding::Counter(c),
-        ));
-    }
-    let items = crate::model::mode::HYBRID_ITEMS.iter();
-    for (k, (name, (item, states))) in crate::model::mode::HYBRID_VARIABLES
-        .iter()
-        .zip(items)
-        .enumerate()
-    {
-        let listed: Vec<String> = states
-            .iter()
-            .enumerate()
-            .map(|(i, s)| format!("{i} = {s}"))
-            .collect();
-        let text = format!("active hybrid state of {item}: {}", listed.join("; "));
-        v.push(integer(
-            name,
-            VR_HYBRID + k as u32,
-            text,
-            Binding::Hybrid(k),
-        ));
-    }
+    let counters = Counter::ALL.into_iter().zip(0u32..);
+    v.extend(counters.map(|(c, k)| declared_row(&c.field(), VR_COUNTER + k, Binding::Counter(c))));
+    hybrid_rows(&mut v);
     for row in v.iter_mut() {
         if row.unit == "Pa" {
             row.display_unit = Some("bar");
         }
     }
     v
+}
+
+/// The states with their start values, then their time derivatives.
+fn state_rows(v: &mut Vec<Variable>) {
+    let start_values = start_defaults(&Params::default());
+    for ((spec, start), k) in STATES.iter().zip(start_values).zip(0u32..) {
+        let mut row = declared_row(&spec.field, VR_STATE + k, Binding::State(k as usize));
+        row.description = format!("{} (state)", spec.field.description);
+        row.start = Some(start);
+        // Masses follow from pressure and temperature: calculated, never set.
+        if matches!(k as usize, q::M1 | q::M2 | q::M3) {
+            (row.initial, row.start) = (Initial::Calculated, None);
+        }
+        // An output that is a state depends on itself.
+        row.depends_on = vec![spec.field.name];
+        v.push(row);
+    }
+    for ((spec, depends_on), k) in STATES.iter().zip(built::DERIVATIVES).zip(0u32..) {
+        let state = spec.field.name;
+        let text = format!("time derivative of {state} (the model's right-hand side at the current point and hybrid mode)");
+        let vr = VR_DERIVATIVE + k;
+        v.push(derivative_row(
+            &spec.derivative,
+            vr,
+            k as usize,
+            state,
+            text,
+            depends_on,
+        ));
+    }
+}
+
+/// The masses through the ports.
+fn port_rows(v: &mut Vec<Variable>) {
+    let ports = Port::ALL.into_iter().zip(PORTS).zip(0u32..);
+    v.extend(ports.map(|((port, (field, _)), k)| {
+        let mut row = declared_row(&field, VR_PORT + k, Binding::Port(port));
+        row.depends_on = vec![field.name];
+        row
+    }));
+}
+
+/// The ports' flows, the masses' derivatives: the supply's is the input sigmaC itself, the
+/// other ports' flows the model's.
+fn port_derivative_rows(v: &mut Vec<Variable>) {
+    let flows = [("sigmaC", &["sigmaC"][..])].into_iter().chain(
+        PORT_FLOWS
+            .iter()
+            .zip(built::PORT_FLOWS)
+            .map(|((flow, _), deps)| (*flow, deps)),
+    );
+    let ports = PORTS.iter().zip(flows).zip(0u32..);
+    v.extend(ports.map(|(((mass, derivative), (flow, deps)), k)| {
+        let state = mass.name;
+        let text = format!("time derivative of {state}: the flow {flow}");
+        let vr = VR_PORT_DERIVATIVE + k;
+        derivative_row(derivative, vr, NQ + k as usize, state, text, deps)
+    }));
+}
+
+/// The active state of each hybrid item, an Integer with its states listed.
+fn hybrid_rows(v: &mut Vec<Variable>) {
+    let items = HYBRID_VARIABLES.iter().zip(HYBRID_ITEMS.iter()).zip(0u32..);
+    v.extend(items.map(|((name, (item, states)), k)| {
+        let field = Field::new(Role::Local, name, "", 0.0, "").of_type(Type::Integer);
+        let mut row = declared_row(&field, VR_HYBRID + k, Binding::Hybrid(k as usize));
+        let listed: Vec<String> = states
+            .iter()
+            .enumerate()
+            .map(|(i, s)| format!("{i} = {s}"))
+            .collect();
+        row.description = format!("active hybrid state of {item}: {}", listed.join("; "));
+        row
+    }));
 }
 
 /// Default start state of the FMU: the paper's fill-up case (58), masses from temperature.

@@ -103,7 +103,7 @@ impl Run {
 pub fn column_names() -> Vec<&'static str> {
     let mut names = vec!["time"];
     names.extend(q::NAMES);
-    names.extend(OUTPUTS.iter().map(|o| o.name));
+    names.extend(OUTPUTS.iter().map(|o| o.field.name));
     names.push("U");
     names
 }
