@@ -200,41 +200,20 @@ pub fn declared_rows<B: Copy>(rows: &[model_fields::Row<B>]) -> Vec<Variable<B>>
 /// The row of one declared value: field `f`, value reference `vr`, binding `binding`.
 pub fn declared_row<B>(f: &model_fields::Field, vr: u32, binding: B) -> Variable<B> {
     use model_fields::Role;
-    let mut row = match f.role {
-        Role::Input => Variable::real(
-            Kind::Input,
-            f.name,
-            vr,
-            f.start,
-            f.unit,
-            f.description,
-            binding,
-        ),
-        Role::Parameter => Variable::real(
-            Kind::Parameter,
-            f.name,
-            vr,
-            f.start,
-            f.unit,
-            f.description,
-            binding,
-        ),
-        Role::State => Variable::real(
-            Kind::State,
-            f.name,
-            vr,
-            f.start,
-            f.unit,
-            f.description,
-            binding,
-        ),
-        Role::Output => Variable::output(f.name, vr, f.unit, f.description, binding),
-        Role::Local => {
-            let mut row = Variable::output(f.name, vr, f.unit, f.description, binding);
-            row.causality = Causality::Local;
-            row
-        }
+    let kind = match f.role {
+        Role::Input => Some(Kind::Input),
+        Role::Parameter => Some(Kind::Parameter),
+        Role::State => Some(Kind::State),
+        Role::Output | Role::Local => None,
     };
+    let (name, unit, text) = (f.name, f.unit, f.description);
+    let mut row = match kind {
+        Some(kind) => Variable::real(kind, name, vr, f.start, unit, text, binding),
+        None => Variable::output(name, vr, unit, text, binding),
+    };
+    if f.role == Role::Local {
+        row.causality = Causality::Local;
+    }
     (row.min, row.max, row.nominal) = (f.min, f.max, f.nominal);
     row.display_unit = f.display_unit;
     row.depends_on = f.depends.iter().map(|s| s.name()).collect();
