@@ -85,7 +85,7 @@ fn directional_derivatives_equal_central_differences_over_every_hybrid_state() {
         seed.extend(
             INPUTS
                 .iter()
-                .map(|i| i.nominal.unwrap_or(1.0) * rng.uniform(-1.0, 1.0)),
+                .map(|i| protection_valve::model::state::nominal(i) * rng.uniform(-1.0, 1.0)),
         );
         let shifted = |step: f64| {
             let mut y = x;

@@ -603,7 +603,7 @@ fn declared_dependencies_are_what_the_equations_give() {
             let mut moved = inputs;
             moved.set(
                 k,
-                inputs.get(k).unwrap_or(0.0) + 1e-3 * spec.nominal.unwrap_or(1.0),
+                inputs.get(k).unwrap_or(0.0) + 1e-3 * protection_valve::model::state::nominal(spec),
             );
             record(&evaluate(p, &x, &moved.d, moved.u, mode), spec.name);
         }

@@ -218,7 +218,8 @@ pub fn table() -> Vec<Variable> {
         };
         declared_row(field, vr, Binding::Input(k))
     }));
-    state_rows(&mut v);
+    let start_values = start_defaults(&Params::default());
+    state_rows(&mut v, start_values);
     let outputs = OUTPUTS.iter().zip(built::OUTPUTS).zip(0u32..);
     v.extend(outputs.map(|((o, depends_on), k)| {
         let mut row = declared_row(&o.field, VR_OUTPUT + k, Binding::Output(k as usize));
@@ -239,7 +240,6 @@ pub fn table() -> Vec<Variable> {
         Binding::CircuitNext,
     ));
     port_derivative_rows(&mut v);
-    let start_values = start_defaults(&Params::default());
     for ((k, field), n) in STARTS.iter().zip(0u32..) {
         let mut row = declared_row(field, VR_START + n, Binding::Start(*k));
         row.start = start_values.get(*k).copied();
@@ -259,9 +259,8 @@ pub fn table() -> Vec<Variable> {
     v
 }
 
-/// The states with their start values, then their time derivatives.
-fn state_rows(v: &mut Vec<Variable>) {
-    let start_values = start_defaults(&Params::default());
+/// The states with their start values `start_values`, then their time derivatives.
+fn state_rows(v: &mut Vec<Variable>, start_values: [f64; NQ]) {
     for ((spec, start), k) in STATES.iter().zip(start_values).zip(0u32..) {
         let mut row = declared_row(&spec.field, VR_STATE + k, Binding::State(k as usize));
         row.description = format!("{} (state)", spec.field.description);

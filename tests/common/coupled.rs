@@ -119,7 +119,10 @@ pub fn run(scn: &Scenario, drive: Drive, h: f64, tolerance: f64) -> Result<Trace
             Drive::Sine => u[0] += 1e-3 * (1.0 + (20.0 * std::f64::consts::PI * phase).sin()),
             Drive::RoundOff => {
                 for (v, spec) in u.iter_mut().zip(INPUTS.iter()) {
-                    *v += 4.0 * f64::EPSILON * spec.nominal.unwrap_or(1.0) * noise.next();
+                    *v += 4.0
+                        * f64::EPSILON
+                        * protection_valve::model::state::nominal(spec)
+                        * noise.next();
                 }
             }
             Drive::NoisyU => u[NI - 1] += 0.1 * noise.next(),

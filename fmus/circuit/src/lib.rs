@@ -35,10 +35,14 @@ model_fields::declare! {
             demand: Input "brakeDemand" "" = 0.0, min 0.0, max 1.0, nominal 1.0
                 => "brake valve position: 1 applies (reservoir to brake chamber), 0 releases (brake chamber to environment)";
         }
-        /// What it gives ([`Circuit::outputs`]).
-        pub struct Outputs at 3 from (outputs) {
+        /// The flow from the valve ([`Circuit::flow`]): apart from the other outputs, which
+        /// a read then finds without evaluating the orifices.
+        pub struct Flow at 3 from (flow) {
             sigma_s: Output "sigmaS" "kg/s" depends [Inputs::p2, Inputs::t2]
                 => "flow from the valve's output chamber into the circuit (< 0: back-flow)";
+        }
+        /// What else it gives ([`Circuit::outputs`]).
+        pub struct Outputs at 4 from (outputs) {
             t_s: Output "TS" "K" => "temperature of back-flow from the circuit into the valve";
             p_reservoir: Output "pReservoir" "Pa", display "bar"
                 => "reservoir pressure, where the limiter's sensor sits";
@@ -331,13 +335,20 @@ impl Circuit {
         .map(|(v, start)| start * v / (R_AIR * p.t_circuit))
     }
 
-    /// Its outputs now.
+    /// The flow from the valve now.
+    fn flow(&self) -> Flow {
+        let s = &self.system;
+        let [mr, mb] = self.m;
+        Flow {
+            sigma_s: s.flows(&[mr, mb, s.inputs.p2]).1[0],
+        }
+    }
+
+    /// Its other outputs now.
     fn outputs(&self) -> Outputs {
         let s = &self.system;
         let [p_reservoir, p_brake] = s.pressures(&self.m);
-        let [mr, mb] = self.m;
         Outputs {
-            sigma_s: s.flows(&[mr, mb, s.inputs.p2]).1[0],
             t_s: s.params.t_circuit,
             p_reservoir,
             p_brake,
