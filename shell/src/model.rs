@@ -27,6 +27,83 @@ pub struct Info {
     pub state_version: u32,
 }
 
+impl Info {
+    /// A model's facts with the shell's defaults: no log categories of its own, the default
+    /// experiment 0 to 1 s at steps of 0.01 s and tolerance 1e-6, tolerances from 1e-12 to
+    /// 1e-2, and FMU states of version 1 under `state_magic`. The crate's metadata comes from
+    /// [`info!`](crate::info), which reads the calling crate's.
+    pub const fn new(
+        identifier: &'static str,
+        description: &'static str,
+        [author, version, license]: [&'static str; 3],
+        state_magic: [u8; 8],
+    ) -> Self {
+        Info {
+            identifier,
+            description,
+            author,
+            version,
+            license,
+            log_categories: &[],
+            default_experiment: DefaultExperiment {
+                start: 0.0,
+                stop: 1.0,
+                tolerance: 1e-6,
+                step: 1e-2,
+            },
+            tolerance_range: (1e-12, 1e-2),
+            state_magic,
+            state_version: 1,
+        }
+    }
+
+    /// The default experiment: from `start` to `stop` at steps of `step`.
+    pub const fn experiment(mut self, start: f64, stop: f64, step: f64) -> Self {
+        self.default_experiment.start = start;
+        self.default_experiment.stop = stop;
+        self.default_experiment.step = step;
+        self
+    }
+
+    /// The default tolerance and the range the model's solver works in.
+    pub const fn tolerance(mut self, default: f64, range: (f64, f64)) -> Self {
+        self.default_experiment.tolerance = default;
+        self.tolerance_range = range;
+        self
+    }
+
+    /// The model's own debug log categories.
+    pub const fn log_categories(mut self, categories: &'static [LogCategory]) -> Self {
+        self.log_categories = categories;
+        self
+    }
+
+    /// The format version of its FMU states: raised whenever what they hold changes, so
+    /// that a state of another version is refused by name.
+    pub const fn state_version(mut self, version: u32) -> Self {
+        self.state_version = version;
+        self
+    }
+}
+
+/// [`Info::new`] with the calling crate's author, version and license from its Cargo
+/// metadata: `fmi_shell::info!("Lag", "A first-order lag", *b"LAGFMUs\0")`.
+#[macro_export]
+macro_rules! info {
+    ($identifier:expr, $description:expr, $magic:expr) => {
+        $crate::Info::new(
+            $identifier,
+            $description,
+            [
+                env!("CARGO_PKG_AUTHORS"),
+                env!("CARGO_PKG_VERSION"),
+                env!("CARGO_PKG_LICENSE"),
+            ],
+            $magic,
+        )
+    };
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DefaultExperiment {
     pub start: f64,
@@ -86,6 +163,16 @@ impl Restore {
     /// the error state (whose values are for reading only).
     pub fn running(&self) -> bool {
         self.initialised() && self.phase != crate::call::Phase::Error
+    }
+
+    /// A running state's parameters checked as its initialisation checked them: a state
+    /// whose parameters the model finds broken (`broken`, its list of violations) is one the
+    /// API could not have made, and the first violation says why it is refused.
+    pub fn parameters(&self, broken: Vec<String>) -> Result<(), StateError> {
+        match broken.into_iter().next() {
+            Some(why) if self.running() => Err(StateError::Contents(why)),
+            _ => Ok(()),
+        }
     }
 }
 

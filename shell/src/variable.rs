@@ -240,14 +240,19 @@ pub fn declared_row<B>(f: &model_fields::Field, vr: u32, binding: B) -> Variable
 /// The accessors of [`Model`](crate::Model) for a model whose variables are declared with
 /// [`model_fields::declare!`]: its rows, and every get and set by binding through
 /// [`model_fields::Declared`] (an Integer is a whole `f64`, a Boolean 0 or 1). Invoked inside
-/// `impl Model`; `after_set = path` names a function `fn(&mut Self, Self::Binding)` called
-/// after each set.
+/// `impl Model`, where it also names the binding and gives the model no per-call cache and
+/// no memo; `after_set = path` names a function `fn(&mut Self, Self::Binding)` called after
+/// each set.
 #[macro_export]
 macro_rules! declared_values {
     () => {
         $crate::declared_values!(after_set = |_: &mut Self, _: Self::Binding| {});
     };
     (after_set = $after:expr) => {
+        type Binding = <Self as $crate::model_fields::Declared>::Binding;
+        type Cache<'a> = ();
+        type Memo = ();
+
         fn variables() -> Vec<$crate::Variable<Self::Binding>> {
             $crate::variable::declared_rows(&<Self as $crate::model_fields::Declared>::rows())
         }

@@ -15,7 +15,7 @@ use crate::simulation::valve::{port_flows, Port, NZ};
 use crate::simulation::ValveSystem;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
 use fmi_shell::logger::{Category, LogCategory};
-use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::model::{Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
 use fmi_shell::Status;
 use fmi_shell::{CallError, EventUpdate, Exchange, Experiment, Fail, Model, ModelError};
@@ -447,25 +447,17 @@ impl Model for Valve {
     type Memo = Memo;
     type Error = ValveError;
 
-    const INFO: Info = Info {
-        identifier: "ProtectionValve",
-        description: "Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events",
-        author: env!("CARGO_PKG_AUTHORS"),
-        version: env!("CARGO_PKG_VERSION"),
-        license: env!("CARGO_PKG_LICENSE"),
-        log_categories: &LOG_CATEGORIES,
-        default_experiment: DefaultExperiment {
-            start: 0.0,
-            stop: 20.0,
-            tolerance: DEFAULT_TOLERANCE,
-            step: 1e-3,
-        },
-        tolerance_range: TOLERANCE_RANGE,
-        state_magic: *b"PVFMUst\0",
-        // 6: the solver's state is its own snapshot (hybrid_solver::snapshot); 7: the
-        // contact damping parameters (zetaPVlim, zetaMVlim)
-        state_version: 7,
-    };
+    const INFO: Info = fmi_shell::info!(
+        "ProtectionValve",
+        "Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events",
+        *b"PVFMUst\0"
+    )
+    .experiment(0.0, 20.0, 1e-3)
+    .tolerance(DEFAULT_TOLERANCE, TOLERANCE_RANGE)
+    .log_categories(&LOG_CATEGORIES)
+    // 6: the solver's state is its own snapshot (hybrid_solver::snapshot); 7: the
+    // contact damping parameters (zetaPVlim, zetaMVlim)
+    .state_version(7);
 
     fn variables() -> Vec<Variable> {
         variables::table()

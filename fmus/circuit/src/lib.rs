@@ -16,7 +16,7 @@
 //! the default), the circuit holds the pipe itself, takes `p2` and gives the flow: how it
 //! couples to the valve's output chamber without ringing at a 10 ms step: [`Circuit::step`].
 
-use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::model::{Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
 use fmi_shell::{CallError, Experiment, Fail, Model, ModelError};
 use hybrid_solver::{Config, Integrator, SolverError, System};
@@ -431,24 +431,16 @@ impl Circuit {
 }
 
 impl Model for Circuit {
-    type Binding = Binding;
-    type Cache<'a> = ();
-    type Memo = ();
     type Error = CircuitError;
 
-    const INFO: Info = Info {
-        identifier: "BrakeCircuit",
-        description: "Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver",
-        author: env!("CARGO_PKG_AUTHORS"),
-        version: env!("CARGO_PKG_VERSION"),
-        license: env!("CARGO_PKG_LICENSE"),
-        log_categories: &[],
-        default_experiment: DefaultExperiment { start: 0.0, stop: 150.0, tolerance: 1e-6, step: 1e-2 },
-        tolerance_range: (1e-12, 1e-2),
-        state_magic: *b"BRKCst\0\0",
-        // 4: the declared values in declaration order (inputs, parameters, sigmaValve)
-        state_version: 4,
-    };
+    const INFO: Info = fmi_shell::info!(
+        "BrakeCircuit",
+        "Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver",
+        *b"BRKCst\0\0"
+    )
+    .experiment(0.0, 150.0, 1e-2)
+    // 4: the declared values in declaration order (inputs, parameters, sigmaValve)
+    .state_version(4);
 
     fmi_shell::declared_values!(after_set = Self::after_set);
 
@@ -569,10 +561,8 @@ impl Model for Circuit {
             z,
             tolerance,
         };
+        at.parameters(c.broken())?;
         if at.running() {
-            if let Some(why) = c.broken().first() {
-                return Err(StateError::Contents(why.clone()));
-            }
             let [mr, mb] = m;
             c.system
                 .check(&[mr, mb, c.system.inputs.p2.max(f64::MIN_POSITIVE)])

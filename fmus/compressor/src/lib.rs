@@ -6,7 +6,7 @@
 //! unloads the compressor at the cut-out pressure and loads it again at the cut-in pressure,
 //! judged at each communication point on the delivery pressure (an input, held over a step).
 
-use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::model::{Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
 use fmi_shell::{Experiment, Fail, Model, Violations};
 
@@ -114,23 +114,15 @@ impl Compressor {
 }
 
 impl Model for Compressor {
-    type Binding = Binding;
-    type Cache<'a> = ();
-    type Memo = ();
     type Error = Violations;
 
-    const INFO: Info = Info {
-        identifier: "Compressor",
-        description: "Lumped single-cylinder reciprocating air compressor of a truck air-brake system, with clearance re-expansion, polytropic compression and a governor with unloader",
-        author: env!("CARGO_PKG_AUTHORS"),
-        version: env!("CARGO_PKG_VERSION"),
-        license: env!("CARGO_PKG_LICENSE"),
-        log_categories: &[],
-        default_experiment: DefaultExperiment { start: 0.0, stop: 150.0, tolerance: 1e-6, step: 1e-2 },
-        tolerance_range: (1e-12, 1e-2),
-        state_magic: *b"COMPst\0\0",
-        state_version: 2,
-    };
+    const INFO: Info = fmi_shell::info!(
+        "Compressor",
+        "Lumped single-cylinder reciprocating air compressor of a truck air-brake system, with clearance re-expansion, polytropic compression and a governor with unloader",
+        *b"COMPst\0\0"
+    )
+    .experiment(0.0, 150.0, 1e-2)
+    .state_version(2);
 
     fmi_shell::declared_values!();
 
@@ -178,11 +170,7 @@ impl Model for Compressor {
         let mut c = Compressor::new();
         c.restore(r.fs("declared value")?);
         (c.delivered, c.unloaded) = (r.finite("mDelivered")?, r.flag("unloaded")?);
-        if at.running() {
-            if let Some(why) = c.broken().first() {
-                return Err(StateError::Contents(why.clone()));
-            }
-        }
+        at.parameters(c.broken())?;
         Ok(c)
     }
 }

@@ -4,7 +4,7 @@
 //! `initialization`) so that its tests reach them.
 
 use fmi_shell::logger::{Category, LogCategory};
-use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::model::{Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
 use fmi_shell::variable::{EnumItem, EnumType};
 use fmi_shell::Status;
@@ -81,29 +81,16 @@ const CATEGORIES: [LogCategory; 1] = [LogCategory {
 }];
 
 impl Model for Lag {
-    type Binding = Binding;
-    type Cache<'a> = ();
-    type Memo = ();
     type Error = BadTimeConstant;
 
-    const INFO: Info = Info {
-        identifier: "FirstOrderLag",
-        description: "First-order lag T dy/dt = K u - y, exact over each communication step",
-        author: env!("CARGO_PKG_AUTHORS"),
-        version: env!("CARGO_PKG_VERSION"),
-        license: env!("CARGO_PKG_LICENSE"),
-        log_categories: &CATEGORIES,
-        default_experiment: DefaultExperiment {
-            start: 0.0,
-            stop: 1.0,
-            tolerance: 1e-6,
-            step: 1e-2,
-        },
-        tolerance_range: (1e-12, 1e-2),
-        state_magic: *b"LAGFMUs\0",
-        // 2: with hold and initialization
-        state_version: 2,
-    };
+    const INFO: Info = fmi_shell::info!(
+        "FirstOrderLag",
+        "First-order lag T dy/dt = K u - y, exact over each communication step",
+        *b"LAGFMUs\0"
+    )
+    .log_categories(&CATEGORIES)
+    // 2: with hold and initialization
+    .state_version(2);
 
     fmi_shell::declared_values!();
 

@@ -12,7 +12,7 @@
 //! one communication step old, and so behave differently at every step.
 
 use fmi_shell::logger::{Category, LogCategory};
-use fmi_shell::model::{DefaultExperiment, Info, Log, Restore, StepRequest};
+use fmi_shell::model::{Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
 use fmi_shell::{Experiment, Fail, Model, Violations};
 
@@ -98,28 +98,16 @@ impl Limiter {
 }
 
 impl Model for Limiter {
-    type Binding = Binding;
-    type Cache<'a> = ();
-    type Memo = ();
     type Error = Violations;
 
-    const INFO: Info = Info {
-        identifier: "PressureLimiter",
-        description: "Electronic pressure limiter: a sampled on/off controller of the magnet valve voltage holding the circuit pressure within target +- band",
-        author: env!("CARGO_PKG_AUTHORS"),
-        version: env!("CARGO_PKG_VERSION"),
-        license: env!("CARGO_PKG_LICENSE"),
-        log_categories: &CATEGORIES,
-        default_experiment: DefaultExperiment {
-            start: 0.0,
-            stop: 150.0,
-            tolerance: 1e-6,
-            step: 1e-2,
-        },
-        tolerance_range: (1e-12, 1e-2),
-        state_magic: *b"PLIMst\0\0",
-        state_version: 3,
-    };
+    const INFO: Info = fmi_shell::info!(
+        "PressureLimiter",
+        "Electronic pressure limiter: a sampled on/off controller of the magnet valve voltage holding the circuit pressure within target +- band",
+        *b"PLIMst\0\0"
+    )
+    .experiment(0.0, 150.0, 1e-2)
+    .log_categories(&CATEGORIES)
+    .state_version(3);
 
     fmi_shell::declared_values!();
 
@@ -205,10 +193,8 @@ impl Model for Limiter {
         let (samples, applied) = (r.u()?, r.u()?);
         (l.u, l.t0, l.pending, l.samples, l.applied) = (u, t0, pending, samples, applied);
         let u_on = l.params.u_on;
+        at.parameters(l.broken())?;
         if at.running() {
-            if let Some(why) = l.broken().first() {
-                return Err(StateError::Contents(why.clone()));
-            }
             let decided = |x: f64| x == 0.0 || x == u_on;
             if !(decided(u) && decided(pending))
                 || t0 != at.experiment.start_time
