@@ -113,29 +113,29 @@ impl<B> Variable<B> {
 
     /// Why a value of an Integer, Boolean or Enumeration variable (as an `i64`; a Boolean 0
     /// or 1) lies outside the variable's declared domain (`min`/`max`, an enumeration's
-    /// items), or `None`.
+    /// items), or `None`: the declaration's one rule, [`model_fields::Field::violation`].
     pub fn discrete_violation(&self, value: i64) -> Option<String> {
-        let name = self.name;
-        if let Some(t) = self.declared {
-            let known = i32::try_from(value).ok().and_then(|v| t.item(v)).is_some();
-            return (!known).then(|| {
-                format!(
-                    "{name} = {value} is no item of {}: expected one of {}",
-                    t.name,
-                    t.listing()
-                )
-            });
-        }
-        if self.ty == VarType::Integer {
-            let x = value as f64;
-            if let Some(min) = self.min.filter(|min| x < *min) {
-                return Some(format!("{name} = {value} must be >= {min}"));
-            }
-            if let Some(max) = self.max.filter(|max| x > *max) {
-                return Some(format!("{name} = {value} must be <= {max}"));
-            }
-        }
-        None
+        self.domain().violation(value as f64)
+    }
+
+    /// The row's domain as a declared field: its role, type and bounds.
+    fn domain(&self) -> model_fields::Field {
+        use model_fields::{Field, Role, Type};
+        let role = match self.causality {
+            Causality::Parameter => Role::Parameter,
+            Causality::Input => Role::Input,
+            Causality::Output => Role::Output,
+            Causality::Local => Role::Local,
+        };
+        let ty = match (self.ty, self.declared) {
+            (VarType::Enumeration, Some(t)) => Type::Enumeration(t),
+            (VarType::Boolean, _) => Type::Boolean,
+            (VarType::Real, _) => Type::Real,
+            (VarType::Integer | VarType::Enumeration, _) => Type::Integer,
+        };
+        let mut f = Field::new(role, self.name, self.unit, 0.0, "").of_type(ty);
+        (f.min, f.max) = (self.min, self.max);
+        f
     }
 }
 

@@ -5,7 +5,7 @@
 use super::valve::{solver_config, Running, Valve};
 use crate::model::mode::{Mode, MvRegion, PvRegion};
 use crate::model::params::{Params, NP};
-use crate::model::state::{check_inputs, check_state, Inputs, NQ};
+use crate::model::state::{check_inputs, check_state, Inputs, NI, NQ};
 use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
 use crate::solver::snapshot::{Codec, ReadError};
@@ -30,11 +30,71 @@ impl Codec<Mode> for ModeBytes {
     }
 }
 
+/// A group of the valve's declared values that an FMU state holds: how many, and its values
+/// read and written by position in its declaration.
+struct Stored {
+    len: usize,
+    get: fn(&Valve, usize) -> Option<f64>,
+    set: fn(&mut Valve, usize, f64),
+}
+
+/// The settable groups of the table, in the order an FMU state holds them: the parameters
+/// (`PARAMETERS`), the states' start values (`STATES`, the chamber pressures' also the start
+/// parameters'), the inputs (`INPUTS`). A group's length is its declaration's, so a variable
+/// declared there is in every FMU state without a line here.
+const STORED: [Stored; 3] = [
+    Stored {
+        len: NP,
+        get: |c, k| c.params.get(k),
+        set: |c, k, x| {
+            c.params.set(k, x);
+        },
+    },
+    Stored {
+        len: NQ,
+        get: |c, k| c.start.get(k).copied(),
+        set: |c, k, x| {
+            if let Some(slot) = c.start.get_mut(k) {
+                *slot = x;
+            }
+        },
+    },
+    Stored {
+        len: NI,
+        get: |c, k| c.inputs.get(k),
+        set: |c, k, x| c.inputs.set(k, x),
+    },
+];
+
+/// How many declared values an FMU state holds.
+pub const STORED_LEN: usize = NP + NQ + NI;
+
+/// The declared values an FMU state holds, in [`STORED`] order.
+pub fn stored(c: &Valve) -> [f64; STORED_LEN] {
+    let mut out = [f64::NAN; STORED_LEN];
+    let values = STORED
+        .iter()
+        .flat_map(|g| (0..g.len).map(move |k| (g.get)(c, k).unwrap_or(f64::NAN)));
+    for (slot, x) in out.iter_mut().zip(values) {
+        *slot = x;
+    }
+    out
+}
+
+/// Put back what [`stored`] gave.
+fn restore(c: &mut Valve, values: [f64; STORED_LEN]) {
+    let mut values = values.into_iter();
+    for g in &STORED {
+        for k in 0..g.len {
+            if let Some(x) = values.next() {
+                (g.set)(c, k, x);
+            }
+        }
+    }
+}
+
 pub fn write(c: &Valve, w: &mut Writer) {
-    w.fs(&c.params.to_array());
-    w.fs(&c.start);
-    w.fs(&c.inputs.d);
-    w.f(c.inputs.u);
+    w.fs(&stored(c));
     w.fs(&c.x_now());
     w.fs(&c.ports_now());
     w.fs(&[c.circuit_step, c.circuit_next, c.circuit_handed]);
@@ -54,27 +114,19 @@ fn write_running(r: &Running, w: &mut Writer) {
 }
 
 pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
-    let values: [f64; NP] = r.fs("parameter")?;
-    let params = Params::from_array(values);
-    let start: [f64; NQ] = r.fs("start value")?;
-    let inputs = Inputs {
-        d: r.fs("input")?,
-        u: r.finite("U")?,
-    };
+    let mut declared = <Valve as fmi_shell::Model>::new();
+    restore(&mut declared, r.fs("declared value")?);
     let x: [f64; NQ] = r.fs("state")?;
     let ports: [f64; NZ] = r.fs("mass through a port")?;
     let [circuit_step, circuit_next, circuit_handed] = r.fs("circuit port accounting")?;
     let mode = ModeBytes::read(r)?;
     let running = if r.flag("running")? {
-        Some(read_running(r, &params)?)
+        Some(read_running(r, &declared.params)?)
     } else {
         None
     };
     let exchange = r.flag("model exchange")?;
     let valve = Valve {
-        params,
-        start,
-        inputs,
         x,
         ports,
         lazy: None,
@@ -88,6 +140,7 @@ pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
         exchange,
         // found at the first step, not trusted from the saved bytes
         idle: super::valve::IdleWindow::EMPTY,
+        ..declared
     };
     check_contents(&valve, at)?;
     Ok(valve)
@@ -202,6 +255,40 @@ mod tests {
     fn running_core() -> (Core, String) {
         let (inst, guid) = crate::fmi::stepped_instance(0.9, 1.0);
         (inst.core.clone(), guid)
+    }
+
+    /// Every row an importer may set (an input, or a variable with an exact start) is held by
+    /// an FMU state: a settable group the state does not hold fails here.
+    #[test]
+    fn the_state_holds_every_settable_declared_value() {
+        use super::{restore, stored, STORED_LEN};
+        use crate::fmi::valve::Valve;
+        use crate::fmi::variables::{table, Binding, Causality, Initial};
+        use crate::model::params::NP;
+        use crate::model::state::NQ;
+        use fmi_shell::Model;
+
+        let mut v = <Valve as Model>::new();
+        let values: [f64; STORED_LEN] = std::array::from_fn(|i| 1.0 + i as f64);
+        restore(&mut v, values);
+        assert_eq!(stored(&v), values);
+        let mut reached = 0;
+        for row in table() {
+            if row.causality != Causality::Input && row.initial != Initial::Exact {
+                continue;
+            }
+            let (slot, held) = match row.binding {
+                Binding::Param(k) => (k, v.params.get(k)),
+                Binding::State(k) | Binding::Start(k) => (NP + k, v.start.get(k).copied()),
+                Binding::Input(k) => (NP + NQ + k, v.inputs.get(k)),
+                b => panic!("{} ({b:?}) is settable but no FMU state holds it", row.name),
+            };
+            assert_eq!(held, values.get(slot).copied(), "{}", row.name);
+            reached += 1;
+        }
+        // every parameter, input and state but the three masses (they follow from the
+        // pressures), and the three start parameters
+        assert_eq!(reached, STORED_LEN);
     }
 
     #[test]

@@ -176,7 +176,10 @@ fn by_pressure_the_reservoir_takes_exactly_the_flow_it_is_handed() {
         .set_integer(&[VALVE_PORT], &[3])
         .err()
         .map(|e| e.to_string());
-    assert_eq!(refused.as_deref(), Some("valvePort = 3 must be <= 2"));
+    assert_eq!(
+        refused.as_deref(),
+        Some("parameter valvePort = 3 must be <= 2")
+    );
     let mut port = [0];
     assert!(i.enter_initialization_mode().is_ok());
     assert!(i.get_integer(&[VALVE_PORT], &mut port).is_ok());

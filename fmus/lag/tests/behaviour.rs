@@ -73,7 +73,7 @@ fn an_initialization_that_is_no_item_is_refused_and_the_item_kept() {
         .map(|e| e.to_string());
     assert_eq!(
         why.as_deref(),
-        Some("initialization = 3 is no item of LagInitialization: expected one of 1 = startValue, 2 = steadyState")
+        Some("parameter initialization = 3 is no item of LagInitialization: expected one of 1 = startValue, 2 = steadyState")
     );
     assert!(i.enter_initialization_mode().is_ok());
     let mut kind = [0];
