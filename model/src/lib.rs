@@ -9,6 +9,8 @@
 //! | Conservation equations, mechanics, electromagnetics | [`equations`] |
 //! | Orifice flow | [`orifice`] |
 //! | Hybrid items and their switching surfaces | [`mode`], [`surfaces`] |
+//! | several elements on one inlet gallery (the multi-circuit valve) | [`gallery`] |
+//! | the states' physical scales (the solver's tolerances) | [`scales`] |
 //! | exact Jacobian | [`jacobian`] (dual numbers from [`scalar`]) |
 //! | directional derivatives, `ModelStructure` dependencies | [`linear`], [`structure`] |
 
@@ -16,11 +18,13 @@
 pub use pneumatics::{orifice, scalar};
 
 pub mod equations;
+pub mod gallery;
 pub mod jacobian;
 pub mod linear;
 pub mod mode;
 pub mod outputs;
 pub mod params;
+pub mod scales;
 pub mod state;
 pub mod structure;
 pub mod surfaces;

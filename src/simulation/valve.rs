@@ -5,7 +5,8 @@ use crate::model::jacobian;
 use crate::model::mode::Mode;
 use crate::model::orifice::Gas;
 use crate::model::params::Params;
-use crate::model::state::{check_state, d, is_valid, q, Inputs, State, INPUTS, NQ};
+use crate::model::scales;
+use crate::model::state::{check_state, d, is_valid, Inputs, State, INPUTS, NQ};
 use crate::model::surfaces::{self, N_LOCATED, SURFACES};
 use crate::solver::{Driven, System};
 
@@ -48,46 +49,16 @@ pub fn port_flows(e: &crate::model::Evaluation<f64>, inputs: &Inputs) -> [f64; N
 pub struct ValveSystem {
     pub params: Params,
     pub inputs: Inputs,
-    /// the physical scale of each state: its absolute tolerance is `rtol` times this
+    /// the physical scale of each state ([`scales`]): its absolute tolerance is `rtol` times
+    /// this
     scale: State,
     /// gas constants of `params`, computed once
     gas: Gas,
 }
 
-/// The tolerance policy: `rtol` (the FMI tolerance) times a physical scale per state, so that
-/// one number sets the accuracy of every state.
-/// - pressures: 1 bar, the scale of every pressure difference in the valve (masses: the
-///   chamber's air at 1 bar and 293 K);
-/// - strokes: `STROKE_SCALE`, so that at the default rtol of 1e-6 strokes are resolved to
-///   0.1 nm, far below the smallest limiter penetration (5 nm);
-/// - speeds: the stroke tolerance times the body's limiter frequency `sqrt(c_lim/m)`: in a
-///   limiter contact a stroke error `d` and a speed error `w*d` carry the same energy
-///   (`c*d^2/2 = m*(w*d)^2/2`), so neither is resolved beyond the other;
-/// - current: 1 A.
-const STROKE_SCALE: f64 = 2e-5;
-/// Whatever `rtol`, strokes are resolved to this (and speeds to it times the limiter
-/// frequency), so that a loose tolerance still sees every limiter contact: penetrations are
-/// 5 nm to 0.7 um.
-const STROKE_CAP: f64 = 1e-9;
-
 impl ValveSystem {
     pub fn new(params: Params, inputs: Inputs) -> Self {
-        let m_nom = |v: f64| 1e5 * v / (params.R * 293.0);
-        let w_pv = (params.cPVlim / params.mPV).sqrt();
-        let w_mv = (params.cMVlim / params.mMV).sqrt();
-        let scale = [
-            m_nom(params.V1),
-            1e5,
-            m_nom(params.V2),
-            1e5,
-            m_nom(params.V3),
-            1e5,
-            STROKE_SCALE,
-            STROKE_SCALE * w_pv,
-            STROKE_SCALE,
-            STROKE_SCALE * w_mv,
-            1.0,
-        ];
+        let scale = scales::scales(&params);
         ValveSystem {
             gas: Gas::new(params.kappa, params.R),
             params,
@@ -171,14 +142,7 @@ impl System<NQ, N_LOCATED, NZ> for ValveSystem {
     }
 
     fn atol(&self, rtol: f64) -> State {
-        let mut a = [0.0; NQ];
-        for (i, (ai, scale)) in a.iter_mut().zip(self.scale.iter()).enumerate() {
-            *ai = rtol * scale;
-            if matches!(i, q::XPV | q::VPV | q::XMV | q::VMV) {
-                *ai = ai.min(STROKE_CAP / STROKE_SCALE * scale);
-            }
-        }
-        a
+        scales::atol(&self.scale, rtol)
     }
 
     fn surface_name(&self, k: usize) -> String {
