@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{4c5286b2-3006-59f2-73c0-d83600c767ae}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{3cff6016-7226-ac77-0a23-01ce5767ee39}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BrakeCircuit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -144,6 +144,10 @@
     <!-- index 27 -->
     <ScalarVariable name="sigmaValve" valueReference="26" description="with valvePort = 2: the flow the valve gives the circuit, as its mean over the step (connect the valve&apos;s sigmaCircuitStep: the circuit then receives exactly the air that left the valve); &lt; 0: back-flow" causality="input" variability="continuous">
       <Real unit="kg/s" nominal="0.01" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="tLeak" valueReference="27" description="time at which the leak (dLeak) opens, a broken line: from the first communication point at or after it, the leak stays open to the end (0: open from the start)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

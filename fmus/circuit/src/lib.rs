@@ -94,6 +94,11 @@ model_fields::declare! {
             sigma_valve: Input "sigmaValve" "kg/s" = 0.0, nominal 0.01
                 => "with valvePort = 2: the flow the valve gives the circuit, as its mean over the step (connect the valve's sigmaCircuitStep: the circuit then receives exactly the air that left the valve); < 0: back-flow";
         }
+        /// The circuit defect of the paper (4.1.2) in the circuit: when its leak opens.
+        pub struct Defect at 27 in (system.defect) {
+            t_leak: Parameter "tLeak" "s" = 0.0, min 0.0
+                => "time at which the leak (dLeak) opens, a broken line: from the first communication point at or after it, the leak stays open to the end (0: open from the start)";
+        }
     }
 }
 
@@ -108,6 +113,7 @@ pub struct CircuitSystem {
     pub inputs: Inputs,
     /// by pressure, `sigma_valve` is the valve's mean flow over the step, into the reservoir
     pub valve: ValveInput,
+    pub defect: Defect,
     /// the valve's own rate of change of the port pressure (from its inflow), estimated
     /// from the last step: Pa/s
     pub port_inflow: f64,
@@ -187,6 +193,12 @@ impl CircuitSystem {
             ],
             [sigma_s, vent + leak],
         )
+    }
+
+    /// Whether the leak is open at `t`: from `tLeak` on (a time within round-off of an
+    /// importer's clock before it counts as `tLeak`, as a brake switch does).
+    pub fn leaking(&self, t: f64) -> bool {
+        t - self.defect.t_leak + fmi_shell::clock_slack(t) >= 0.0
     }
 
     /// `dp/dt` of the chamber behind the port while the pipe draws `sigma_s` from it: that of
@@ -420,11 +432,15 @@ impl Circuit {
         Ok(([mr, mb], port, integ.quadratures_at(to)))
     }
 
-    /// The system as it runs from `t`: the inputs held, the brake schedule taken at `t`.
+    /// The system as it runs from `t`: the inputs held, the brake schedule and the leak
+    /// taken at `t`.
     fn held_at(&self, t: f64) -> CircuitSystem {
         let mut held = self.system.clone();
         if held.scheduled(t) {
             held.inputs.demand = 1.0;
+        }
+        if !held.leaking(t) {
+            held.params.d_leak = 0.0;
         }
         held
     }
@@ -439,8 +455,9 @@ impl Model for Circuit {
         *b"BRKCst\0\0"
     )
     .experiment(0.0, 150.0, 1e-2)
-    // 4: the declared values in declaration order (inputs, parameters, sigmaValve)
-    .state_version(4);
+    // 4: the declared values in declaration order (inputs, parameters, sigmaValve); 5: with
+    // tLeak
+    .state_version(5);
 
     fmi_shell::declared_values!(after_set = Self::after_set);
 
@@ -449,6 +466,7 @@ impl Model for Circuit {
             params: Params::start(),
             inputs: Inputs::start(),
             valve: ValveInput::start(),
+            defect: Defect::start(),
             port_inflow: 0.0,
         };
         let mut c = Circuit {

@@ -200,6 +200,40 @@ fn a_state_saved_before_the_integer_selector_is_refused() {
     let why = r.err().map(|e| e.to_string()).unwrap_or_default();
     assert_eq!(
         why,
-        "serialised state has format version 3, this FMU reads version 4"
+        "serialised state has format version 3, this FMU reads version 5"
+    );
+}
+
+/// The circuit defect: the leak (`dLeak`) opens at `tLeak` and stays open, a broken line; before
+/// it the circuit loses nothing.
+#[test]
+fn the_leak_opens_at_its_time_and_stays_open() {
+    const D_LEAK: u32 = 14;
+    const T_LEAK: u32 = 27;
+    let mut i =
+        Instance::<Circuit>::started(|i| i.set_real(&[D_LEAK, T_LEAK], &[0.008, 2.0])).unwrap();
+    assert!(i.set_real(&[P2, DEMAND], &[6e5, 0.0]).is_ok());
+    let (mut t, h) = (0.0, 0.01);
+    let at = |i: &mut Instance<Circuit>, until: f64, t: &mut f64| {
+        while *t < until - 1e-9 {
+            assert!(i.do_step(*t, h).is_ok());
+            *t += h;
+        }
+        get(i)
+    };
+    let [pr, _, _, vented, _] = at(&mut i, 1.99, &mut t);
+    assert_eq!(vented, 0.0, "nothing leaks before tLeak");
+    assert!((pr - 6e5).abs() < 1.0, "pReservoir = {pr}");
+    let [pr, _, _, vented, sigma] = at(&mut i, 2.5, &mut t);
+    // an 8 mm hole at 6 bar passes tens of grams a second; the pipe refills from the valve
+    assert!(vented > 5e-3, "vented {vented}");
+    assert!(
+        pr < 5.9e5 && sigma > 1e-3,
+        "pReservoir = {pr}, sigmaS = {sigma}"
+    );
+    let [_, _, _, later, _] = at(&mut i, 5.0, &mut t);
+    assert!(
+        later > vented + 0.02,
+        "the leak stays open: {later} after {vented}"
     );
 }
