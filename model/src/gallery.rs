@@ -331,17 +331,14 @@ impl<const K: usize> Gallery<K> {
             .all(|(i, p)| is_valid(&Self::element_state(x, i), p))
     }
 
-    /// The state at rest: the gallery at `p_gallery`, each element's output chamber at its
-    /// pressure of `p2`, its control chamber at the environment's `p_env`, its piston seated
-    /// and its magnet valve released, masses from the start temperatures.
-    pub fn start<const N: usize>(&self, p_gallery: f64, p2: [f64; K], p_env: f64) -> [f64; N] {
+    /// The state at rest: the gallery at `p_gallery`, each element's output and control
+    /// chambers at its pressures of `p2` and `p3`, its piston seated and its magnet valve
+    /// released, masses from the start temperatures.
+    pub fn start<const N: usize>(&self, p_gallery: f64, p2: [f64; K], p3: [f64; K]) -> [f64; N] {
         let mut x = [0.0; N];
-        for (i, (p, p2)) in self.views.iter().zip(p2).enumerate() {
-            let s = super::state::start_state(
-                p,
-                [p_gallery, p2, p_env],
-                [0.0, 0.0, p.xMVmax, 0.0, 0.0],
-            );
+        for (i, ((p, p2), p3)) in self.views.iter().zip(p2).zip(p3).enumerate() {
+            let s =
+                super::state::start_state(p, [p_gallery, p2, p3], [0.0, 0.0, p.xMVmax, 0.0, 0.0]);
             let (shared, own) = s.split_at(NG);
             if i == 0 {
                 for (slot, v) in x.iter_mut().zip(shared) {
@@ -455,7 +452,7 @@ mod tests {
             ..GalleryParams::default()
         };
         let g = Gallery::new(gp, ps);
-        let mut x: [f64; N3] = g.start(8e5, [6e5, 7e5, 1e5], 1e5);
+        let mut x: [f64; N3] = g.start(8e5, [6e5, 7e5, 1e5], [1e5; 3]);
         x[Gallery::<3>::index(0, q::XPV)] = 1e-3;
         x[Gallery::<3>::index(1, q::XPV)] = 5e-4;
         let mut inputs = GalleryInputs::<3> {

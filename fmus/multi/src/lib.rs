@@ -1,154 +1,26 @@
-//! The multi-circuit protection valve (issue 31): `K` elements of the model of record on one
-//! inlet gallery ([`valve_model::gallery`]), as one [`System`] for the stiff solver, so that
-//! the gallery, a few litres shared by every open element, is integrated with the elements
-//! rather than cut between FMUs (where a 10 ms coupling step rings by bars).
+//! `MultiCircuitValve`: the multi-circuit protection valve of a truck's air-processing unit,
+//! of which the paper's valve is one element (issue 31). `K` elements of the model of record
+//! on one inlet gallery ([`valve_model::gallery`]), integrated together by one stiff solver
+//! with located events, so that the gallery, a few litres shared by every open element, is
+//! never cut between FMUs (where a 10 ms coupling step rings by bars).
 //!
-//! This crate is the system the FMU will serve; its variable table and FMI shell come with
-//! it.
+//! | module | what it holds |
+//! |---|---|
+//! | [`system`] | the gallery with its elements as the solver's [`hybrid_solver::System`], driven by held inputs |
+//! | [`variables`] | the variable table: the part's rows and each element's, with value references by rule |
+//! | [`part`] | the part as the FMI shell's [`fmi_shell::Model`]: values, start, step, circuit port accounting |
+//! | [`part_state`] | its share of a serialised FMU state, checked when read |
 
-use hybrid_solver::System;
-use valve_model::gallery::{Gallery, GalleryInputs, NE, NG};
-use valve_model::mode::Mode;
-use valve_model::scales;
-use valve_model::state::q;
-use valve_model::surfaces::{N_LOCATED, SURFACES};
+pub mod part;
+pub mod part_state;
+pub mod system;
+pub mod variables;
 
-/// The mass accounted through each port, as quadratures: the supply into the gallery, then
-/// for each element its circuit port, its magnet valve's exhaust and its leak.
-pub const PORTS_PER_ELEMENT: usize = 3;
+pub use part::{Multi, MultiCircuitValve};
+pub use system::{index, GallerySystem, P_GALLERY};
 
-/// `K` elements on one gallery with the inputs held over the current interval; `N` is the
-/// state's length, `2 + 9*K`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct GallerySystem<const K: usize, const N: usize> {
-    pub model: Gallery<K>,
-    pub inputs: GalleryInputs<K>,
-    /// the physical scale of each state ([`scales`], each element's own and the gallery's
-    /// from the first element's view of it)
-    scale: [f64; N],
+/// The C functions of the binary.
+#[cfg(feature = "fmi2")]
+pub mod exports {
+    fmi_shell::export_fmi2!(super::MultiCircuitValve);
 }
-
-impl<const K: usize, const N: usize> GallerySystem<K, N> {
-    pub fn new(model: Gallery<K>, inputs: GalleryInputs<K>) -> Self {
-        const {
-            assert!(
-                N == NG + NE * K,
-                "a gallery's state is m1, p1 and nine per element"
-            )
-        };
-        let mut scale = [1.0; N];
-        for i in 0..K {
-            let Some(p) = model.view(i) else { continue };
-            for (k, s) in scales::scales(p).into_iter().enumerate() {
-                if let Some(slot) = scale.get_mut(Gallery::<K>::index(i, k)) {
-                    *slot = s;
-                }
-            }
-        }
-        GallerySystem {
-            model,
-            inputs,
-            scale,
-        }
-    }
-
-    /// The flows through the ports, in the quadratures' order.
-    fn port_flows<const Q: usize>(&self, x: &[f64; N], modes: &[Mode; K]) -> [f64; Q] {
-        const {
-            assert!(
-                Q == 1 + PORTS_PER_ELEMENT * K,
-                "the supply and three ports per element"
-            )
-        };
-        let mut z = [0.0; Q];
-        if let Some(slot) = z.first_mut() {
-            *slot = self.inputs.sigma_c;
-        }
-        for i in 0..K {
-            let Some(e) = self.model.evaluate_element(x, &self.inputs, modes, i) else {
-                continue;
-            };
-            let flows = [e.sigma_s, e.sigma_mv_exh, e.sigma_leak];
-            for (slot, f) in z.iter_mut().skip(1 + PORTS_PER_ELEMENT * i).zip(flows) {
-                *slot = f;
-            }
-        }
-        z
-    }
-}
-
-impl<const K: usize, const N: usize, const M: usize, const Q: usize> System<N, M, Q>
-    for GallerySystem<K, N>
-{
-    type Mode = [Mode; K];
-
-    fn rhs(&self, x: &[f64; N], modes: [Mode; K]) -> [f64; N] {
-        self.model.rhs(x, &self.inputs, &modes)
-    }
-
-    fn rhs_and_jacobian(&self, x: &[f64; N], modes: [Mode; K]) -> ([f64; N], [[f64; N]; N]) {
-        self.model.rhs_and_jacobian(x, &self.inputs, &modes)
-    }
-
-    fn rhs_and_quadratures(&self, x: &[f64; N], modes: [Mode; K]) -> ([f64; N], [f64; Q]) {
-        (
-            self.model.rhs(x, &self.inputs, &modes),
-            self.port_flows(x, &modes),
-        )
-    }
-
-    fn indicators(&self, x: &[f64; N]) -> [f64; M] {
-        self.model.indicators(x)
-    }
-
-    fn mode_side(&self, modes: [Mode; K], k: usize) -> bool {
-        Gallery::<K>::mode_side(&modes, k)
-    }
-
-    fn mode_after(&self, modes: [Mode; K], k: usize, upward: bool) -> [Mode; K] {
-        Gallery::<K>::mode_after(&modes, k, upward)
-    }
-
-    fn check(&self, x: &[f64; N]) -> Result<(), String> {
-        self.model.check(x).map_err(|e| e.0)
-    }
-
-    fn is_valid(&self, x: &[f64; N]) -> bool {
-        self.model.is_valid(x)
-    }
-
-    fn atol(&self, rtol: f64) -> [f64; N] {
-        let mut a = [0.0; N];
-        for i in 0..K {
-            let mut own = [0.0; valve_model::state::NQ];
-            for (k, slot) in own.iter_mut().enumerate() {
-                *slot = self
-                    .scale
-                    .get(Gallery::<K>::index(i, k))
-                    .copied()
-                    .unwrap_or(1.0);
-            }
-            for (k, t) in scales::atol(&own, rtol).into_iter().enumerate() {
-                if let Some(slot) = a.get_mut(Gallery::<K>::index(i, k)) {
-                    *slot = t;
-                }
-            }
-        }
-        a
-    }
-
-    fn surface_name(&self, k: usize) -> String {
-        let name = SURFACES
-            .get(k % N_LOCATED)
-            .map_or("a located surface", |s| s.name);
-        format!("element {}: {name}", k / N_LOCATED + 1)
-    }
-}
-
-/// The index of element `i`'s state `q` (one of [`q`]'s; `m1` and `p1` the gallery's).
-pub const fn index<const K: usize>(i: usize, state: usize) -> usize {
-    Gallery::<K>::index(i, state)
-}
-
-/// The gallery's pressure's index.
-pub const P_GALLERY: usize = q::P1;

@@ -53,7 +53,7 @@ fn elements_lift_at_their_balance_in_the_order_of_their_presets() {
     for e in &mut inputs.elements {
         (e.sigma_s, e.u) = (0.0, 0.0);
     }
-    let x0: [f64; N] = gallery.start(1e5, [1e5; K], 1e5);
+    let x0: [f64; N] = gallery.start(1e5, [1e5; K], [1e5; K]);
     let modes = gallery.modes_of(&x0, &inputs);
     let sys = GallerySystem::<K, N>::new(gallery.clone(), inputs);
     let mut solver: Integrator<N, _, Q> = Integrator::new(Config::default(), 0.0, x0, modes);

@@ -1,0 +1,16 @@
+//! The MultiCircuitValve FMU's C boundary: the shell's conformance tests
+//! (`shell/conformance/`), which every FMU of the workspace runs in both standards, for the
+//! multi-circuit valve.
+
+mod fmu {
+    pub use multi_circuit_valve::exports as fmi2;
+    pub use multi_circuit_valve::MultiCircuitValve as Model;
+    pub use multi_circuit_valve_fmi3::exports as fmi3;
+
+    /// `mSupply`, which the default supply flow raises.
+    pub const OUTPUT: u32 = 90;
+    pub const DRIVE: &[(u32, f64)] = &[];
+}
+
+#[path = "../../../shell/conformance/mod.rs"]
+mod conformance;
