@@ -245,6 +245,20 @@ impl<const K: usize> Gallery<K> {
         inputs: &GalleryInputs<K>,
         modes: &[Mode; K],
     ) -> ([f64; N], [[f64; N]; N]) {
+        let (f, jac, _) = self.rhs_jacobian_and_vents(x, inputs, modes);
+        (f, jac)
+    }
+
+    /// [`Gallery::rhs_and_jacobian`] with each element's flows out of the part (into its
+    /// circuit, through its magnet valve's exhaust, through its leak) and their gradients in
+    /// the gallery's state.
+    #[allow(clippy::type_complexity)]
+    pub fn rhs_jacobian_and_vents<const N: usize>(
+        &self,
+        x: &[f64; N],
+        inputs: &GalleryInputs<K>,
+        modes: &[Mode; K],
+    ) -> ([f64; N], [[f64; N]; N], [[(f64, [f64; N]); 3]; K]) {
         const {
             assert!(
                 N == NG + NE * K,
@@ -253,10 +267,18 @@ impl<const K: usize> Gallery<K> {
         };
         let mut f = [0.0; N];
         let mut jac = [[0.0; N]; N];
-        for i in 0..K {
+        let mut vents = [[(0.0, [0.0; N]); 3]; K];
+        for (i, out) in vents.iter_mut().enumerate() {
             let xd = Dual::<NQ>::vars(&Self::element_state(x, i), 0);
             let Some(e) = self.evaluate_element_own(&xd, inputs, modes, i) else {
                 continue;
+            };
+            let place = |local: &[f64; NQ], global: &mut [f64; N], add: bool| {
+                for (c, g) in local.iter().enumerate() {
+                    if let Some(cell) = global.get_mut(Self::index(i, c)) {
+                        *cell = if add { *cell + g } else { *g };
+                    }
+                }
             };
             for (r, fr) in e.dq.iter().enumerate() {
                 let row = Self::index(i, r);
@@ -264,14 +286,17 @@ impl<const K: usize> Gallery<K> {
                     continue;
                 };
                 *slot += fr.v;
-                for (c, g) in fr.d.iter().enumerate() {
-                    if let Some(cell) = jrow.get_mut(Self::index(i, c)) {
-                        *cell += g;
-                    }
-                }
+                place(&fr.d, jrow, true);
+            }
+            for (slot, flow) in out
+                .iter_mut()
+                .zip([e.sigma_s, e.sigma_mv_exh, e.sigma_leak])
+            {
+                slot.0 = flow.v;
+                place(&flow.d, &mut slot.1, false);
             }
         }
-        (f, jac)
+        (f, jac, vents)
     }
 
     /// The located indicators, element after element ([`surfaces::located_indicators`]).

@@ -94,6 +94,25 @@ impl<const K: usize, const N: usize, const M: usize, const Q: usize> System<N, M
         )
     }
 
+    fn rhs_jacobian_and_quadratures(
+        &self,
+        x: &[f64; N],
+        modes: [Mode; K],
+    ) -> ([f64; N], [[f64; N]; N], [f64; Q], [[f64; N]; Q]) {
+        let (f, jac, vents) = self.model.rhs_jacobian_and_vents(x, &self.inputs, &modes);
+        // The supply is an input, held: its gradient is zero.
+        let mut z = [0.0; Q];
+        let mut dz = [[0.0; N]; Q];
+        if let Some(slot) = z.first_mut() {
+            *slot = self.inputs.sigma_c;
+        }
+        let flows = vents.iter().flatten();
+        for ((slot, grad), (flow, d)) in z.iter_mut().zip(dz.iter_mut()).skip(1).zip(flows) {
+            (*slot, *grad) = (*flow, *d);
+        }
+        (f, jac, z, dz)
+    }
+
     fn indicators(&self, x: &[f64; N]) -> [f64; M] {
         self.model.indicators(x)
     }
