@@ -61,16 +61,17 @@ build_platforms() {
   # apply to the native build.
   CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUSTFLAGS='-C strip=symbols -C link-arg=-Wl,-rpath,$ORIGIN' \
     cargo zigbuild --release --lib -p protection_valve -p first_order_lag -p pressure_limiter -p air_compressor -p brake_circuit \
-      --target x86_64-unknown-linux-gnu.2.17
+      -p multi_circuit_valve --target x86_64-unknown-linux-gnu.2.17
   cargo zigbuild --release --lib -p protection_valve -p pressure_limiter -p air_compressor -p brake_circuit \
-    --target aarch64-unknown-linux-gnu.2.17
+    -p multi_circuit_valve --target aarch64-unknown-linux-gnu.2.17
   cargo build --release --lib -p protection_valve -p pressure_limiter -p air_compressor -p brake_circuit \
-    --target x86_64-pc-windows-gnu
+    -p multi_circuit_valve --target x86_64-pc-windows-gnu
   # The FMI 3.0 binaries: crates of their own over the models built without their FMI 2.0
   # functions, in builds of their own (one build would unify the features and put both
   # standards' functions into every binary).
   echo "== building the FMI 3.0 binaries of every FMU, for the same platforms"
-  local fmi3=(-p protection_valve_fmi3 -p pressure_limiter_fmi3 -p air_compressor_fmi3 -p brake_circuit_fmi3)
+  local fmi3=(-p protection_valve_fmi3 -p pressure_limiter_fmi3 -p air_compressor_fmi3 -p brake_circuit_fmi3
+    -p multi_circuit_valve_fmi3)
   CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUSTFLAGS='-C strip=symbols -C link-arg=-Wl,-rpath,$ORIGIN' \
     cargo zigbuild --release --lib "${fmi3[@]}" -p first_order_lag_fmi3 --target x86_64-unknown-linux-gnu.2.17
   cargo zigbuild --release --lib "${fmi3[@]}" --target aarch64-unknown-linux-gnu.2.17

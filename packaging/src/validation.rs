@@ -23,16 +23,29 @@ fn combination_ok(c: Causality, v: Variability, i: Initial) -> bool {
     }
 }
 
-/// `name` of the structured naming convention without array subscripts or quotes: a
-/// dotted `B-name`, or `der(` one `)` for a state derivative.
+/// `name` of the structured naming convention without quotes: dotted `B-name`s, each with
+/// optional array subscripts (`element[1].p2`, `a[1,2]`; FMI 2.0, 2.2.9), or `der(` one `)`
+/// for a state derivative.
 fn structured_name_ok(name: &str) -> bool {
     if let Some(inner) = name.strip_prefix("der(").and_then(|n| n.strip_suffix(')')) {
         return structured_name_ok(inner);
     }
     name.split('.').all(|part| {
-        let mut chars = part.chars();
-        matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
-            && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+        let (base, subscripts) = match part.split_once('[') {
+            Some((base, rest)) => (base, Some(rest)),
+            None => (part, None),
+        };
+        let mut chars = base.chars();
+        let base_ok = matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+            && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+        let subscripts_ok = subscripts.is_none_or(|rest| {
+            rest.strip_suffix(']').is_some_and(|inner| {
+                inner
+                    .split(',')
+                    .all(|n| !n.is_empty() && n.chars().all(|c| c.is_ascii_digit()))
+            })
+        });
+        base_ok && subscripts_ok
     })
 }
 
@@ -243,6 +256,29 @@ fn structure_problems<B>(vars: &[Variable<B>]) -> Vec<String> {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn structured_names_take_array_subscripts() {
+        for ok in [
+            "p2",
+            "gallery.p1",
+            "element[1].p2",
+            "a[1,2].b",
+            "der(element[4].xPV)",
+        ] {
+            assert!(structured_name_ok(ok), "{ok}");
+        }
+        for bad in [
+            "element[].p2",
+            "element[a].p2",
+            "element[1.p2",
+            "1x",
+            "a..b",
+            "element[1]x",
+        ] {
+            assert!(!structured_name_ok(bad), "{bad}");
+        }
+    }
     use super::*;
     use protection_valve::fmi::variables::{table, Binding, Counter};
 

@@ -211,7 +211,8 @@ both! {
 /// Twenty thousand random calls in random order with random arguments, the standard's own
 /// calls among them: every one returns a status, none panics inside the FMU (a caught panic
 /// would poison the instance and log "internal error"), and the instance always finds its way
-/// back through a reset.
+/// back through a reset. `CONFORMANCE_RANDOM_CALLS` sets another count (`./run test` gives the
+/// multi-circuit valve, whose random steps integrate four elements, 2 000 under valgrind).
 fn random_call_sequences_never_panic<A: Api>() {
     let vars = fmu::Model::variables();
     let real_vrs: Vec<u32> = vars.iter().map(|v| v.vr).chain([0, 9999]).collect();
@@ -224,7 +225,11 @@ fn random_call_sequences_never_panic<A: Api>() {
         let mut state: State = std::ptr::null_mut();
         let mut time = 0.0;
         let mut steps_done = 0;
-        for _ in 0..20000 {
+        let calls: usize = std::env::var("CONFORMANCE_RANDOM_CALLS")
+            .ok()
+            .and_then(|n| n.parse().ok())
+            .unwrap_or(20000);
+        for _ in 0..calls {
             let vr = [real_vrs[rng.below(real_vrs.len() as u64) as usize]];
             let status = match rng.below(17) {
                 0 | 15 => {
@@ -324,8 +329,8 @@ fn random_call_sequences_never_panic<A: Api>() {
         A::free_state(c, &mut state);
         A::free(c);
         println!("{steps_done} successful steps, {own} of the standard's own calls");
-        assert!(steps_done > 200, "only {steps_done} steps: the sequence hardly ran");
-        assert!(own > 1000, "only {own} of the standard's own calls");
+        assert!(steps_done > calls / 100, "only {steps_done} steps: the sequence hardly ran");
+        assert!(own > calls / 20, "only {own} of the standard's own calls");
     }
     assert!(!caught_panic::<A>("random"), "a panic was caught inside the FMU");
 }

@@ -16,7 +16,8 @@ from fmpy.validation import validate_fmu
 from conftest import FMU_DIR
 from pvfmu.runner import Fmu, Log, run, start_slave
 
-FMUS = ["ProtectionValve", "FirstOrderLag", "PressureLimiter", "Compressor", "BrakeCircuit"]
+FMUS = ["ProtectionValve", "FirstOrderLag", "PressureLimiter", "Compressor", "BrakeCircuit",
+        "MultiCircuitValve"]
 TIME_VR = 1_000_000_000
 
 
@@ -262,7 +263,7 @@ def test_the_event_indicators_are_read_as_variables(valve3):
 # The inputs that make each FMU move, for the runs of the second importer.
 MOVING = {"ProtectionValve": {"sigmaC": 0.01}, "FirstOrderLag": {"u": 1.0},
           "PressureLimiter": {"pMeasured": 9e5}, "Compressor": {"pDelivery": 8e5},
-          "BrakeCircuit": {"p2": 9e5}}
+          "BrakeCircuit": {"p2": 9e5}, "MultiCircuitValve": {"sigmaC": 0.02}}
 
 
 def ecos_run(path, inputs, steps, h, outputs):

@@ -154,7 +154,16 @@ COMPANIONS = {
     "PressureLimiter": ({"pMeasured": 8e5},
                         [(0.05, "pMeasured", 9e5), (0.2, "pMeasured", 8.5e5), (0.3, "pMeasured", 8.2e5)],
                         ["U"], 0.5),
+    # the supply fills the gallery past the elements' opening pressure; element 1's magnet
+    # valve is energised, then released
+    "MultiCircuitValve": ({"sigmaC": 0.02},
+                          [(0.3, "element[1].U", 24.0), (0.6, "element[1].U", 0.0)],
+                          ["gallery.p1", "element[1].p3", "element[2].xPV", "mSupply"], 1.0),
 }
+
+# The companions that evaluate the valve's model carry its powf: msvcrt's pow parts their
+# win64 results from Linux's in the last bits, as it parts the valve's (WIN64_BOUND).
+ROUNDS_ON_WIN64 = {"MultiCircuitValve"}
 
 
 @pytest.fixture(scope="session")
@@ -201,7 +210,10 @@ def test_companion_binaries_agree_on_every_platform(work, companions, name):
     for j, k in enumerate(recorded, start=1):
         dev = np.max(np.abs(win[:, j] - linux[:, j])) / np.ptp(linux[:, j])
         print(f"{name}: win64 {k} differs from linux by {dev:.1e} of its range")
-    assert win_text == text, f"{name}: the win64 binary's results differ from linux64's"
+        if name in ROUNDS_ON_WIN64:
+            assert dev <= WIN64_BOUND, f"{name}: {k} differs by {dev:.2e} of its range"
+    if name not in ROUNDS_ON_WIN64:
+        assert win_text == text, f"{name}: the win64 binary's results differ from linux64's"
 
 
 # FMI 3.0: each platform's folder and binary, and the FMI 2.0 binary of the same platform.

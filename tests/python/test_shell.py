@@ -31,6 +31,10 @@ FMUS = {
     "BrakeCircuit": dict(input="p2", drive={"p2": 9e5}, output="pReservoir", param="VBrake",
                          param_value=0.002, start="pReservoirStart", start_value=7e5,
                          readings=("pReservoir", "pBrake", "mTaken")),
+    "MultiCircuitValve": dict(input="sigmaC", drive={"sigmaC": 0.02}, output="gallery.p1",
+                              param="gallery.V1", param_value=3e-3, start="gallery.p1",
+                              start_value=6e5,
+                              readings=("gallery.p1", "element[1].p2", "element[2].xPV", "mSupply")),
 }
 
 
