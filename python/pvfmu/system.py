@@ -272,17 +272,26 @@ def mass_balance(final, valve_start):
 
 
 SYSTEMS = Path(__file__).resolve().parents[2] / "systems"
-FMU_NAMES = ["Compressor", "ProtectionValve", "BrakeCircuit", "PressureLimiter"]
+# The FMUs each system of systems/ is made of.
+SYSTEM_FMUS = {
+    "pressure-limiting": ["Compressor", "ProtectionValve", "BrakeCircuit", "PressureLimiter"],
+    "four-circuits": ["Compressor", "MultiCircuitValve", "BrakeCircuit", "PressureLimiter"],
+}
+FMU_NAMES = SYSTEM_FMUS["pressure-limiting"]
 
 
 def main():
-    """`python -m pvfmu.system pack FMU_DIR OUT`: the pressure-limiting system as an SSP package."""
+    """`python -m pvfmu.system pack FMU_DIR OUT [SYSTEM]`: a system of systems/ (by default
+    pressure-limiting; four-circuits) as an SSP package."""
     import sys
-    if len(sys.argv) != 4 or sys.argv[1] != "pack":
+    if len(sys.argv) not in (4, 5) or sys.argv[1] != "pack":
         sys.exit(main.__doc__)
+    name = sys.argv[4] if len(sys.argv) == 5 else "pressure-limiting"
+    if name not in SYSTEM_FMUS:
+        sys.exit(f"system {name!r}: expected one of {sorted(SYSTEM_FMUS)}")
     fmu_dir = Path(sys.argv[2])
-    out = pack(SYSTEMS / "pressure-limiting" / "SystemStructure.ssd",
-               [fmu_dir / f"{n}.fmu" for n in FMU_NAMES], sys.argv[3])
+    out = pack(SYSTEMS / name / "SystemStructure.ssd",
+               [fmu_dir / f"{n}.fmu" for n in SYSTEM_FMUS[name]], sys.argv[3])
     print(f"wrote {out}")
 
 

@@ -1,0 +1,164 @@
+"""Four circuits on the multi-circuit protection valve (systems/four-circuits): the compressor
+feeds the valve's gallery, elements 1 to 3 feed brake circuits with 20 L reservoirs by
+pressure, element 4 feeds auxiliary consumers without a reservoir by flow, one limiter per
+circuit. Run by the project's Jacobi master at 10 ms over fmpy: the fill-up sequence, the
+paper's control aim C1 before the defect, the independence of the intact circuits when the
+trailer line breaks at 100 s, and the air accounted for."""
+
+import math
+
+import numpy as np
+import pytest
+
+from conftest import FMU_DIR
+from pvfmu import system
+
+ELEMENTS = 4
+ELEMENT_VARS = ("xPV", "p2", "p3", "mCircuit", "mExhaust", "mLeak", "m2", "m3")
+CIRCUITS = ("circuit1", "circuit2", "circuit3")
+RECORD = (["valve.gallery.p1", "valve.gallery.m1", "valve.mSupply", "compressor.mDelivered"]
+          + [f"valve.element[{i}].{v}" for i in range(1, ELEMENTS + 1) for v in ELEMENT_VARS]
+          + [f"{c}.{v}" for c in (*CIRCUITS, "consumers4") for v in ("pReservoir", "pBrake", "mTaken", "mVented")]
+          + [f"limiter{i}.U" for i in range(1, ELEMENTS + 1)])
+LEAK_AT = 100.0
+TARGET, C1_BAND = 8.5e5, 0.5e5
+# the brake applications of circuits 1 and 2 (1 s every 10 s from 62 s and 64 s), and the
+# time after each in which the circuits sharing the gallery refill
+BRAKES = [62.0 + 10 * k for k in range(4)] + [64.0 + 10 * k for k in range(4)]
+REFILL = 3.0
+
+
+@pytest.fixture(scope="module")
+def ssp(tmp_path_factory):
+    fmus = [FMU_DIR / f"{n}.fmu" for n in system.SYSTEM_FMUS["four-circuits"]]
+    return system.pack(system.SYSTEMS / "four-circuits" / "SystemStructure.ssd", fmus,
+                       tmp_path_factory.mktemp("ssp") / "FourCircuits.ssp")
+
+
+@pytest.fixture(scope="module")
+def run(ssp):
+    return system.simulate(ssp, 0.01, record=RECORD, every=0.01)
+
+
+@pytest.fixture(scope="module")
+def starts(ssp):
+    s = system.load(ssp)
+    try:
+        return s.starts
+    finally:
+        s.close()
+
+
+def seated_balance(p, p2, p3):
+    """MODEL.md: the gallery pressure at which a seated piston lifts, from
+    (p1 - p3)*pi/4*d1^2 + (p2 - p1)*pi/4*d2^2 = cPV*x0PV."""
+    a1, a2 = math.pi / 4 * p["d1"] ** 2, math.pi / 4 * p["d2"] ** 2
+    return (p["cPV"] * p["x0PV"] + p3 * a1 - p2 * a2) / (a1 - a2)
+
+
+def element_params(final, i):
+    return {k: final["valve"][f"element[{i}].{k}"] for k in ("d1", "d2", "cPV", "x0PV")}
+
+
+def test_the_elements_lift_at_their_balance_in_the_order_of_their_presets(run):
+    t, out, final = run
+    lifts = []
+    for i in range(1, ELEMENTS + 1):
+        x = out[f"valve.element[{i}].xPV"]
+        k = int(np.argmax(x > 1e-5))
+        assert x[k] > 1e-5, f"element {i} never lifts"
+        p1 = out["valve.gallery.p1"][k]
+        balance = seated_balance(element_params(final, i), out[f"valve.element[{i}].p2"][k],
+                                 out[f"valve.element[{i}].p3"][k])
+        print(f"element {i}: lifts at {t[k]:.2f} s with the gallery at {p1 / 1e5:.4f} bar; "
+              f"its seated balance then {balance / 1e5:.4f} bar ({(p1 - balance) / balance:+.2%})")
+        assert abs(p1 - balance) <= 0.01 * balance
+        lifts.append(t[k])
+    # equal presets together, then the others in the order of their presets
+    assert abs(lifts[0] - lifts[1]) <= 0.01
+    assert lifts[1] < lifts[2] < lifts[3]
+
+
+def brake_free(t):
+    """The instants of no brake application and no refill after one."""
+    free = np.ones_like(t, dtype=bool)
+    for b in BRAKES:
+        free &= ~((t >= b) & (t < b + 1.0 + REFILL))
+    return free
+
+
+def test_c1_holds_on_every_circuit_with_a_reservoir_before_the_defect(run):
+    t, out, _ = run
+    for c in CIRCUITS:
+        p = out[f"{c}.pReservoir"]
+        first = int(np.argmax(p >= TARGET))
+        assert p[first] >= TARGET, f"{c} never reached the target"
+        held = (t >= t[first]) & (t < LEAK_AT)
+        quiet = held & brake_free(t)
+        print(f"{c}: the target first reached at {t[first]:.2f} s; then {p[held].min() / 1e5:.3f} .. "
+              f"{p[held].max() / 1e5:.3f} bar, {p[quiet].min() / 1e5:.3f} .. {p[quiet].max() / 1e5:.3f} "
+              f"bar brake applications aside")
+        assert np.all(np.abs(p[quiet] - TARGET) <= C1_BAND), c
+    p4 = out["consumers4.pReservoir"]
+    first = int(np.argmax(p4 >= TARGET))
+    held = (t >= t[first]) & (t < LEAK_AT)
+    print(f"circuit 4 (no reservoir; its on/off limiter): {p4[held].min() / 1e5:.3f} .. "
+          f"{p4[held].max() / 1e5:.3f} bar before the defect (meeting C1 there is the control issue's)")
+
+
+def test_the_intact_circuits_keep_their_air_when_the_trailer_line_breaks(run, starts):
+    t, out, final = run
+    defective = element_params(final, 3)
+    closing = 1e5 + 4 * defective["cPV"] * defective["x0PV"] / (math.pi * defective["d1"] ** 2)
+    after = t > LEAK_AT + 0.5
+    p3 = out["circuit3.pReservoir"]
+    print(f"the trailer line breaks at {LEAK_AT} s: circuit 3 falls to {p3[after].min() / 1e5:.3f} bar")
+    assert p3[-1] < 1.5e5
+    gallery = out["valve.gallery.p1"][after]
+    print(f"element 3's equal-pressure closing pressure {closing / 1e5:.3f} bar; the gallery then "
+          f"{gallery.min() / 1e5:.3f} .. {gallery.max() / 1e5:.3f} bar")
+    for c, i in (("circuit1", 1), ("circuit2", 2), ("consumers4", 4)):
+        p = out[f"{c}.pReservoir"]
+        released = after & (out[f"limiter{i}.U"] == 0.0)
+        energised = after & (out[f"limiter{i}.U"] > 0.0)
+        print(f"{c}: after the break {p[after].min() / 1e5:.3f} .. {p[after].max() / 1e5:.3f} bar; "
+              f"{p[released].min() / 1e5 if released.any() else float('nan'):.3f} bar at least while "
+              f"its limiter has released its element")
+        if released.any():
+            assert p[released].min() >= closing - 100e2, c
+        # an energised element keeps its circuit's pressure
+        if energised.any():
+            assert p[energised].min() >= min(p[energised][0], TARGET - C1_BAND) - 100e2, c
+    # Once the intact circuits have drawn the gallery down (10 s after the break), the
+    # defective element throttles it between its closing pressure and its opening pressure
+    # with its circuit empty: an overflow valve on the broken line.
+    opening = seated_balance(defective, 1e5, 1e5)
+    settled = out["valve.gallery.p1"][t > LEAK_AT + 10.0]
+    print(f"the gallery 10 s after the break: {settled.min() / 1e5:.3f} .. {settled.max() / 1e5:.3f} bar, "
+          f"element 3 closing at {closing / 1e5:.3f} bar and opening at {opening / 1e5:.3f} bar")
+    assert settled.min() >= closing - 100e2 and settled.max() <= opening + 300e2
+
+
+R_AIR = 287.0
+
+
+def test_the_air_is_accounted_for(run, starts):
+    """What every volume gained is what the compressor delivered less what left through the
+    exhausts and leaks, within 1e-4 of the delivered (the air in transit over a step)."""
+    t, out, final = run
+    v = final["valve"]
+    valve_air = lambda k: out["valve.gallery.m1"][k] + sum(
+        out[f"valve.element[{i}].m2"][k] + out[f"valve.element[{i}].m3"][k] for i in range(1, ELEMENTS + 1))
+
+    def circuit_air(c, k):
+        f = final[c]
+        return (out[f"{c}.pReservoir"][k] * f["VReservoir"] + out[f"{c}.pBrake"][k] * f["VBrake"]) / (R_AIR * f["TCircuit"])
+    circuits = (*CIRCUITS, "consumers4")
+    gained = valve_air(-1) - valve_air(0) + sum(circuit_air(c, -1) - circuit_air(c, 0) for c in circuits)
+    left = sum(v[f"element[{i}].mExhaust"] + v[f"element[{i}].mLeak"] for i in range(1, ELEMENTS + 1)) + \
+        sum(final[c]["mVented"] for c in circuits)
+    delivered = out["compressor.mDelivered"][-1]
+    residue = delivered - left - gained
+    print(f"{delivered:.4f} kg delivered, {left:.4f} kg vented and leaked; {residue / delivered:+.2e} of "
+          f"the delivered unaccounted for")
+    assert abs(residue) < 1e-4 * delivered
