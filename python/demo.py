@@ -1,8 +1,10 @@
 """The main job: the paper's three experiments (section 4) through the FMU with fmpy
 (co-simulation, 1 ms communication step, default tolerance), with a CSV and a figure each and a
 summary table; then the coupled air-brake supply (`coupled`: the SSP system of
-systems/pressure-limiting run by the project's master at 10 ms), with its CSV and figure.
-`--write-reference` also rewrites the reference results under extra/."""
+systems/pressure-limiting run by the project's master at 10 ms), with its CSV and figure;
+then the four circuits on the multi-circuit valve (`four-circuits`: systems/four-circuits
+at 10 ms), with its CSV and figure. `--write-reference` also rewrites the reference results
+under extra/."""
 
 import argparse
 import sys
@@ -21,6 +23,16 @@ from pvfmu import system  # noqa: E402
 FMU = ROOT / "target" / "fmu" / "ProtectionValve.fmu"
 SSP = ROOT / "target" / "ssp" / "PressureLimiting.ssp"
 COUPLED = "coupled"
+FOUR = "four-circuits"
+FOUR_SSP = ROOT / "target" / "ssp" / "FourCircuits.ssp"
+# The four-circuit run's columns: (CSV name, component.variable).
+FOUR_COLUMNS = ([("pGallery", "valve.gallery.p1")]
+                + [(f"pReservoir{i}", f"circuit{i}.pReservoir") for i in (1, 2, 3)]
+                + [("p4", "valve.element[4].p2")]
+                + [(f"xPV{i}", f"valve.element[{i}].xPV") for i in range(1, 5)]
+                + [(f"U{i}", f"limiter{i}.U") for i in range(1, 5)]
+                + [("sigmaC", "compressor.sigmaC"), ("mDelivered", "compressor.mDelivered")])
+LEAK_AT = 100.0
 # The coupled run's columns: (CSV name, component.variable).
 COUPLED_COLUMNS = [("p1", "valve.p1"), ("p2", "valve.p2"), ("pReservoir", "circuit.pReservoir"),
                    ("pBrake", "circuit.pBrake"), ("xPV", "valve.xPV"), ("xMV", "valve.xMV"),
@@ -160,6 +172,77 @@ def plot_coupled(path, t, c, step):
     plt.close(fig)
 
 
+def four_circuits(out, step=0.01):
+    """The four circuits at communication step `step`: CSV, figure and a line of figures."""
+    import time
+
+    t0 = time.perf_counter()
+    t, res, _ = system.simulate(FOUR_SSP, step, record=[v for _, v in FOUR_COLUMNS], every=step)
+    wall = time.perf_counter() - t0
+    cols = {name: res[v] for name, v in FOUR_COLUMNS}
+    with open(out / f"{FOUR}.csv", "w") as f:
+        f.write(",".join(["time"] + list(cols)) + "\n")
+        for i, ti in enumerate(t):
+            f.write(",".join([f"{ti:.9g}"] + [f"{c[i]:.9g}" for c in cols.values()]) + "\n")
+    plot_four(out / f"{FOUR}.png", t, cols, step)
+    lifts = [t[int(np.argmax(cols[f"xPV{i}"] > 1e-5))] for i in range(1, 5)]
+    after = t > LEAK_AT + 10.0
+    return {
+        "elements lift at": ", ".join(f"{x:.2f}" for x in lifts) + " s",
+        "gallery 10 s after the break": f"{cols['pGallery'][after].min() / 1e5:.3f} .. "
+                                        f"{cols['pGallery'][after].max() / 1e5:.3f} bar",
+        "circuits 1, 2 after the break at least": ", ".join(
+            f"{cols[f'pReservoir{i}'][t > LEAK_AT].min() / 1e5:.3f}" for i in (1, 2)) + " bar",
+        "delivered": f"{cols['mDelivered'][-1]:.4f} kg",
+        "wall": f"{wall:.2f} s for {len(t) - 1} points",
+    }
+
+
+def plot_four(path, t, c, step):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    matplotlib.rcParams["svg.hashsalt"] = "pv"
+    fig, ax = plt.subplots(3, 1, figsize=(12, 11), sharex=True)
+    a = ax[0]
+    a.plot(t, c["pGallery"] / 1e5, label="gallery (input chamber of every element)", lw=1.2, color="k")
+    for i, lab in [(1, "circuit 1 (service brakes)"), (2, "circuit 2 (service brakes)"),
+                   (3, "circuit 3 (trailer supply; line broken at 100 s)")]:
+        a.plot(t, c[f"pReservoir{i}"] / 1e5, label=f"{lab}, reservoir", lw=0.9)
+    a.plot(t, c["p4"] / 1e5, label="circuit 4 (auxiliary consumers, no reservoir): element 4's p2", lw=0.6)
+    for y in (8.0, 9.0):
+        a.axhline(y, color="k", ls=":", lw=0.8)
+    a.axhline(8.5, color="k", ls="--", lw=0.8, label="limiters' target, +- 500 mbar")
+    a.axvline(LEAK_AT, color="C3", ls="-.", lw=0.8)
+    a.set_ylabel("pressure [bar]")
+    a.legend(loc="lower right", fontsize=7)
+    a = ax[1]
+    for i in range(1, 5):
+        a.plot(t, c[f"xPV{i}"] * 1e3, label=f"element {i} piston stroke", lw=0.9)
+    a.set_ylabel("stroke [mm]")
+    a.legend(loc="upper right", fontsize=7)
+    a = ax[2]
+    for i in range(1, 5):
+        a.plot(t, c[f"U{i}"] + 0.6 * (i - 1), label=f"limiter {i}: U (offset {0.6 * (i - 1):.1f} V)", lw=0.7)
+    a.set_ylabel("voltage [V]")
+    b = a.twinx()
+    b.plot(t, c["sigmaC"] * 1e3, color="C7", lw=0.8, ls="--", label="compressor delivery")
+    b.set_ylabel("flow [g/s]")
+    lines = a.get_lines() + b.get_lines()
+    a.legend(lines, [ln.get_label() for ln in lines], loc="center left", fontsize=7)
+    a.set_xlabel("time [s]")
+    for a in ax.flat:
+        a.grid(True, alpha=0.3)
+    fig.suptitle("Four circuits on one multi-circuit protection valve: fill-up from 1 bar, brake "
+                 f"applications on 1 and 2,\ncircuit 3's line broken at {LEAK_AT:g} s "
+                 f"(SSP system, the project's master, {step * 1e3:g} ms communication step)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90, metadata={"Software": None})
+    plt.close(fig)
+
+
 def summarise(scn, res, wall):
     t = res["time"]
     cs = crossings(t, res["xPV"], 1e-5)
@@ -188,8 +271,8 @@ def summarise(scn, res, wall):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("experiments", nargs="*", default=NAMES + [COUPLED],
-                    help=f"scenario names and {COUPLED!r} (default: all three and {COUPLED!r})")
+    ap.add_argument("experiments", nargs="*", default=NAMES + [COUPLED, FOUR],
+                    help=f"scenario names, {COUPLED!r} and {FOUR!r} (default: all of them)")
     ap.add_argument("--write-reference", action="store_true", help="rewrite the FMI cross-check files under extra/")
     ap.add_argument("--results", default=str(RESULTS), help="output folder (default results/)")
     args = ap.parse_args(argv)
@@ -198,7 +281,7 @@ def main(argv=None):
     out = Path(args.results)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
-    for name in [n for n in args.experiments if n != COUPLED]:
+    for name in [n for n in args.experiments if n not in (COUPLED, FOUR)]:
         scn = Scenario.load(name)
         print(f"== {scn.title}: {scn.stop_time} s")
 
@@ -227,6 +310,14 @@ def main(argv=None):
         print(f"\n== the coupled air-brake supply ({SSP.relative_to(ROOT)}), 150 s at 10 ms")
         figures = coupled(out)
         print(f"   wrote {out / COUPLED}.csv and .png")
+        for k, v in figures.items():
+            print(f"   {k}: {v}")
+    if FOUR in args.experiments:
+        if not FOUR_SSP.exists():
+            sys.exit(f"{FOUR_SSP} is missing: run ./run build")
+        print(f"\n== four circuits on the multi-circuit valve ({FOUR_SSP.relative_to(ROOT)}), 150 s at 10 ms")
+        figures = four_circuits(out)
+        print(f"   wrote {out / FOUR}.csv and .png")
         for k, v in figures.items():
             print(f"   {k}: {v}")
     return 0

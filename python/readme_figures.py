@@ -87,6 +87,14 @@ FIGURES = [
      "tests/python/test_scenarios.py", "assert band_failures(scn, res) == []"),
     ("asserts two noise seeds of each, every estimate within 3 standard errors of the truth",
      "tests/python/test_identify.py", 'assert abs(z) <= 3.0, f"{k}: {z:+.2f} standard errors from the truth"'),
+    ("each with the gallery within 0.6 % of its seated force balance at that instant (MODEL.md; asserted within 1 %)",
+     "tests/python/test_four_circuits.py", "assert abs(p1 - balance) <= 0.01 * balance"),
+    ("the target (80.74 s) until the break, brake applications included (asserted within +- 500 mbar)",
+     "tests/python/test_four_circuits.py", "assert np.all(np.abs(p[held] - TARGET) <= C1_BAND), c"),
+    ("asserted: the intact circuits at or above 5.00 bar less 100 mbar",
+     "tests/python/test_four_circuits.py", "assert p[released].min() >= closing - 100e2, c"),
+    ("unaccounted for (the air in transit between FMUs over the last step; asserted below 1e-4)",
+     "tests/python/test_four_circuits.py", "assert abs(residue) < 1e-4 * delivered"),
 ]
 
 HEADER = """# What the tests assert

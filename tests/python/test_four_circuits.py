@@ -98,7 +98,8 @@ def test_c1_holds_on_every_circuit_with_a_reservoir_before_the_defect(run):
         print(f"{c}: the target first reached at {t[first]:.2f} s; then {p[held].min() / 1e5:.3f} .. "
               f"{p[held].max() / 1e5:.3f} bar, {p[quiet].min() / 1e5:.3f} .. {p[quiet].max() / 1e5:.3f} "
               f"bar brake applications aside")
-        assert np.all(np.abs(p[quiet] - TARGET) <= C1_BAND), c
+        # C1 asks it brake applications aside; it holds through them too
+        assert np.all(np.abs(p[held] - TARGET) <= C1_BAND), c
     p4 = out["consumers4.pReservoir"]
     first = int(np.argmax(p4 >= TARGET))
     held = (t >= t[first]) & (t < LEAK_AT)
