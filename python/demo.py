@@ -93,6 +93,14 @@ def plot(path, scn, res):
     plt.close(fig)
 
 
+def write_columns(path, t, cols):
+    """A system run's CSV: time, then each named column."""
+    with open(path, "w") as f:
+        f.write(",".join(["time"] + list(cols)) + "\n")
+        for i, ti in enumerate(t):
+            f.write(",".join([f"{ti:.9g}"] + [f"{c[i]:.9g}" for c in cols.values()]) + "\n")
+
+
 def coupled(out, step=0.01):
     """The coupled system at communication step `step`: CSV, figure and a line of figures."""
     import time
@@ -101,10 +109,7 @@ def coupled(out, step=0.01):
     t, res, _ = system.simulate(SSP, step, record=[v for _, v in COUPLED_COLUMNS], every=step)
     wall = time.perf_counter() - t0
     cols = {name: res[v] for name, v in COUPLED_COLUMNS}
-    with open(out / f"{COUPLED}.csv", "w") as f:
-        f.write(",".join(["time"] + list(cols)) + "\n")
-        for i, ti in enumerate(t):
-            f.write(",".join([f"{ti:.9g}"] + [f"{c[i]:.9g}" for c in cols.values()]) + "\n")
+    write_columns(out / f"{COUPLED}.csv", t, cols)
     plot_coupled(out / f"{COUPLED}.png", t, cols, step)
     p = cols["pReservoir"]
     first = int(np.argmax(p >= 8.5e5))
@@ -180,10 +185,7 @@ def four_circuits(out, step=0.01):
     t, res, _ = system.simulate(FOUR_SSP, step, record=[v for _, v in FOUR_COLUMNS], every=step)
     wall = time.perf_counter() - t0
     cols = {name: res[v] for name, v in FOUR_COLUMNS}
-    with open(out / f"{FOUR}.csv", "w") as f:
-        f.write(",".join(["time"] + list(cols)) + "\n")
-        for i, ti in enumerate(t):
-            f.write(",".join([f"{ti:.9g}"] + [f"{c[i]:.9g}" for c in cols.values()]) + "\n")
+    write_columns(out / f"{FOUR}.csv", t, cols)
     plot_four(out / f"{FOUR}.png", t, cols, step)
     lifts = [t[int(np.argmax(cols[f"xPV{i}"] > 1e-5))] for i in range(1, 5)]
     after = t > LEAK_AT + 10.0

@@ -88,7 +88,13 @@ pub struct ElementInputs {
 impl<const K: usize> Default for GalleryInputs<K> {
     /// The single valve's default inputs for every element.
     fn default() -> Self {
-        let i = super::state::Inputs::default();
+        Self::uniform(&super::state::Inputs::default())
+    }
+}
+
+impl<const K: usize> GalleryInputs<K> {
+    /// The single valve's inputs `i`, the supply's the part's and the rest every element's.
+    pub fn uniform(i: &super::state::Inputs) -> Self {
         GalleryInputs {
             sigma_c: i.d[d::SIGMA_C],
             t_c: i.d[d::TC],
@@ -420,21 +426,6 @@ mod tests {
     const N1: usize = NG + NE;
     const N3: usize = NG + 3 * NE;
 
-    fn single_inputs(i: &Inputs) -> GalleryInputs<1> {
-        GalleryInputs {
-            sigma_c: i.d[d::SIGMA_C],
-            t_c: i.d[d::TC],
-            t_env: i.d[d::TENV],
-            p_env: i.d[d::PENV],
-            elements: [ElementInputs {
-                sigma_s: i.d[d::SIGMA_S],
-                t_s: i.d[d::TS],
-                p_circuit: i.d[d::P_CIRCUIT],
-                u: i.u,
-            }],
-        }
-    }
-
     /// One element on a gallery of the single valve's input chamber is the single valve, to
     /// the bit, in every hybrid mode the fill-up passes and with the magnet valve on.
     #[test]
@@ -453,7 +444,7 @@ mod tests {
             inputs.u = u;
             let mode = Mode::of_state(&x, &inputs, &p);
             let single = crate::jacobian::rhs_and_jacobian(&p, &x, &inputs.d, inputs.u, mode);
-            let gi = single_inputs(&inputs);
+            let gi = GalleryInputs::<1>::uniform(&inputs);
             let xs: [f64; N1] = x;
             let (f, jac) = g.rhs_and_jacobian(&xs, &gi, &[mode]);
             assert_eq!(f, single.0);
