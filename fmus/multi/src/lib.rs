@@ -8,9 +8,12 @@
 //! |---|---|
 //! | [`system`] | the gallery with its elements as the solver's [`hybrid_solver::System`], driven by held inputs |
 //! | [`variables`] | the variable table: the part's rows and each element's, with value references by rule |
+//! | [`own_names`] | the names of the rows the part adds to each element (shared with `build.rs`, which makes every element's name) |
 //! | [`part`] | the part as the FMI shell's [`fmi_shell::Model`]: values, start, step, circuit port accounting |
 //! | [`part_state`] | its share of a serialised FMU state, checked when read |
 
+mod built;
+pub mod own_names;
 pub mod part;
 pub mod part_state;
 pub mod system;

@@ -9,12 +9,8 @@
 //! parameters from 100 in the model of record's order); the part's own rows lie below 1000
 //! in the same groups.
 
-use std::sync::{Mutex, OnceLock};
-
-/// A table built for a number of elements.
-type Built = (usize, Vec<Variable>);
-/// An element's name made: the element, the model of record's name, the element's.
-type Named = (usize, &'static str, &'static str);
+use crate::built;
+use crate::own_names;
 
 use fmi_shell::model_fields::{Field, Role, Type};
 use fmi_shell::variable::{declared_row, Initial};
@@ -164,8 +160,8 @@ const SUPPLIED: Field = Field::new(
     "mass into the gallery through the supply (sigmaC) since the start: the part's air changes by mSupply less every element's mCircuit, mExhaust and mLeak",
 );
 
-const CIRCUIT_STEP: Field = Field::new(Role::Output, "sigmaCircuitStep", "kg/s", 0.0, "mean flow into the element's circuit over the last communication step (the change of mCircuit over it, divided by it; 0 before the first step): hand it to a circuit connected by pressure, and it receives exactly the element's air");
-const CIRCUIT_NEXT: Field = Field::new(Role::Output, "sigmaCircuitNext", "kg/s", 0.0, "flow to hand the element's circuit for the next communication step: the port's flow at the end of the last one plus the air the circuit has been handed too little so far through this output");
+const CIRCUIT_STEP: Field = Field::new(Role::Output, own_names::CIRCUIT_STEP, "kg/s", 0.0, "mean flow into the element's circuit over the last communication step (the change of mCircuit over it, divided by it; 0 before the first step): hand it to a circuit connected by pressure, and it receives exactly the element's air");
+const CIRCUIT_NEXT: Field = Field::new(Role::Output, own_names::CIRCUIT_NEXT, "kg/s", 0.0, "flow to hand the element's circuit for the next communication step: the port's flow at the end of the last one plus the air the circuit has been handed too little so far through this output");
 
 /// Value-reference offsets of the groups, within a part or an element.
 pub mod vr {
@@ -190,26 +186,10 @@ pub const fn element_base(i: usize) -> u32 {
 /// The states the gallery owns: `m1`, `p1`.
 const GALLERY_STATES: [usize; 2] = [q::M1, q::P1];
 
-/// `name` as a `'static` string, made once per process: the table's names are built once.
-fn leak(name: String) -> &'static str {
-    Box::leak(name.into_boxed_str())
-}
-
-/// The element's name of a variable of the model of record (made once per element and
-/// name).
+/// The element's name of a variable of the model of record (the build script's constant; a
+/// name it does not know, which the table's test would find, stays the model of record's).
 fn element_name(i: usize, name: &'static str) -> &'static str {
-    static NAMES: OnceLock<Mutex<Vec<Named>>> = OnceLock::new();
-    let names = NAMES.get_or_init(Default::default);
-    let mut held = match names.lock() {
-        Ok(guard) => guard,
-        Err(poisoned) => poisoned.into_inner(),
-    };
-    if let Some((_, _, made)) = held.iter().find(|(e, n, _)| *e == i && *n == name) {
-        return made;
-    }
-    let made = leak(format!("element[{}].{name}", i + 1));
-    held.push((i, name, made));
-    made
+    built::element_name(i, name).unwrap_or(name)
 }
 
 /// The declared field of element `i`'s input `INPUTS[k]`, under the element's name: its
@@ -244,25 +224,14 @@ fn element_output(k: usize) -> bool {
     OUTPUTS.get(k).is_some_and(|o| o.field.name != "T1")
 }
 
-/// The table of `K` elements: built once per process (the dependency lists take a few
-/// million instructions to derive), cloned for each instance.
+/// The table of `K` elements, made for each instance from the declared fields and the build
+/// script's names and dependency lists (so that nothing of it outlives the instance, nor the
+/// library when an importer unloads it).
 pub fn table<const K: usize>() -> Vec<Variable> {
-    static TABLES: OnceLock<Mutex<Vec<Built>>> = OnceLock::new();
-    let tables = TABLES.get_or_init(Default::default);
-    let mut held = match tables.lock() {
-        Ok(guard) => guard,
-        Err(poisoned) => poisoned.into_inner(),
-    };
-    if let Some((_, t)) = held.iter().find(|(k, _)| *k == K) {
-        return t.clone();
-    }
-    let t = build(K);
-    held.push((K, t.clone()));
-    t
+    build(K)
 }
 
 fn build(k_elements: usize) -> Vec<Variable> {
-    let structure = valve_model::structure::derive();
     let defaults = Params::default();
     let start = valve_model::state::start_with(&defaults, |_| None);
     let mut v = Vec::new();
@@ -275,7 +244,7 @@ fn build(k_elements: usize) -> Vec<Variable> {
     for (n, k) in GALLERY_STATES.into_iter().enumerate() {
         let Some(spec) = STATES.get(k) else { continue };
         let f = Field {
-            name: leak(format!("gallery.{}", spec.field.name)),
+            name: built::gallery_name(spec.field.name).unwrap_or(spec.field.name),
             ..spec.field
         };
         let mut row = declared_row(&f, vr::STATE + n as u32, Binding::State(0, k));
@@ -313,7 +282,7 @@ fn build(k_elements: usize) -> Vec<Variable> {
         v.push(declared_row(f, vr::COUNTER + n as u32, Binding::Counter(n)));
     }
     for i in 0..k_elements {
-        element_rows(&mut v, i, &structure, &start);
+        element_rows(&mut v, i, &start);
     }
     for row in v.iter_mut() {
         if row.unit == "Pa" {
@@ -324,12 +293,7 @@ fn build(k_elements: usize) -> Vec<Variable> {
 }
 
 /// Element `i`'s rows.
-fn element_rows(
-    v: &mut Vec<Variable>,
-    i: usize,
-    structure: &valve_model::structure::Structure,
-    start: &valve_model::state::State,
-) {
+fn element_rows(v: &mut Vec<Variable>, i: usize, start: &valve_model::state::State) {
     let base = element_base(i);
     let named = |f: &Field| Field {
         name: element_name(i, f.name),
@@ -358,15 +322,18 @@ fn element_rows(
         row.depends_on = Vec::new();
         v.push(row);
     }
-    for (n, k) in [q::P2, q::P3].into_iter().enumerate() {
-        let Some(state) = STATES.get(k) else { continue };
-        let name = element_name(i, leak(format!("{}Start", state.field.name)));
+    for (n, (k, start_name)) in [q::P2, q::P3]
+        .into_iter()
+        .zip(own_names::STARTS)
+        .enumerate()
+    {
+        let name = element_name(i, start_name);
         let f = Field::new(Role::Parameter, name, "Pa", 0.0, "start value of the chamber pressure, as a parameter: the same value as the state's own start (set either), for importers that set start values of parameters and inputs only").min(0.0);
         let mut row = declared_row(&f, base + vr::START + n as u32, Binding::Start(i, k));
         row.start = start.get(k).copied();
         v.push(row);
     }
-    let outputs = OUTPUTS.iter().zip(&structure.outputs).enumerate();
+    let outputs = OUTPUTS.iter().zip(built::OUTPUTS).enumerate();
     for (n, (k, (o, knowns))) in outputs.filter(|(k, _)| element_output(*k)).enumerate() {
         let mut row = declared_row(
             &named(&o.field),
@@ -425,12 +392,18 @@ mod tests {
         assert!(t
             .iter()
             .all(|r| !r.name.contains("V1") || r.name == "gallery.V1"));
-        // built once: a second call gives the same rows with the same names
-        let again = table::<4>();
-        assert_eq!(again.len(), t.len());
-        assert!(again
-            .iter()
-            .zip(&t)
-            .all(|(a, b)| std::ptr::eq(a.name, b.name)));
+        // every element row has its element's name (the build script knew every name)
+        for r in t.iter().filter(|r| r.vr >= 1000) {
+            let i = r.vr / 1000;
+            assert!(
+                r.name.starts_with(&format!("element[{i}].")),
+                "{} at {}",
+                r.name,
+                r.vr
+            );
+        }
+        for r in t.iter().filter(|r| r.vr < 1000) {
+            assert!(!r.name.starts_with("element["), "{}", r.name);
+        }
     }
 }
