@@ -164,8 +164,11 @@ class FmuComponent:
 MASTERS = ("jacobi", "gauss-seidel")
 
 
+CLOCKS = ("seconds", "nanoseconds")
+
+
 def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=None, components=None,
-             extrapolate=False, starts=None):
+             extrapolate=False, starts=None, clock="seconds"):
     """Run the system with communication step `step` until `stop` (the DefaultExperiment's
     by default), by the `master` ("jacobi" or "gauss-seidel"; the latter steps the components
     in `order`, by default the `.ssd`'s element order). `components` maps names of the
@@ -173,9 +176,21 @@ def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=
     `starts` ({"component.variable": value}) sets start values beyond (or instead of) the
     `.ssd`'s parameter bindings. Returns (time, {"component.variable": array}) sampled every
     `every` seconds, and the final Real values of every component as
-    `final[component][variable]`."""
+    `final[component][variable]`. `clock="nanoseconds"` hands the FMUs the times a master
+    counting whole nanoseconds hands them, as libcosim does: `t_k = k*h_ns/1e9` and the step
+    `t_(k+1) - t_k`, which differs from `step` in the last bits."""
     if master not in MASTERS:
         raise ValueError(f"master {master!r}: expected one of {MASTERS}")
+    if clock not in CLOCKS:
+        raise ValueError(f"clock {clock!r}: expected one of {CLOCKS}")
+    step_ns = int(round(step * 1e9))
+
+    def at(k):
+        """The communication point `k` and the step from it, as the clock counts them."""
+        if clock == "seconds":
+            return k * step, step
+        t_k = k * step_ns / 1e9
+        return t_k, (k + 1) * step_ns / 1e9 - t_k
     sys_ = load(ssp)
     stop = sys_.stop_time if stop is None else stop
     names = list(sys_.components)
@@ -212,17 +227,18 @@ def simulate(ssp, step, stop=None, record=(), every=0.1, master="jacobi", order=
                 rows.append([get() for _, get in rec])
             if k == n:
                 break
+            t_k, h_k = at(k)
             if master == "jacobi":
                 values = [(parts[b], bv, value(a, av)) for a, av, b, bv in links]
                 for b, bv, v in values:
                     b.set(bv, v)
                 for name in order:
-                    parts[name].do_step(t, step)
+                    parts[name].do_step(t_k, h_k)
             else:
                 for name in order:
                     for a, av, bv in into[name]:
                         parts[name].set(bv, value(a, av))
-                    parts[name].do_step(t, step)
+                    parts[name].do_step(t_k, h_k)
             t = (k + 1) * step
         data = np.array(rows)
         out = {key: data[:, i] for i, (key, _) in enumerate(rec)}
