@@ -10,15 +10,14 @@ run, printed and never asserted:
 Wall times on a shared machine vary by 20-30 % between runs: compare within one run."""
 
 import sys
-import tempfile
 import time
-import zipfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 
 from pvfmu import system  # noqa: E402
+from pvfmu.libcosim import run as libcosim_run  # noqa: E402
 from pvfmu.runner import Fmu, Log  # noqa: E402
 
 FMU_DIR = ROOT / "target" / "fmu"
@@ -55,20 +54,6 @@ def single_and_multi():
           f"(the four together {four[0] / valve[0]:.2f}), at {four[1] / max(valve[1], 1):.2f} of its steps")
 
 
-def libcosim_run(ssp, h, stop):
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-
-    log_output_level(CosimLogLevel.WARNING)
-    with tempfile.TemporaryDirectory() as root:
-        with zipfile.ZipFile(ssp) as z:
-            z.extractall(root)
-        ex = CosimExecution.from_ssp_file(root, step_size=int(round(h * 1e9)))
-        t0 = time.perf_counter()
-        assert ex.simulate_until(target_time=int(round(stop * 1e9)))
-        return time.perf_counter() - t0
-
-
 def four_circuits(stop=150.0):
     ssp = ROOT / "target" / "ssp" / "FourCircuits.ssp"
     print(f"the four-circuit system, {stop:g} s:")
@@ -76,7 +61,7 @@ def four_circuits(stop=150.0):
         t0 = time.perf_counter()
         system.simulate(ssp, h, stop=stop, record=[], every=1.0)
         ours = time.perf_counter() - t0
-        theirs = libcosim_run(ssp, h, stop)
+        theirs, _ = libcosim_run(ssp, [], stop, h)
         print(f"  at {h * 1e3:g} ms: the project's master {ours:6.2f} s ({stop / ours:5.1f}x real time), "
               f"libcosim {theirs:6.2f} s ({stop / theirs:5.1f}x real time)")
 

@@ -12,6 +12,7 @@ import pytest
 
 from conftest import FMU_DIR
 from pvfmu import system
+from pvfmu.libcosim import run as libcosim_run
 
 ELEMENTS = 4
 ELEMENT_VARS = ("xPV", "p2", "p3", "mCircuit", "mExhaust", "mLeak", "m2", "m3")
@@ -169,38 +170,7 @@ LIBCOSIM_STOP = 30.0
 COMPARED = ["valve.gallery.p1", "circuit1.pReservoir", "circuit2.pReservoir", "circuit3.pReservoir"]
 
 
-def libcosim_run(ssp, tmp_path, stop, h=0.01):
-    """libcosim's run of the package as shipped (unpacked, as it reads them): the compared
-    variables at every point from the first step on."""
-    import zipfile
-
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.WARNING)
-    with zipfile.ZipFile(ssp) as z:
-        z.extractall(tmp_path)
-    step_ns = int(round(h * 1e9))
-    ex = CosimExecution.from_ssp_file(str(tmp_path), step_size=step_ns)
-    where = {}
-    for key in COMPARED:
-        comp, var = key.split(".", 1)
-        idx = ex.slave_index_from_instance_name(comp)
-        refs = {(v.name.decode() if isinstance(v.name, bytes) else v.name): v.reference
-                for v in ex.slave_variables(slave_index=idx)}
-        where[key] = (idx, refs[var])
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(observer=obs)
-    got = {k: [] for k in COMPARED}
-    for k in range(1, int(round(stop / h)) + 1):
-        assert ex.simulate_until(target_time=k * step_ns)
-        for key, (idx, ref) in where.items():
-            got[key].append(obs.last_real_values(slave_index=idx, variable_references=[ref])[0])
-    return {k: np.array(v) for k, v in got.items()}
-
-
-def test_libcosim_runs_the_package_as_the_project_master_does_on_its_clock(ssp, tmp_path):
+def test_libcosim_runs_the_package_as_the_project_master_does_on_its_clock(ssp):
     """libcosim (the Open Simulation Platform's engine, whose fixed-step algorithm is
     Jacobi-type) runs the `.ssp` as shipped, names with array subscripts and Integer bindings
     included, and gives the project's master's results to the bit when the master hands the
@@ -208,7 +178,7 @@ def test_libcosim_runs_the_package_as_the_project_master_does_on_its_clock(ssp, 
     0.01 s in the last bits). Those last bits are not lost on this system: elements 1 and 2
     throttle at their balance for 25 s and the moment they open fully moves with them, so the
     same run on a clock of seconds parts from it by up to some hundred mbar (printed)."""
-    theirs = libcosim_run(ssp, tmp_path, LIBCOSIM_STOP)
+    _, theirs = libcosim_run(ssp, COMPARED, LIBCOSIM_STOP)
     _, ns, _ = system.simulate(ssp, 0.01, stop=LIBCOSIM_STOP, record=COMPARED, every=0.01, clock="nanoseconds")
     _, s, _ = system.simulate(ssp, 0.01, stop=LIBCOSIM_STOP, record=COMPARED, every=0.01)
     for key in COMPARED:

@@ -8,13 +8,13 @@ control aim C1, the governor, the mass balance of the whole system, and the agre
 runs, compared at every 10 ms point of the 150 s."""
 
 import math
-import zipfile
 
 import numpy as np
 import pytest
 
 from conftest import FMU_DIR
 from pvfmu import system
+from pvfmu.libcosim import run as libcosim_run
 
 RECORD = ["circuit.pReservoir", "circuit.pBrake", "valve.p1", "valve.p2", "valve.m1", "valve.m2",
           "valve.m3", "compressor.sigmaC", "compressor.unloaded", "limiter.U", "circuit.mTaken",
@@ -123,34 +123,11 @@ def plain_runs(ssp):
 
 
 @pytest.fixture(scope="module")
-def libcosim(ssp, runs, tmp_path_factory):
-    """libcosim's run of the same package (unpacked, as it reads them) at 10 ms: the compared
-    variables at every point from the first step on."""
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.WARNING)
-    root = tmp_path_factory.mktemp("ssp-unpacked")
-    with zipfile.ZipFile(ssp) as z:
-        z.extractall(root)
-    ex = CosimExecution.from_ssp_file(str(root), step_size=int(1e7))
-    where = {}
-    for key in COMPARED:
-        comp, var = key.split(".")
-        idx = ex.slave_index_from_instance_name(comp)
-        refs = {(v.name.decode() if isinstance(v.name, bytes) else v.name): v.reference
-                for v in ex.slave_variables(slave_index=idx)}
-        where[key] = (idx, refs[var])
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(observer=obs)
+def libcosim(ssp, runs):
+    """libcosim's run of the same package at 10 ms: the compared variables at every point from
+    the first step on."""
     t = runs["J10"][0]
-    got = {k: [] for k in COMPARED}
-    for k in range(1, len(t)):
-        assert ex.simulate_until(target_time=k * 10_000_000)
-        for key, (idx, ref) in where.items():
-            got[key].append(obs.last_real_values(slave_index=idx, variable_references=[ref])[0])
-    return {k: np.array(v) for k, v in got.items()}
+    return libcosim_run(ssp, COMPARED, t[-1], 0.01)[1]
 
 
 def every_run(runs, plain_runs):
