@@ -170,9 +170,12 @@ fn save_and_restore_replays_bit_for_bit() {
         let mut t = from;
         while t < to - 1e-12 {
             let next = t + 1e-3;
+            // every step must succeed: a failed one would give NaN in both runs, and NaN's
+            // bits compare equal
             let x = cosim
                 .step(&scn.inputs_at(t), t, next, 1.0, |_| ())
-                .map_or([f64::NAN; 11], |r| r.0);
+                .unwrap_or_else(|e| panic!("step {t} -> {next} s failed: {e}"))
+                .0;
             out.push(x);
             t = next;
         }
@@ -184,6 +187,12 @@ fn save_and_restore_replays_bit_for_bit() {
     let mut again = saved;
     let second = step(&mut again, 0.1, 0.3);
     assert_eq!(first.len(), second.len());
+    // and the replayed stretch is one in which the valve moves
+    let (start, end) = (first.first().unwrap(), first.last().unwrap());
+    assert!(
+        start.iter().zip(end).any(|(a, b)| a != b),
+        "the state did not move"
+    );
     for (a, b) in first.iter().zip(second.iter()) {
         for (x, y) in a.iter().zip(b.iter()) {
             assert_eq!(x.to_bits(), y.to_bits());

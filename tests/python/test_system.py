@@ -41,6 +41,8 @@ def runs(ssp):
     """label -> (time, {component.variable: values}, final values), and h -> the Jacobi run."""
     out = {label: system.simulate(ssp, h, record=RECORD, every=0.01, master=m, order=o)
            for label, h, m, o in RUNS}
+    # the Jacobi run at 10 ms on libcosim's clock (whole nanoseconds)
+    out["J10ns"] = system.simulate(ssp, 0.01, record=RECORD, every=0.01, clock="nanoseconds")
     out[0.01], out[0.001] = out["J10"], out["J1"]
     return out
 
@@ -211,10 +213,13 @@ def test_jacobi_and_libcosim_agree_within_100_mbar_and_gauss_seidel_within_its_b
         for what, diff in pairs.items():
             print(f"{key}: {what}: {diff.max() / 100:.1f} mbar at most, median {np.median(diff) / 100:.1f}")
             assert diff.max() < 100e2, f"{key}: {what}: {diff.max() / 100:.1f} mbar"
-        # libcosim's fixed-step algorithm is Jacobi-type too: the same numbers to round-off.
-        same = pairs["libcosim against the master at 10 ms"].max()
-        print(f"{key}: libcosim against the master at 10 ms: {same:.1e} Pa at most")
-        assert same < 1.0
+        # libcosim's fixed-step algorithm is Jacobi-type too: the same numbers, to the bit once
+        # the master counts time in whole nanoseconds as libcosim does (the step t_(k+1) - t_k
+        # then differs from 0.01 s in the last bits, which moves the results by 2.5e-4 Pa).
+        same = np.abs(libcosim[key] - runs["J10ns"][1][key][1:]).max()
+        print(f"{key}: libcosim against the master at 10 ms on its clock: {same:.1e} Pa; on a "
+              f"clock of seconds {pairs['libcosim against the master at 10 ms'].max():.1e} Pa")
+        assert same == 0.0
 
 
 def test_fmpy_ssp_cannot_run_the_system_and_why(ssp):
