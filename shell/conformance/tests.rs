@@ -587,10 +587,12 @@ both! {
 /// seen by the next step.
 fn the_calls_of_a_point_keep_the_phase_rules_with_logging_off<A: Api>() {
     let vars = fmu::Model::variables();
-    let input = vars
+    // Every FMU of the workspace has one; a new FMU without is told so rather than skipped.
+    let (input_vr, input_start) = vars
         .iter()
         .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
-        .find_map(|v| Some((v.vr, v.start?)));
+        .find_map(|v| Some((v.vr, v.start?)))
+        .expect("the conformance tests set a Real input with a start value: this FMU has none");
     // SAFETY: live instances; arrays of one element.
     unsafe {
         // Instantiated, in initialisation mode, initialised, after a step, terminated, and in
@@ -603,17 +605,16 @@ fn the_calls_of_a_point_keep_the_phase_rules_with_logging_off<A: Api>() {
                 let c = super::support::instantiate_logging::<A>(&name, Kind::CoSimulation, 0);
                 assert!(!c.is_null());
                 into_phase::<A>(c, phase);
-                match (call, input) {
-                    (0, _) => {
+                match call {
+                    0 => {
                         let mut v = f64::NAN;
                         let get = A::get_real(c, [fmu::OUTPUT].as_ptr(), 1, &mut v);
                         assert_eq!(get, ok_if(phase >= 1), "get in phase {phase}");
                     }
-                    (1, Some((vr, start))) => {
-                        let set = A::set_real(c, [vr].as_ptr(), 1, [start].as_ptr());
+                    1 => {
+                        let set = A::set_real(c, [input_vr].as_ptr(), 1, [input_start].as_ptr());
                         assert_eq!(set, ok_if(phase <= 3), "set of a held input in phase {phase}");
                     }
-                    (1, None) => {}
                     _ => {
                         let t = if phase >= 3 { 1e-3 } else { 0.0 };
                         let step = A::do_step(c, t, 1e-3, 1);
@@ -628,9 +629,10 @@ fn the_calls_of_a_point_keep_the_phase_rules_with_logging_off<A: Api>() {
         // none with it off (the quick step, which logs nothing, is taken only then).
         let lines = |name: &str| {
             let who = named::<A>(name);
+            // a poisoned log is a failed test, not a count of zero
             LOG.lock()
                 .map(|l| l.iter().filter(|m| m.0 == who).count())
-                .unwrap_or(0)
+                .expect("the log's lock")
         };
         let steps = |c: Instance, t: &mut f64| {
             for _ in 0..3 {
@@ -646,6 +648,7 @@ fn the_calls_of_a_point_keep_the_phase_rules_with_logging_off<A: Api>() {
         steps(reference, &mut 0.0);
         let per_three = lines("point-logging-from-start") - before;
         A::free(reference);
+
         let c = super::support::instantiate_logging::<A>("point-logging", Kind::CoSimulation, 0);
         assert!(!c.is_null());
         A::enter_initialization(c, None, 0.0, None);
