@@ -6,7 +6,8 @@ run, printed and never asserted:
   valve's defaults), 20 s at 1 ms: the wall time and the solver's steps, and what one element
   costs against the single valve;
 - the four-circuit system (systems/four-circuits, 150 s) under the project's Jacobi master
-  and under libcosim at 10 ms and at 1 ms, as a real-time factor.
+  and under libcosim at 10 ms and at 1 ms, as a mean real-time factor (the whole run's wall
+  time), and the valve's worst single fmi2DoStep, the figure a real-time rig must allow for.
 Wall times on a shared machine vary by 20-30 % between runs: compare within one run."""
 
 import sys
@@ -54,16 +55,37 @@ def single_and_multi():
           f"(the four together {four[0] / valve[0]:.2f}), at {four[1] / max(valve[1], 1):.2f} of its steps")
 
 
+def worst_valve_step(ssp, h, stop):
+    """The longest single fmi2DoStep of the multi-circuit valve in the system's run."""
+    worst = [0.0]
+    plain = system.FmuComponent.do_step
+
+    def timed(self, t, step):
+        t0 = time.perf_counter()
+        plain(self, t, step)
+        if self.slave.instanceName == "valve":
+            worst[0] = max(worst[0], time.perf_counter() - t0)
+    system.FmuComponent.do_step = timed
+    try:
+        system.simulate(ssp, h, stop=stop, record=[], every=1.0)
+    finally:
+        system.FmuComponent.do_step = plain
+    return worst[0]
+
+
 def four_circuits(stop=150.0):
     ssp = ROOT / "target" / "ssp" / "FourCircuits.ssp"
     print(f"the four-circuit system, {stop:g} s:")
     for h in (0.01, 0.001):
+        worst = worst_valve_step(ssp, h, stop)
         t0 = time.perf_counter()
         system.simulate(ssp, h, stop=stop, record=[], every=1.0)
         ours = time.perf_counter() - t0
+        print(f"  at {h * 1e3:g} ms: the valve's worst fmi2DoStep {worst * 1e3:.2f} ms "
+              f"({worst / h:.2f} of the step it advances; what a real-time rig must allow)")
         theirs, _ = libcosim_run(ssp, [], stop, h)
-        print(f"  at {h * 1e3:g} ms: the project's master {ours:6.2f} s ({stop / ours:5.1f}x real time), "
-              f"libcosim {theirs:6.2f} s ({stop / theirs:5.1f}x real time)")
+        print(f"  at {h * 1e3:g} ms: the project's master {ours:6.2f} s ({stop / ours:5.1f}x real time on the mean), "
+              f"libcosim {theirs:6.2f} s ({stop / theirs:5.1f}x)")
 
 
 if __name__ == "__main__":

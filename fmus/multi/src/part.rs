@@ -164,11 +164,18 @@ impl<const K: usize, const N: usize, const M: usize, const Q: usize> Multi<K, N,
     ) -> Option<&'c Evaluation<f64>> {
         let slot = cache.0.get_mut(i)?;
         if slot.is_none() {
-            *slot = self
-                .model()
-                .evaluate_element(&self.x, &self.inputs, &self.modes, i);
+            *slot = self.with_model(|m| m.evaluate_element(&self.x, &self.inputs, &self.modes, i));
         }
         slot.as_ref()
+    }
+
+    /// `f` of the gallery model: the running solver's (no copy of the parameters on a step's
+    /// or a get's path), or one of the parameters as they stand before the run.
+    fn with_model<R>(&self, f: impl FnOnce(&Gallery<K>) -> R) -> R {
+        match &self.running {
+            Some(run) => f(&run.system.model),
+            None => f(&self.model()),
+        }
     }
 
     fn input(&self, b: Binding) -> Option<f64> {
@@ -248,8 +255,7 @@ impl<const K: usize, const N: usize, const M: usize, const Q: usize> Multi<K, N,
 
     /// Element `i`'s flow into its circuit at the clock.
     fn circuit_flow_now(&self, i: usize) -> f64 {
-        self.model()
-            .evaluate_element(&self.x, &self.inputs, &self.modes, i)
+        self.with_model(|m| m.evaluate_element(&self.x, &self.inputs, &self.modes, i))
             .map_or(0.0, |e| e.sigma_s)
     }
 }
@@ -427,9 +433,8 @@ impl<const K: usize, const N: usize, const M: usize, const Q: usize> Model for M
         let Some(run) = self.running.as_mut() else {
             return Err(CallError::Model(MultiError::NotInitialised).into());
         };
-        let before: Vec<f64> = (0..K)
-            .map(|i| self.z.get(1 + 3 * i).copied().unwrap_or(0.0))
-            .collect();
+        let before: [f64; K] =
+            std::array::from_fn(|i| self.z.get(1 + 3 * i).copied().unwrap_or(0.0));
         let res = run.advance_to(&self.inputs, req.from, req.to, req.stop, |_| ());
         let modes = res.map(|(m, _)| m).map_err(|e| CallError::StepFailed {
             from: req.from,
