@@ -27,7 +27,7 @@ use protection_valve::model::state::INPUTS;
 
 const CASE: &str = "PV_POINTS_CASE";
 
-/// The fastest tolerance with p2 within 1e-4 of its range in all three cases (README, "Step
+/// The fastest tolerance with p2 within 1e-4 of its range in all three cases (docs/performance.md, "Step
 /// control"), for the whole fill-up at the grid.
 const FASTEST: f64 = 1e-5;
 

@@ -1,5 +1,5 @@
 """What the optional contact damping (`zetaPVlim`, `zetaMVlim`; docs/model.md) does to the
-paper's three cases (`./run` does not call this; README, "Contact damping"): co-simulation
+paper's three cases (`./run` does not call this; docs/performance.md, "Contact damping"): co-simulation
 steps, wall time and the deviation of p2 from the paper's undamped model, and whether fmpy's
 CVode completes the cases as Model Exchange with its default settings.
 

@@ -1,5 +1,5 @@
 """Which fmpy call completes each of the paper's cases as Model Exchange (`./run` does not
-call this; README, "Model Exchange"): fmpy's `simulate_fmu` gives its CVode at most 500
+call this; docs/exchange.md): fmpy's `simulate_fmu` gives its CVode at most 500
 internal steps per output interval (`CVodeSetMaxNumSteps`), and the stroke limiters' ringing
 needs far more at the default interval of (stop - start)/500. Prints, for each case and
 output interval, whether the run completes, CVode's steps and the wall time.

@@ -284,7 +284,7 @@ fn volumes_no_real_valve_has_are_refused_at_initialisation<A: Api>() {
 }
 }
 
-/// The README's bound on one call's work: step attempts, accepted and rejected, the
+/// The user guide's bound on one call's work: step attempts, accepted and rejected, the
 /// look-ahead's retry included.
 const MAX_ATTEMPTS_PER_CALL: i64 = 50_000;
 
@@ -358,7 +358,7 @@ fn an_absurd_tolerance_is_clamped_with_a_warning<A: Api>() {
 }
 }
 
-/// The answer the README promises for a value that is not finite: an error, a message with
+/// The answer the user guide promises for a value that is not finite: an error, a message with
 /// the error status naming the variable, and never the value with OK.
 fn answers_not_finite(status: Status, errors: &[String], name: &str) -> Result<(), String> {
     if status != Status::Error {

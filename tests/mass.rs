@@ -19,7 +19,7 @@ use protection_valve::fmi::types::fmi2Status;
 use protection_valve::model::state::{d, NI};
 use protection_valve::simulation::Grid;
 
-/// The README's bound on the mass balance, relative to the air handled.
+/// The user guide's bound on the mass balance, relative to the air handled.
 const MASS_BOUND: f64 = 5e-11;
 
 /// The largest imbalance over the run, relative to the mass at the start plus all supplied,
@@ -72,7 +72,7 @@ fn chamber_masses_change_by_what_went_through_the_ports() {
             "{name} (circuit {circuit}, noisy U {noisy_u}): imbalance {worst:.1e}; supplied {supply:.3e} kg, drawn {drawn:.3e}, exhausted {exhausted:.3e}, leaked {leaked:.3e}"
         );
         // Round-off of the stiff linear solves (a residual of eps times the iteration matrix
-        // per stage) is what remains: a few 1e-11 over the runs here (README: below 5e-11).
+        // per stage) is what remains: a few 1e-11 over the runs here (the user guide: below 5e-11).
         assert!(worst < MASS_BOUND, "{name}: mass imbalance {worst:e}");
         if name == "fill-up" {
             assert!(supply > 0.0, "{name}: nothing supplied");

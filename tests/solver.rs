@@ -517,7 +517,7 @@ fn scenarios_show_what_the_paper_describes() {
     );
 }
 
-/// The README's tolerance policy at the default tolerance: the pressures within 5e-6 of their
+/// The user guide's tolerance policy at the default tolerance: the pressures within 5e-6 of their
 /// range of a tight run, and every event the tight run locates (each contact, opening,
 /// closing and port breakpoint) located on the same surface, in the same direction, close by.
 const POLICY_PRESSURE_BOUND: f64 = 5e-6;

@@ -62,15 +62,15 @@ def test_only_fmi2_symbols_and_only_system_libraries(fmu, tmp_path):
     assert found <= allowed, found - allowed
 
 
-def test_linux_binaries_need_no_glibc_newer_than_2_17_as_the_readme_states(fmu):
-    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
+def test_linux_binaries_need_no_glibc_newer_than_2_17_as_the_book_states(fmu):
+    platforms = (Path(__file__).resolve().parents[2] / "docs" / "platforms.md").read_text()
     for platform in ["linux64", "aarch64-linux"]:
         so = f"{fmu.dir}/binaries/{platform}/ProtectionValve.so"
         out = subprocess.run(["readelf", "--dyn-syms", "-W", so], capture_output=True, text=True,
                              check=True).stdout
         versions = {tuple(int(x) for x in m.split(".")) for m in re.findall(r"@GLIBC_([0-9.]+)", out)}
         assert versions and max(versions) <= (2, 17), (platform, max(versions))
-    assert "glibc 2.17 or newer" in readme
+    assert "glibc 2.17 or newer" in platforms
 
 
 def test_packaging_is_reproducible(tmp_path):

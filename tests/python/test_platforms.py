@@ -2,7 +2,7 @@
 a small C master (tests/platform/driver.c) compiled for each target and run natively, under
 Wine (win64) and under qemu-aarch64 (aarch64-linux) on the paper's three cases, compared with
 the native x86-64 build (target/release). The Linux binaries give the same bits; the Windows
-DLL stays within the bound the README states (msvcrt's pow differs from glibc's in the last
+DLL stays within the bound the user guide states (msvcrt's pow differs from glibc's in the last
 bit, and the adaptive solver carries that on). The FMI 3.0 binaries, driven by the same master
 compiled with -DFMI3, give on each platform the bits of that platform's FMI 2.0 binary."""
 
@@ -27,7 +27,7 @@ RECORDED = ["p1", "p2", "p3", "xPV", "xMV", "T2"]
 COUNTERS = ["solverSteps", "solverRejected", "solverEvents"]
 # The stated bound for win64 against Linux at the default tolerance: pressures within 5e-6 of
 # their range (at least 1 kPa). Measured: 1.2e-6 at most, the size of the solver's own error
-# at rtol 1e-6 (README), since a different last bit of pow moves the adaptive steps.
+# at rtol 1e-6 (the user guide), since a different last bit of pow moves the adaptive steps.
 WIN64_BOUND = 5e-6
 
 
@@ -196,7 +196,7 @@ def companions(work):
 @pytest.mark.parametrize("name", list(COMPANIONS))
 def test_companion_binaries_agree_on_every_platform(work, companions, name):
     """linux64 natively, aarch64-linux under qemu and win64 under Wine give the same bits (the
-    README's claim; msvcrt's pow, which parts the valve's DLL from Linux in the last bit, does
+    the user guide's claim; msvcrt's pow, which parts the valve's DLL from Linux in the last bit, does
     not reach these runs)."""
     linux, _, text = run(work, "native", companions[name] / "linux64" / f"{name}.so", name)
     assert len(linux) == round(COMPANIONS[name][3] / 0.01) + 1
