@@ -51,7 +51,8 @@ build_tools() {
 test_tools() {
   apt_need valgrind valgrind nm binutils wine wine64 qemu-aarch64 qemu-user \
     /usr/aarch64-linux-gnu/lib/ld-linux-aarch64.so.1 libc6-arm64-cross \
-    /usr/lib/x86_64-linux-gnu/libtbb.so.12 libtbb12
+    /usr/lib/x86_64-linux-gnu/libtbb.so.12 libtbb12 \
+    /usr/bin/chromium chromium /usr/bin/chromedriver chromium-driver
 }
 
 # The release library of every platform, where package-fmu looks for it.

@@ -123,7 +123,7 @@ FIGURES = [
      'tests/alloc.rs', 'assert_eq!(allocations, 0, "{allocations} allocations in 3000 points");'),
     ('dependencies-perturbed',
      'a test that perturbs every input at 500 random states (`tests/model.rs`)',
-     'tests/model.rs', 'fn declared_dependencies_are_what_the_equations_give() {'),
+     'tests/model.rs', 'missing.is_empty() && extra.is_empty(),'),
     ('scenarios-switched-inputs',
      'give a switched input as duplicated time stamps (fmpy interpolates linearly otherwise); see\n`tests/python/test_scenarios.py`',
      'tests/python/test_scenarios.py', 'assert band_failures(scn, res) == []'),

@@ -393,3 +393,53 @@ fn the_quiet_path_holds_with_a_sampled_companion_under_jacobi_and_gauss_seidel()
         );
     }
 }
+
+/// The quick paths are taken: at the points of a fill-up with the inputs held, the set of the
+/// value held, the step inside the solver's last step and the get of two states are each
+/// answered by a quick path at almost every point; with every log category on, no step is.
+/// (Without this, the comparison above would pass with the quick paths dead.)
+#[cfg(feature = "path-counters")]
+#[test]
+fn the_quick_paths_answer_the_held_points_and_only_the_quiet_ones() {
+    use fmi_shell::ffi::path_counters::counts;
+    let reads = vrs(&["p1", "p2"]);
+    let sigma_c = vr("sigmaC");
+    for logged in [false, true] {
+        let mut m = fill_up_master(if logged { "logged" } else { "quiet" });
+        if logged {
+            m.log_all();
+        }
+        let held = m.get(&[sigma_c])[0];
+        let points = 2000u64;
+        let (q0, w0) = counts();
+        for k in 0..points {
+            assert_eq!(m.set(&[(sigma_c, held)]), fmi2Status::OK, "point {k}");
+            assert_eq!(m.step(1e-3), fmi2Status::OK, "point {k}: {}", m.log());
+            assert_eq!(m.get(&reads).len(), 2);
+        }
+        let (quick, whole) = (counts().0 - q0, counts().1 - w0);
+        println!("logged {logged}: {quick} calls answered quickly, {whole} the whole way");
+        assert_eq!(
+            quick + whole,
+            3 * points,
+            "every set, step and get is counted once"
+        );
+        if logged {
+            // a step with a log category on goes the whole way (it may have lines to log);
+            // a set of the value held and a get log nothing, and stay quick
+            assert_eq!(
+                whole, points,
+                "a logged instance's steps take the whole way"
+            );
+            assert_eq!(quick, 2 * points);
+        } else {
+            // the solver steps about every 30 points (the fill-up held): those steps, and the
+            // calls after them, go the whole way
+            assert!(
+                quick >= 3 * points * 9 / 10,
+                "only {quick} of {} calls quick",
+                3 * points
+            );
+        }
+    }
+}

@@ -40,6 +40,11 @@ fn two_minutes_of_closed_loop_pressure_limiting_hold_up() {
     assert!(r.switches > 1000, "U switched only {} times", r.switches);
     assert!(r.through[0] > 0.0 && r.through[1] > 0.0, "{:?}", r.through);
     // Resident memory flat: a leak of a few bytes per call would add megabytes here.
+    // On Linux the reading must be there: without /proc the check below would hold for 0.
+    assert!(
+        r.rss_warm_kib > 0 || !cfg!(target_os = "linux"),
+        "no resident-memory reading (/proc/self/statm)"
+    );
     assert!(
         r.rss_max_kib <= r.rss_warm_kib + 1024,
         "resident memory grew from {} KiB to {} KiB",

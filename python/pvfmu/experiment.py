@@ -12,9 +12,11 @@ OUTPUTS = ["p1", "p2", "p3", "xPV", "vPV", "xMV", "I", "T1", "T2", "T3",
 COUNTERS = ["solverSteps", "solverRejected", "solverEvents", "solverRhs", "solverJacobians"]
 
 
-def input_table(scn):
+def input_table(scn, held=None):
     """All inputs as a structured array; a switched input gets duplicated time stamps (its value
-    before and after the switch), so that fmpy holds it instead of interpolating."""
+    before and after the switch), so that fmpy holds it instead of interpolating. `held`
+    ({name: value}) adds inputs the scenario does not drive, at a constant value, so that
+    fmpy has a column for every input of the FMU (it warns of each one missing)."""
     times = [0.0]
     for t in scn.switch_times():
         times += [t, t]
@@ -28,7 +30,26 @@ def input_table(scn):
     names = ["time"] + [k for k in INPUTS]
     arr = np.array(rows, dtype=[(n, np.float64) for n in names])
     keep = ["time"] + [k for k in INPUTS if k in scn.inputs]
-    return arr[keep]
+    arr = arr[keep]
+    extra = [k for k in (held or {}) if k not in keep]
+    if not extra:
+        return arr
+    out = np.zeros(len(arr), dtype=arr.dtype.descr + [(k, np.float64) for k in extra])
+    for k in keep:
+        out[k] = arr[k]
+    for k in extra:
+        out[k] = held[k]
+    return out
+
+
+def undriven_inputs(fmu_path, scn, values):
+    """The FMU's inputs that the scenario does not drive, at the value set for them in
+    `values` or their start value."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(fmu_path))
+    return {v.name: float(values.get(v.name, v.start)) for v in md.modelVariables
+            if v.causality == "input" and v.name not in scn.inputs and v.start is not None}
 
 
 def simulate(fmu_path, scn, output_interval=1e-3, rtol=None, outputs=None, progress=None,
@@ -55,7 +76,7 @@ def simulate(fmu_path, scn, output_interval=1e-3, rtol=None, outputs=None, progr
         output_interval=output_interval,
         relative_tolerance=rtol,
         start_values=values,
-        input=input_table(scn),
+        input=input_table(scn, undriven_inputs(fmu_path, scn, values)),
         output=outputs,
         step_finished=step_finished,
     )

@@ -648,6 +648,9 @@ fn the_calls_of_a_point_keep_the_phase_rules_with_logging_off<A: Api>() {
         steps(reference, &mut 0.0);
         let per_three = lines("point-logging-from-start") - before;
         A::free(reference);
+        // the comparison below sees the switch only where steps log: for such an FMU a count
+        // of zero is the defect (logging never switched on), not agreement
+        assert_eq!(per_three > 0, fmu::STEP_LOGS, "{per_three} lines in three logged steps");
 
         let c = super::support::instantiate_logging::<A>("point-logging", Kind::CoSimulation, 0);
         assert!(!c.is_null());

@@ -14,6 +14,7 @@ use crate::model::{evaluate, linear, outputs, Evaluation};
 use crate::simulation::valve::{port_flows, Port, NZ};
 use crate::simulation::ValveSystem;
 use crate::solver::{CoSimulation, Config, Event, Observed, SolverError};
+use fmi_shell::error::Seconds;
 use fmi_shell::logger::{Category, LogCategory};
 use fmi_shell::model::{Info, Log, Restore, StepRequest};
 use fmi_shell::state::{Reader, StateError, Writer};
@@ -263,8 +264,8 @@ impl Valve {
                 SOLVER,
                 &format!(
                     "doStep {} -> {} s: {} steps, {} rejected, {} events, {} rhs, {} Jacobians{how} (totals {} / {} / {})",
-                    req.from,
-                    req.to,
+                    Seconds(req.from),
+                    Seconds(req.to),
                     after.steps - before.steps,
                     after.rejected - before.rejected,
                     after.events as i64 - before.events as i64,

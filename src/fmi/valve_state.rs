@@ -10,6 +10,7 @@ use crate::simulation::valve::NZ;
 use crate::simulation::ValveSystem;
 use crate::solver::snapshot::{Codec, ReadError};
 use crate::solver::Integrator;
+use fmi_shell::error::Seconds;
 use fmi_shell::state::{Reader, StateError, Writer, R};
 use fmi_shell::{Phase, Restore};
 
@@ -229,8 +230,9 @@ fn check_contents(c: &Valve, at: &Restore) -> Result<(), String> {
     let start = at.experiment.start_time;
     if s.t < start {
         return Err(format!(
-            "solver t = {} s is inconsistent with start t = {start} s",
-            s.t
+            "solver t = {} s is inconsistent with start t = {} s",
+            Seconds(s.t),
+            Seconds(start)
         ));
     }
     // The solver is at the FMU's clock or past it, with the step that covers the clock.
@@ -239,8 +241,9 @@ fn check_contents(c: &Valve, at: &Restore) -> Result<(), String> {
     let covered = s.segment.as_ref().is_some_and(|g| g.t0 <= time + slack);
     if s.t < time - slack || (s.t > time + slack && !covered) {
         return Err(format!(
-            "clock t = {time} s is inconsistent with the solver at t = {} s",
-            s.t
+            "clock t = {} s is inconsistent with the solver at t = {} s",
+            Seconds(time),
+            Seconds(s.t)
         ));
     }
     // The solver's snapshot checked its segment and step size itself.

@@ -11,3 +11,8 @@ pub use protection_valve_fmi3::exports as fmi3;
 /// `p1`, which the fill-up (the default) raises.
 pub const OUTPUT: u32 = VR_STATE + q::P1 as u32;
 pub const DRIVE: &[(u32, f64)] = &[];
+/// Whether three steps with every log category on log a debug line (the logging test
+/// then requires them): yes. Read by the conformance tests of `tests/fmi_api.rs`, not by
+/// `tests/hardening.rs`, which shares this module.
+#[allow(dead_code)]
+pub const STEP_LOGS: bool = true;

@@ -42,6 +42,9 @@ def test_ten_samples_of_the_coupled_system_on_two_workers(study, table):
     assert (table["max_deviation"] >= 0).all()
     held = table["max_deviation"] <= study.c1_tolerance
     assert (table["c1_held"] == held.astype(float)).all()
+    # C1 itself, in every sample (the full study's 500 hold it too: 271-448 mbar at most):
+    assert held.all() and (table["c1_held"] == 1.0).all(), table[["id", "max_deviation"]]
+    assert table["max_deviation"].max() <= 0.5e5
     assert (table["switchings_per_minute"] > 0).all()  # the limiter works in every sample
 
 

@@ -276,8 +276,10 @@ def ecos_run(path, inputs, steps, h, outputs):
         structure.add_parameter_set("inputs", {f"m::{k}": v for k, v in inputs.items()})
         with EcosSimulation(structure=structure, step_size=h) as sim:
             sim.init(parameter_set="inputs")
-            sim.step(steps)
-            values = {k: sim.get_real(f"m::{k}") for k in outputs}
+            values = []
+            for _ in range(steps):
+                sim.step(1)
+                values.append({k: sim.get_real(f"m::{k}") for k in outputs})
             sim.terminate()
     return values
 
@@ -299,20 +301,26 @@ def test_a_second_fmi3_importer_runs_every_fmu_to_fmpys_results(name):
     s.setReal([f.vr[k] for k in inputs], list(inputs.values()))
     s.exitInitializationMode()
     t = 0.0
+    mine = []
     for _ in range(1000):
         s.doStep(t, 1e-3)
         t += 1e-3
-    mine = dict(zip(outputs, s.getReal([f.vr[k] for k in outputs])))
+        mine.append(dict(zip(outputs, s.getReal([f.vr[k] for k in outputs]))))
     s.freeInstance()
     f.close()
-    assert mine == ecos
-    assert any(abs(v) > 0 for v in ecos.values())
+    assert len(ecos) == len(mine) == 1000
+    differ = [i for i, (a, b) in enumerate(zip(mine, ecos)) if a != b]
+    assert differ == [], f"{len(differ)} points differ, the first at step {differ[:1]}"
+    assert any(abs(v) > 0 for v in ecos[-1].values())
+    assert ecos[0] != ecos[-1]  # the outputs move over the run
     if name == "ProtectionValve":
         r = simulate_fmu(str(p), stop_time=1.0, output_interval=1e-3, start_values=inputs,
                          output=["p1", "p2"])
+        assert len(r) == 1001
         for k in ["p1", "p2"]:
-            assert ecos[k] == pytest.approx(r[k][-1], rel=1e-6), k
-        assert ecos["p2"] > 3e5
+            at_points = np.array([e[k] for e in ecos])
+            assert at_points == pytest.approx(r[k][1:], rel=1e-6), k
+        assert ecos[-1]["p2"] > 3e5
 
 
 # Every function of fmi3Functions.h with its arguments after the instance, as ctypes types (p:

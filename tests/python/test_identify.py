@@ -19,6 +19,14 @@ from pvfmu import identify as ident  # noqa: E402
 from pvfmu import identify_cases  # noqa: E402
 
 
+# The standard deviation of each estimate over 20 noise seeds (python/identify_bench.py,
+# 2026-12-17; the table of docs/studies.md): the truth a reported standard error is held to.
+SPREAD_OVER_20_SEEDS = {
+    "fill-up": {"V1": 4.34e-06, "V2": 7.7e-07, "kPV": 0.305, "alphaPV": 0.000928},
+    "pressure-limiting": {"x0PV": 2.44e-05, "kPV": 1.5, "RMC1": 1.53e05, "kMV": 0.716},
+}
+
+
 @pytest.fixture(scope="module")
 def variables(fmu):
     return ident.Variables(fmu.md)
@@ -36,8 +44,14 @@ def test_every_estimate_lies_within_three_standard_errors_of_the_truth(fmu_path,
         print(f"{case}, seed {seed}: {k} = {p[k]['estimate']:.6g} +- {p[k]['stderr']:.3g} "
               f"(truth {v:.6g}, {z:+.2f} standard errors)")
         assert abs(z) <= 3.0, f"{k}: {z:+.2f} standard errors from the truth"
-        # the start was 20 % off: the fit moved, and its standard error is a real figure
-        assert 0 < p[k]["stderr"] < 0.1 * abs(v)
+        # the start was 20 % off: the fit left it, by many standard errors
+        start = identify_cases.cases()[case]["start"][k]
+        assert abs(p[k]["estimate"] - start) > 5 * p[k]["stderr"], (k, p[k], start)
+        # the standard error is the spread of the estimates over 20 noise seeds (the bench's
+        # figure, docs/studies.md) within the bench's own ratios (0.72-1.20) and some room:
+        # one inflated twofold fails
+        ratio = p[k]["stderr"] / SPREAD_OVER_20_SEEDS[case][k]
+        assert 0.6 <= ratio <= 1.6, f"{k}: stderr {p[k]['stderr']:.3g} is {ratio:.2f} times the spread"
     # the noise as stated: the residuals' standard deviation matches it
     assert 0.95 < rep["residual_sd_over_noise"] < 1.05
     # the model's numerical error is far below the noise

@@ -9,6 +9,9 @@ mod fmu {
     /// `y`, which `u = 1` drives.
     pub const OUTPUT: u32 = 1;
     pub const DRIVE: &[(u32, f64)] = &[(0, 1.0)];
+    /// Whether three steps with every log category on log a debug line (the logging test
+    /// then requires them): yes.
+    pub const STEP_LOGS: bool = true;
 }
 
 #[path = "../../../shell/conformance/mod.rs"]

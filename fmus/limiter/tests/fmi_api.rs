@@ -9,6 +9,9 @@ mod fmu {
     /// `U`, which a measured pressure above the band switches on one sample period on.
     pub const OUTPUT: u32 = 1;
     pub const DRIVE: &[(u32, f64)] = &[(0, 9e5)];
+    /// Whether three steps with every log category on log a debug line (the logging test
+    /// then requires them): no: its steps log nothing at debug level (the limiter only at a switch).
+    pub const STEP_LOGS: bool = false;
 }
 
 #[path = "../../../shell/conformance/mod.rs"]

@@ -2,6 +2,7 @@
 //! state at the clock, the ports, each element's circuit accounting and the solver, each
 //! checked when read back as strictly as the API checks what it is given.
 
+use fmi_shell::error::Seconds;
 use fmi_shell::state::{Reader, StateError, Writer, R};
 use fmi_shell::{Model, Restore};
 use hybrid_solver::CoSimulation;
@@ -157,7 +158,8 @@ fn check<const K: usize, const N: usize, const M: usize, const Q: usize>(
     if s.t < at.time - slack || (s.t > at.time + slack && !covered) {
         return bad(format!(
             "clock t = {} s is inconsistent with the solver at t = {} s",
-            at.time, s.t
+            Seconds(at.time),
+            Seconds(s.t)
         ));
     }
     Ok(())

@@ -10,6 +10,9 @@ mod fmu {
     /// `mSupply`, which the default supply flow raises.
     pub const OUTPUT: u32 = 90;
     pub const DRIVE: &[(u32, f64)] = &[];
+    /// Whether three steps with every log category on log a debug line (the logging test
+    /// then requires them): no: its steps log nothing at debug level (the limiter only at a switch).
+    pub const STEP_LOGS: bool = false;
 }
 
 #[path = "../../../shell/conformance/mod.rs"]

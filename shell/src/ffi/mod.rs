@@ -125,7 +125,39 @@ pub unsafe fn quick<M: Model>(c: *mut c_void, f: impl FnOnce(&mut Instance<M>) -
         return false;
     };
     let inst = &mut comp.inst;
-    catch_unwind(AssertUnwindSafe(|| f(inst))).unwrap_or(false)
+    let taken = catch_unwind(AssertUnwindSafe(|| f(inst))).unwrap_or(false);
+    #[cfg(feature = "path-counters")]
+    path_counters::count(taken);
+    taken
+}
+
+/// How many calls of this thread the quick paths answered ([`quick`] returned `true`) and how
+/// many they sent the whole way: a test build's view (feature `path-counters`) that the quick
+/// paths are taken where they should be, and not where they must not be. Never in a shipped
+/// binary.
+#[cfg(feature = "path-counters")]
+pub mod path_counters {
+    use std::cell::Cell;
+
+    thread_local! {
+        static COUNTS: Cell<(u64, u64)> = const { Cell::new((0, 0)) };
+    }
+
+    pub(super) fn count(taken: bool) {
+        COUNTS.with(|c| {
+            let (quick, whole) = c.get();
+            c.set(if taken {
+                (quick + 1, whole)
+            } else {
+                (quick, whole + 1)
+            });
+        });
+    }
+
+    /// (answered by a quick path, sent the whole way) since this thread started.
+    pub fn counts() -> (u64, u64) {
+        COUNTS.with(Cell::get)
+    }
 }
 
 /// The references of a quick get or set whose arrays are as a call needs them (as many values

@@ -2,7 +2,7 @@
 
 use super::{Instance, Outcome};
 use crate::call::{Call, Phase};
-use crate::error::{CallError, Fail, ModelError};
+use crate::error::{CallError, Fail, ModelError, Seconds};
 use crate::model::{Model, StepRequest};
 use crate::status::Status;
 
@@ -44,7 +44,8 @@ impl<M: Model> Instance<M> {
             Err(e) => e,
             Ok(req) => CallError::Argument(format!(
                 "the step from t = {} s to {} s is refused",
-                req.from, req.to
+                Seconds(req.from),
+                Seconds(req.to)
             ))
             .into(),
         }
