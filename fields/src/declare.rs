@@ -1,4 +1,4 @@
-//! A model's whole variable list declared once ([`declare!`]): its groups of values (each a
+//! A model's whole variable list declared once ([`declare!`](macro@crate::declare)): its groups of values (each a
 //! [`fields!`](crate::fields) struct with the value reference of its first line), where the
 //! model keeps each group or which of its methods computes it, and from that the binding of
 //! every variable, its row, access by binding and the order of the values an FMU state holds.
@@ -13,7 +13,7 @@ pub struct Row<B> {
     pub binding: B,
 }
 
-/// What [`declare!`] gives a model: its rows, and its values by binding.
+/// What [`declare!`](macro@crate::declare) gives a model: its rows, and its values by binding.
 pub trait Declared {
     type Binding: Copy;
 

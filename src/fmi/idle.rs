@@ -40,7 +40,7 @@ impl IdleWindow {
 
 /// What one get call computes at most once: where the clock lies in the solver's last step
 /// (when the state is read from there), the whole state at the clock (for a call of more
-/// than [`Cache::ALONE`] values) and the model's evaluation there.
+/// than `Cache::ALONE` values) and the model's evaluation there.
 #[derive(Default)]
 pub struct Cache<'a> {
     pub(super) at: Option<(&'a Segment<NQ, Mode, NZ>, f64)>,

@@ -550,7 +550,7 @@ impl Model for Valve {
     }
 
     /// A state of a call of few values (a point's `p1` and `p2`) is interpolated straight
-    /// from the solver's last step ([`Valve::read_point`]).
+    /// from the solver's last step (`Valve::read_point`).
     #[inline(always)]
     fn read_reals<'b>(
         &self,
@@ -668,7 +668,7 @@ impl Model for Valve {
         }
     }
 
-    /// Inside the solver's last step with the inputs held ([`Valve::idle_to`]).
+    /// Inside the solver's last step with the inputs held (`Valve::idle_to`).
     #[inline(always)]
     fn idle_step(&mut self, req: &StepRequest) -> bool {
         self.idle_to(req)

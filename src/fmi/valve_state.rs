@@ -70,7 +70,7 @@ const STORED: [Stored; 3] = [
 /// How many declared values an FMU state holds.
 pub const STORED_LEN: usize = NP + NQ + NI;
 
-/// The declared values an FMU state holds, in [`STORED`] order.
+/// The declared values an FMU state holds, in `STORED` order.
 pub fn stored(c: &Valve) -> [f64; STORED_LEN] {
     let mut out = [f64::NAN; STORED_LEN];
     let values = STORED

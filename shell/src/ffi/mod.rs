@@ -71,7 +71,7 @@ unsafe fn component<'a, M: Model>(c: *mut c_void) -> Option<&'a mut Component<M>
 /// line here, and the log lines go out after the instance is let go.
 ///
 /// # Safety
-/// As for [`component`].
+/// As for `component`.
 pub unsafe fn call<M: Model, F>(c: *mut c_void, name: Call, f: F) -> Status
 where
     F: FnOnce(&mut Instance<M>) -> Outcome<M>,
@@ -117,7 +117,7 @@ where
 /// again from the start. A panic in `f` is caught and sends it there too.
 ///
 /// # Safety
-/// As for [`component`].
+/// As for `component`.
 #[inline(always)]
 pub unsafe fn quick<M: Model>(c: *mut c_void, f: impl FnOnce(&mut Instance<M>) -> bool) -> bool {
     // SAFETY: the contract of `component` is this function's.
@@ -227,7 +227,7 @@ pub unsafe fn slice<'a, T, E>(
 }
 
 /// # Safety
-/// As for [`slice`], for writing.
+/// As for [`slice()`], for writing.
 #[inline(always)]
 pub unsafe fn slice_mut<'a, T, E>(
     p: *mut T,
