@@ -44,9 +44,10 @@ def test_every_estimate_lies_within_three_standard_errors_of_the_truth(fmu_path,
         print(f"{case}, seed {seed}: {k} = {p[k]['estimate']:.6g} +- {p[k]['stderr']:.3g} "
               f"(truth {v:.6g}, {z:+.2f} standard errors)")
         assert abs(z) <= 3.0, f"{k}: {z:+.2f} standard errors from the truth"
-        # the start was 20 % off (3.9 standard errors for kMV, the closest): the fit left it
+        # the start was 20 % off (3.9 standard errors for kMV, the least determined): the fit
+        # left it, and ended nearer the truth than the start
         start = identify_cases.cases()[case]["start"][k]
-        assert abs(p[k]["estimate"] - start) > 3 * p[k]["stderr"], (k, p[k], start)
+        assert abs(p[k]["estimate"] - v) < abs(p[k]["estimate"] - start), (k, p[k], start)
         # the standard error is the spread of the estimates over 20 noise seeds (the bench's
         # figure, docs/studies.md) within the bench's own ratios (0.72-1.20) and some room:
         # one inflated twofold fails

@@ -100,8 +100,11 @@ def test_reference_results_travel_in_the_fmu(fmu_path):
 
 def test_demo_writes_csv_and_png_reproducibly(fmu_path, tmp_path):
     cmd = [sys.executable, str(ROOT / "python" / "demo.py"), "pressure-limiting", "--results", str(tmp_path)]
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    run = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    out = run.stdout
     assert "Summary" in out and "pressure-limiting" in out and "steps" in out
+    # fmpy is handed every input of the FMU: it warns of none missing, nor of anything else
+    assert "Warning" not in out + run.stderr, out + run.stderr
     csv = (tmp_path / "pressure-limiting.csv").read_bytes()
     png = (tmp_path / "pressure-limiting.png").read_bytes()
     assert png.startswith(b"\x89PNG") and len(png) > 10_000
@@ -142,8 +145,10 @@ def test_command_line_run_with_overrides_and_input_csv(tmp_path):
 
 def test_demo_runs_the_coupled_system_reproducibly(tmp_path):
     cmd = [sys.executable, str(ROOT / "python" / "demo.py"), "coupled", "--results", str(tmp_path)]
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    run = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    out = run.stdout
     assert "governor unloads / loads at" in out and "target first reached" in out
+    assert "Warning" not in out + run.stderr, out + run.stderr
     csv, png = (tmp_path / "coupled.csv").read_bytes(), (tmp_path / "coupled.png").read_bytes()
     assert png.startswith(b"\x89PNG") and len(png) > 10_000
     rows = csv.splitlines()
