@@ -86,3 +86,29 @@ def test_packaging_is_reproducible(tmp_path):
     assert outs[0] == outs[1]
     with zipfile.ZipFile(tmp_path / "fmu0.fmu") as z:
         assert all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in z.infolist())
+
+
+def _requirements(path, seen=None):
+    """The package names a requirements file installs, following its `-r` includes."""
+    names = set()
+    for line in path.read_text().splitlines():
+        line = line.split("#")[0].strip()
+        if line.startswith("-r "):
+            names |= _requirements(path.parent / line[3:].strip())
+        elif line:
+            names.add(line.split("==")[0].strip().lower())
+    return names
+
+
+def test_building_and_the_demo_install_only_what_they_need():
+    """`./run build` installs requirements/build.txt and `./run demo` requirements/demo.txt:
+    neither the test tools nor the engines of the studies and the second importers."""
+    root = Path(__file__).resolve().parents[2]
+    build = _requirements(root / "requirements" / "build.txt")
+    demo = _requirements(root / "requirements" / "demo.txt")
+    everything = _requirements(root / "requirements.txt")
+    assert build == {"fmpy", "numpy", "ziglang", "cargo-zigbuild"}, build
+    assert demo == build | {"matplotlib"}, demo
+    assert demo < everything and {"dask", "distributed", "libcosimpy", "ecospy", "pytest"} <= everything
+    run = (root / "run").read_text()
+    assert 'venv "${VENV_LEVEL:-build}"' in run and "VENV_LEVEL=demo build" in run
