@@ -6,6 +6,7 @@
 //! Each problem is returned with the binary it concerns. The tables are read with binutils
 //! (`readelf`, and MinGW's `objdump` for the DLL), which handle every target from this host.
 
+use crate::macho;
 use std::collections::BTreeSet;
 use std::path::Path;
 use std::process::Command;
@@ -19,6 +20,8 @@ pub enum Format {
     },
     /// a 64-bit Windows DLL
     Pe,
+    /// a macOS dylib of these slices: one, or two merged into a universal binary by `lipo`
+    MachO(&'static [macho::Slice]),
 }
 
 /// One platform of the FMU.
@@ -27,21 +30,27 @@ pub struct Platform {
     /// the folder under `binaries/` (FMI 2.0.4: the 2.0.3 names where they exist, the FMI 3.0
     /// platform tuple otherwise)
     pub dir: &'static str,
-    /// the folder under `binaries/` in an FMI 3.0 FMU (the platform tuple of FMI 3.0)
-    pub dir3: &'static str,
+    /// the folder under `binaries/` in an FMI 3.0 FMU (the platform tuple of FMI 3.0), or
+    /// `None` where FMI 3.0 ships the platform otherwise (darwin64 as two tuples)
+    pub dir3: Option<&'static str>,
+    /// whether FMI 2.0 FMUs ship it (not the single darwin tuples, which FMI 2.0's darwin64
+    /// holds merged)
+    pub fmi2: bool,
     /// the file name ending of the binary in the FMU
     pub ext: &'static str,
-    /// the Rust target the binary is built for
+    /// the folder under `target/` where the build leaves it: the Rust target, or `darwin64`
+    /// for the merged pair
     pub triple: &'static str,
     pub format: Format,
     /// the oldest system it runs on, for the README and the documentation
     pub minimum: &'static str,
 }
 
-pub const PLATFORMS: [Platform; 3] = [
+pub const PLATFORMS: [Platform; 6] = [
     Platform {
         dir: "linux64",
-        dir3: "x86_64-linux",
+        dir3: Some("x86_64-linux"),
+        fmi2: true,
         ext: "so",
         triple: "x86_64-unknown-linux-gnu",
         format: Format::Elf {
@@ -52,7 +61,8 @@ pub const PLATFORMS: [Platform; 3] = [
     },
     Platform {
         dir: "win64",
-        dir3: "x86_64-windows",
+        dir3: Some("x86_64-windows"),
+        fmi2: true,
         ext: "dll",
         triple: "x86_64-pc-windows-gnu",
         format: Format::Pe,
@@ -60,7 +70,8 @@ pub const PLATFORMS: [Platform; 3] = [
     },
     Platform {
         dir: "aarch64-linux",
-        dir3: "aarch64-linux",
+        dir3: Some("aarch64-linux"),
+        fmi2: true,
         ext: "so",
         triple: "aarch64-unknown-linux-gnu",
         format: Format::Elf {
@@ -69,6 +80,58 @@ pub const PLATFORMS: [Platform; 3] = [
         },
         minimum: "64-bit ARM Linux with glibc 2.17 or newer",
     },
+    Platform {
+        dir: "darwin64",
+        dir3: None,
+        fmi2: true,
+        ext: "dylib",
+        triple: "darwin64",
+        format: Format::MachO(&[DARWIN_X86_64, DARWIN_ARM64]),
+        minimum: "macOS 10.12 or newer on Intel, macOS 11 or newer on Apple silicon (one universal binary)",
+    },
+    Platform {
+        dir: "x86_64-darwin",
+        dir3: Some("x86_64-darwin"),
+        fmi2: false,
+        ext: "dylib",
+        triple: "x86_64-apple-darwin",
+        format: Format::MachO(&[DARWIN_X86_64]),
+        minimum: "macOS 10.12 or newer on Intel",
+    },
+    Platform {
+        dir: "aarch64-darwin",
+        dir3: Some("aarch64-darwin"),
+        fmi2: false,
+        ext: "dylib",
+        triple: "aarch64-apple-darwin",
+        format: Format::MachO(&[DARWIN_ARM64]),
+        minimum: "macOS 11 or newer on Apple silicon",
+    },
+];
+
+/// The Intel slice: macOS 10.12, the oldest the Rust target supports.
+const DARWIN_X86_64: macho::Slice = macho::Slice {
+    arch: "x86_64",
+    triple: "x86_64-apple-darwin",
+    minos: (10, 12),
+};
+
+/// The Apple silicon slice: macOS 11, the first on arm64.
+const DARWIN_ARM64: macho::Slice = macho::Slice {
+    arch: "arm64",
+    triple: "aarch64-apple-darwin",
+    minos: (11, 0),
+};
+
+/// The PLATFORMS that every FMU shipping Windows binaries ships (the test FMU ships linux64
+/// alone).
+pub const EVERY_PLATFORM: [&str; 6] = [
+    "linux64",
+    "win64",
+    "aarch64-linux",
+    "darwin64",
+    "x86_64-darwin",
+    "aarch64-darwin",
 ];
 
 impl Platform {
@@ -78,8 +141,18 @@ impl Platform {
         let file = match self.format {
             Format::Pe => format!("{lib}.dll"),
             Format::Elf { .. } => format!("lib{lib}.so"),
+            Format::MachO(_) => format!("lib{lib}.dylib"),
         };
         format!("target/{}/release/{file}", self.triple)
+    }
+
+    /// Its folder under `binaries/` in an FMU of the standard, `None` where that standard
+    /// does not ship it.
+    pub fn folder(&self, fmi3: bool) -> Option<&'static str> {
+        match fmi3 {
+            true => self.dir3,
+            false => self.fmi2.then_some(self.dir),
+        }
     }
 }
 
@@ -130,14 +203,16 @@ fn tool(program: &str, args: &[&str], path: &Path) -> Result<String, String> {
 }
 
 /// Every problem of the binary at `path` for `platform`, which must export exactly
-/// `exports`; empty when it may ship.
-pub fn check(platform: &Platform, path: &Path, exports: &[&str]) -> Vec<String> {
+/// `exports` (and on macOS carry the install name of model `identifier`); empty when it may
+/// ship.
+pub fn check(platform: &Platform, path: &Path, exports: &[&str], identifier: &str) -> Vec<String> {
     let found = match platform.format {
         Format::Elf {
             machine,
             glibc_floor,
         } => check_elf(path, machine, glibc_floor, exports),
         Format::Pe => check_pe(path, exports),
+        Format::MachO(slices) => check_macho(path, slices, exports, identifier),
     };
     let at = format!("binaries/{} ({})", platform.dir, path.display());
     match found {
@@ -278,4 +353,33 @@ fn check_pe(path: &Path, exports: &[&str]) -> Result<Vec<String>, String> {
     }
     problems.extend(exports_problems(&exported, exports));
     Ok(problems)
+}
+
+/// Where `./run build` leaves the text stub of libSystem that the darwin binaries link against
+/// (`packaging/platforms.sh`, `darwin_sdk`).
+pub fn libsystem_tbd() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/darwin-sdk/usr/lib/libSystem.tbd")
+}
+
+fn check_macho(
+    path: &Path,
+    slices: &[macho::Slice],
+    exports: &[&str],
+    identifier: &str,
+) -> Result<Vec<String>, String> {
+    let file = std::fs::read(path).map_err(|e| format!("cannot read it: {e}"))?;
+    let tbd = libsystem_tbd();
+    let stub = std::fs::read_to_string(&tbd).map_err(|e| {
+        format!(
+            "cannot read libSystem's stub {} ({e}); ./run build makes it",
+            tbd.display()
+        )
+    })?;
+    Ok(macho::check(
+        &file,
+        slices,
+        exports,
+        identifier,
+        &macho::tbd_symbols(&stub),
+    ))
 }

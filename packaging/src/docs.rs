@@ -11,14 +11,15 @@ fn esc(s: &str) -> String {
 }
 
 /// The page: `about` is the model's own HTML (what it is, its solver and limits), `model_text`
-/// its longer description (Markdown, shown as text), `platforms` the binaries it ships.
+/// its longer description (Markdown, shown as text), `platforms` the binaries it ships (each
+/// folder under `binaries/` and the oldest system it runs on).
 pub fn index_html<B>(
     info: &Info,
     vars: &[Variable<B>],
     guid: &str,
     about: &str,
     model_text: Option<&str>,
-    platforms: &[&crate::binaries::Platform],
+    platforms: &[(&str, &str)],
 ) -> String {
     let mut h = String::new();
     h.push_str(&format!("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{} FMU</title>\n", esc(info.identifier)));
@@ -35,11 +36,10 @@ pub fn index_html<B>(
     ));
     h.push_str(about);
     h.push_str("<h2>Platforms</h2>\n<ul>\n");
-    for p in platforms {
+    for (dir, minimum) in platforms {
         h.push_str(&format!(
-            "<li><code>binaries/{}</code>: {}</li>\n",
-            p.dir,
-            esc(p.minimum)
+            "<li><code>binaries/{dir}</code>: {}</li>\n",
+            esc(minimum)
         ));
     }
     h.push_str("</ul>\n<p>Inputs may change at every communication point. Each input declares <code>min</code>, <code>max</code> and <code>nominal</code>: a value within a few ulps of a bound is taken as the bound, one further outside is refused with <code>fmi2Discard</code> and the input keeps its value.</p>\n");

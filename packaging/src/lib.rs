@@ -4,6 +4,7 @@
 pub mod archive;
 pub mod binaries;
 pub mod docs;
+pub mod macho;
 pub mod model_description;
 pub mod package;
 pub mod units;

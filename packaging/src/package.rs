@@ -126,7 +126,11 @@ pub fn run<B>(product: &Product<'_, B>) -> Result<(), String> {
         &guid,
         product.about,
         model_text.as_deref(),
-        &product.platforms,
+        &product
+            .platforms
+            .iter()
+            .filter_map(|p| Some((p.folder(args.fmi3)?, p.minimum)))
+            .collect::<Vec<_>>(),
     );
     entries.push(("documentation/index.html".to_string(), page.into_bytes()));
     if let Some(dir) = &args.extra {
@@ -185,6 +189,9 @@ fn binary_entries<B>(
     let mut entries = Vec::new();
     let mut problems = Vec::new();
     for platform in &product.platforms {
+        let Some(dir) = platform.folder(args.fmi3) else {
+            continue;
+        };
         let path = args
             .given
             .iter()
@@ -202,12 +209,12 @@ fn binary_entries<B>(
                 continue;
             }
         };
-        problems.extend(binaries::check(platform, &path, exports));
-        let dir = if args.fmi3 {
-            platform.dir3
-        } else {
-            platform.dir
-        };
+        problems.extend(binaries::check(
+            platform,
+            &path,
+            exports,
+            product.info.identifier,
+        ));
         entries.push((
             format!(
                 "binaries/{dir}/{}.{}",

@@ -8,7 +8,7 @@ const ABOUT: &str = "<h2>What the model is</h2>\n<p>What lies behind the protect
 fn main() {
     packaging::package::main::<Circuit>(
         "brake_circuit",
-        &["linux64", "win64", "aarch64-linux"],
+        &packaging::binaries::EVERY_PLATFORM,
         "fmus/circuit/modelDescription.xml",
         ABOUT,
         None,

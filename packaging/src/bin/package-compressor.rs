@@ -8,7 +8,7 @@ const ABOUT: &str = "<h2>What the model is</h2>\n<p>A lumped single-cylinder rec
 fn main() {
     packaging::package::main::<Compressor>(
         "air_compressor",
-        &["linux64", "win64", "aarch64-linux"],
+        &packaging::binaries::EVERY_PLATFORM,
         "fmus/compressor/modelDescription.xml",
         ABOUT,
         Some("docs/compressor.md"),

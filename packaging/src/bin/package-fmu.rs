@@ -16,7 +16,7 @@ const ABOUT: &str = r#"<h2>What the model is</h2>
 fn main() {
     packaging::package::main::<Valve>(
         "protection_valve",
-        &["linux64", "win64", "aarch64-linux"],
+        &packaging::binaries::EVERY_PLATFORM,
         "modelDescription/modelDescription.xml",
         ABOUT,
         Some("docs/model.md"),

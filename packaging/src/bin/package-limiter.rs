@@ -8,7 +8,7 @@ const ABOUT: &str = "<h2>What the model is</h2>\n<p>The electronic pressure limi
 fn main() {
     packaging::package::main::<Limiter>(
         "pressure_limiter",
-        &["linux64", "win64", "aarch64-linux"],
+        &packaging::binaries::EVERY_PLATFORM,
         "fmus/limiter/modelDescription.xml",
         ABOUT,
         None,

@@ -9,7 +9,7 @@ const ABOUT: &str = "<h2>What the model is</h2>\n<p>The multi-circuit protection
 fn main() {
     packaging::package::main::<MultiCircuitValve>(
         "multi_circuit_valve",
-        &["linux64", "win64", "aarch64-linux"],
+        &packaging::binaries::EVERY_PLATFORM,
         "fmus/multi/modelDescription.xml",
         ABOUT,
         None,
