@@ -370,5 +370,5 @@ def test_the_fmu_carries_its_own_documentation_page(any_fmu):
         assert f"<code>{v.name}</code></td><td>{v.valueReference}</td>" in page, v.name
         assert v.description and v.description in page, v.name
     # The valve and its companions ship for every platform; the shell's test FMU for Linux.
-    expected = {"linux64"} if any_fmu.md.modelName == "FirstOrderLag" else {"linux64", "win64", "aarch64-linux"}
+    expected = {"linux64"} if any_fmu.md.modelName == "FirstOrderLag" else {"linux64", "win64", "aarch64-linux", "darwin64"}
     assert binaries == expected
