@@ -366,73 +366,92 @@ pub fn check(
     let exported: BTreeSet<String> = exports.iter().map(|e| format!("_{e}")).collect();
     let install = format!("@rpath/{identifier}.dylib");
     for (arch, data) in found {
-        let at = |p: String| format!("{arch} slice: {p}");
-        let p = match parse(data) {
-            Ok(p) => p,
-            Err(e) => {
-                problems.push(at(e));
-                continue;
-            }
-        };
-        if p.filetype != MH_DYLIB {
-            problems.push(at(format!("is of file type {}, not a dylib", p.filetype)));
-        }
-        let extra: Vec<&String> = p.exports.difference(&exported).collect();
-        let missing: Vec<&String> = exported.difference(&p.exports).collect();
-        if !extra.is_empty() {
-            problems.push(at(format!(
-                "exports {} symbols beyond the {} functions of its standard, for example {:?}",
-                extra.len(),
-                exported.len(),
-                extra.iter().take(5).collect::<Vec<_>>()
-            )));
-        }
-        if !missing.is_empty() {
-            problems.push(at(format!(
-                "does not export {} functions of its standard, for example {:?}",
-                missing.len(),
-                missing.iter().take(5).collect::<Vec<_>>()
-            )));
-        }
-        if p.unstripped > 0 {
-            problems.push(at(format!(
-                "is not stripped ({} local or debugging symbols)",
-                p.unstripped
-            )));
-        }
-        for lib in p.libraries.iter().filter(|l| *l != LIBSYSTEM) {
-            problems.push(at(format!("loads {lib}; only {LIBSYSTEM} is allowed")));
-        }
-        if p.install_name.as_deref() != Some(install.as_str()) {
-            problems.push(at(format!(
-                "has the install name {:?}, expected {install:?} (no build folder)",
-                p.install_name
-            )));
-        }
         let floor = want.iter().find(|s| s.arch == arch).map(|s| s.minos);
-        if p.minos != floor {
-            problems.push(at(format!(
-                "declares the minimum macOS {:?}, expected {floor:?}",
-                p.minos
-            )));
-        }
-        let unknown: Vec<&String> = p.undefined.difference(libsystem).collect();
-        if !unknown.is_empty() {
-            problems.push(at(format!(
-                "needs {} symbols that libSystem does not export, for example {:?}",
-                unknown.len(),
-                unknown.iter().take(5).collect::<Vec<_>>()
-            )));
-        }
-        match (arch, p.signature) {
-            ("arm64", None) => problems.push(at("has no code signature (arm64 needs one)".into())),
-            (_, Some(sig)) => {
-                if let Some(why) = signature_problem(data, sig) {
-                    problems.push(at(why));
-                }
-            }
-            _ => {}
-        }
+        let expected = Expected {
+            exports: &exported,
+            install: &install,
+            floor,
+            libsystem,
+        };
+        problems.extend(
+            slice_problems(data, &expected)
+                .into_iter()
+                .map(|p| format!("{arch} slice: {p}")),
+        );
+    }
+    problems
+}
+
+/// What a slice must hold.
+struct Expected<'a> {
+    /// the standard's functions, with the underscore
+    exports: &'a BTreeSet<String>,
+    install: &'a str,
+    floor: Option<(u32, u32)>,
+    libsystem: &'a BTreeSet<String>,
+}
+
+/// Every problem of one slice.
+fn slice_problems(data: &[u8], want: &Expected<'_>) -> Vec<String> {
+    let p = match parse(data) {
+        Ok(p) => p,
+        Err(e) => return vec![e],
+    };
+    let mut problems = Vec::new();
+    if p.filetype != MH_DYLIB {
+        problems.push(format!("is of file type {}, not a dylib", p.filetype));
+    }
+    let extra: Vec<&String> = p.exports.difference(want.exports).collect();
+    let missing: Vec<&String> = want.exports.difference(&p.exports).collect();
+    if !extra.is_empty() {
+        problems.push(format!(
+            "exports {} symbols beyond the {} functions of its standard, for example {:?}",
+            extra.len(),
+            want.exports.len(),
+            extra.iter().take(5).collect::<Vec<_>>()
+        ));
+    }
+    if !missing.is_empty() {
+        problems.push(format!(
+            "does not export {} functions of its standard, for example {:?}",
+            missing.len(),
+            missing.iter().take(5).collect::<Vec<_>>()
+        ));
+    }
+    if p.unstripped > 0 {
+        problems.push(format!(
+            "is not stripped ({} local or debugging symbols)",
+            p.unstripped
+        ));
+    }
+    for lib in p.libraries.iter().filter(|l| *l != LIBSYSTEM) {
+        problems.push(format!("loads {lib}; only {LIBSYSTEM} is allowed"));
+    }
+    if p.install_name.as_deref() != Some(want.install) {
+        problems.push(format!(
+            "has the install name {:?}, expected {:?} (no build folder)",
+            p.install_name, want.install
+        ));
+    }
+    if p.minos != want.floor {
+        problems.push(format!(
+            "declares the minimum macOS {:?}, expected {:?}",
+            p.minos, want.floor
+        ));
+    }
+    let unknown: Vec<&String> = p.undefined.difference(want.libsystem).collect();
+    if !unknown.is_empty() {
+        problems.push(format!(
+            "needs {} symbols that libSystem does not export, for example {:?}",
+            unknown.len(),
+            unknown.iter().take(5).collect::<Vec<_>>()
+        ));
+    }
+    let arm64 = u32_le(data, 4) == Some(CPU_ARM64);
+    match p.signature {
+        None if arm64 => problems.push("has no code signature (arm64 needs one)".into()),
+        Some(sig) => problems.extend(signature_problem(data, sig)),
+        None => {}
     }
     problems
 }
