@@ -142,6 +142,21 @@ FIGURES = [
     ('four-air',
      'unaccounted for (the air in transit between FMUs over the last step; asserted below 1e-4)',
      'tests/python/test_four_circuits.py', 'assert abs(residue) < 1e-4 * delivered'),
+    ('release-dead-time',
+     'releases of 10 to 30 ms admit nothing, and from 10 bar on the piston lifts 38 to 45 ms after `U` drops',
+     'tests/python/test_release.py', 'assert 0.038 <= r.lift_delay <= 0.045, r'),
+    ('release-dead-time',
+     'releases of 10 to 30 ms admit nothing, and from 10 bar on the piston lifts 38 to 45 ms after `U` drops',
+     'tests/python/test_release.py', 'assert all(abs(r.increment) < 100.0 for r in row), [r.increment for r in row]'),
+    ('release-finest-step',
+     "at 10 bar the 40 ms release admits a few mbar and the 50 ms one more than C1's whole band (1.07 bar); from 11 bar on the 40 ms release admits 0.08 to 0.43 bar",
+     'tests/python/test_release.py', 'assert length == pytest.approx(0.05) and 1.0e5 < step < 1.15e5, finest[10e5]'),
+    ('release-finest-step',
+     "at 10 bar the 40 ms release admits a few mbar and the 50 ms one more than C1's whole band (1.07 bar); from 11 bar on the 40 ms release admits 0.08 to 0.43 bar",
+     'tests/python/test_release.py', 'assert length == pytest.approx(0.04) and 0.05e5 < step < 0.45e5, (supply, finest[supply])'),
+    ('release-sensitivity',
+     '+-10 % of the magnet valve\'s reluctance `RMC1` takes the 40 ms release at 11.5 bar from 0.16 bar to nothing, or to 0.5 bar',
+     'tests/python/test_release.py', 'assert 0.4e5 < high.increment < 0.65e5'),
 ]
 
 HEADER = """# What the tests assert
