@@ -3,8 +3,10 @@
 summary table; then the coupled air-brake supply (`coupled`: the SSP system of
 systems/pressure-limiting run by the project's master at 10 ms), with its CSV and figure;
 then the four circuits on the multi-circuit valve (`four-circuits`: systems/four-circuits
-at 10 ms), with its CSV and figure. `--write-reference` also rewrites the reference results
-under extra/."""
+at 10 ms), with its CSV and figure; then a circuit without a reservoir under the controller
+designed from the model and under the on/off limiter (`reservoir-less`: systems/reservoir-less
+and reservoir-less-limiter at 10 ms), with its CSV and figure. `--write-reference` also
+rewrites the reference results under extra/."""
 
 import argparse
 import sys
@@ -33,6 +35,9 @@ FOUR_COLUMNS = ([("pGallery", "valve.gallery.p1")]
                 + [(f"U{i}", f"limiter{i}.U") for i in range(1, 5)]
                 + [("sigmaC", "compressor.sigmaC"), ("mDelivered", "compressor.mDelivered")])
 LEAK_AT = 100.0
+RESERVOIR_LESS = "reservoir-less"
+RESERVOIR_LESS_SSP = {"controller": ROOT / "target" / "ssp" / "ReservoirLess.ssp",
+                      "limiter": ROOT / "target" / "ssp" / "ReservoirLessLimiter.ssp"}
 # The coupled run's columns: (CSV name, component.variable).
 COUPLED_COLUMNS = [("p1", "valve.p1"), ("p2", "valve.p2"), ("pReservoir", "circuit.pReservoir"),
                    ("pBrake", "circuit.pBrake"), ("xPV", "valve.xPV"), ("xMV", "valve.xMV"),
@@ -200,6 +205,55 @@ def four_circuits(out, step=0.01):
     }
 
 
+def reservoir_less(out, step=0.01):
+    """The circuit without a reservoir under both controllers: CSV, figure and each band."""
+    cols, t, figures = {}, None, {}
+    for label, ssp in RESERVOIR_LESS_SSP.items():
+        t, res, _ = system.simulate(ssp, step, record=["valve.p2", "valve.p1", "control.U"], every=step)
+        cols[f"p2_{label}"], cols[f"U_{label}"] = res["valve.p2"], res["control.U"]
+        cols[f"p1_{label}"] = res["valve.p1"]
+        p = np.asarray(res["valve.p2"])
+        k = int(np.argmax(p >= 8.5e5))
+        figures[f"{label}: once first at 8.5 bar ({t[k]:.2f} s)"] = (
+            f"{p[k:].min() / 1e5:.3f} .. {p[k:].max() / 1e5:.3f} bar")
+    write_columns(out / f"{RESERVOIR_LESS}.csv", t, cols)
+    plot_reservoir_less(out / f"{RESERVOIR_LESS}.png", t, cols, step)
+    return figures
+
+
+def plot_reservoir_less(path, t, c, step):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    matplotlib.rcParams["svg.hashsalt"] = "pv"
+    fig, ax = plt.subplots(2, 1, figsize=(12, 7), sharex=True)
+    a = ax[0]
+    a.plot(t, c["p2_limiter"] / 1e5, label="the on/off PressureLimiter", lw=0.8, color="C1")
+    a.plot(t, c["p2_controller"] / 1e5, label="the PressureController (designed from the model)", lw=1.0, color="C0")
+    a.plot(t, c["p1_controller"] / 1e5, label="supply (valve's p1), under the controller", lw=0.8, color="k", ls="--")
+    for y in (8.0, 9.0):
+        a.axhline(y, color="k", ls=":", lw=0.8)
+    a.axhline(8.5, color="k", ls="-.", lw=0.8, label="target, +- 500 mbar")
+    a.set_ylabel("pressure [bar]")
+    a.set_ylim(5.5, 13.0)
+    a.legend(loc="lower right", fontsize=8)
+    a = ax[1]
+    a.plot(t, c["U_limiter"] + 0.5, label="limiter: U (+0.5 V)", lw=0.6, color="C1")
+    a.plot(t, c["U_controller"], label="controller: U", lw=0.6, color="C0")
+    a.set_ylabel("voltage [V]")
+    a.set_xlabel("time [s]")
+    a.legend(loc="center right", fontsize=8)
+    for a in ax.flat:
+        a.grid(True, alpha=0.3)
+    fig.suptitle("A circuit without a reservoir (1.5 L, a consumer of about 1 g/s for 0.5 s every 5 s): "
+                 f"the controller against the on/off limiter\n(SSP systems, the project's master, {step * 1e3:g} ms communication step)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90, metadata={"Software": None})
+    plt.close(fig)
+
+
 def plot_four(path, t, c, step):
     import matplotlib
 
@@ -273,8 +327,8 @@ def summarise(scn, res, wall):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("experiments", nargs="*", default=NAMES + [COUPLED, FOUR],
-                    help=f"scenario names, {COUPLED!r} and {FOUR!r} (default: all of them)")
+    ap.add_argument("experiments", nargs="*", default=NAMES + [COUPLED, FOUR, RESERVOIR_LESS],
+                    help=f"scenario names, {COUPLED!r}, {FOUR!r} and {RESERVOIR_LESS!r} (default: all of them)")
     ap.add_argument("--write-reference", action="store_true", help="rewrite the FMI cross-check files under extra/")
     ap.add_argument("--results", default=str(RESULTS), help="output folder (default results/)")
     args = ap.parse_args(argv)
@@ -283,7 +337,7 @@ def main(argv=None):
     out = Path(args.results)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
-    for name in [n for n in args.experiments if n not in (COUPLED, FOUR)]:
+    for name in [n for n in args.experiments if n not in (COUPLED, FOUR, RESERVOIR_LESS)]:
         scn = Scenario.load(name)
         print(f"== {scn.title}: {scn.stop_time} s")
 
@@ -320,6 +374,15 @@ def main(argv=None):
         print(f"\n== four circuits on the multi-circuit valve ({FOUR_SSP.relative_to(ROOT)}), 150 s at 10 ms")
         figures = four_circuits(out)
         print(f"   wrote {out / FOUR}.csv and .png")
+        for k, v in figures.items():
+            print(f"   {k}: {v}")
+    if RESERVOIR_LESS in args.experiments:
+        missing = [str(p) for p in RESERVOIR_LESS_SSP.values() if not p.exists()]
+        if missing:
+            sys.exit(f"{', '.join(missing)} missing: run ./run build")
+        print("\n== a circuit without a reservoir: the controller designed from the model against the on/off limiter, 150 s at 10 ms")
+        figures = reservoir_less(out)
+        print(f"   wrote {out / RESERVOIR_LESS}.csv and .png")
         for k, v in figures.items():
             print(f"   {k}: {v}")
     return 0

@@ -3,8 +3,11 @@ every release length on the 10 ms grid and supply pressures of 9 to 12.5 bar, an
 admitted pressure moves with the magnet valve's and the piston spring's parameters (+-10 %):
 printed, and written to results/control/ (CSV and figure). A study of the model, measured,
 not asserted here (tests/python/test_release.py asserts its shape). `./run bench` runs it.
+With `--table` it rewrites instead the table of what one release admits that the
+PressureController is built with (fmus/controller/release-table.csv; a test checks it against
+the model).
 
-    .venv/bin/python python/release_study.py [--fmu target/fmu/ProtectionValve.fmu]"""
+    .venv/bin/python python/release_study.py [--fmu target/fmu/ProtectionValve.fmu] [--table]"""
 
 import argparse
 import sys
@@ -20,13 +23,20 @@ SUPPLIES = [9e5 + 0.25e5 * k for k in range(15)]
 LENGTHS = [0.01 * k for k in range(1, 9)]
 SENSITIVITY = ["cMV", "x0MV", "RMC1", "kMV", "cPV", "x0PV", "kPV"]
 NOMINAL_SUPPLY = 11.5e5
+TABLE = ROOT / "fmus" / "controller" / "release-table.csv"
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "ProtectionValve.fmu"))
     ap.add_argument("--out", default=str(ROOT / "results" / "control"))
+    ap.add_argument("--table", action="store_true",
+                    help=f"rewrite the PressureController's table ({TABLE.relative_to(ROOT)}) instead")
     args = ap.parse_args(argv)
+    if args.table:
+        rl.write_controller_table(rl.controller_table(args.fmu), TABLE)
+        print(f"wrote {TABLE}")
+        return
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     runs = rl.table(args.fmu, SUPPLIES, LENGTHS)

@@ -52,7 +52,7 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-const COMPANIONS: [&str; 4] = ["lag", "limiter", "compressor", "circuit"];
+const COMPANIONS: [&str; 5] = ["lag", "limiter", "compressor", "circuit", "controller"];
 
 #[test]
 fn no_companion_builds_a_row_outside_its_declaration() {

@@ -11,6 +11,7 @@ magnet valve has released and the control chamber has exhausted: a release short
 dead time admits nothing."""
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -92,3 +93,40 @@ def finest_steps(runs, floor=1e3):
         admitted = [(r[j].increment, r[j].length) for r in runs if r[j].increment > floor]
         out.append(min(admitted) if admitted else (float("nan"), float("nan")))
     return out
+
+
+# The controller's table (fmus/pulse): the circuit pressures and the supply's lead over them,
+# and the release lengths at 1 ms (the controller releases on its 10 ms grid, and shifts the
+# lengths by the dead time it learns online).
+TABLE_CIRCUIT = [7.0e5 + 0.5e5 * k for k in range(7)]
+TABLE_LEAD = [0.25e5 * k for k in range(1, 23)]
+TABLE_LENGTHS = [0.001 * k for k in range(30, 81)]
+
+
+def controller_table(fmu_path, progress=None):
+    """{(circuit, lead, length): increment} over the controller's table."""
+    fmu = Fmu(fmu_path)
+    out = {}
+    try:
+        for p in TABLE_CIRCUIT:
+            for lead in TABLE_LEAD:
+                for length in TABLE_LENGTHS:
+                    out[(p, lead, length)] = release(fmu, p + lead, length, p0=p).increment
+                if progress:
+                    progress(p, lead)
+    finally:
+        fmu.close()
+    return out
+
+
+def write_controller_table(table, path):
+    """The table as the controller's build script reads it: a header, then one row per
+    circuit pressure and lead, the increments (Pa) of every length."""
+    lines = ["# pressure admitted by one release (Pa), from the model of record through the FMU "
+             "(python/pvfmu/release.py; python/release_study.py --table rewrites it)",
+             "circuit_Pa,lead_Pa," + ",".join(f"{L * 1e3:.0f}ms" for L in TABLE_LENGTHS)]
+    for p in TABLE_CIRCUIT:
+        for lead in TABLE_LEAD:
+            row = [table[(p, lead, L)] for L in TABLE_LENGTHS]
+            lines.append(f"{p:.0f},{lead:.0f}," + ",".join(f"{max(v, 0.0):.1f}" for v in row))
+    Path(path).write_text("\n".join(lines) + "\n")

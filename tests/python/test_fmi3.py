@@ -17,7 +17,7 @@ from conftest import FMU_DIR
 from pvfmu.runner import Fmu, Log, run, start_slave
 
 FMUS = ["ProtectionValve", "FirstOrderLag", "PressureLimiter", "Compressor", "BrakeCircuit",
-        "MultiCircuitValve"]
+        "MultiCircuitValve", "PressureController"]
 TIME_VR = 1_000_000_000
 
 
@@ -263,7 +263,8 @@ def test_the_event_indicators_are_read_as_variables(valve3):
 # The inputs that make each FMU move, for the runs of the second importer.
 MOVING = {"ProtectionValve": {"sigmaC": 0.01}, "FirstOrderLag": {"u": 1.0},
           "PressureLimiter": {"pMeasured": 9e5}, "Compressor": {"pDelivery": 8e5},
-          "BrakeCircuit": {"p2": 9e5}, "MultiCircuitValve": {"sigmaC": 0.02}}
+          "BrakeCircuit": {"p2": 9e5}, "MultiCircuitValve": {"sigmaC": 0.02},
+          "PressureController": {"pMeasured": 8e5, "pSupply": 11.5e5}}
 
 
 def ecos_run(path, inputs, steps, h, outputs):

@@ -154,6 +154,10 @@ COMPANIONS = {
     "PressureLimiter": ({"pMeasured": 8e5},
                         [(0.05, "pMeasured", 9e5), (0.2, "pMeasured", 8.5e5), (0.3, "pMeasured", 8.2e5)],
                         ["U"], 0.5),
+    # far below the target: held open, then pulses as the pressure nears it
+    "PressureController": ({"pMeasured": 7e5, "pSupply": 11.5e5},
+                           [(0.1, "pMeasured", 8.2e5), (0.4, "pMeasured", 8.6e5), (0.6, "pMeasured", 8.3e5)],
+                           ["U", "deadTimeShift"], 1.0),
     # the supply fills the gallery past the elements' opening pressure; element 1's magnet
     # valve is energised, then released
     "MultiCircuitValve": ({"sigmaC": 0.02},
