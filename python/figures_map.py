@@ -157,6 +157,15 @@ FIGURES = [
     ('release-sensitivity',
      '+-10 % of the magnet valve\'s reluctance `RMC1` takes the 40 ms release at 11.5 bar from 0.16 bar to nothing, or to 0.5 bar',
      'tests/python/test_release.py', 'assert 0.4e5 < high.increment < 0.65e5'),
+    ('control-reservoir-less',
+     'once the target is first reached (26.99 s), the circuit stays within 8.22-8.84 bar at 10 ms and 8.22-8.80 bar at 1 ms coupling, against 8.37-11.50 and 8.37-11.64 bar under the on/off limiter',
+     'tests/python/test_control.py', 'assert TARGET - C1_BAND <= lo and hi <= TARGET + C1_BAND, (lo, hi)'),
+    ('control-reservoir-less',
+     'once the target is first reached (26.99 s), the circuit stays within 8.22-8.84 bar at 10 ms and 8.22-8.80 bar at 1 ms coupling, against 8.37-11.50 and 8.37-11.64 bar under the on/off limiter',
+     'tests/python/test_control.py', 'assert lhi > TARGET + C1_BAND + 0.5e5, lhi'),
+    ('control-shipped',
+     'the reservoir stays within 8.22-8.80 bar once the target is first reached, against 8.21-8.91 bar under the limiter',
+     'tests/python/test_control.py', 'assert chi - clo <= lhi - llo + 1e2, (bands,)'),
 ]
 
 HEADER = """# What the tests assert

@@ -61,3 +61,25 @@ def test_ten_percent_on_the_reluctance_moves_the_40_ms_step_from_nothing_to_half
     assert 0.12e5 < nominal.increment < 0.2e5
     assert abs(low.increment) < 100.0 and math.isnan(low.lift_delay)
     assert 0.4e5 < high.increment < 0.65e5
+
+
+def test_the_controllers_table_is_what_the_model_admits(fmu_path):
+    """fmus/controller/release-table.csv (python/release_study.py --table) against the model
+    run again at a few of its points: the PressureController is built from the model as it
+    is, not from a copy that drifted."""
+    rows = [line.split(",") for line in (rl.Path(__file__).resolve().parents[2] / "fmus" / "controller"
+                                         / "release-table.csv").read_text().splitlines()
+            if not line.startswith("#")]
+    header, body = rows[0], rows[1:]
+    lengths = [float(h.rstrip("ms")) * 1e-3 for h in header[2:]]
+    assert lengths == pytest.approx(rl.TABLE_LENGTHS)
+    assert len(body) == len(rl.TABLE_CIRCUIT) * len(rl.TABLE_LEAD)
+    fmu = Fmu(fmu_path)
+    try:
+        for row in (body[5], body[40], body[100], body[-1]):
+            p, lead = float(row[0]), float(row[1])
+            for k in (10, 15, 20, 30):  # 40, 45, 50 and 60 ms
+                fresh = rl.release(fmu, p + lead, lengths[k], p0=p).increment
+                assert float(row[2 + k]) == pytest.approx(max(fresh, 0.0), abs=0.1), (p, lead, lengths[k])
+    finally:
+        fmu.close()
