@@ -21,8 +21,8 @@ pub use call::{Call, Phase};
 pub use error::{at_least, CallError, Fail, ModelError, Violations};
 pub use instance::{Core, Instance, Outcome};
 pub use model::{
-    clock_slack, DefaultExperiment, EventUpdate, Exchange, Experiment, Info, Log, Model, Restore,
-    StepRequest,
+    clock_slack, sample_instants, DefaultExperiment, EventUpdate, Exchange, Experiment, Info, Log,
+    Model, Restore, StepRequest,
 };
 /// The declaration crate, for [`declared_values!`]'s expansion.
 pub use model_fields;

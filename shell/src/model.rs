@@ -184,6 +184,20 @@ pub fn clock_slack(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
 }
 
+/// How many sample instants `t0 + k*period` (k >= 0) of a sampled controller lie before `t`
+/// (`strictly`) or at or before it, within the clock's round-off ([`clock_slack`]): counted
+/// from `t0`, so that the instants do not drift as steps add up.
+pub fn sample_instants(t0: f64, period: f64, t: f64, strictly: bool) -> u64 {
+    let slack = clock_slack(t);
+    let edge = if strictly { t - slack } else { t + slack };
+    let n = ((edge - t0) / period).floor() + 1.0;
+    if n.is_finite() && n > 0.0 {
+        n as u64
+    } else {
+        0
+    }
+}
+
 /// [`Model::read_reals`] the plain way: each value by [`Model::real`], with one cache for
 /// the values `out` holds.
 #[inline(never)]

@@ -78,14 +78,7 @@ impl Limiter {
 
     /// The number of sample instants before `t` (`strictly`) or at or before it.
     fn instants(&self, t: f64, strictly: bool) -> u64 {
-        let slack = fmi_shell::clock_slack(t);
-        let edge = if strictly { t - slack } else { t + slack };
-        let n = ((edge - self.t0) / self.params.sample_period).floor() + 1.0;
-        if n.is_finite() && n > 0.0 {
-            n as u64
-        } else {
-            0
-        }
+        fmi_shell::sample_instants(self.t0, self.params.sample_period, t, strictly)
     }
 
     fn outputs(&self) -> Outputs {
