@@ -54,8 +54,10 @@ def summarise_c1(table, study):
 
     ok = table[table["status"] == "ok"]
     held = int((ok["c1_held"] == 1.0).sum())
+    target = (f"each sample's {study.target_parameter}" if getattr(study, "target_parameter", None)
+              else f"{study.target / 1e5:g} bar")
     print(f"  C1 (the circuit pressure within {study.c1_tolerance / 1e5 * 1e3:.0f} mbar of "
-          f"{study.target / 1e5:g} bar once reached) held in {held} of {len(ok)} samples that ran "
+          f"{target} once reached) held in {held} of {len(ok)} samples that ran "
           f"({held / max(len(ok), 1):.1%}); {len(table) - len(ok)} samples failed")
     names = list(study.parameters)
     print("  standardised regression coefficients:")

@@ -22,7 +22,10 @@ A study of a coupled system (`"system": an SSP package, e.g. target/ssp/Pressure
 varies start values of its components, named `component.variable` (or one value set into
 several, `"set": ["compressor.TSuction", "valve.Tenv"]`), runs each sample with the project's
 Jacobi master (python/pvfmu/system.py) at the study's `step` until its `stop_time`, and has
-the figures of merit of the control aim C1 on the circuit pressure (`circuit.pReservoir`):
+the figures of merit of the control aim C1 on the circuit pressure (`"measured"`, by default
+`circuit.pReservoir`; the valve's voltage `"voltage"`, by default `limiter.U`; the target
+the study's `target`, or the sampled value of the parameter named `"target_parameter"`; the
+values at the end of each run of the outputs listed in `"final"` go into the table too):
   time_to_target         the first time it reaches the study's `target`
   max_deviation          its largest distance from the target from then on
   switchings_per_minute  the limiter's changes of U from then on, per minute
@@ -91,6 +94,13 @@ class Study:
                 raise StudyError(f"unknown figure of merit {f!r}; one of {known}")
         if self.system:
             self.c1_tolerance = float(data.get("c1_tolerance", 5e4))
+            # where C1 is read and what switches the valve (the shipped system's by default),
+            # and a varied parameter that is the target itself, if one is
+            self.measured = data.get("measured", "circuit.pReservoir")
+            self.voltage = data.get("voltage", "limiter.U")
+            self.target_parameter = data.get("target_parameter")
+            # outputs whose value at the end of each run goes into the table too
+            self.final = list(data.get("final", []))
             self.targets = {}
             for k, spec in self.parameters.items():
                 keys = spec.get("set", [k])
@@ -145,7 +155,9 @@ class Study:
         """What a worker needs to run a sample: plain data, sent with each task."""
         if self.system:
             return {"targets": self.targets, "stop_time": self.stop_time, "step": self.step,
-                    "target": self.target, "c1_tolerance": self.c1_tolerance}
+                    "target": self.target, "c1_tolerance": self.c1_tolerance,
+                    "measured": self.measured, "voltage": self.voltage,
+                    "target_parameter": self.target_parameter, "final": self.final}
         scn = self.scenario
         return {
             "parameters": dict(scn.parameters),
@@ -343,15 +355,19 @@ def run_system_sample(ssp_bytes, digest, experiment, sample):
         _SYSTEMS[digest] = path
     starts = {key: v for k, v in values.items() for key in experiment["targets"][k]}
     try:
+        measured = experiment.get("measured", "circuit.pReservoir")
+        voltage = experiment.get("voltage", "limiter.U")
+        target = values.get(experiment.get("target_parameter"), experiment["target"])
+        final = experiment.get("final", [])
         t, out, _ = system.simulate(path, experiment["step"], stop=experiment["stop_time"],
-                                    record=["circuit.pReservoir", "limiter.U"], every=experiment["step"],
+                                    record=[measured, voltage, *final], every=experiment["step"],
                                     starts=starts)
-        row.update(c1_figures(t, out["circuit.pReservoir"], out["limiter.U"], experiment["target"],
-                              experiment["c1_tolerance"]))
+        row.update(c1_figures(t, out[measured], out[voltage], target, experiment["c1_tolerance"]))
+        row.update({k: float(out[k][-1]) for k in final})
     except Exception as e:  # an FMU refused a value or a step: the row says which and why
         row["status"] = {2: "discard", 3: "error", 4: "fatal"}.get(getattr(e, "status", None), "error")
         row["error"] = str(e)[:2000]
-        row.update({k: math.nan for k in SYSTEM_FIGURES})
+        row.update({k: math.nan for k in [*SYSTEM_FIGURES, *experiment.get("final", [])]})
     row["seconds"] = time.perf_counter() - t0
     row["fmu_seconds"] = math.nan
     return row

@@ -86,3 +86,21 @@ def test_a_refused_value_is_a_row_with_its_error(study):
     row = run_system_sample(blob, "c2-test", study.experiment(), sample)
     assert row["status"] == "error" and "dLeak" in row["error"], row
     assert math.isnan(row["max_deviation"])
+
+
+def test_a_system_study_reads_c1_where_it_says_against_each_samples_target(tmp_path):
+    """studies/c2-controller.json's reading of C1: on `measured` (the valve's p2), the voltage
+    `voltage` (the controller's U), each sample's own target (`target_parameter`), and the
+    controller's learnt dead-time shift at the end (`final`), 4 samples on two workers."""
+    from conftest import ROOT as root
+    s = Study.load(root / "studies" / "c2-controller.json")
+    s.samples = 4
+    ssp = root / "target" / "ssp" / "ReservoirLess.ssp"
+    table, stats = run_study(s, ssp, tmp_path, workers=2, progress=False)
+    assert stats["run"] == 4 and (table["status"] == "ok").all(), table[["status", "error"]]
+    assert s.measured == "valve.p2" and s.voltage == "control.U"
+    assert s.target_parameter == "control.target"
+    # the deviation is from the sample's target: none is as far off as the targets spread
+    assert (table["max_deviation"] < 1.5e5).all(), table["max_deviation"]
+    assert table["control.deadTimeShift"].abs().max() <= 0.012
+    assert (table["time_to_target"] > 10.0).all()
