@@ -66,7 +66,7 @@ fn main() {
     out.push_str(&grid("length grid", &lengths));
     let _ = writeln!(
         out,
-        "/// The pressure (Pa) one release admits into {} L: [circuit][lead][length].\npub static TABLE: [[[f64; {}]; {}]; {}] = [",
+        "/// The pressure (Pa) one release admits into {} L, as `TABLE[circuit][lead][length]`.\npub static TABLE: [[[f64; {}]; {}]; {}] = [",
         1.5,
         lengths.len(),
         leads.len(),
