@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{10a64f8b-b155-1ed7-adba-c1229e866011}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ProtectionValve" guid="{c8a14379-844a-f3ad-19b1-340ff889eadb}" description="Electronically actuated single protection valve of a truck air-brake system: lumped hybrid model with its magnet valve (34 hybrid states), integrated by an internal stiff Rosenbrock solver with located events" author="Protection valve FMU developers" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="ProtectionValve" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ProtectionValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -599,6 +599,10 @@
     <!-- index 128 -->
     <ScalarVariable name="hybrid.mvExhaustFlow" valueReference="229" description="active hybrid state of MV exhaust flow: 0 = subsonic; 1 = choked" causality="local" variability="discrete" initial="calculated">
       <Integer/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="realTime" valueReference="260" description="bounded work per communication step, for hardware-in-the-loop rigs (docs/real-time.md): each doStep takes ceil(step/1 ms) fixed steps of the Rosenbrock method (Rodas5P, L-stable) with no error test, located events ending a step while at most 3 further step attempts are spent, no look-ahead past the communication point; false = the error-controlled solver at the experiment&apos;s tolerance" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

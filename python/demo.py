@@ -5,8 +5,10 @@ systems/pressure-limiting run by the project's master at 10 ms), with its CSV an
 then the four circuits on the multi-circuit valve (`four-circuits`: systems/four-circuits
 at 10 ms), with its CSV and figure; then a circuit without a reservoir under the controller
 designed from the model and under the on/off limiter (`reservoir-less`: systems/reservoir-less
-and reservoir-less-limiter at 10 ms), with its CSV and figure. `--write-reference` also
-rewrites the reference results under extra/."""
+and reservoir-less-limiter at 10 ms), with its CSV and figure; then the broken trailer line
+under controllers that isolate it beside the on/off limiters (`isolation`:
+systems/four-circuits-isolating and four-circuits at 10 ms), with its CSV and figure.
+`--write-reference` also rewrites the reference results under extra/."""
 
 import argparse
 import sys
@@ -35,6 +37,14 @@ FOUR_COLUMNS = ([("pGallery", "valve.gallery.p1")]
                 + [(f"U{i}", f"limiter{i}.U") for i in range(1, 5)]
                 + [("sigmaC", "compressor.sigmaC"), ("mDelivered", "compressor.mDelivered")])
 LEAK_AT = 100.0
+ISOLATION = "isolation"
+ISOLATION_SSP = {"controller": ROOT / "target" / "ssp" / "FourCircuitsIsolating.ssp",
+                 "limiter": FOUR_SSP}
+# what the isolation figure shows of each run: (CSV name, component.variable); "ctl" is the
+# run's controller or limiter
+ISOLATION_COLUMNS = ([("pGallery", "valve.gallery.p1")]
+                     + [(f"pReservoir{i}", f"circuit{i}.pReservoir") for i in (1, 2, 3)]
+                     + [("p4", "consumers4.pReservoir"), ("U3", "ctl3.U")])
 RESERVOIR_LESS = "reservoir-less"
 RESERVOIR_LESS_SSP = {"controller": ROOT / "target" / "ssp" / "ReservoirLess.ssp",
                       "limiter": ROOT / "target" / "ssp" / "ReservoirLessLimiter.ssp"}
@@ -221,6 +231,69 @@ def reservoir_less(out, step=0.01):
     return figures
 
 
+def isolation(out, step=0.01):
+    """The broken trailer line with controllers that isolate it, and with the on/off limiters:
+    CSV, figure and where the intact circuits stay from the break on."""
+    cols, t, figures = {}, None, {}
+    for label, ssp in ISOLATION_SSP.items():
+        ctl = "controller" if label == "controller" else "limiter"
+        record = [v.replace("ctl", ctl) for _, v in ISOLATION_COLUMNS]
+        if label == "controller":
+            record.append("controller3.isolated")
+        t, res, _ = system.simulate(ssp, step, record=record, every=step)
+        for name, v in ISOLATION_COLUMNS:
+            cols[f"{name}_{label}"] = np.asarray(res[v.replace("ctl", ctl)])
+        after = np.asarray(t) >= LEAK_AT
+        figures[f"{label}s: circuits 1, 2 from the break on"] = ", ".join(
+            f"{cols[f'pReservoir{i}_{label}'][after].min() / 1e5:.3f} .. "
+            f"{cols[f'pReservoir{i}_{label}'][after].max() / 1e5:.3f}" for i in (1, 2)) + " bar"
+        if label == "controller":
+            iso = np.asarray(res["controller3.isolated"])
+            cols["isolated3_controller"] = iso
+            figures["circuit 3 declared broken at"] = (
+                f"{np.asarray(t)[np.argmax(iso > 0.5)]:.2f} s" if iso.any() else "never")
+    write_columns(out / f"{ISOLATION}.csv", t, cols)
+    plot_isolation(out / f"{ISOLATION}.png", t, cols, step)
+    return figures
+
+
+def plot_isolation(path, t, c, step):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    matplotlib.rcParams["svg.hashsalt"] = "pv"
+    fig, ax = plt.subplots(2, 1, figsize=(12, 8), sharex=True, sharey=True)
+    titles = {"limiter": "on/off PressureLimiters: element 3 throttles the gallery into the broken line",
+              "controller": "PressureControllers with the leak watch: circuit 3 declared broken, its element held shut"}
+    for a, label in zip(ax, ("limiter", "controller")):
+        a.plot(t, c[f"pGallery_{label}"] / 1e5, label="gallery", lw=1.1, color="k")
+        for i, lab in [(1, "circuit 1 (service brakes)"), (2, "circuit 2 (service brakes)"),
+                       (3, "circuit 3 (trailer supply, broken at 100 s)")]:
+            a.plot(t, c[f"pReservoir{i}_{label}"] / 1e5, label=f"{lab}, reservoir", lw=0.9)
+        a.plot(t, c[f"p4_{label}"] / 1e5, label="circuit 4 (no reservoir)", lw=0.5, color="C4")
+        for y in (8.0, 9.0):
+            a.axhline(y, color="k", ls=":", lw=0.8)
+        a.axvline(LEAK_AT, color="C3", ls="-.", lw=0.8)
+        a.set_title(titles[label], fontsize=10)
+        a.set_ylabel("pressure [bar]")
+        a.grid(True, alpha=0.3)
+    iso = c["isolated3_controller"]
+    if iso.any():
+        ax[1].axvline(t[int(np.argmax(iso > 0.5))], color="C2", ls="--", lw=0.8,
+                      label="circuit 3 declared broken")
+    ax[1].legend(loc="lower left", fontsize=7)
+    ax[1].set_xlabel("time [s]")
+    ax[1].set_xlim(60.0, t[-1])
+    ax[1].set_ylim(0.5, 13.0)
+    fig.suptitle("A broken trailer line on the four-circuit valve, with and without isolation "
+                 f"(SSP systems, the project's master, {step * 1e3:g} ms communication step)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90, metadata={"Software": None})
+    plt.close(fig)
+
+
 def plot_reservoir_less(path, t, c, step):
     import matplotlib
 
@@ -327,8 +400,9 @@ def summarise(scn, res, wall):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("experiments", nargs="*", default=NAMES + [COUPLED, FOUR, RESERVOIR_LESS],
-                    help=f"scenario names, {COUPLED!r}, {FOUR!r} and {RESERVOIR_LESS!r} (default: all of them)")
+    ap.add_argument("experiments", nargs="*", default=NAMES + [COUPLED, FOUR, RESERVOIR_LESS, ISOLATION],
+                    help=f"scenario names, {COUPLED!r}, {FOUR!r}, {RESERVOIR_LESS!r} and {ISOLATION!r} "
+                         "(default: all of them)")
     ap.add_argument("--write-reference", action="store_true", help="rewrite the FMI cross-check files under extra/")
     ap.add_argument("--results", default=str(RESULTS), help="output folder (default results/)")
     args = ap.parse_args(argv)
@@ -337,7 +411,7 @@ def main(argv=None):
     out = Path(args.results)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
-    for name in [n for n in args.experiments if n not in (COUPLED, FOUR, RESERVOIR_LESS)]:
+    for name in [n for n in args.experiments if n not in (COUPLED, FOUR, RESERVOIR_LESS, ISOLATION)]:
         scn = Scenario.load(name)
         print(f"== {scn.title}: {scn.stop_time} s")
 
@@ -368,21 +442,23 @@ def main(argv=None):
         print(f"   wrote {out / COUPLED}.csv and .png")
         for k, v in figures.items():
             print(f"   {k}: {v}")
-    if FOUR in args.experiments:
-        if not FOUR_SSP.exists():
-            sys.exit(f"{FOUR_SSP} is missing: run ./run build")
-        print(f"\n== four circuits on the multi-circuit valve ({FOUR_SSP.relative_to(ROOT)}), 150 s at 10 ms")
-        figures = four_circuits(out)
-        print(f"   wrote {out / FOUR}.csv and .png")
-        for k, v in figures.items():
-            print(f"   {k}: {v}")
-    if RESERVOIR_LESS in args.experiments:
-        missing = [str(p) for p in RESERVOIR_LESS_SSP.values() if not p.exists()]
+    systems = [
+        (FOUR, [FOUR_SSP], f"four circuits on the multi-circuit valve ({FOUR_SSP.relative_to(ROOT)})", four_circuits),
+        (RESERVOIR_LESS, RESERVOIR_LESS_SSP.values(),
+         "a circuit without a reservoir: the controller designed from the model against the on/off limiter",
+         reservoir_less),
+        (ISOLATION, ISOLATION_SSP.values(),
+         "the broken trailer line, isolated by the controllers and not by the on/off limiters", isolation),
+    ]
+    for name, packages, title, run in systems:
+        if name not in args.experiments:
+            continue
+        missing = [str(p) for p in packages if not p.exists()]
         if missing:
             sys.exit(f"{', '.join(missing)} missing: run ./run build")
-        print("\n== a circuit without a reservoir: the controller designed from the model against the on/off limiter, 150 s at 10 ms")
-        figures = reservoir_less(out)
-        print(f"   wrote {out / RESERVOIR_LESS}.csv and .png")
+        print(f"\n== {title}, 150 s at 10 ms")
+        figures = run(out)
+        print(f"   wrote {out / name}.csv and .png")
         for k, v in figures.items():
             print(f"   {k}: {v}")
     return 0

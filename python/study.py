@@ -122,7 +122,8 @@ def main(argv=None):
         from pvfmu.runner import Fmu
 
         md = Fmu(FMU).md
-        defaults = {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter"}
+        defaults = {v.name: float(v.start) for v in md.modelVariables
+                    if v.causality == "parameter" and v.type != "Boolean"}
         ok = table[table["status"] == "ok"]
         rel = []
         for _, r in ok.iterrows():

@@ -513,8 +513,8 @@ fn a_circuit_port_other_than_by_flow_or_by_pressure_is_refused_when_set<A: Api>(
 
 both! {
 /// An FMU state saved by the binaries before `circuitPort` became an Integer (commit
-/// 65dfbe3, an instance stepped to 0.1 s) belongs to another GUID: it is refused with the
-/// reason.
+/// 65dfbe3, an instance stepped to 0.1 s) belongs to another GUID and an older format: it is
+/// refused with the first reason found, the format version.
 fn a_state_saved_before_the_integer_port_is_refused<A: Api>() {
     let bytes = include_bytes!("fixtures/valve-state-65dfbe3.bin");
     let m = Run::<A>::start("old-state", 1e-6, &[]);
@@ -525,7 +525,7 @@ fn a_state_saved_before_the_integer_port_is_refused<A: Api>() {
     assert!(state.is_null());
     let errors = m.logged_with(Status::Error);
     assert!(
-        errors.iter().any(|e| e.contains("serialised state belongs to FMU {4407c33b-cd5f-9267-dee3-6587218d2207}")),
+        errors.iter().any(|e| e.contains("serialised state has format version 7, this FMU reads version 8")),
         "{errors:?}"
     );
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{3cff6016-7226-ac77-0a23-01ce5767ee39}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BrakeCircuit" guid="{4ae6fa38-a720-60dd-99f8-4401bb70444c}" description="Brake circuit behind the protection valve: a reservoir behind a pipe orifice, a brake chamber behind a brake valve, a leak; pressure-driven flows, integrated by a stiff Rosenbrock solver" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BrakeCircuit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -148,6 +148,18 @@
     <!-- index 28 -->
     <ScalarVariable name="tLeak" valueReference="27" description="time at which the leak (dLeak) opens, a broken line: from the first communication point at or after it, the leak stays open to the end (0: open from the start)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="solverSteps" valueReference="29" description="accepted steps of the internal solver so far (every integration: with VPort &gt; 0 a communication step integrates twice, the step and the one ahead)" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="solverRejected" valueReference="30" description="rejected step attempts of the internal solver so far" causality="local" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="realTime" valueReference="28" description="bounded work per communication step, for hardware-in-the-loop rigs (docs/real-time.md): each doStep integrates in ceil(step/1 ms) fixed steps of the Rosenbrock method (Rodas5P, L-stable) with no error test, twice with VPort &gt; 0 (the step and the one ahead); false = the error-controlled solver at the experiment&apos;s tolerance" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -202,11 +202,12 @@ class Fmu:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-def start_slave(fmu, scn, rtol=None, name="pv", log=None, logging_on=False, stop=True):
-    """Instantiate and initialise an instance for a scenario."""
+def start_slave(fmu, scn, rtol=None, name="pv", log=None, logging_on=False, stop=True, extra=None):
+    """Instantiate and initialise an instance for a scenario, with the values of `extra` (a
+    dict: a setting such as realTime) set beside its own."""
     s = fmu.slave(name, log, logging_on)
     s.setupExperiment(tolerance=rtol, startTime=0.0, stopTime=scn.stop_time if stop else None)
-    for k, v in {**scn.parameters, **scn.start}.items():
+    for k, v in {**scn.parameters, **scn.start, **(extra or {})}.items():
         fmu.set(s, k, v)
     s.enterInitializationMode()
     u0 = scn.inputs_at(0.0)

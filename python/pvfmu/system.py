@@ -292,6 +292,8 @@ SYSTEMS = Path(__file__).resolve().parents[2] / "systems"
 SYSTEM_FMUS = {
     "pressure-limiting": ["Compressor", "ProtectionValve", "BrakeCircuit", "PressureLimiter"],
     "four-circuits": ["Compressor", "MultiCircuitValve", "BrakeCircuit", "PressureLimiter"],
+    "four-circuits-isolating": ["Compressor", "MultiCircuitValve", "BrakeCircuit", "PressureController"],
+    "five-circuits": ["Compressor", "MultiCircuitValve5", "BrakeCircuit", "PressureLimiter"],
     "reservoir-less": ["Compressor", "ProtectionValve", "BrakeCircuit", "PressureController"],
     "reservoir-less-limiter": ["Compressor", "ProtectionValve", "BrakeCircuit", "PressureLimiter"],
 }

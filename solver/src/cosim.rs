@@ -141,7 +141,9 @@ where
         // A master that changed the inputs at this point and the one before will most likely
         // change them at the next too: a step past the target would be thrown away there. A
         // single switch (a master holding its inputs between switches) keeps the look-ahead.
-        let limit = if report.restarted && self.changing {
+        // Real-time stepping never looks ahead: a step past the target would be work that
+        // the frame pays for and the next input change may throw away.
+        let limit = if self.integrator.config.real_time || (report.restarted && self.changing) {
             target
         } else {
             stop.max(target)

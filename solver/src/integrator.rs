@@ -70,6 +70,39 @@ pub struct Config {
     /// after an event, start with the step size last accepted in the new mode (a body landing
     /// on its limiter needs the small step it needed there before, not the free-flight one)
     pub mode_memory: bool,
+    /// bounded work per call, for real-time hosts: [`Integrator::advance`] takes fixed steps
+    /// of at most [`REAL_TIME_STEP`] with no error test, stops on located events only while
+    /// its [`real_time_budget`] allows another step, and never steps past its target
+    pub real_time: bool,
+}
+
+/// The largest step of the real-time stepping: a call over `d` seconds takes
+/// `ceil(d / REAL_TIME_STEP)` equal steps, one for a 1 ms or 0.5 ms frame.
+pub const REAL_TIME_STEP: f64 = 1e-3;
+
+/// Step attempts a real-time call may take beyond its fixed steps: for located events (each
+/// one ends a step and starts another) and for an attempt that left the valid region (taken
+/// again at half the step). A call spends at most its fixed steps plus these; an event found
+/// when no spare attempt is left is taken at the end of the step it was found in.
+pub const REAL_TIME_SPARE: u64 = 3;
+
+/// The fixed steps of a real-time call over `span` seconds. A span a millionth longer than a
+/// whole number of steps counts as that number: a master's `t + h` at 100 s leaves a 1 ms span
+/// 1e-11 relative off.
+#[inline]
+pub fn real_time_steps(span: f64) -> u64 {
+    let n = (span / REAL_TIME_STEP * (1.0 - 1e-6)).ceil();
+    if n.is_finite() && n >= 1.0 {
+        n as u64
+    } else {
+        1
+    }
+}
+
+/// The step attempts one real-time call over `span` seconds may take at most.
+#[inline]
+pub fn real_time_budget(span: f64) -> u64 {
+    real_time_steps(span).saturating_add(REAL_TIME_SPARE)
 }
 
 impl Default for Config {
@@ -84,6 +117,7 @@ impl Default for Config {
             chatter_dt_rel: 1e-10,
             step_control: StepControl::Predictive,
             mode_memory: true,
+            real_time: false,
         }
     }
 }
@@ -126,6 +160,11 @@ pub enum SolverError {
         t: f64,
         reason: String,
     },
+    /// a real-time call's stages left the valid region at every step size its budget allowed
+    RealTimeBudget {
+        t: f64,
+        attempts: u64,
+    },
 }
 
 impl std::fmt::Display for SolverError {
@@ -148,6 +187,10 @@ impl std::fmt::Display for SolverError {
             SolverError::InvalidState { t, reason } => {
                 write!(f, "invalid state at t = {t} s: {reason}")
             }
+            SolverError::RealTimeBudget { t, attempts } => write!(
+                f,
+                "real-time stepping at t = {t} s left the valid region in all {attempts} step attempts its budget allows (take a shorter communication step, or switch realTime off)"
+            ),
         }
     }
 }
@@ -524,9 +567,12 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         S: System<N, M, Q, Mode = Mo>,
         O: FnMut(Observed<'_, N, Mo, Q>),
     {
+        if self.config.real_time {
+            return self.advance_fixed(sys, target, attempts, observe);
+        }
         let limit = limit.max(target);
         while self.state.t < target && !self.reached(target) {
-            let event = self.step(sys, limit, attempts)?;
+            let event = self.step(sys, limit, attempts, None)?;
             if let Some(seg) = &self.state.segment {
                 observe(Observed::Segment(seg));
             }
@@ -539,6 +585,61 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         } else {
             Ok(self.state_at(target).0)
         }
+    }
+
+    /// [`Integrator::advance_within`] with [`Config::real_time`]: the span to `target` in
+    /// [`real_time_steps`] equal steps of the method with no error test (an L-stable method
+    /// damps what it cannot resolve instead of shrinking the step), an event located on the
+    /// dense output ending its step while the budget has an attempt for the step it adds, and
+    /// taken at the end of its step once it has not. At most [`real_time_budget`] attempts.
+    /// Kept out of line: the error-controlled path's loop stays as it was without it.
+    #[inline(never)]
+    fn advance_fixed<S, const M: usize, O>(
+        &mut self,
+        sys: &S,
+        target: f64,
+        attempts: &mut u64,
+        mut observe: O,
+    ) -> Result<[f64; N], SolverError>
+    where
+        S: System<N, M, Q, Mode = Mo>,
+        O: FnMut(Observed<'_, N, Mo, Q>),
+    {
+        let t_start = self.state.t;
+        let span = target - t_start;
+        if span.is_nan() || span <= 0.0 || self.reached(target) {
+            return Ok(self.state.x);
+        }
+        let n = real_time_steps(span);
+        let h_fixed = span / n as f64;
+        let budget = attempts.saturating_add(real_time_budget(span));
+        // the call's grid: its k-th point, the last one the target itself
+        let grid = |k: u64| {
+            if k >= n {
+                target
+            } else {
+                t_start + k as f64 * h_fixed
+            }
+        };
+        let mut k = 1;
+        while self.state.t < target && !self.reached(target) {
+            let slack = 1e3 * self.config.h_min_rel * self.state.t.abs().max(1.0);
+            while k < n && grid(k) <= self.state.t + slack {
+                k += 1;
+            }
+            let fixed = Fixed {
+                budget,
+                after: n - k,
+            };
+            let event = self.step(sys, grid(k), attempts, Some(fixed))?;
+            if let Some(seg) = &self.state.segment {
+                observe(Observed::Segment(seg));
+            }
+            if let Some(ev) = event {
+                observe(Observed::Event(ev));
+            }
+        }
+        Ok(self.state.x)
     }
 
     /// Within round-off of `target`: closer than the smallest step the solver would take.
@@ -572,11 +673,20 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         let g = sys.indicators(&x_e);
         let upward = !sys.mode_side(mode, k);
         new_mode = sys.mode_after(new_mode, k, upward);
-        // Surfaces crossed at the same instant: settle every indicator's side.
+        // Surfaces crossed at the same instant: settle the side of every other indicator
+        // that is past its surface both there and at the step's end. Not the event's own,
+        // whose side is the crossing's. At the located instant an indicator that sits on
+        // its surface is zero to within the dense output's round-off, of either sign: read
+        // as a side, that sign undid a crossing just taken, and two equal pistons lifting
+        // together on one gallery undid each other's lift at every step until the
+        // chattering guard stopped the run. The step's end is computed, not interpolated.
+        let g1 = sys.indicators(&seg.y1);
+        let past = |j: usize, side: bool| g1.get(j).is_some_and(|&b| b != 0.0 && (b > 0.0) != side);
         for _ in 0..2 * M {
             let mut changed = false;
             for (j, gj) in g.iter().enumerate() {
-                if *gj != 0.0 && (*gj > 0.0) != sys.mode_side(new_mode, j) {
+                let side = sys.mode_side(new_mode, j);
+                if j != k && *gj != 0.0 && (*gj > 0.0) != side && past(j, side) {
                     new_mode = sys.mode_after(new_mode, j, *gj > 0.0);
                     changed = true;
                 }
@@ -625,12 +735,19 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         }))
     }
 
-    /// One accepted step (with its rejections), cut short at the first located event.
+    /// One accepted step (with its rejections), cut short at the first located event. With
+    /// `fixed` (real-time stepping), one step to `limit` with no error test: an attempt that
+    /// leaves the valid region is taken again at half the step, and the first event found ends
+    /// the step where it lies while the budget has an attempt for what it adds, at the step's
+    /// end otherwise. One function for both, so that the error-controlled path's callees stay
+    /// inlined into it (a second caller of them costs that path 2 % of the fill-up's
+    /// instructions, measured by the points bench).
     fn step<S, const M: usize>(
         &mut self,
         sys: &S,
         limit: f64,
         attempts: &mut u64,
+        fixed: Option<Fixed>,
     ) -> Result<Option<Event<Mo>>, SolverError>
     where
         S: System<N, M, Q, Mode = Mo>,
@@ -648,29 +765,51 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
         let h_min = cfg.h_min_rel * t.abs().max(1.0);
         let span = limit - t;
         let first = || initial_step(&st.x, &r_into(&lin.f0v), &atol, cfg.rtol).min(span);
-        let mut h = if st.h > 0.0 { st.h } else { first() };
+        let mut h = match fixed {
+            Some(_) => span,
+            None if st.h > 0.0 => st.h,
+            None => first(),
+        };
         // Why the last attempt failed; a message is only made when the step gives up, so
         // that a step allocates nothing.
         let mut last_failure = Failure::ErrorTest(f64::NAN);
         let (res, h_acc) = loop {
-            if *attempts >= cfg.max_steps_per_call {
-                return Err(too_many_steps(t, *attempts));
+            let lands;
+            if let Some(f) = fixed {
+                if *attempts >= f.budget || h < h_min {
+                    return Err(SolverError::RealTimeBudget {
+                        t,
+                        attempts: *attempts,
+                    });
+                }
+                lands = h == span;
+            } else {
+                if *attempts >= cfg.max_steps_per_call {
+                    return Err(too_many_steps(t, *attempts));
+                }
+                (h, lands) = landing(h.min(cfg.h_max), span);
+                if h < h_min {
+                    return Err(last_failure.too_small(sys, t, h));
+                }
             }
             *attempts += 1;
-            let lands;
-            (h, lands) = landing(h.min(cfg.h_max), span);
-            if h < h_min {
-                return Err(last_failure.too_small(sys, t, h));
-            }
             let attempt = lin.attempt(sys, cfg.method.tableau(), mode, h);
             st.stats.lu += 1;
             st.stats.rhs += cfg.method.tableau().stages as u64 - 1;
             match attempt {
+                Err(_) if fixed.is_some() => {
+                    st.stats.rejected += 1;
+                    h *= 0.5;
+                }
                 Err(fail) => {
                     st.stats.rejected += 1;
                     last_failure = Failure::of(fail);
                     h *= 0.25;
                     st.controller.rejected_last = true;
+                }
+                Ok(r) if fixed.is_some() => {
+                    st.h = h;
+                    break (r, if lands { span } else { h });
                 }
                 Ok(r) => {
                     let err = error_norm(&r.err, &self_scale(&atol, cfg.rtol, &st.x, &r.y1));
@@ -689,7 +828,7 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
             }
         };
         st.stats.steps += 1;
-        if cfg.mode_memory {
+        if cfg.mode_memory && fixed.is_none() {
             remember(&mut st.mode_steps, mode, h_acc);
         }
         let seg = Segment::of_step(t, h_acc, (st.x, st.z), &res, mode);
@@ -702,9 +841,25 @@ impl<const N: usize, Mo: Copy + PartialEq + std::fmt::Debug, const Q: usize> Int
                 st.segment = Some(seg);
                 Ok(None)
             }
+            // no attempt left for the step an event adds: taken at the end of this one
+            Some((_, k))
+                if fixed.is_some_and(|f| {
+                    attempts.saturating_add(1).saturating_add(f.after) > f.budget
+                }) =>
+            {
+                self.take_event(sys, seg, (1.0, k), t_next, h_min)
+            }
             Some((s_e, k)) => self.take_event(sys, seg, (s_e, k), t_next, h_min),
         }
     }
+}
+
+/// A real-time step's share of its call: the call's budget of attempts, and the fixed steps
+/// still to come after this one.
+#[derive(Clone, Copy, Debug)]
+struct Fixed {
+    budget: u64,
+    after: u64,
 }
 
 /// Note `h` as the last step accepted in `mode`, most recent first.
@@ -1010,6 +1165,18 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_frame_is_one_real_time_step_wherever_the_clock_stands() {
+        for t in [0.0, 1.0, 115.402, 1e5] {
+            let span = (t + 1e-3) - t;
+            assert_eq!(real_time_steps(span), 1, "1 ms at {t} s");
+            assert_eq!(real_time_steps((t + 5e-4) - t), 1, "0.5 ms at {t} s");
+            assert_eq!(real_time_steps((t + 1e-2) - t), 10, "10 ms at {t} s");
+        }
+        assert_eq!(real_time_steps(1.5e-3), 2);
+        assert_eq!(real_time_budget(1e-3), 4);
+    }
 
     #[test]
     fn one_component_is_that_of_the_whole_state_to_the_bit() {

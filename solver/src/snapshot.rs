@@ -14,7 +14,7 @@ pub use state_bytes::{Code, Codec, Own, ReadError, Reader, Writer};
 type R<T> = Result<T, SnapshotError>;
 
 /// The format version of [`Integrator::snapshot`]; a snapshot of another version is refused.
-pub const FORMAT: u32 = 1;
+pub const FORMAT: u32 = 2;
 
 /// Why a snapshot was refused.
 #[derive(Clone, Debug, PartialEq)]
@@ -59,6 +59,7 @@ fn write_config(c: &Config, w: &mut Writer) {
     w.u(u64::from(c.max_chatter_events));
     w.b(c.step_control.code());
     w.flag(c.mode_memory);
+    w.flag(c.real_time);
 }
 
 fn read_config(r: &mut Reader<'_>) -> R<Config> {
@@ -81,6 +82,7 @@ fn read_config(r: &mut Reader<'_>) -> R<Config> {
         chatter_dt_rel,
         step_control: r.code("step control code", &StepControl::ALL)?,
         mode_memory: r.flag("mode memory")?,
+        real_time: r.flag("real-time stepping")?,
     })
 }
 

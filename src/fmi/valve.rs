@@ -87,6 +87,8 @@ pub struct Valve {
     /// start value set, or a failed step), so a point inside the last step need compare no
     /// input; an empty window (the solver's own path) is always safe.
     pub idle: IdleWindow,
+    /// `realTime`: the solver's bounded stepping ([`hybrid_solver::Config::real_time`])
+    pub real_time: bool,
 }
 
 /// Why the valve refused or could not do what was asked.
@@ -328,7 +330,7 @@ impl Valve {
                     .copied()
                     .or_else(|| port_flows(e, &self.inputs).get(k - NQ).copied())
             }
-            Binding::Counter(_) | Binding::Hybrid(_) => None,
+            Binding::Counter(_) | Binding::Hybrid(_) | Binding::RealTime => None,
         };
         debug_assert!(found.is_some(), "no Real value for {b:?}");
         // The shell refuses a NaN with an error: a binding that is not in the table fails loudly.
@@ -434,10 +436,12 @@ pub struct Memo {
     last_step: Option<f64>,
 }
 
-/// What the solver was asked to do with this experiment: only the tolerance is the user's.
-pub fn solver_config(exp: &Experiment) -> Config {
+/// What the solver was asked to do with this experiment: the tolerance and `realTime` are
+/// the user's.
+pub fn solver_config(exp: &Experiment, real_time: bool) -> Config {
     Config {
         rtol: exp.tolerance,
+        real_time,
         ..Config::default()
     }
 }
@@ -457,8 +461,9 @@ impl Model for Valve {
     .tolerance(DEFAULT_TOLERANCE, TOLERANCE_RANGE)
     .log_categories(&LOG_CATEGORIES)
     // 6: the solver's state is its own snapshot (hybrid_solver::snapshot); 7: the
-    // contact damping parameters (zetaPVlim, zetaMVlim)
-    .state_version(7);
+    // contact damping parameters (zetaPVlim, zetaMVlim); 8: realTime, and the solver's
+    // snapshot format 2 (its real-time flag)
+    .state_version(8);
 
     fn variables() -> Vec<Variable> {
         variables::table()
@@ -490,6 +495,7 @@ impl Model for Valve {
             running: None,
             exchange: false,
             idle: IdleWindow::EMPTY,
+            real_time: false,
         }
     }
 
@@ -518,7 +524,7 @@ impl Model for Valve {
         self.exchange = false;
         self.running = Some(Running::new(
             system,
-            solver_config(exp),
+            solver_config(exp, self.real_time),
             exp.start_time,
             x0,
             mode,
@@ -593,6 +599,22 @@ impl Model for Valve {
                 debug_assert!(false, "no Integer value for {b:?}");
                 -1
             }
+        }
+    }
+
+    fn boolean(&self, b: Binding, _cache: &mut Self::Cache<'_>) -> bool {
+        debug_assert!(matches!(b, Binding::RealTime), "no Boolean value for {b:?}");
+        self.real_time
+    }
+
+    fn set_boolean(&mut self, b: Binding, value: bool) {
+        debug_assert!(
+            matches!(b, Binding::RealTime),
+            "{b:?} is no Boolean parameter"
+        );
+        if matches!(b, Binding::RealTime) {
+            self.real_time = value;
+            self.idle = IdleWindow::EMPTY;
         }
     }
 

@@ -43,7 +43,7 @@ struct Stored {
 /// (`PARAMETERS`), the states' start values (`STATES`, the chamber pressures' also the start
 /// parameters'), the inputs (`INPUTS`). A group's length is its declaration's, so a variable
 /// declared there is in every FMU state without a line here.
-const STORED: [Stored; 3] = [
+const STORED: [Stored; 4] = [
     Stored {
         len: NP,
         get: |c, k| c.params.get(k),
@@ -65,10 +65,16 @@ const STORED: [Stored; 3] = [
         get: |c, k| c.inputs.get(k),
         set: |c, k, x| c.inputs.set(k, x),
     },
+    // the solver setting `realTime`, 0 or 1
+    Stored {
+        len: 1,
+        get: |c, _| Some(f64::from(u8::from(c.real_time))),
+        set: |c, _, x| c.real_time = x != 0.0,
+    },
 ];
 
 /// How many declared values an FMU state holds.
-pub const STORED_LEN: usize = NP + NQ + NI;
+pub const STORED_LEN: usize = NP + NQ + NI + 1;
 
 /// The declared values an FMU state holds, in `STORED` order.
 pub fn stored(c: &Valve) -> [f64; STORED_LEN] {
@@ -116,7 +122,13 @@ fn write_running(r: &Running, w: &mut Writer) {
 
 pub fn read(r: &mut Reader<'_>, at: &Restore) -> R<Valve> {
     let mut declared = <Valve as fmi_shell::Model>::new();
-    restore(&mut declared, r.fs("declared value")?);
+    let values: [f64; STORED_LEN] = r.fs("declared value")?;
+    if let Some(x) = values.last().filter(|x| **x != 0.0 && **x != 1.0) {
+        return Err(StateError::Contents(format!(
+            "realTime is {x}, a Boolean is 0 or 1"
+        )));
+    }
+    restore(&mut declared, values);
     let x: [f64; NQ] = r.fs("state")?;
     let ports: [f64; NZ] = r.fs("mass through a port")?;
     let [circuit_step, circuit_next, circuit_handed] = r.fs("circuit port accounting")?;
@@ -220,7 +232,7 @@ fn check_contents(c: &Valve, at: &Restore) -> Result<(), String> {
     check_state(&c.x, &c.params).map_err(|e| format!("state: {}", e.0))?;
     let s = &r.integrator.state;
     check_state(&s.x, &c.params).map_err(|e| format!("solver state: {}", e.0))?;
-    let expected = solver_config(&at.experiment);
+    let expected = solver_config(&at.experiment, c.real_time);
     if r.integrator.config != expected {
         return Err(format!(
             "solver settings {:?} are not the ones the FMU uses ({expected:?})",
@@ -268,11 +280,18 @@ mod tests {
         use crate::fmi::valve::Valve;
         use crate::fmi::variables::{table, Binding, Causality, Initial};
         use crate::model::params::NP;
-        use crate::model::state::NQ;
+        use crate::model::state::{NI, NQ};
         use fmi_shell::Model;
 
         let mut v = <Valve as Model>::new();
-        let values: [f64; STORED_LEN] = std::array::from_fn(|i| 1.0 + i as f64);
+        // distinct values, the Boolean realTime (the last) true
+        let values: [f64; STORED_LEN] = std::array::from_fn(|i| {
+            if i + 1 == STORED_LEN {
+                1.0
+            } else {
+                1.0 + i as f64
+            }
+        });
         restore(&mut v, values);
         assert_eq!(stored(&v), values);
         let mut reached = 0;
@@ -284,6 +303,7 @@ mod tests {
                 Binding::Param(k) => (k, v.params.get(k)),
                 Binding::State(k) | Binding::Start(k) => (NP + k, v.start.get(k).copied()),
                 Binding::Input(k) => (NP + NQ + k, v.inputs.get(k)),
+                Binding::RealTime => (NP + NQ + NI, Some(f64::from(u8::from(v.real_time)))),
                 b => panic!("{} ({b:?}) is settable but no FMU state holds it", row.name),
             };
             assert_eq!(held, values.get(slot).copied(), "{}", row.name);

@@ -48,6 +48,8 @@ pub enum Binding {
     /// the flow to hand the circuit for the next step: the port's flow now and what the
     /// circuit was handed too little so far
     CircuitNext,
+    /// `realTime`: the solver's bounded stepping for real-time hosts
+    RealTime,
 }
 
 /// The solver counters the FMU reports.
@@ -116,6 +118,19 @@ pub const VR_CIRCUIT_NEXT: u32 = 98;
 pub const VR_PARAM: u32 = 100;
 pub const VR_COUNTER: u32 = 200;
 pub const VR_HYBRID: u32 = 220;
+/// `realTime`, the solver setting added after the hybrid items (a Boolean of its own
+/// reference, unique across types as FMI 3.0 wants).
+pub const VR_REAL_TIME: u32 = 260;
+
+/// The solver setting for real-time hosts (docs/real-time.md).
+pub const REAL_TIME: Field = Field::new(
+    Role::Parameter,
+    "realTime",
+    "",
+    0.0,
+    "bounded work per communication step, for hardware-in-the-loop rigs (docs/real-time.md): each doStep takes ceil(step/1 ms) fixed steps of the Rosenbrock method (Rodas5P, L-stable) with no error test, located events ending a step while at most 3 further step attempts are spent, no look-ahead past the communication point; false = the error-controlled solver at the experiment's tolerance",
+)
+.of_type(Type::Boolean);
 
 /// The mass through a port since the start (`Binding::Port`, an output that model exchange
 /// integrates as a state of its own, starting at 0) and its time derivative, the port's flow.
@@ -207,7 +222,8 @@ pub fn table() -> Vec<Variable> {
         + STARTS.len()
         + PARAMETERS.len()
         + Counter::ALL.len()
-        + HYBRID_VARIABLES.len();
+        + HYBRID_VARIABLES.len()
+        + 1;
     let mut v = Vec::with_capacity(rows);
     // The inputs' value references: 20.. in order, pCircuit (added later) 19.
     v.extend(INPUTS.iter().enumerate().map(|(k, field)| {
@@ -251,6 +267,7 @@ pub fn table() -> Vec<Variable> {
     let counters = Counter::ALL.into_iter().zip(0u32..);
     v.extend(counters.map(|(c, k)| declared_row(&c.field(), VR_COUNTER + k, Binding::Counter(c))));
     hybrid_rows(&mut v);
+    v.push(declared_row(&REAL_TIME, VR_REAL_TIME, Binding::RealTime));
     for row in v.iter_mut() {
         if row.unit == "Pa" {
             row.display_unit = Some("bar");

@@ -4,13 +4,14 @@ reservoir (systems/reservoir-less: the valve's 1.5 L output chamber and line, a 
 drawing about 1 g/s for 0.5 s every 5 s), at 10 ms and at 1 ms coupling, and the shipped
 single-circuit system with its 20 L reservoir, the controller in the limiter's place."""
 
+import math
 import re
 
 import numpy as np
 import pytest
 
 from conftest import FMU_DIR
-from pvfmu import system
+from pvfmu import system, variants
 
 TARGET, C1_BAND = 8.5e5, 0.5e5
 RECORD = ["valve.p2", "valve.p1", "control.U"]
@@ -79,28 +80,8 @@ def test_the_controller_reaches_the_same_band_at_10_ms_and_1_ms(runs):
 def controller_in(ssd_text, volume):
     """The single-circuit system's .ssd with the controller in the limiter's place."""
     limiter = re.search(r'      <ssd:Component name="limiter".*?</ssd:Component>\n', ssd_text, re.S).group(0)
-    controller = f'''      <ssd:Component name="limiter" source="resources/PressureController.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="pMeasured" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="pSupply" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="U" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-        <ssd:ParameterBindings>
-          <ssd:ParameterBinding>
-            <ssd:ParameterValues>
-              <ssv:ParameterSet version="1.0" name="limiter">
-                <ssv:Parameters>
-                  <ssv:Parameter name="pMeasured"><ssv:Real value="600000"/></ssv:Parameter>
-                  <ssv:Parameter name="pSupply"><ssv:Real value="600000"/></ssv:Parameter>
-                  <ssv:Parameter name="target"><ssv:Real value="850000"/></ssv:Parameter>
-                  <ssv:Parameter name="circuitVolume"><ssv:Real value="{volume}"/></ssv:Parameter>
-                </ssv:Parameters>
-              </ssv:ParameterSet>
-            </ssd:ParameterValues>
-          </ssd:ParameterBinding>
-        </ssd:ParameterBindings>
-      </ssd:Component>
-'''
+    controller = variants.controller("limiter", {"pMeasured": "600000", "pSupply": "600000",
+                                                  "target": "850000", "circuitVolume": volume})
     text = ssd_text.replace(limiter, controller)
     supply = '      <ssd:Connection startElement="valve" startConnector="p1" endElement="limiter" endConnector="pSupply"/>\n'
     return text.replace("    </ssd:Connections>", supply + "    </ssd:Connections>")
@@ -127,3 +108,96 @@ def test_the_controller_keeps_c1_in_the_shipped_system_no_wider_than_the_limiter
           f"the limiter {llo / 1e5:.2f}-{lhi / 1e5:.2f} bar from {lf:.1f} s")
     assert TARGET - C1_BAND <= clo and chi <= TARGET + C1_BAND
     assert chi - clo <= lhi - llo + 1e2, (bands,)
+
+
+class OrificeConsumer:
+    """An auxiliary consumer as a user would write one, knowing nothing of the valve or the
+    controller: an orifice to the atmosphere, choked, of 0.5 mm2 effective area (about 1 g/s
+    at 8.5 bar and 293 K), opened for 0.5 s every 5 s from 1 s on. Over each step it draws the
+    flow of the pressure and temperature it was last handed (the valve's `p2`, `T2`); the
+    interface of the master's components (pvfmu.system.FmuComponent)."""
+
+    KAPPA, R, AREA, PENV = 1.4, 287.0, 0.5e-6, 1e5
+
+    def setup(self, starts):
+        self.p2, self.t2, self.t, self.drawn = starts.get("p2", 6e5), 293.0, 0.0, 0.0
+
+    def _flow(self):
+        k = self.KAPPA
+        t = self.t
+        if not (t >= 1.0 - 1e-9 and (t - 1.0 + 1e-9) % 5.0 < 0.5) or self.p2 <= 2 * self.PENV:
+            return 0.0
+        choked = (2 / (k + 1)) ** ((k + 1) / (2 * (k - 1)))
+        return self.AREA * self.p2 * math.sqrt(k / (self.R * self.t2)) * choked
+
+    def set(self, var, value):
+        assert var in ("p2", "T2"), var
+        if var == "p2":
+            self.p2 = value
+        else:
+            self.t2 = value
+
+    def get(self, var):
+        return {"sigmaSStep": self._flow(), "TS": self.t2}[var]
+
+    def do_step(self, t, h):
+        self.t = t
+        self.drawn += self._flow() * h
+        self.t = t + h
+
+    def final(self):
+        return {"drawn": self.drawn}
+
+    def close(self):
+        pass
+
+
+# (label, step, master, a consumer of the test's own): the couplings beyond the shipped
+# BrakeCircuit under Jacobi (above); Gauss-Seidel in the .ssd's order (compressor, valve,
+# consumer, control: the control reads the valve's p2 of the same point)
+COUPLINGS = [("Gauss-Seidel 10 ms, BrakeCircuit", 0.01, "gauss-seidel", False),
+             ("Jacobi 10 ms, orifice consumer", 0.01, "jacobi", True),
+             ("Jacobi 1 ms, orifice consumer", 0.001, "jacobi", True),
+             ("Gauss-Seidel 10 ms, orifice consumer", 0.01, "gauss-seidel", True)]
+# the controller's rescue: once nothing fits, it waits until the circuit is this far below the
+# target and then takes the smallest release that admits anything (docs/control.md)
+RESCUE = 0.45e5
+
+
+@pytest.mark.parametrize("label,h,master,orifice", COUPLINGS, ids=[c[0] for c in COUPLINGS])
+def test_the_controller_under_gauss_seidel_and_with_a_consumer_of_the_users(
+        tmp_path_factory, label, h, master, orifice):
+    """Under Gauss-Seidel with the shipped consumer the controller holds C1. With the orifice
+    consumer it does not: the consumer's draws leave the supply at 10.4-10.5 bar when the
+    circuit must be refilled, where the finest release the 10 ms grid offers admits more than
+    the band (the release table). Asserted: every excursion above the band follows a rescue
+    pulse, one started with the circuit at the rescue level, the design's stated failure
+    class, and the band stays narrower than the on/off limiter's."""
+    bands, runs = {}, {}
+    for name in ("reservoir-less", "reservoir-less-limiter"):
+        ssp = ssp_of(name, tmp_path_factory)
+        parts = {"consumer": OrificeConsumer()} if orifice else None
+        t, rec, final = system.simulate(ssp, h, record=RECORD, every=0.01, master=master, components=parts)
+        runs[name] = (np.asarray(t), {k: np.asarray(v) for k, v in rec.items()})
+        bands[name] = band_once_reached(*[runs[name][0], runs[name][1]["valve.p2"]])
+        if orifice:
+            # the consumer drew its air: about 1 g/s for 0.5 s in each of 30 periods
+            assert 0.010 < final["consumer"]["drawn"] < 0.020, final["consumer"]
+    (first, lo, hi), (lfirst, llo, lhi) = bands["reservoir-less"], bands["reservoir-less-limiter"]
+    t, rec = runs["reservoir-less"]
+    p2, p1, u = rec["valve.p2"], rec["valve.p1"], rec["control.U"]
+    releases = np.nonzero((u[:-1] > 0) & (u[1:] == 0))[0] + 1
+    over = np.nonzero((p2 > TARGET + C1_BAND) & (t >= first))[0]
+    causes = sorted({int(releases[releases <= k][-1]) for k in over})
+    print(f"{label}: the controller {lo / 1e5:.2f}-{hi / 1e5:.2f} bar from {first:.2f} s; "
+          f"the on/off limiter {llo / 1e5:.2f}-{lhi / 1e5:.2f} bar from {lfirst:.2f} s; "
+          f"{len(causes)} pulses overshot the band, each started at "
+          f"{', '.join(f'{p2[i] / 1e5:.2f} bar on a supply of {p1[i] / 1e5:.2f}' for i in causes) or '-'}")
+    assert lhi > TARGET + C1_BAND, lhi
+    assert hi - lo < lhi - llo
+    if not orifice:
+        assert TARGET - C1_BAND <= lo and hi <= TARGET + C1_BAND, (label, lo, hi)
+        return
+    assert causes, "the orifice consumer's run held C1: the docs say it does not"
+    for i in causes:
+        assert p2[i - 1] <= TARGET - RESCUE + 0.05e5, (t[i], p2[i - 1])

@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[2]
 CHECK = ROOT / "target" / "release" / "check-binary"
 SDK = ROOT / "target" / "darwin-sdk"
 FMUS = ["ProtectionValve", "PressureLimiter", "Compressor", "BrakeCircuit", "MultiCircuitValve",
-        "PressureController"]
+        "MultiCircuitValve5", "PressureController"]
 FOLDERS = {"fmi2": ["darwin64"], "fmi3": ["x86_64-darwin", "aarch64-darwin"]}
 
 

@@ -17,7 +17,7 @@ from conftest import FMU_DIR
 from pvfmu.runner import Fmu, Log, run, start_slave
 
 FMUS = ["ProtectionValve", "FirstOrderLag", "PressureLimiter", "Compressor", "BrakeCircuit",
-        "MultiCircuitValve", "PressureController"]
+        "MultiCircuitValve", "MultiCircuitValve5", "PressureController"]
 TIME_VR = 1_000_000_000
 
 
@@ -264,6 +264,7 @@ def test_the_event_indicators_are_read_as_variables(valve3):
 MOVING = {"ProtectionValve": {"sigmaC": 0.01}, "FirstOrderLag": {"u": 1.0},
           "PressureLimiter": {"pMeasured": 9e5}, "Compressor": {"pDelivery": 8e5},
           "BrakeCircuit": {"p2": 9e5}, "MultiCircuitValve": {"sigmaC": 0.02},
+          "MultiCircuitValve5": {"sigmaC": 0.02},
           "PressureController": {"pMeasured": 8e5, "pSupply": 11.5e5}}
 
 

@@ -61,10 +61,11 @@ def element_params(final, i):
     return {k: final["valve"][f"element[{i}].{k}"] for k in ("d1", "d2", "cPV", "x0PV")}
 
 
-def test_the_elements_lift_at_their_balance_in_the_order_of_their_presets(run):
-    t, out, final = run
+def lifts_at_balance(t, out, final, elements):
+    """Each element's lift instant (xPV past 1e-5 m), asserted within 1 % of its seated
+    balance at that instant."""
     lifts = []
-    for i in range(1, ELEMENTS + 1):
+    for i in range(1, elements + 1):
         x = out[f"valve.element[{i}].xPV"]
         k = int(np.argmax(x > 1e-5))
         assert x[k] > 1e-5, f"element {i} never lifts"
@@ -75,6 +76,12 @@ def test_the_elements_lift_at_their_balance_in_the_order_of_their_presets(run):
               f"its seated balance then {balance / 1e5:.4f} bar ({(p1 - balance) / balance:+.2%})")
         assert abs(p1 - balance) <= 0.01 * balance
         lifts.append(t[k])
+    return lifts
+
+
+def test_the_elements_lift_at_their_balance_in_the_order_of_their_presets(run):
+    t, out, final = run
+    lifts = lifts_at_balance(t, out, final, ELEMENTS)
     # equal presets together, then the others in the order of their presets
     assert abs(lifts[0] - lifts[1]) <= 0.01
     assert lifts[1] < lifts[2] < lifts[3]
@@ -144,25 +151,31 @@ def test_the_intact_circuits_keep_their_air_when_the_trailer_line_breaks(run, st
 R_AIR = 287.0
 
 
-def test_the_air_is_accounted_for(run, starts):
-    """What every volume gained is what the compressor delivered less what left through the
-    exhausts and leaks, within 1e-4 of the delivered (the air in transit over a step)."""
-    t, out, final = run
+def air_residue(out, final, elements, circuits):
+    """The air delivered less what left through the exhausts and leaks and what every volume
+    gained, and the delivered."""
     v = final["valve"]
     valve_air = lambda k: out["valve.gallery.m1"][k] + sum(
-        out[f"valve.element[{i}].m2"][k] + out[f"valve.element[{i}].m3"][k] for i in range(1, ELEMENTS + 1))
+        out[f"valve.element[{i}].m2"][k] + out[f"valve.element[{i}].m3"][k] for i in range(1, elements + 1))
 
     def circuit_air(c, k):
         f = final[c]
         return (out[f"{c}.pReservoir"][k] * f["VReservoir"] + out[f"{c}.pBrake"][k] * f["VBrake"]) / (R_AIR * f["TCircuit"])
-    circuits = (*CIRCUITS, "consumers4")
     gained = valve_air(-1) - valve_air(0) + sum(circuit_air(c, -1) - circuit_air(c, 0) for c in circuits)
-    left = sum(v[f"element[{i}].mExhaust"] + v[f"element[{i}].mLeak"] for i in range(1, ELEMENTS + 1)) + \
+    left = sum(v[f"element[{i}].mExhaust"] + v[f"element[{i}].mLeak"] for i in range(1, elements + 1)) + \
         sum(final[c]["mVented"] for c in circuits)
     delivered = out["compressor.mDelivered"][-1]
     residue = delivered - left - gained
     print(f"{delivered:.4f} kg delivered, {left:.4f} kg vented and leaked; {residue / delivered:+.2e} of "
           f"the delivered unaccounted for")
+    return residue, delivered
+
+
+def test_the_air_is_accounted_for(run, starts):
+    """What every volume gained is what the compressor delivered less what left through the
+    exhausts and leaks, within 1e-4 of the delivered (the air in transit over a step)."""
+    _, out, final = run
+    residue, delivered = air_residue(out, final, ELEMENTS, (*CIRCUITS, "consumers4"))
     assert abs(residue) < 1e-4 * delivered
 
 

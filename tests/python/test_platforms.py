@@ -163,11 +163,14 @@ COMPANIONS = {
     "MultiCircuitValve": ({"sigmaC": 0.02},
                           [(0.3, "element[1].U", 24.0), (0.6, "element[1].U", 0.0)],
                           ["gallery.p1", "element[1].p3", "element[2].xPV", "mSupply"], 1.0),
+    "MultiCircuitValve5": ({"sigmaC": 0.02},
+                           [(0.3, "element[5].U", 24.0), (0.6, "element[5].U", 0.0)],
+                           ["gallery.p1", "element[5].p3", "element[2].xPV", "mSupply"], 1.0),
 }
 
 # The companions that evaluate the valve's model carry its powf: msvcrt's pow parts their
 # win64 results from Linux's in the last bits, as it parts the valve's (WIN64_BOUND).
-ROUNDS_ON_WIN64 = {"MultiCircuitValve"}
+ROUNDS_ON_WIN64 = {"MultiCircuitValve", "MultiCircuitValve5"}
 
 
 @pytest.fixture(scope="session")

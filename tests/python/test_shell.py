@@ -35,6 +35,10 @@ FMUS = {
                               param="gallery.V1", param_value=3e-3, start="gallery.p1",
                               start_value=6e5,
                               readings=("gallery.p1", "element[1].p2", "element[2].xPV", "mSupply")),
+    "MultiCircuitValve5": dict(input="sigmaC", drive={"sigmaC": 0.02}, output="gallery.p1",
+                               param="gallery.V1", param_value=3e-3, start="gallery.p1",
+                               start_value=6e5,
+                               readings=("gallery.p1", "element[1].p2", "element[5].xPV", "mSupply")),
     # no output whose start is set: a parameter stands in for it
     "PressureController": dict(input="pMeasured", drive={"pMeasured": 8.0e5, "pSupply": 11.5e5}, output="U",
                                param="target", param_value=8e5, start="ceiling", start_value=0.2e5,

@@ -34,7 +34,8 @@ def test_a_study_on_two_workers_records_every_sample_and_skips_finished_ones(fmu
     assert bad["status"].iloc[0] == "error"
     assert "d2" in bad["error"].iloc[0] and "smaller than the piston diameter" in bad["error"].iloc[0]
     assert math.isnan(bad["opening_pressure"].iloc[0])
-    defaults = {v.name: float(v.start) for v in fmu.md.modelVariables if v.causality == "parameter"}
+    defaults = {v.name: float(v.start) for v in fmu.md.modelVariables
+                if v.causality == "parameter" and v.type != "Boolean"}
     ok = table[table["status"] == "ok"]
     for _, r in ok.iterrows():
         expected = static_opening_pressure({**defaults, "d2": r["d2"]})

@@ -268,3 +268,64 @@ def test_output_derivatives_extrapolate_p1_for_the_compressor(ssp, runs):
         assert diff.max() < 100e2
     p1 = [np.median(np.abs(r["valve.p1"] - ref["valve.p1"])) for r in (out, held)]
     assert p1[0] < 0.8 * p1[1], p1
+
+
+REAL_TIME_RECORD = ["circuit.pReservoir", "valve.p1", "compressor.unloaded", "valve.m1", "valve.m2",
+                    "valve.m3", "compressor.mDelivered", "valve.mSupply", "circuit.mTaken", "valve.mCircuit",
+                    "circuit.solverSteps", "circuit.solverRejected"]
+
+
+# the couplings the real-time setting is held to: the Jacobi master with BrakeCircuit,
+# Gauss-Seidel in the .ssd's order, and the Jacobi master with the plain circuit written here
+REAL_TIME_COUPLINGS = [("Jacobi, BrakeCircuit", "jacobi", None), ("Gauss-Seidel, BrakeCircuit", "gauss-seidel", ORDER),
+                       ("Jacobi, plain circuit", "jacobi", None)]
+
+
+@pytest.fixture(scope="module")
+def real_time_runs(ssp):
+    """The system as a rig runs it, at 1 ms, with `realTime` off and on in the valve and the
+    circuit (the FMUs with an internal solver; the plain circuit has its own fixed steps),
+    recorded at every point, under each coupling of REAL_TIME_COUPLINGS."""
+    on = {"valve.realTime": 1, "circuit.realTime": 1}
+    out = {}
+    for label, master, order in REAL_TIME_COUPLINGS:
+        plain = "plain" in label
+        record = [k for k in REAL_TIME_RECORD if not (plain and "solver" in k)]
+        for rt in (False, True):
+            parts = {"circuit": PlainCircuit()} if plain else None
+            out[(label, rt)] = system.simulate(ssp, 0.001, record=record, every=0.001, master=master, order=order,
+                                               components=parts, starts=on if rt else None)
+    return out
+
+
+@pytest.mark.parametrize("label", [c[0] for c in REAL_TIME_COUPLINGS])
+def test_real_time_keeps_c1_the_governor_and_the_air(real_time_runs, label):
+    """With the setting on: C1 held once the target is first reached, the compressor's load
+    and unload instants within 10 ms of the run with it off, the air accounted for within 1e-4
+    of the delivered air; under each coupling."""
+    (t, off, _), (_, on, final) = real_time_runs[(label, False)], real_time_runs[(label, True)]
+    p = on["circuit.pReservoir"]
+    first = np.argmax(p >= 8.5e5)
+    assert p[first] >= 8.5e5 and 20.0 < t[first] < 60.0
+    after = p[first:]
+    diff = np.abs(on["circuit.pReservoir"] - off["circuit.pReservoir"])
+    changes = [t[1:][np.diff(out["compressor.unloaded"]) != 0] for out in (off, on)]
+    m0 = on["valve.m1"][0] + on["valve.m2"][0] + on["valve.m3"][0]
+    delivered, residue = system.mass_balance(final, m0)
+    print(f"{label}, realTime on at 1 ms: circuit {after.min() / 1e5:.3f} .. {after.max() / 1e5:.3f} bar once the "
+          f"target is reached; {diff.max() / 100:.1f} mbar at most from the run with it off; the governor "
+          f"switches at {', '.join(f'{x:.3f}' for x in changes[1])} s (off: "
+          f"{', '.join(f'{x:.3f}' for x in changes[0])} s); {residue / delivered:+.2e} of the delivered air "
+          f"unaccounted for")
+    assert after.min() >= 8.0e5 and after.max() <= 9.0e5
+    assert len(changes[0]) == len(changes[1]) >= 2
+    assert np.abs(changes[0] - changes[1]).max() <= 0.01 + 1e-9
+    assert abs(residue) < 1e-4 * delivered
+    if "plain" in label:
+        return
+    # the circuit (by pressure: one integration per step) takes exactly one fixed step per
+    # 1 ms call, none rejected; with the setting off, as many as its error control needs
+    calls = len(t) - 1
+    work = {rt: out["circuit.solverSteps"][-1] + out["circuit.solverRejected"][-1] for rt, out in (("off", off), ("on", on))}
+    print(f"the circuit's solver attempts over {calls} calls: {work['on']:.0f} with realTime on, {work['off']:.0f} off")
+    assert work["on"] == calls and on["circuit.solverRejected"][-1] == 0

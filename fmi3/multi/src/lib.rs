@@ -2,5 +2,5 @@
 
 /// The C functions of the binary.
 pub mod exports {
-    fmi_shell::export_fmi3!(multi_circuit_valve::MultiCircuitValve);
+    fmi_shell::export_fmi3!(multi_circuit_part::MultiCircuitValve);
 }

@@ -99,6 +99,18 @@ model_fields::declare! {
             t_leak: Parameter "tLeak" "s" = 0.0, min 0.0
                 => "time at which the leak (dLeak) opens, a broken line: from the first communication point at or after it, the leak stays open to the end (0: open from the start)";
         }
+        /// The solver's work so far ([`Circuit::counters`]), for what a step costs.
+        pub struct Counters at 29 from (counters) {
+            steps: Local Integer "solverSteps" ""
+                => "accepted steps of the internal solver so far (every integration: with VPort > 0 a communication step integrates twice, the step and the one ahead)";
+            rejected: Local Integer "solverRejected" ""
+                => "rejected step attempts of the internal solver so far";
+        }
+        /// How the solver steps, for real-time hosts (docs/real-time.md).
+        pub struct Solver at 28 in (system.solver) {
+            real_time: Parameter Boolean "realTime" "" = 0.0
+                => "bounded work per communication step, for hardware-in-the-loop rigs (docs/real-time.md): each doStep integrates in ceil(step/1 ms) fixed steps of the Rosenbrock method (Rodas5P, L-stable) with no error test, twice with VPort > 0 (the step and the one ahead); false = the error-controlled solver at the experiment's tolerance";
+        }
     }
 }
 
@@ -114,6 +126,7 @@ pub struct CircuitSystem {
     /// by pressure, `sigma_valve` is the valve's mean flow over the step, into the reservoir
     pub valve: ValveInput,
     pub defect: Defect,
+    pub solver: Solver,
     /// the valve's own rate of change of the port pressure (from its inflow), estimated
     /// from the last step: Pa/s
     pub port_inflow: f64,
@@ -309,6 +322,8 @@ pub struct Circuit {
     /// the air handed to the valve through `sigmaSStep` so far, the steps it is handed for
     /// included: kg
     pub handed: f64,
+    /// the solver's accepted steps and rejected attempts so far
+    pub work: [u64; 2],
 }
 
 #[derive(Debug)]
@@ -353,6 +368,14 @@ impl Circuit {
         let [mr, mb] = self.m;
         Flow {
             sigma_s: s.flows(&[mr, mb, s.inputs.p2]).1[0],
+        }
+    }
+
+    /// The solver's work so far.
+    fn counters(&self) -> Counters {
+        Counters {
+            steps: self.work[0] as f64,
+            rejected: self.work[1] as f64,
         }
     }
 
@@ -407,7 +430,7 @@ impl Circuit {
     /// Integrate `system` from `m`, `z` at `from` to `to`: the masses, the port pressure
     /// and the quadratures at `to`.
     fn integrate(
-        &self,
+        &mut self,
         system: &CircuitSystem,
         [mr, mb]: [f64; 2],
         port: f64,
@@ -417,18 +440,19 @@ impl Circuit {
     ) -> Result<([f64; 2], f64, [f64; 2]), Fail<CircuitError>> {
         let config = Config {
             rtol: self.tolerance,
+            real_time: self.system.solver.real_time != 0.0,
             ..Config::default()
         };
         let mut integ = Integrator::<3, (), 2>::new(config, from, [mr, mb, port], ());
         integ.state.z = z;
-        let [mr, mb, port] =
-            integ
-                .advance(system, to, to, |_| ())
-                .map_err(|e| CallError::StepFailed {
-                    from,
-                    to,
-                    error: CircuitError::Solver(e),
-                })?;
+        let done = integ.advance(system, to, to, |_| ());
+        let s = integ.state.stats;
+        self.work = [self.work[0] + s.steps, self.work[1] + s.rejected];
+        let [mr, mb, port] = done.map_err(|e| CallError::StepFailed {
+            from,
+            to,
+            error: CircuitError::Solver(e),
+        })?;
         Ok(([mr, mb], port, integ.quadratures_at(to)))
     }
 
@@ -456,8 +480,8 @@ impl Model for Circuit {
     )
     .experiment(0.0, 150.0, 1e-2)
     // 4: the declared values in declaration order (inputs, parameters, sigmaValve); 5: with
-    // tLeak
-    .state_version(5);
+    // tLeak; 6: with realTime and the solver counters
+    .state_version(6);
 
     fmi_shell::declared_values!(after_set = Self::after_set);
 
@@ -467,6 +491,7 @@ impl Model for Circuit {
             inputs: Inputs::start(),
             valve: ValveInput::start(),
             defect: Defect::start(),
+            solver: Solver::start(),
             port_inflow: 0.0,
         };
         let mut c = Circuit {
@@ -477,6 +502,7 @@ impl Model for Circuit {
             m: [0.0; 2],
             z: [0.0; 2],
             tolerance: 1e-6,
+            work: [0; 2],
         };
         c.m = c.start_masses();
         c
@@ -494,6 +520,7 @@ impl Model for Circuit {
         }
         (self.m, self.z, self.tolerance) = (self.start_masses(), [0.0; 2], exp.tolerance);
         (self.sigma_s_step, self.last, self.handed) = (0.0, [None; 2], 0.0);
+        self.work = [0; 2];
         Ok(())
     }
 
@@ -551,6 +578,8 @@ impl Model for Circuit {
         w.fs(&self.z);
         w.f(self.sigma_s_step);
         w.f(self.handed);
+        w.u(self.work[0]);
+        w.u(self.work[1]);
         for last in &self.last {
             w.b(u8::from(last.is_some()));
             w.fs(&last.unwrap_or([0.0; 3]));
@@ -564,6 +593,7 @@ impl Model for Circuit {
         let (m, z) = (r.fs::<2>("mass")?, r.fs::<2>("quadrature")?);
         let sigma_s_step = r.finite("mean flow")?;
         let handed = r.finite("air handed")?;
+        let work = [r.u()?, r.u()?];
         let mut last = [None; 2];
         for slot in &mut last {
             let has = r.flag("last step")?;
@@ -578,6 +608,7 @@ impl Model for Circuit {
             m,
             z,
             tolerance,
+            work,
         };
         at.parameters(c.broken())?;
         if at.running() {

@@ -200,7 +200,7 @@ fn a_state_saved_before_the_integer_selector_is_refused() {
     let why = r.err().map(|e| e.to_string()).unwrap_or_default();
     assert_eq!(
         why,
-        "serialised state has format version 3, this FMU reads version 5"
+        "serialised state has format version 3, this FMU reads version 6"
     );
 }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PressureController" instantiationToken="{9881cc64-5815-8543-e032-49ef413caef7}" description="Pressure controller of a circuit without a reservoir, designed from the protection valve model: pulses of the magnet valve sized from what one release admits, the dead time learnt online" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PressureController" instantiationToken="{74796a3b-350d-87af-2b07-c41ad95a57d4}" description="Pressure controller of a circuit without a reservoir, designed from the protection valve model: pulses of the magnet valve sized from what one release admits, the dead time learnt online" author="Companion FMU developers of the protection valve project" version="0.1.0" license="MIT" generationTool="fmi-shell packaging 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PressureController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -16,9 +16,13 @@
     <Unit name="m3">
       <BaseUnit m="3"/>
     </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logSamples" description="each sample that switches U, with the pressures it read and the shift learnt"/>
+    <Category name="logIsolation" description="the sample at which the leak watch declares the circuit broken, and why"/>
     <Category name="logStatusWarning" description="calls that returned Warning"/>
     <Category name="logStatusDiscard" description="calls that returned Discard"/>
     <Category name="logStatusError" description="calls that returned Error"/>
@@ -44,11 +48,20 @@
     <Float64 name="maxShift" valueReference="13" description="the learnt shift of the dead time stays within +- this" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="0.05" start="0.012"/>
     <Float64 name="circuitVolume" valueReference="14" description="volume of the circuit the controller fills (the table is for 1.5 L and scales with it)" causality="parameter" variability="fixed" initial="exact" unit="m3" min="1e-5" max="1.0" start="0.0015"/>
     <Float64 name="longestPulse" valueReference="15" description="the longest pulse" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1.0" start="0.08"/>
+    <Boolean name="isolate" valueReference="16" description="watch for a broken circuit: a fall faster than leakRate with the valve shut (or held open on a low supply) and no consumption signalled holds the valve shut for up to leakTest; a fall still going on then declares the circuit broken and its valve stays shut to the end (false: never)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="leakRate" valueReference="17" description="a fall of the circuit pressure faster than this is tested as a possible leak" causality="parameter" variability="fixed" initial="exact" unit="Pa/s" start="20000.0"/>
+    <Float64 name="leakTest" valueReference="18" description="how long a fall may go on, the valve held shut, before the circuit is declared broken: longer than a brake application&apos;s or a consumer&apos;s draw" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="10.0" start="1.0"/>
+    <Boolean name="consumption" valueReference="19" description="a consumption of the circuit is signalled (a brake application, a consumer switched on): the leak watch is suspended while it is" causality="input" variability="discrete" start="false"/>
+    <Boolean name="isolated" valueReference="20" description="the circuit has been declared broken and its valve is held shut (true) to the end" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="leakTests" valueReference="21" description="leak tests started so far: falls faster than leakRate that held the valve shut" causality="local" variability="discrete" initial="calculated"/>
+    <Float64 name="longestLeakTest" valueReference="22" description="how long the longest leak test that ended without declaring the circuit broken lasted (a brake application&apos;s or a draw&apos;s fall); against leakTest, the margin to a false alarm" causality="local" variability="continuous" initial="calculated" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="2" dependencies=""/>
     <Output valueReference="3" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
     <InitialUnknown valueReference="2"/>
     <InitialUnknown valueReference="3"/>
+    <InitialUnknown valueReference="20"/>
   </ModelStructure>
 </fmiModelDescription>

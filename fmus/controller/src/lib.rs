@@ -65,6 +65,29 @@ model_fields::declare! {
             longest: Parameter "longestPulse" "s" = 0.08, min 0.0, max 1.0
                 => "the longest pulse";
         }
+        /// The leak watch's settings (docs/control.md, isolation of a broken circuit).
+        pub struct Watch at 16 in (watch) {
+            isolate: Parameter Boolean "isolate" "" = 0.0
+                => "watch for a broken circuit: a fall faster than leakRate with the valve shut (or held open on a low supply) and no consumption signalled holds the valve shut for up to leakTest; a fall still going on then declares the circuit broken and its valve stays shut to the end (false: never)";
+            leak_rate: Parameter "leakRate" "Pa/s" = 0.2e5, above 0.0
+                => "a fall of the circuit pressure faster than this is tested as a possible leak";
+            leak_test: Parameter "leakTest" "s" = 1.0, min 0.0, max 10.0
+                => "how long a fall may go on, the valve held shut, before the circuit is declared broken: longer than a brake application's or a consumer's draw";
+        }
+        /// What the ECU knows of the circuit's consumers.
+        pub struct Signals at 19 in (signals) {
+            consumption: Input Boolean "consumption" "" = 0.0
+                => "a consumption of the circuit is signalled (a brake application, a consumer switched on): the leak watch is suspended while it is";
+        }
+        /// The leak watch's verdict ([`Controller::verdict`]).
+        pub struct Verdict at 20 from (verdict) {
+            isolated: Output Boolean "isolated" ""
+                => "the circuit has been declared broken and its valve is held shut (true) to the end";
+            tests: Local Integer "leakTests" ""
+                => "leak tests started so far: falls faster than leakRate that held the valve shut";
+            longest_test: Local "longestLeakTest" "s"
+                => "how long the longest leak test that ended without declaring the circuit broken lasted (a brake application's or a draw's fall); against leakTest, the margin to a false alarm";
+        }
     }
 }
 
@@ -72,6 +95,8 @@ model_fields::declare! {
 pub struct Controller {
     pub inputs: Inputs,
     pub params: Params,
+    pub watch: Watch,
+    pub signals: Signals,
     pub u: f64,
     /// the start, and the number of sample instants since it at which the pressures were
     /// read (the first at the start) and at which a decision was applied (the first one
@@ -85,10 +110,17 @@ pub struct Controller {
 }
 
 const SAMPLES: Category = Category(0);
-const CATEGORIES: [LogCategory; 1] = [LogCategory {
-    name: c"logSamples",
-    description: "each sample that switches U, with the pressures it read and the shift learnt",
-}];
+const ISOLATION: Category = Category(1);
+const CATEGORIES: [LogCategory; 2] = [
+    LogCategory {
+        name: c"logSamples",
+        description: "each sample that switches U, with the pressures it read and the shift learnt",
+    },
+    LogCategory {
+        name: c"logIsolation",
+        description: "the sample at which the leak watch declares the circuit broken, and why",
+    },
+];
 
 impl Controller {
     fn design(&self) -> Design {
@@ -106,6 +138,17 @@ impl Controller {
             max_shift: p.max_shift,
             volume: p.volume,
             longest: samples(p.longest),
+            isolate: self.watch.isolate != 0.0,
+            leak_rate: self.watch.leak_rate,
+            test: samples(self.watch.leak_test).max(1),
+        }
+    }
+
+    fn verdict(&self) -> Verdict {
+        Verdict {
+            isolated: f64::from(u8::from(self.pulser.isolated())),
+            tests: self.pulser.tests as f64,
+            longest_test: f64::from(self.pulser.longest_test) * self.params.sample_period,
         }
     }
 
@@ -123,6 +166,7 @@ impl Controller {
 
     fn broken(&self) -> Vec<String> {
         let mut broken = self.params.violations();
+        broken.extend(self.watch.violations());
         let p = &self.params;
         if p.settle < p.sample_period {
             broken.push(format!(
@@ -144,7 +188,7 @@ impl Model for Controller {
     )
     .experiment(0.0, 150.0, 1e-2)
     .log_categories(&CATEGORIES)
-    .state_version(1);
+    .state_version(2);
 
     fmi_shell::declared_values!();
 
@@ -152,6 +196,8 @@ impl Model for Controller {
         Controller {
             inputs: Inputs::start(),
             params: Params::start(),
+            watch: Watch::start(),
+            signals: Signals::start(),
             u: 0.0,
             t0: 0.0,
             samples: 0,
@@ -186,11 +232,23 @@ impl Model for Controller {
         let apply = self.instants(r.to, false).saturating_sub(1);
         let design = self.design();
         let (p, supply) = (self.inputs.measured, self.inputs.supply);
+        let consuming = self.signals.consumption != 0.0;
         while self.samples < read {
-            let u = match self.pulser.decide(&design, p, supply) {
+            let was_isolated = self.pulser.isolated();
+            let u = match self.pulser.decide(&design, p, supply, consuming) {
                 Decision::Release => 0.0,
                 Decision::Energise => self.params.u_on,
             };
+            if self.pulser.isolated() && !was_isolated {
+                let t = self.t0 + self.samples as f64 * self.params.sample_period;
+                log.debug(
+                    ISOLATION,
+                    &format!(
+                    "t = {t} s: the circuit is declared broken and its valve held shut: its pressure ({p} Pa) fell faster than leakRate = {} Pa/s for leakTest = {} s with the valve shut and no consumption signalled",
+                    self.watch.leak_rate, self.watch.leak_test
+                    ),
+                );
+            }
             let [_, latest] = self.decided;
             self.decided = [latest, u];
             self.samples += 1;
@@ -229,6 +287,8 @@ impl Model for Controller {
         w.u(u64::from(self.pulser.reached));
         w.u(self.samples);
         w.u(self.applied);
+        w.u(self.pulser.tests);
+        w.u(u64::from(self.pulser.longest_test));
     }
 
     fn read_state(r: &mut Reader<'_>, at: &Restore) -> Result<Self, StateError> {
@@ -246,6 +306,8 @@ impl Model for Controller {
             .ok_or_else(|| bad("recent pressures"))?;
         let reached = r.u()? != 0;
         let (samples, applied) = (r.u()?, r.u()?);
+        let tests = r.u()?;
+        let longest_test = u32::try_from(r.u()?).map_err(|_| bad("longest leak test"))?;
         let phase = Phase::of_code(code, n).ok_or_else(|| bad("phase"))?;
         (c.u, c.t0, c.decided, c.samples, c.applied) = (u, t0, [d0, d1], samples, applied);
         c.pulser = Pulser {
@@ -260,6 +322,8 @@ impl Model for Controller {
             },
             recent,
             n_recent,
+            tests,
+            longest_test,
         };
         at.parameters(c.broken())?;
         if at.running() {

@@ -5,6 +5,13 @@
 //! target; after each pulse, once the pressure has settled, learn from the rise it brought
 //! how much longer (or shorter) this valve's dead time is than the model's, and shift the
 //! table by it.
+//!
+//! The leak watch (`isolate`): a circuit whose pressure falls faster than `leak_rate` while
+//! its valve is shut (or held open on a low supply), with no consumption signalled, is
+//! tested: its valve is held shut for up to `test` samples. A brake application or a
+//! consumer's draw ends within that time and the pressure stops falling; a broken line does
+//! not, and the circuit is declared broken and its valve held shut from then on, so that the
+//! supply is kept for the intact circuits.
 
 use crate::table;
 
@@ -22,6 +29,11 @@ pub enum Phase {
     Settle(u32),
     /// the valve shut, watching the pressure
     Idle,
+    /// the valve held shut on a fall of the pressure: this many more samples before the
+    /// circuit is declared broken, unless the fall stops first
+    Test(u32),
+    /// the circuit declared broken: its valve held shut to the end
+    Isolated,
 }
 
 impl Phase {
@@ -31,6 +43,8 @@ impl Phase {
             Phase::Pulse(n) => (1, n),
             Phase::Settle(n) => (2, n),
             Phase::Idle => (3, 0),
+            Phase::Test(n) => (4, n),
+            Phase::Isolated => (5, 0),
         }
     }
 
@@ -40,6 +54,8 @@ impl Phase {
             1 => Phase::Pulse(n),
             2 => Phase::Settle(n),
             3 => Phase::Idle,
+            4 => Phase::Test(n),
+            5 => Phase::Isolated,
             _ => return None,
         })
     }
@@ -68,6 +84,12 @@ pub struct Design {
     pub volume: f64,
     /// the longest pulse, in samples
     pub longest: u32,
+    /// whether the leak watch runs
+    pub isolate: bool,
+    /// a fall faster than this (Pa/s) is tested as a possible leak
+    pub leak_rate: f64,
+    /// the samples a fall may last, the valve held shut, before the circuit is declared broken
+    pub test: u32,
 }
 
 /// What a pulse was started with, to learn from once it has settled.
@@ -92,6 +114,9 @@ pub struct Pulser {
     /// the pressures of the latest samples since the valve last shut, newest last
     pub recent: [f64; 6],
     pub n_recent: u8,
+    /// the leak tests started, and the samples the longest that ended without a verdict lasted
+    pub tests: u64,
+    pub longest_test: u32,
 }
 
 impl Default for Pulser {
@@ -103,6 +128,8 @@ impl Default for Pulser {
             started: Started::default(),
             recent: [0.0; 6],
             n_recent: 0,
+            tests: 0,
+            longest_test: 0,
         }
     }
 }
@@ -142,11 +169,41 @@ impl Pulser {
         }
     }
 
-    /// The decision of a sample that reads circuit pressure `p` and supply pressure `supply`.
-    pub fn decide(&mut self, d: &Design, p: f64, supply: f64) -> Decision {
+    /// Whether the circuit has been declared broken.
+    pub fn isolated(&self) -> bool {
+        self.phase == Phase::Isolated
+    }
+
+    /// The decision of a sample that reads circuit pressure `p` and supply pressure `supply`;
+    /// `consuming`: a consumption of the circuit is signalled (it suspends the leak watch).
+    pub fn decide(&mut self, d: &Design, p: f64, supply: f64, consuming: bool) -> Decision {
         self.reached |= p >= d.target;
         self.note(p);
+        let watching = d.isolate && self.reached && !consuming;
+        // two periods of fall at least: one sample's difference is a sensor's step
+        let falling = |s: &Self| s.n_recent >= 3 && s.rate(d.period) < -d.leak_rate;
+        if watching && matches!(self.phase, Phase::Idle | Phase::Fill) && falling(self) {
+            self.restart_rate(p);
+            self.phase = Phase::Test(d.test.max(1));
+            self.tests += 1;
+            return Decision::Energise;
+        }
         match self.phase {
+            Phase::Isolated => return Decision::Energise,
+            Phase::Test(left) => {
+                if watching && (self.n_recent < 3 || falling(self)) {
+                    if left <= 1 {
+                        self.phase = Phase::Isolated;
+                    } else {
+                        self.phase = Phase::Test(left - 1);
+                    }
+                    return Decision::Energise;
+                }
+                // the fall stopped (or a consumption is signalled): a consumer, not a leak
+                let lasted = d.test.max(1).saturating_sub(left).saturating_add(1);
+                self.longest_test = self.longest_test.max(lasted);
+                self.phase = Phase::Idle;
+            }
             Phase::Fill => {
                 if supply > d.target + d.ceiling {
                     self.started = Started::default();
@@ -171,14 +228,19 @@ impl Pulser {
                 self.learn(d, p);
                 self.phase = Phase::Idle;
                 // the rate of fall counts from the pressure the pulse settled at
-                if let Some(first) = self.recent.first_mut() {
-                    *first = p;
-                }
-                self.n_recent = 1;
+                self.restart_rate(p);
             }
             Phase::Idle => {}
         }
         self.idle(d, p, supply)
+    }
+
+    /// The rate of the pressure counts from `p` on.
+    fn restart_rate(&mut self, p: f64) {
+        if let Some(first) = self.recent.first_mut() {
+            *first = p;
+        }
+        self.n_recent = 1;
     }
 
     /// Watching: hold open, start a pulse, or wait.

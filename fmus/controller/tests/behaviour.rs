@@ -140,3 +140,104 @@ fn a_pulse_that_brings_more_than_the_table_teaches_a_shorter_dead_time() {
         assert!(shift * sign > 1e-4, "rise {rise}: shift {shift}");
     }
 }
+
+const ISOLATE: u32 = 16;
+const CONSUMPTION: u32 = 19;
+const ISOLATED: u32 = 20;
+const LEAK_TESTS: u32 = 21;
+const LONGEST_TEST: u32 = 22;
+
+/// A circuit at the target with the valve shut and an ample supply, whose pressure from
+/// `fall(t)` falls after 1 s; stepped at 10 ms with the leak watch on (`isolate`) and
+/// `consumption` signalled while `signalled(t)`. (U, isolated) at every point, and the
+/// watch's counters.
+fn watched(
+    isolate: bool,
+    fall: impl Fn(f64) -> f64,
+    signalled: impl Fn(f64) -> bool,
+    seconds: f64,
+) -> (Vec<(f64, f64, bool)>, i32, f64) {
+    let mut i = Instance::<Controller>::started(|i| i.set_boolean(&[ISOLATE], &[isolate])).unwrap();
+    let h = 0.01;
+    let mut out = Vec::new();
+    for k in 0..(seconds / h).round() as u32 {
+        let t = f64::from(k) * h;
+        assert!(i
+            .set_real(&[P_MEASURED, P_SUPPLY], &[8.45e5 - fall(t), 12e5])
+            .is_ok());
+        assert!(i.set_boolean(&[CONSUMPTION], &[signalled(t)]).is_ok());
+        assert!(i.do_step(t, h).is_ok());
+        let (mut u, mut iso) = ([0.0], [false]);
+        assert!(i.get_real(&[U], &mut u).is_ok());
+        assert!(i.get_boolean(&[ISOLATED], &mut iso).is_ok());
+        out.push((t + h, u[0], iso[0]));
+    }
+    let (mut tests, mut longest) = ([0], [0.0]);
+    assert!(i.get_integer(&[LEAK_TESTS], &mut tests).is_ok());
+    assert!(i.get_real(&[LONGEST_TEST], &mut longest).is_ok());
+    (out, tests[0], longest[0])
+}
+
+/// The pressure the circuit has lost at `t` to a fall of `rate` Pa/s from 1 s for `lasting` s
+/// (the first sample at the target, 8.5 bar, so that the watch starts: it watches a circuit
+/// that has reached its target).
+fn fall_of(rate: f64, lasting: f64) -> impl Fn(f64) -> f64 {
+    move |t| {
+        if t < 0.005 {
+            -0.05e5
+        } else {
+            rate * (t - 1.0).clamp(0.0, lasting)
+        }
+    }
+}
+
+/// A broken line's fall: 2 bar/s from 1 s on.
+fn broken_line(t: f64) -> f64 {
+    fall_of(2e5, 10.0)(t)
+}
+
+#[test]
+fn a_fall_that_goes_on_with_the_valve_shut_declares_the_circuit_broken_and_holds_it_shut() {
+    // a broken line
+    let (run, tests, _) = watched(true, broken_line, |_| false, 4.0);
+    let declared = run
+        .iter()
+        .find(|r| r.2)
+        .map(|r| r.0)
+        .expect("never declared broken");
+    // the fall is seen within two samples, then the test lasts leakTest = 1 s
+    assert!((2.0..2.1).contains(&declared), "declared at {declared} s");
+    assert_eq!(tests, 1);
+    // from the test's start on, the valve is held shut, through the verdict and after it
+    assert!(run.iter().filter(|r| r.0 > 1.05).all(|r| r.1 == 24.0));
+    assert!(run.iter().filter(|r| r.0 >= declared).all(|r| r.2));
+}
+
+#[test]
+fn a_fall_that_stops_within_the_test_is_a_consumer_and_the_refill_follows() {
+    // a brake application's fall: 2 bar/s for 0.3 s (0.6 bar), then nothing
+    let (run, tests, longest) = watched(true, fall_of(2e5, 0.3), |_| false, 4.0);
+    assert!(run.iter().all(|r| !r.2), "declared broken");
+    assert_eq!(tests, 1);
+    // the test lasted the fall and the samples to see it stop, well inside leakTest
+    assert!((0.3..0.45).contains(&longest), "longest test {longest} s");
+    // and then the controller refills: the magnet valve is released
+    assert!(run.iter().any(|r| r.0 > 1.3 && r.1 == 0.0));
+}
+
+#[test]
+fn a_signalled_consumption_suspends_the_watch() {
+    // the same fall as a broken line's, but signalled as a consumption throughout: no test,
+    // no verdict, and the controller refills at once
+    let (run, tests, _) = watched(true, broken_line, |t| t > 0.5, 4.0);
+    assert!(run.iter().all(|r| !r.2));
+    assert_eq!(tests, 0);
+    assert!(run.iter().any(|r| r.0 > 1.0 && r.0 < 1.3 && r.1 == 0.0));
+}
+
+#[test]
+fn with_the_watch_off_nothing_is_declared_broken() {
+    let (run, tests, _) = watched(false, broken_line, |_| false, 4.0);
+    assert!(run.iter().all(|r| !r.2));
+    assert_eq!(tests, 0);
+}

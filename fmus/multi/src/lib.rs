@@ -1,29 +1,13 @@
-//! `MultiCircuitValve`: the multi-circuit protection valve of a truck's air-processing unit,
-//! of which the paper's valve is one element (issue 31). `K` elements of the model of record
-//! on one inlet gallery ([`valve_model::gallery`]), integrated together by one stiff solver
-//! with located events, so that the gallery, a few litres shared by every open element, is
-//! never cut between FMUs (where a 10 ms coupling step rings by bars).
-//!
-//! | module | what it holds |
-//! |---|---|
-//! | [`system`] | the gallery with its elements as the solver's [`hybrid_solver::System`], driven by held inputs |
-//! | [`variables`] | the variable table: the part's rows and each element's, with value references by rule |
-//! | [`own_names`] | the names of the rows the part adds to each element (shared with `build.rs`, which makes every element's name) |
-//! | [`part`] | the part as the FMI shell's [`fmi_shell::Model`]: values, start, step, circuit port accounting |
-//! | [`part_state`] | its share of a serialised FMU state, checked when read |
+//! `MultiCircuitValve`: the multi-circuit protection valve with four elements on one inlet
+//! gallery, the binary of [`multi_circuit_part`]'s part with `K = 4` (the five-element
+//! binary is `fmus/multi5`). The part lives in a crate of its own because one library exports
+//! the FMI functions of one model, and a binary that depended on another FMU's crate would
+//! export both.
 
-mod built;
-pub mod own_names;
-pub mod part;
-pub mod part_state;
-pub mod system;
-pub mod variables;
-
-pub use part::{Multi, MultiCircuitValve};
-pub use system::{index, GallerySystem, P_GALLERY};
+pub use multi_circuit_part::*;
 
 /// The C functions of the binary.
 #[cfg(feature = "fmi2")]
 pub mod exports {
-    fmi_shell::export_fmi2!(super::MultiCircuitValve);
+    fmi_shell::export_fmi2!(multi_circuit_part::MultiCircuitValve);
 }

@@ -1,6 +1,6 @@
-//! The fill-up sequence of four elements on one gallery, integrated as one system: each
-//! element lifts when the gallery reaches its seated force balance (MODEL.md), in the order
-//! its spring preset gives, and elements of equal settings lift together.
+//! The fill-up sequence of four elements, and of five, on one gallery, integrated as one
+//! system: each element lifts when the gallery reaches its seated force balance (MODEL.md),
+//! in the order its spring preset gives, and elements of equal settings lift together.
 // A test fails loudly: the workspace's deny list is for what ships.
 #![allow(
     clippy::unwrap_used,
@@ -15,11 +15,6 @@ use valve_model::gallery::{Gallery, GalleryInputs, GalleryParams};
 use valve_model::params::Params;
 use valve_model::state::q;
 
-const K: usize = 4;
-const N: usize = 2 + 9 * K;
-const M: usize = 6 * K;
-const Q: usize = 1 + 3 * K;
-
 /// The spring preset that makes a seated element lift at `p_open` with its other chambers
 /// at 1 bar.
 fn preset_for(p: &Params, p_open: f64) -> f64 {
@@ -33,10 +28,12 @@ struct Lift {
     balance: f64,
 }
 
-#[test]
-fn elements_lift_at_their_balance_in_the_order_of_their_presets() {
+/// Where each element lifts, with `opening[i]` the pressure its preset gives (`N = 2 + 9K`
+/// states, `M = 6K` surfaces, `Q = 1 + 3K` ports), the gallery filled at 10 g/s.
+fn fill_up<const K: usize, const N: usize, const M: usize, const Q: usize>(
+    opening: [f64; K],
+) -> Vec<Lift> {
     let base = Params::default();
-    let opening = [6.0e5, 6.0e5, 6.6e5, 7.0e5];
     let elements = opening.map(|p_open| Params {
         x0PV: preset_for(&base, p_open),
         ..base.clone()
@@ -57,9 +54,9 @@ fn elements_lift_at_their_balance_in_the_order_of_their_presets() {
     let modes = gallery.modes_of(&x0, &inputs);
     let sys = GallerySystem::<K, N>::new(gallery.clone(), inputs);
     let mut solver: Integrator<N, _, Q> = Integrator::new(Config::default(), 0.0, x0, modes);
-    let mut lifts: [Option<Lift>; K] = [None, None, None, None];
+    let mut lifts: [Option<Lift>; K] = std::array::from_fn(|_| None);
     let mut t = 0.0;
-    while t < 12.0 && lifts.iter().any(Option::is_none) {
+    while t < 20.0 && lifts.iter().any(Option::is_none) {
         let target = t + 0.01;
         let mut segments = Vec::new();
         let _: [f64; N] = solver
@@ -96,10 +93,15 @@ fn elements_lift_at_their_balance_in_the_order_of_their_presets() {
         }
         t = target;
     }
-    let lifts: Vec<Lift> = lifts
+    lifts
         .into_iter()
         .map(|l| l.expect("every element lifts"))
-        .collect();
+        .collect()
+}
+
+/// Each lifts at its balance, the first two (of equal settings) together, the others in the
+/// order of their presets.
+fn check(lifts: &[Lift]) {
     for (i, l) in lifts.iter().enumerate() {
         println!(
             "element {}: lifts at {:.4} s, gallery {:.4} bar, seated balance {:.4} bar",
@@ -123,7 +125,20 @@ fn elements_lift_at_their_balance_in_the_order_of_their_presets() {
         lifts[0].t,
         lifts[1].t
     );
-    assert!(lifts[1].t < lifts[2].t && lifts[2].t < lifts[3].t);
+    assert!(lifts.windows(2).skip(1).all(|w| w[0].t < w[1].t));
+}
+
+#[test]
+fn four_elements_lift_at_their_balance_in_the_order_of_their_presets() {
+    let lifts = fill_up::<4, 38, 24, 13>([6.0e5, 6.0e5, 6.6e5, 7.0e5]);
+    check(&lifts);
     // and the gallery was held up by the open ones: it rose past each later opening pressure
     assert!(lifts[3].p_gallery > 6.9e5);
+}
+
+#[test]
+fn five_elements_lift_at_their_balance_in_the_order_of_their_presets() {
+    let lifts = fill_up::<5, 47, 30, 16>([6.0e5, 6.0e5, 6.6e5, 7.0e5, 7.4e5]);
+    check(&lifts);
+    assert!(lifts[4].p_gallery > 7.3e5);
 }

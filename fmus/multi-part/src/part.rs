@@ -56,8 +56,32 @@ pub struct Multi<const K: usize, const N: usize, const M: usize, const Q: usize>
     pub running: Option<Running<K, N, M, Q>>,
 }
 
-/// The four-element part the FMU ships.
+/// The four-element part (`MultiCircuitValve.fmu`).
 pub type MultiCircuitValve = Multi<4, 38, 24, 13>;
+/// The five-element part (`MultiCircuitValve5.fmu`, the crate `fmus/multi5`).
+pub type MultiCircuitValve5 = Multi<5, 47, 30, 16>;
+
+/// Each part's identity: its own model name, description and FMU state tag, so that an
+/// importer never mistakes one for the other nor reads one's state into the other.
+const FOUR: Info = settings(fmi_shell::info!(
+    "MultiCircuitValve",
+    "Multi-circuit protection valve of a truck air-brake system: four elements of the electronically actuated protection valve's lumped hybrid model on one inlet gallery, integrated together by an internal stiff Rosenbrock solver with located events",
+    *b"MCPVst\0\0"
+))
+// 2: the solver's snapshot format 2 (its real-time flag)
+.state_version(2);
+const FIVE: Info = settings(fmi_shell::info!(
+    "MultiCircuitValve5",
+    "Multi-circuit protection valve of a truck air-brake system: five elements of the electronically actuated protection valve's lumped hybrid model on one inlet gallery, integrated together by an internal stiff Rosenbrock solver with located events",
+    *b"MCP5st\0\0"
+))
+.state_version(1);
+
+/// What both parts share: the default experiment and the tolerances.
+const fn settings(info: Info) -> Info {
+    info.experiment(0.0, 150.0, 1e-2)
+        .tolerance(DEFAULT_TOLERANCE, TOLERANCE_RANGE)
+}
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum MultiError {
@@ -266,13 +290,7 @@ impl<const K: usize, const N: usize, const M: usize, const Q: usize> Model for M
     type Memo = ();
     type Error = MultiError;
 
-    const INFO: Info = fmi_shell::info!(
-        "MultiCircuitValve",
-        "Multi-circuit protection valve of a truck air-brake system: four elements of the electronically actuated protection valve's lumped hybrid model on one inlet gallery, integrated together by an internal stiff Rosenbrock solver with located events",
-        *b"MCPVst\0\0"
-    )
-    .experiment(0.0, 150.0, 1e-2)
-    .tolerance(DEFAULT_TOLERANCE, TOLERANCE_RANGE);
+    const INFO: Info = if K == 5 { FIVE } else { FOUR };
 
     fn variables() -> Vec<Variable> {
         variables::table::<K>()
