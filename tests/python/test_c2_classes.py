@@ -16,7 +16,7 @@ import c2_classes
 
 SSP = ROOT / "target" / "ssp" / "ReservoirLess.ssp"
 # the classes' counts that docs/control.md states, of the committed classes.csv
-STATED = {"finest-step": 244, "sizing": 22, "dead-time": 45, "outdrawn": 0, "no-supply": 0}
+STATED = {"finest-step": 190, "sizing": 22, "dead-time": 55, "outdrawn": 0, "no-supply": 0}
 
 
 @pytest.fixture(scope="module")

@@ -159,45 +159,28 @@ COUPLINGS = [("Gauss-Seidel 10 ms, BrakeCircuit", 0.01, "gauss-seidel", False),
              ("Jacobi 10 ms, orifice consumer", 0.01, "jacobi", True),
              ("Jacobi 1 ms, orifice consumer", 0.001, "jacobi", True),
              ("Gauss-Seidel 10 ms, orifice consumer", 0.01, "gauss-seidel", True)]
-# the controller's rescue: once nothing fits, it waits until the circuit is this far below the
-# target and then takes the smallest release that admits anything (docs/control.md)
-RESCUE = 0.45e5
 
 
 @pytest.mark.parametrize("label,h,master,orifice", COUPLINGS, ids=[c[0] for c in COUPLINGS])
 def test_the_controller_under_gauss_seidel_and_with_a_consumer_of_the_users(
         tmp_path_factory, label, h, master, orifice):
-    """Under Gauss-Seidel with the shipped consumer the controller holds C1. With the orifice
-    consumer it does not: the consumer's draws leave the supply at 10.4-10.5 bar when the
-    circuit must be refilled, where the finest release the 10 ms grid offers admits more than
-    the band (the release table). Asserted: every excursion above the band follows a rescue
-    pulse, one started with the circuit at the rescue level, the design's stated failure
-    class, and the band stays narrower than the on/off limiter's."""
-    bands, runs = {}, {}
+    """Under Gauss-Seidel and with the orifice consumer, at 10 ms and 1 ms, the controller
+    holds C1 where the on/off limiter goes more than 1 bar above the target. The orifice's
+    draws leave the supply near 10.5 bar when the circuit must be refilled, where only the
+    40 ms release admits a fitting rise (a few mbar at the dead time's margin, the release
+    table): the run passes only if the controller keeps its learnt dead time where such a
+    release still admits air (docs/control.md)."""
+    bands = {}
     for name in ("reservoir-less", "reservoir-less-limiter"):
         ssp = ssp_of(name, tmp_path_factory)
         parts = {"consumer": OrificeConsumer()} if orifice else None
         t, rec, final = system.simulate(ssp, h, record=RECORD, every=0.01, master=master, components=parts)
-        runs[name] = (np.asarray(t), {k: np.asarray(v) for k, v in rec.items()})
-        bands[name] = band_once_reached(*[runs[name][0], runs[name][1]["valve.p2"]])
+        bands[name] = band_once_reached(np.asarray(t), np.asarray(rec["valve.p2"]))
         if orifice:
             # the consumer drew its air: about 1 g/s for 0.5 s in each of 30 periods
             assert 0.010 < final["consumer"]["drawn"] < 0.020, final["consumer"]
     (first, lo, hi), (lfirst, llo, lhi) = bands["reservoir-less"], bands["reservoir-less-limiter"]
-    t, rec = runs["reservoir-less"]
-    p2, p1, u = rec["valve.p2"], rec["valve.p1"], rec["control.U"]
-    releases = np.nonzero((u[:-1] > 0) & (u[1:] == 0))[0] + 1
-    over = np.nonzero((p2 > TARGET + C1_BAND) & (t >= first))[0]
-    causes = sorted({int(releases[releases <= k][-1]) for k in over})
     print(f"{label}: the controller {lo / 1e5:.2f}-{hi / 1e5:.2f} bar from {first:.2f} s; "
-          f"the on/off limiter {llo / 1e5:.2f}-{lhi / 1e5:.2f} bar from {lfirst:.2f} s; "
-          f"{len(causes)} pulses overshot the band, each started at "
-          f"{', '.join(f'{p2[i] / 1e5:.2f} bar on a supply of {p1[i] / 1e5:.2f}' for i in causes) or '-'}")
-    assert lhi > TARGET + C1_BAND, lhi
-    assert hi - lo < lhi - llo
-    if not orifice:
-        assert TARGET - C1_BAND <= lo and hi <= TARGET + C1_BAND, (label, lo, hi)
-        return
-    assert causes, "the orifice consumer's run held C1: the docs say it does not"
-    for i in causes:
-        assert p2[i - 1] <= TARGET - RESCUE + 0.05e5, (t[i], p2[i - 1])
+          f"the on/off limiter {llo / 1e5:.2f}-{lhi / 1e5:.2f} bar from {lfirst:.2f} s")
+    assert lhi > TARGET + 2 * C1_BAND, lhi
+    assert TARGET - C1_BAND <= lo and hi <= TARGET + C1_BAND, (label, lo, hi)

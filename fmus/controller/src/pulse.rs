@@ -292,12 +292,21 @@ impl Pulser {
         }
         let elapsed = s.length + f64::from(d.settle) * d.period;
         let rise = p - s.pressure - s.drift * elapsed;
+        // A circuit that fell over the pulse by more than its drift before it: a draw began,
+        // which hides what the pulse brought.
+        if rise < -d.useful {
+            return;
+        }
         let col = table::column(s.pressure, s.supply, d.volume);
         let lesson = if rise > d.useful {
             table::length_for(&col, rise).map(|model| s.length - model)
         } else {
-            // nothing came: the dead time is longer than the model's by more than was assumed
-            Some(self.shift + 0.2 * d.period)
+            // Nothing came: the dead time is longer than the release less the length at
+            // which the table first admits a useful rise (by a tenth of a period, so that the
+            // same release is not taken again for nothing). A release sized at that margin
+            // says no more; a fixed lesson would teach a longer dead time than it showed.
+            table::length_for(&col, d.useful)
+                .map(|margin| (s.length - margin + 0.1 * d.period).max(self.shift))
         };
         if let Some(shift) = lesson {
             let shift = shift.clamp(-d.max_shift, d.max_shift);

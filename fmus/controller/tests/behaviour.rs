@@ -115,30 +115,46 @@ fn each_decision_applies_one_period_later_whatever_the_step() {
     }
 }
 
+/// A run at 8.3 bar on an 11.5 bar supply in which each release of `k` ms changes the
+/// circuit by `answer(k)` once it ends, and a consumer takes it back to 8.3 bar 0.2 s later.
+fn answered(answer: impl Fn(f64) -> f64) -> Vec<(f64, f64, f64)> {
+    let mut p = 8.3e5;
+    let (mut released, mut answered_at) = (0u32, f64::NAN);
+    run(1e-3, 1.0, |t, u| {
+        if u == 0.0 && t > 0.05 {
+            released += 1;
+        } else if released > 0 {
+            p += answer(f64::from(released));
+            (released, answered_at) = (0, t);
+        }
+        if t - answered_at > 0.2 {
+            (p, answered_at) = (8.3e5, f64::NAN);
+        }
+        (p, 11.5e5)
+    })
+}
+
 #[test]
 fn a_pulse_that_brings_more_than_the_table_teaches_a_shorter_dead_time() {
     // A circuit that rises by 0.5 bar for each 40 ms release (the model says about 0.2 bar at
     // 8.3 bar and 11.5 bar supply): this valve's dead time is shorter than the model's, and
     // the learnt shift goes negative; one that brings nothing teaches a longer one.
     for (rise, sign) in [(0.5e5, -1.0), (0.0, 1.0)] {
-        let mut p = 8.3e5;
-        let (mut released, mut risen_at) = (0u32, f64::NAN);
-        let r = run(1e-3, 1.0, |t, u| {
-            if u == 0.0 && t > 0.05 {
-                released += 1;
-            } else if released > 0 {
-                p += rise * f64::from(released) / 40.0;
-                (released, risen_at) = (0, t);
-            }
-            // a consumer takes it back below the trigger once the pulse has been read
-            if t - risen_at > 0.2 {
-                (p, risen_at) = (8.3e5, f64::NAN);
-            }
-            (p, 11.5e5)
-        });
+        let r = answered(|ms| rise * ms / 40.0);
         let shift = r.last().unwrap().2;
         assert!(shift * sign > 1e-4, "rise {rise}: shift {shift}");
     }
+}
+
+#[test]
+fn a_pulse_over_which_the_circuit_falls_teaches_nothing() {
+    // A draw that begins with the pulse takes the circuit down by 0.1 bar over it: what the
+    // pulse brought is hidden, and the learnt shift must stay where it was (an earlier rule
+    // read it as a pulse that brought nothing and learnt a longer dead time).
+    let r = answered(|_| -0.1e5);
+    let pulses = switches(&r).iter().filter(|&&(_, u)| u == 0.0).count();
+    assert!(pulses >= 2, "{pulses} pulses");
+    assert!(r.iter().all(|&(_, _, shift)| shift == 0.0));
 }
 
 const ISOLATE: u32 = 16;
