@@ -12,7 +12,8 @@ import pytest
 
 from conftest import FMU_DIR
 from pvfmu import system, variants
-from test_four_circuits import C1_BAND, ELEMENT_VARS, TARGET, air_residue, element_params, lifts_at_balance
+from test_four_circuits import (C1_BAND, ELEMENT_VARS, TARGET, air_residue, element_params, held_until,
+                                lifts_at_balance)
 
 ELEMENTS = 5
 CIRCUITS = ("circuit1", "circuit2", "circuit3", "circuit5")
@@ -49,12 +50,10 @@ def test_c1_holds_on_every_circuit_with_a_reservoir_before_the_defect(run):
     t, out, _ = run
     for c in CIRCUITS:
         p = out[f"{c}.pReservoir"]
-        first = int(np.argmax(p >= TARGET))
-        assert p[first] >= TARGET, f"{c} never reached the target"
-        held = (t >= t[first]) & (t < LEAK_AT)
-        print(f"{c}: the target first reached at {t[first]:.2f} s; then {p[held].min() / 1e5:.3f} .. "
+        held, first = held_until(t, p, LEAK_AT, c)
+        print(f"{c}: the target first reached at {first:.2f} s; then {p[held].min() / 1e5:.3f} .. "
               f"{p[held].max() / 1e5:.3f} bar until the break")
-        assert t[first] < LEAK_AT - 10.0
+        assert first < LEAK_AT - 10.0
         assert np.all(np.abs(p[held] - TARGET) <= C1_BAND), c
 
 

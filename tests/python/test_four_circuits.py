@@ -95,15 +95,20 @@ def brake_free(t):
     return free
 
 
+def held_until(t, p, leak_at, circuit):
+    """The points from the target's first reaching until the break, and that instant."""
+    first = int(np.argmax(p >= TARGET))
+    assert p[first] >= TARGET, f"{circuit} never reached the target"
+    return (t >= t[first]) & (t < leak_at), t[first]
+
+
 def test_c1_holds_on_every_circuit_with_a_reservoir_before_the_defect(run):
     t, out, _ = run
     for c in CIRCUITS:
         p = out[f"{c}.pReservoir"]
-        first = int(np.argmax(p >= TARGET))
-        assert p[first] >= TARGET, f"{c} never reached the target"
-        held = (t >= t[first]) & (t < LEAK_AT)
+        held, first = held_until(t, p, LEAK_AT, c)
         quiet = held & brake_free(t)
-        print(f"{c}: the target first reached at {t[first]:.2f} s; then {p[held].min() / 1e5:.3f} .. "
+        print(f"{c}: the target first reached at {first:.2f} s; then {p[held].min() / 1e5:.3f} .. "
               f"{p[held].max() / 1e5:.3f} bar, {p[quiet].min() / 1e5:.3f} .. {p[quiet].max() / 1e5:.3f} "
               f"bar brake applications aside")
         # C1 asks it brake applications aside; it holds through them too
