@@ -13,7 +13,7 @@ import pytest
 from conftest import FMU_DIR
 from pvfmu import system, variants
 from test_four_circuits import (C1_BAND, ELEMENT_VARS, TARGET, air_residue, element_params, held_until,
-                                lifts_at_balance)
+                                in_the_order_of_their_presets, lifts_at_balance)
 
 ELEMENTS = 5
 CIRCUITS = ("circuit1", "circuit2", "circuit3", "circuit5")
@@ -40,9 +40,7 @@ def test_the_committed_system_is_the_one_made_from_the_four_circuits():
 
 def test_five_elements_lift_at_their_balance_in_the_order_of_their_presets(run):
     t, out, final = run
-    lifts = lifts_at_balance(t, out, final, ELEMENTS)
-    assert abs(lifts[0] - lifts[1]) <= 0.01
-    assert lifts[1] < lifts[2] < lifts[3] < lifts[4]
+    in_the_order_of_their_presets(lifts_at_balance(t, out, final, ELEMENTS), final)
 
 
 def test_c1_holds_on_every_circuit_with_a_reservoir_before_the_defect(run):

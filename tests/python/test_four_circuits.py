@@ -79,12 +79,21 @@ def lifts_at_balance(t, out, final, elements):
     return lifts
 
 
+def in_the_order_of_their_presets(lifts, final):
+    """The lift instants in the order of the elements' presets: equal presets within 10 ms
+    of each other, a higher preset later."""
+    presets = [final["valve"][f"element[{i}].x0PV"] for i in range(1, len(lifts) + 1)]
+    for a in range(len(lifts)):
+        for b in range(len(lifts)):
+            if presets[a] == presets[b]:
+                assert abs(lifts[a] - lifts[b]) <= 0.01, (a + 1, b + 1)
+            elif presets[a] < presets[b]:
+                assert lifts[a] < lifts[b], (a + 1, b + 1)
+
+
 def test_the_elements_lift_at_their_balance_in_the_order_of_their_presets(run):
     t, out, final = run
-    lifts = lifts_at_balance(t, out, final, ELEMENTS)
-    # equal presets together, then the others in the order of their presets
-    assert abs(lifts[0] - lifts[1]) <= 0.01
-    assert lifts[1] < lifts[2] < lifts[3]
+    in_the_order_of_their_presets(lifts_at_balance(t, out, final, ELEMENTS), final)
 
 
 def brake_free(t):
@@ -193,9 +202,9 @@ def test_libcosim_runs_the_package_as_the_project_master_does_on_its_clock(ssp):
     Jacobi-type) runs the `.ssp` as shipped, names with array subscripts and Integer bindings
     included, and gives the project's master's results to the bit when the master hands the
     FMUs the times libcosim does (whole nanoseconds: the step `t_(k+1) - t_k` differs from
-    0.01 s in the last bits). Those last bits are not lost on this system: elements 1 and 2
-    throttle at their balance for 25 s and the moment they open fully moves with them, so the
-    same run on a clock of seconds parts from it by up to some hundred mbar (printed)."""
+    0.01 s in the last bits). The same run on a clock of seconds is printed beside it: with
+    equal presets on elements 1 and 2 it parted by up to 562 mbar (the two throttling together
+    split the supply by round-off), with element 2's preset 0.1 bar higher it does not."""
     _, theirs = libcosim_run(ssp, COMPARED, LIBCOSIM_STOP)
     _, ns, _ = system.simulate(ssp, 0.01, stop=LIBCOSIM_STOP, record=COMPARED, every=0.01, clock="nanoseconds")
     _, s, _ = system.simulate(ssp, 0.01, stop=LIBCOSIM_STOP, record=COMPARED, every=0.01)
@@ -205,3 +214,47 @@ def test_libcosim_runs_the_package_as_the_project_master_does_on_its_clock(ssp):
         print(f"{key}: libcosim against the master on its clock {same:.1e} Pa; the master's two clocks "
               f"{drift / 100:.1f} mbar apart")
         assert same == 0.0, key
+
+
+RESERVOIRS = ["circuit1.pReservoir", "circuit2.pReservoir", "circuit3.pReservoir"]
+COUPLING_BOUND = 100e2
+
+
+@pytest.fixture(scope="module")
+def reference(ssp):
+    """The project's Jacobi master at 1 ms, at every 10 ms point."""
+    t, out, _ = system.simulate(ssp, 0.001, record=COMPARED, every=0.01)
+    return t, out
+
+
+def apart(t, ours, ref, key):
+    d = np.abs(ours[key] - ref[key])
+    return d.max(), t[int(np.argmax(d))]
+
+
+@pytest.mark.parametrize("master", ["jacobi", "gauss-seidel", "libcosim"])
+def test_the_masters_at_10_ms_agree_with_the_1_ms_reference_on_every_reservoir(ssp, run, reference, master):
+    """Jacobi (the module's run), Gauss-Seidel in the `.ssd`'s order and libcosim, at 10 ms,
+    within 100 mbar of the project's Jacobi master at 1 ms on every reservoir at every 10 ms
+    point of the 150 s. The gallery is printed, not asserted: while every limiter holds its
+    element shut (86 s to 100 s) element 4's limiter opens its element for a few samples at a
+    time onto a line some bars below the gallery, the 2 L gallery drops by about a bar within
+    a step, and a sample earlier or later, or the governor loading a step later, parts the
+    two runs by about a bar there (docs/multi-circuit.md)."""
+    t_ref, ref = reference
+    if master == "libcosim":
+        _, theirs = libcosim_run(ssp, COMPARED, 150.0)
+        ours = {k: np.concatenate([[ref[k][0]], v]) for k, v in theirs.items()}
+    elif master == "jacobi":
+        _, out, _ = run
+        ours = {k: out[k] for k in COMPARED}
+    else:
+        _, ours, _ = system.simulate(ssp, 0.01, record=COMPARED, every=0.01, master=master)
+    for key in COMPARED:
+        worst, at = apart(t_ref, ours, ref, key)
+        phases = [(a, b, np.abs(ours[key] - ref[key])[(t_ref >= a) & (t_ref < b)].max())
+                  for a, b in ((0.0, 85.0), (85.0, 100.5), (100.5, 150.01))]
+        print(f"{master} at 10 ms, {key}: {worst / 100:.0f} mbar at most from the 1 ms reference, at "
+              f"{at:.2f} s (" + ", ".join(f"{a:g}-{b:.0f} s {d / 100:.0f}" for a, b, d in phases) + " mbar)")
+        if key in RESERVOIRS:
+            assert worst <= COUPLING_BOUND, (master, key, at)
