@@ -239,8 +239,10 @@ def test_the_masters_at_10_ms_agree_with_the_1_ms_reference_on_every_reservoir(s
     point of the 150 s. The gallery is printed, not asserted: while every limiter holds its
     element shut (86 s to 100 s) element 4's limiter opens its element for a few samples at a
     time onto a line some bars below the gallery, the 2 L gallery drops by about a bar within
-    a step, and a sample earlier or later, or the governor loading a step later, parts the
-    two runs by about a bar there (docs/multi-circuit.md)."""
+    a step, and a sample earlier or later parts the two runs by about a bar there; so does the
+    governor, which judges the gallery at the communication points and, with the gallery
+    cooling slowly towards its cut-in, loads up to 0.29 s later (python/gallery_coupling.py,
+    docs/four-circuits.md)."""
     t_ref, ref = reference
     if master == "libcosim":
         _, theirs = libcosim_run(ssp, COMPARED, 150.0)
