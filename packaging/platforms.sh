@@ -135,9 +135,13 @@ build_darwin() {
 # The Rust C-boundary tests on the other platforms: under Wine and under qemu-aarch64.
 test_platforms() {
   echo "== the C-boundary tests under Wine (win64)"
+  # one Wine server for all the programs (tests/platform/wine-runner says why), stopped after them
+  export WINESERVER_PERSIST=60
   cargo test --release --target x86_64-pc-windows-gnu --test fmi_api --test coupling
   cargo test --release --target x86_64-pc-windows-gnu -p pressure_limiter -p air_compressor -p brake_circuit -p pressure_controller \
     --test fmi_api --test behaviour
+  unset WINESERVER_PERSIST
+  WINEPREFIX="${WINEPREFIX:-$PWD/target/wine}" wineserver -k 2>/dev/null || true
   echo "== the C-boundary tests under qemu-aarch64 (aarch64-linux)"
   cargo-zigbuild test --release --target aarch64-unknown-linux-gnu.2.17 --test fmi_api --test coupling
   cargo-zigbuild test --release --target aarch64-unknown-linux-gnu.2.17 -p pressure_limiter -p air_compressor \
